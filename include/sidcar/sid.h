@@ -1,0 +1,101 @@
+/// @file sid.h
+/// The SID law (Strain Integral Damping), one channel: parameters, state and
+/// one time step. Needs libm only; knows nothing of ODE.
+///
+/// Force, eq. (27):  f = spl(x) + k_s tg(phi) sign(v) sqrt(|y v|)
+/// Strain integral, eq. (18):  dy/dt = -omega_1 y + (x - zbar)
+/// Moving average, eq. (19)-(21), (25):
+///   dz/dt = -omega_2 z + x,  zbar = z omega_2 / max(1e-4, 1 - exp(-omega_2 t))
+/// with sign(0) = 0. Units as in curve.h: m and N (or rad and N m).
+#ifndef SIDCAR_SID_H
+#define SIDCAR_SID_H
+
+#include <stdbool.h>
+
+#include "sidcar/curve.h"
+#include "sidcar/error.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/// Which stiffness k_s drives the damping term of eq. (27).
+typedef enum scSidStiffness {
+  SC_SID_SECANT = 0,  ///< |(spl(x) - spl(0)) / x|; tangent at 0 for x -> 0
+  SC_SID_TANGENT = 1, ///< |d spl / dx| at x
+  SC_SID_FIXED = 2,   ///< the constant fixed_ks
+} scSidStiffness;
+
+/// How y and z are advanced over a step.
+typedef enum scSidScheme {
+  /// Exponential integration of the linear ODEs with x held over the step:
+  /// exact for piecewise-constant x, stable for any omega * dt. Default.
+  SC_SID_EXACT = 0,
+  /// Explicit Euler in exactly the order of the paper's appendix script;
+  /// reproduces it to round-off. Unstable for omega * dt > 2.
+  SC_SID_PAPER = 1,
+} scSidScheme;
+
+/// Parameters of one SID channel (part of the model: never written by a run).
+typedef struct scSidParams {
+  scCurve curve;            ///< backbone spl(x)
+  double loss;              ///< tg(phi), loss factor [-], >= 0
+  double omega1;            ///< strain-integral high-pass omega_1 [1/s], >= 0
+  double omega2;            ///< moving-average rate omega_2 [1/s], >= 0;
+                            ///< 0 switches the moving average off (zbar = 0)
+  scSidStiffness stiffness; ///< k_s choice; default secant
+  double fixed_ks;          ///< k_s for SC_SID_FIXED [N/m], >= 0
+  scSidScheme scheme;       ///< integrator for y and z; default exact
+} scSidParams;
+
+/// Per-channel state (part of the run data). Zero-initialised = the paper's
+/// start: y = 0, z = 0, element time 0. The cached coefficients belong to
+/// the state so the step needs no exp() while dt and the omegas stay put.
+typedef struct scSidState {
+  double y;        ///< strain integral [m s]
+  double z;        ///< moving-average integral [m s]
+  double t;        ///< time since the element started [s]
+  double decay2;   ///< exp(-omega_2 t) [-], kept by multiplication
+  // cache, keyed by (dt, omega1, omega2); private
+  double c_dt, c_omega1, c_omega2;
+  double c_e1, c_phi1, c_e2, c_phi2;
+  bool started;    ///< false until the first step (decay2 then starts at 1)
+} scSidState;
+
+/// The force of one step, split into its parts.
+typedef struct scSidForce {
+  double spring;  ///< spl(x) [N]
+  double damping; ///< k_s tg(phi) sign(v) sqrt(|y v|) [N]
+  double total;   ///< spring + damping [N]
+} scSidForce;
+
+/// Defaults: a linear curve of stiffness k, loss tg(phi), omega_1 =
+/// omega_2 = omega, secant stiffness, exact scheme.
+scSidParams sc_sid_default(double k, double loss, double omega);
+
+/// Checks every parameter; the message names it ("loss", "omega1", ...).
+bool sc_sid_validate(const scSidParams *p, scError *err);
+
+/// The paper's initial state (y = 0, z = 0, t = 0).
+scSidState sc_sid_state_zero(void);
+
+/// The state of an element that has rested at deflection x0 for ever: the
+/// moving average equals x0 and y is at its equilibrium (0 with the moving
+/// average, x0 / omega_1 without). Used after static equilibrium.
+scSidState sc_sid_state_settled(const scSidParams *p, double x0);
+
+/// Advances the state over one step of dt [s] (> 0) from deflection x and
+/// deflection rate v [m/s] (held over the step), and returns the force at
+/// the new state, in the appendix's order: element time += dt, z, zbar, y,
+/// then eq. (27).
+scSidForce sc_sid_step(const scSidParams *p, scSidState *s, double x,
+                       double v, double dt);
+
+/// Damping stiffness k_s [N/m] at x for these parameters.
+double sc_sid_damping_stiffness(const scSidParams *p, double x);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

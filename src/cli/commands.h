@@ -1,0 +1,10 @@
+// The sidcar commands. Each returns the process exit code:
+// 0 success, 1 the run failed, 2 bad input or usage.
+#ifndef SIDCAR_CLI_COMMANDS_H
+#define SIDCAR_CLI_COMMANDS_H
+
+enum { SC_EXIT_OK = 0, SC_EXIT_FAILED = 1, SC_EXIT_USAGE = 2 };
+
+int sc_cmd_rig(int argc, char **argv);
+
+#endif

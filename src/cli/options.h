@@ -1,0 +1,53 @@
+// Table-driven command-line options: one table both parses and documents
+// a command, so --help always lists every option with its unit and default.
+#ifndef SIDCAR_CLI_OPTIONS_H
+#define SIDCAR_CLI_OPTIONS_H
+
+#include <stdbool.h>
+#include <stdio.h>
+
+#include "sidcar/error.h"
+
+typedef enum scOptKind {
+  SC_OPT_NUMBER, // double, finite
+  SC_OPT_COUNT,  // long, >= 0 integer
+  SC_OPT_STRING, // const char *
+  SC_OPT_CHOICE, // int index into choices
+  SC_OPT_FLAG,   // bool, takes no value
+} scOptKind;
+
+typedef struct scOption {
+  const char *name;           // "k" for --k
+  scOptKind kind;
+  void *target;               // double*, long*, const char**, int*, bool*
+  const char *unit;           // "N/m", "s", "" for none
+  const char *default_text;   // "required", "0", "secant", ...
+  const char *help;           // one line
+  const char *const *choices; // NULL-terminated, for SC_OPT_CHOICE
+  bool given;                 // set by the parser
+} scOption;
+
+typedef struct scCommandSpec {
+  const char *name;    // "rig"
+  const char *usage;   // "sidcar rig [options]"
+  const char *summary; // what the command does, a few lines
+  scOption *options;   // terminated by an entry with name == NULL
+  const char **positional;  // receives positional arguments
+  int max_positional;
+  int positional_count;     // set by the parser
+} scCommandSpec;
+
+typedef enum scParseResult {
+  SC_PARSE_OK,
+  SC_PARSE_HELP,  // --help or -h was given
+  SC_PARSE_ERROR, // message in err
+} scParseResult;
+
+scParseResult sc_options_parse(scCommandSpec *spec, int argc, char **argv,
+                               scError *err);
+void sc_options_print_help(const scCommandSpec *spec, FILE *out);
+
+// The entry for --NAME, for checks like "given together".
+scOption *sc_options_find(scCommandSpec *spec, const char *name);
+
+#endif

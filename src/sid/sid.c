@@ -1,0 +1,154 @@
+// The SID law: one channel, one step. See sid.h for the equations.
+#include "sidcar/sid.h"
+
+#include <math.h>
+#include <string.h>
+
+// Eq. (25): the normalisation's denominator never drops below this.
+static const double kNormFloor = 1e-4;
+// Below this |x| [m or rad] the secant is replaced by the tangent at 0.
+static const double kSecantTiny = 1e-12;
+
+scSidParams sc_sid_default(double k, double loss, double omega) {
+  scSidParams p;
+  memset(&p, 0, sizeof p);
+  p.curve = sc_curve_linear(k);
+  p.loss = loss;
+  p.omega1 = omega;
+  p.omega2 = omega;
+  p.stiffness = SC_SID_SECANT;
+  p.fixed_ks = 0.0;
+  p.scheme = SC_SID_EXACT;
+  return p;
+}
+
+static bool nonneg(double v, const char *name, scError *err) {
+  if (isfinite(v) && v >= 0.0) return true;
+  sc_error_set(err, "%s must be finite and >= 0 (got %g)", name, v);
+  return false;
+}
+
+bool sc_sid_validate(const scSidParams *p, scError *err) {
+  if (!sc_curve_validate(&p->curve, err)) return false;
+  if (!nonneg(p->loss, "loss tg(phi)", err)) return false;
+  if (!nonneg(p->omega1, "omega1", err)) return false;
+  if (!nonneg(p->omega2, "omega2", err)) return false;
+  if (p->stiffness != SC_SID_SECANT && p->stiffness != SC_SID_TANGENT &&
+      p->stiffness != SC_SID_FIXED) {
+    sc_error_set(err, "stiffness must be secant, tangent or fixed");
+    return false;
+  }
+  if (p->stiffness == SC_SID_FIXED && !nonneg(p->fixed_ks, "ks", err))
+    return false;
+  if (p->scheme != SC_SID_EXACT && p->scheme != SC_SID_PAPER) {
+    sc_error_set(err, "scheme must be exact or paper");
+    return false;
+  }
+  return true;
+}
+
+scSidState sc_sid_state_zero(void) {
+  scSidState s;
+  memset(&s, 0, sizeof s);
+  s.decay2 = 1.0;
+  return s;
+}
+
+scSidState sc_sid_state_settled(const scSidParams *p, double x0) {
+  scSidState s = sc_sid_state_zero();
+  s.started = true;
+  s.decay2 = 0.0; // "for ever": the normalisation is exactly omega_2
+  s.t = INFINITY;
+  if (p->omega2 > 0.0) {
+    s.z = x0 / p->omega2;
+  } else if (p->omega1 > 0.0) {
+    s.y = x0 / p->omega1;
+  }
+  return s;
+}
+
+// (1 - exp(-w h)) / w, the step's integral of exp(-w tau), and exp(-w h).
+static void exp_coefficients(double w, double h, double *e, double *phi) {
+  if (w == 0.0) {
+    *e = 1.0;
+    *phi = h;
+    return;
+  }
+  double em1 = expm1(-w * h);
+  *e = 1.0 + em1;
+  *phi = -em1 / w;
+}
+
+static void refresh_cache(const scSidParams *p, scSidState *s, double dt) {
+  if (s->c_dt == dt && s->c_omega1 == p->omega1 && s->c_omega2 == p->omega2)
+    return;
+  s->c_dt = dt;
+  s->c_omega1 = p->omega1;
+  s->c_omega2 = p->omega2;
+  exp_coefficients(p->omega1, dt, &s->c_e1, &s->c_phi1);
+  exp_coefficients(p->omega2, dt, &s->c_e2, &s->c_phi2);
+}
+
+double sc_sid_damping_stiffness(const scSidParams *p, double x) {
+  switch (p->stiffness) {
+  case SC_SID_FIXED:
+    return p->fixed_ks;
+  case SC_SID_TANGENT: {
+    double df;
+    sc_curve_eval(&p->curve, x, &df);
+    return fabs(df);
+  }
+  case SC_SID_SECANT:
+  default:
+    break;
+  }
+  double df0;
+  double f0 = sc_curve_eval(&p->curve, 0.0, &df0);
+  if (fabs(x) < kSecantTiny) return fabs(df0);
+  return fabs((sc_curve_force(&p->curve, x) - f0) / x);
+}
+
+static double sign0(double v) { return (v > 0.0) - (v < 0.0); }
+
+scSidForce sc_sid_step(const scSidParams *p, scSidState *s, double x,
+                       double v, double dt) {
+  refresh_cache(p, s, dt);
+  if (!s->started) {
+    s->started = true;
+    s->decay2 = 1.0;
+  }
+  s->t += dt;
+  // exp(-omega_2 t), advanced by one factor a step; flushed to 0 before it
+  // can reach denormals (1 - decay2 is then exactly 1).
+  s->decay2 *= s->c_e2;
+  if (s->decay2 < 1e-20) s->decay2 = 0.0;
+
+  double zbar = 0.0;
+  if (p->omega2 > 0.0) {
+    if (p->scheme == SC_SID_PAPER) s->z += (-s->z * p->omega2 + x) * dt;
+    else s->z = s->c_e2 * s->z + s->c_phi2 * x;
+    double norm = 1.0 - s->decay2;
+    zbar = s->z * p->omega2 / (norm > kNormFloor ? norm : kNormFloor);
+  }
+  if (p->scheme == SC_SID_PAPER) s->y += (-s->y * p->omega1 + x - zbar) * dt;
+  else s->y = s->c_e1 * s->y + s->c_phi1 * (x - zbar);
+
+  scSidForce out;
+  double tangent;
+  out.spring = sc_curve_eval(&p->curve, x, &tangent);
+  double ks;
+  if (p->stiffness == SC_SID_SECANT) {
+    if (fabs(x) < kSecantTiny) {
+      ks = sc_sid_damping_stiffness(p, 0.0);
+    } else {
+      ks = fabs((out.spring - sc_curve_force(&p->curve, 0.0)) / x);
+    }
+  } else if (p->stiffness == SC_SID_TANGENT) {
+    ks = fabs(tangent);
+  } else {
+    ks = p->fixed_ks;
+  }
+  out.damping = sign0(v) * sqrt(fabs(s->y * v)) * ks * p->loss;
+  out.total = out.spring + out.damping;
+  return out;
+}
