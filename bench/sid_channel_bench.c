@@ -35,7 +35,7 @@ static const double kOmega = 6.0;      // omega_1 = omega_2 [1/s]
 static const double kStopGap = 0.03;   // compression stop gap [m]
 static const double kStopCoef = 2.0e6; // stop coefficient [N/m^2]
 static const double kTableHalf = 0.06; // table spans [-0.06, 0.06] m
-static const double kAmplitude = 0.062; // sweep: whole table, into the stop
+static const double kAmplitude = 0.0605; // sweep: whole table, into the stop
 
 // Same signature as sc_sid_step, so both go through the same indirect call.
 typedef scSidForce (*scStepFn)(const scSidParams *, scSidState *, double,
@@ -64,7 +64,8 @@ static double now_ns(void) {
 
 // Input: one period of a displacement history shared by all channels, each
 // channel at its own phase; x and v are precomputed so that generating them
-// is not timed. Two harmonics so that the sweep is not a pure sine.
+// is not timed. Two harmonics so that the sweep is not a pure sine; it
+// covers the whole table, a little of its extrapolation, and the stop.
 typedef struct Input {
   double x[kHistory];
   double v[kHistory];
@@ -75,8 +76,9 @@ static void make_input(Input *in) {
   const double w = 2.0 * M_PI / (kHistory * kDt); // one period per history
   for (unsigned i = 0; i < kHistory; ++i) {
     double t = i * kDt;
-    in->x[i] = kAmplitude * (0.85 * sin(w * t) + 0.15 * sin(3.0 * w * t));
-    in->v[i] = kAmplitude * w * (0.85 * cos(w * t) + 0.45 * cos(3.0 * w * t));
+    // peaks at exactly +-kAmplitude (at a quarter period), flat-topped
+    in->x[i] = kAmplitude * (0.85 * sin(w * t) - 0.15 * sin(3.0 * w * t));
+    in->v[i] = kAmplitude * w * (0.85 * cos(w * t) - 0.45 * cos(3.0 * w * t));
   }
   for (unsigned c = 0; c < kChannels; ++c)
     in->offset[c] = (c * 37u) & kHistoryMask; // spread, not in lock-step
@@ -277,6 +279,15 @@ int main(int argc, char **argv) {
   printf("sid_channel_bench: %d channels x %ld steps, best of %ld, "
          "dt = %g s, %.2f s in all\n",
          kChannels, steps, repeats, kDt, total_s);
+  unsigned in_stop = 0, outside_table = 0;
+  for (unsigned i = 0; i < kHistory; ++i) {
+    in_stop += in.x[i] > kStopGap;
+    outside_table += fabs(in.x[i]) > kTableHalf;
+  }
+  printf("x sweeps +-%g m: %.0f%% of updates in the stop (gap %g m), "
+         "%.0f%% beyond the table (+-%g m)\n",
+         kAmplitude, 100.0 * in_stop / kHistory, kStopGap,
+         100.0 * outside_table / kHistory, kTableHalf);
   printf("ratio = ns / ns of \"%s\"\n\n", cases[kBaseline].name);
   printf("%-30s %-6s %10s %8s\n", "case", "scheme", "ns/update", "ratio");
   double base = cases[kBaseline].best_ns;

@@ -42,6 +42,7 @@ typedef struct scCurve {
   double *x;           ///< table abscissae [m], strictly increasing
   double *f;           ///< table forces [N]
   double *slope;       ///< Fritsch-Carlson end/knot slopes [N/m]
+  double table_f0;     ///< spl(0) of the table [N], set by sc_curve_table
 } scCurve;
 
 /// A linear curve f = k x with no stops.
@@ -64,6 +65,10 @@ bool sc_curve_validate(const scCurve *curve, scError *err);
 
 /// Elastic force spl(x) [N].
 double sc_curve_force(const scCurve *curve, double x);
+
+/// spl(0) [N] without a table search (0 for a linear curve unless a stop
+/// with a negative gap is engaged at x = 0).
+double sc_curve_force_at_zero(const scCurve *curve);
 
 /// Force and tangent stiffness d spl/dx [N/m] at x, in one evaluation.
 double sc_curve_eval(const scCurve *curve, double x, double *tangent);

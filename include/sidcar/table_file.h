@@ -1,6 +1,7 @@
 /// @file table_file.h
 /// Numeric column files (displacement histories, force-deflection tables):
-/// comma or whitespace separated, an optional header line, '#' comments,
+/// comma or whitespace separated, an optional header line (the first
+/// non-blank line, if none of its fields is a number), '#' comments,
 /// blank lines ignored. Every error names the file and line.
 #ifndef SIDCAR_TABLE_FILE_H
 #define SIDCAR_TABLE_FILE_H

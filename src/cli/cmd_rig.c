@@ -194,6 +194,11 @@ static bool make_stop(scCommandSpec *spec, const char *side, double gap,
   snprintf(exp_name, sizeof exp_name, "%s-exp", side);
   bool g = given(spec, gap_name), c = given(spec, coef_name);
   if (!g && !c && !given(spec, exp_name)) return true;
+  if (!g && !c) {
+    sc_error_set(err, "option --%s needs --%s and --%s", exp_name, gap_name,
+                 coef_name);
+    return false;
+  }
   if (!g || !c) {
     sc_error_set(err, "option --%s needs --%s too", g ? gap_name : coef_name,
                  g ? coef_name : gap_name);

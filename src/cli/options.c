@@ -157,5 +157,5 @@ void sc_options_print_help(const scCommandSpec *spec, FILE *out) {
     }
     fprintf(out, "; default: %s\n", o->default_text);
   }
-  fprintf(out, "  %-22s %s\n", "--help", "print this help and exit");
+  fprintf(out, "  %-22s %s\n", "--help", "print this help and exit; default: off");
 }

@@ -14,6 +14,13 @@ bool sc_output_open(scOutputFile *f, const char *path, const char *option,
     sc_error_set(err, "option --%s: path is too long", option);
     return false;
   }
+  struct stat st;
+  size_t len = strlen(path);
+  if ((stat(path, &st) == 0 && S_ISDIR(st.st_mode)) || path[len - 1] == '/') {
+    sc_error_set(err, "option --%s: '%s' is a directory, not a file name",
+                 option, path);
+    return false;
+  }
   snprintf(f->path, sizeof f->path, "%s", path);
   snprintf(f->tmp_path, sizeof f->tmp_path, "%s.tmp.XXXXXX", path);
   int fd = mkstemp(f->tmp_path);

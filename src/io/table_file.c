@@ -44,9 +44,13 @@ static bool parse_number(const char *s, double *out) {
   return true;
 }
 
-static bool looks_numeric(const char *s) {
+// A header line has no numeric field: "t[s],x[m]". A data row with a typo
+// ("O,0") is then reported, not silently taken for a header.
+static bool any_numeric(char **field, int n) {
   double v;
-  return parse_number(s, &v);
+  for (int i = 0; i < n; ++i)
+    if (parse_number(field[i], &v)) return true;
+  return false;
 }
 
 bool sc_table_read(const char *path, size_t cols, const char *const *names,
@@ -85,7 +89,7 @@ bool sc_table_read(const char *path, size_t cols, const char *const *names,
       ok = false;
       break;
     }
-    if (header_allowed && !looks_numeric(field[0])) {
+    if (header_allowed && !any_numeric(field, n)) {
       header_allowed = false; // the first non-blank line may be a header
       continue;
     }

@@ -45,6 +45,8 @@ static void fritsch_carlson_slopes(const double *x, const double *f,
   }
 }
 
+static double table_eval(const scCurve *c, double x, double *tangent);
+
 bool sc_curve_table(scCurve *curve, const double *x, const double *f,
                     size_t count, scError *err) {
   *curve = sc_curve_linear(0.0);
@@ -78,6 +80,8 @@ bool sc_curve_table(scCurve *curve, const double *x, const double *f,
   memcpy(curve->x, x, count * sizeof *x);
   memcpy(curve->f, f, count * sizeof *f);
   fritsch_carlson_slopes(curve->x, curve->f, count, curve->slope);
+  double unused;
+  curve->table_f0 = table_eval(curve, 0.0, &unused);
   return true;
 }
 
@@ -197,6 +201,13 @@ double sc_curve_eval(const scCurve *c, double x, double *tangent) {
   }
   *tangent = df;
   return f;
+}
+
+double sc_curve_force_at_zero(const scCurve *c) {
+  if (c->kind == SC_CURVE_TABLE) return c->table_f0;
+  bool comp = c->compression.enabled && c->compression.gap < 0.0;
+  bool reb = c->rebound.enabled && c->rebound.gap < 0.0;
+  return (comp || reb) ? sc_curve_force(c, 0.0) : 0.0;
 }
 
 double sc_curve_force(const scCurve *c, double x) {

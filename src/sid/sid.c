@@ -103,9 +103,9 @@ double sc_sid_damping_stiffness(const scSidParams *p, double x) {
     break;
   }
   double df0;
-  double f0 = sc_curve_eval(&p->curve, 0.0, &df0);
+  sc_curve_eval(&p->curve, 0.0, &df0);
   if (fabs(x) < kSecantTiny) return fabs(df0);
-  return fabs((sc_curve_force(&p->curve, x) - f0) / x);
+  return fabs((sc_curve_force(&p->curve, x) - sc_curve_force_at_zero(&p->curve)) / x);
 }
 
 static double sign0(double v) { return (v > 0.0) - (v < 0.0); }
@@ -141,7 +141,7 @@ scSidForce sc_sid_step(const scSidParams *p, scSidState *s, double x,
     if (fabs(x) < kSecantTiny) {
       ks = sc_sid_damping_stiffness(p, 0.0);
     } else {
-      ks = fabs((out.spring - sc_curve_force(&p->curve, 0.0)) / x);
+      ks = fabs((out.spring - sc_curve_force_at_zero(&p->curve)) / x);
     }
   } else if (p->stiffness == SC_SID_TANGENT) {
     ks = fabs(tangent);

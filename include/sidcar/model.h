@@ -1,0 +1,226 @@
+/// @file model.h
+/// The model: an immutable description of a mechanism, loaded from URDF plus
+/// the sidcar: extension elements. Never written after loading (MuJoCo's
+/// mjModel); everything that changes during a run lives in the simulation's
+/// data. Flat arrays indexed by int; -1 means "none" (or "the world" where
+/// a link is expected). SI units throughout.
+///
+/// Frames: every link has its URDF link frame. ODE wants a body's frame at
+/// its centre of mass, so the model keeps the two apart: a link's inertial
+/// pose is its COM frame in the link frame, and a body (one or more links
+/// merged through fixed joints) has its COM and combined inertia expressed
+/// in the frame of its root link.
+#ifndef SIDCAR_MODEL_H
+#define SIDCAR_MODEL_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "sidcar/error.h"
+#include "sidcar/sid.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/// A rigid transform: position [m] and unit quaternion (w, x, y, z).
+/// Maps child-frame coordinates to parent-frame coordinates:
+/// p_parent = p + R(q) p_child.
+typedef struct scPose {
+  double p[3]; ///< translation [m]
+  double q[4]; ///< rotation, unit quaternion w, x, y, z [-]
+} scPose;
+
+typedef enum scGeomType {
+  SC_GEOM_BOX = 0,      ///< size = full edge lengths x, y, z [m]
+  SC_GEOM_CYLINDER = 1, ///< size[0] = radius, size[1] = length along z [m]
+  SC_GEOM_SPHERE = 2,   ///< size[0] = radius [m]
+  SC_GEOM_MESH = 3,     ///< mesh file; size = scale x, y, z [-]
+} scGeomType;
+
+/// A visual or collision shape of a link.
+typedef struct scGeom {
+  scGeomType type;
+  double size[3];   ///< see scGeomType
+  char *mesh_uri;   ///< mesh filename as written (MESH), else NULL
+  char *mesh_path;  ///< resolved file path, NULL if it was not found
+  scPose origin;    ///< geometry frame in the link frame
+  double rgba[4];   ///< colour [0..1] (visuals: from the material)
+  int link;         ///< owning link
+  int line;         ///< source line of the <visual>/<collision>
+} scGeom;
+
+/// A URDF link.
+typedef struct scLink {
+  char *name;
+  int line;            ///< source line of <link>
+  double mass;         ///< [kg]; 0 when <inertial> is absent
+  bool has_inertial;   ///< false: no <inertial> element
+  scPose inertial;     ///< COM frame in the link frame
+  double inertia[6];   ///< ixx, ixy, ixz, iyy, iyz, izz about the COM,
+                       ///< in the inertial frame's axes [kg m^2]
+  int parent_joint;    ///< joint whose child this is; -1 for the root
+  int body;            ///< body it belongs to (after fixed-joint merging)
+  scPose in_body;      ///< this link's frame in its body's root-link frame
+  int visual_first, visual_count;       ///< range in scModel.visual
+  int collision_first, collision_count; ///< range in scModel.collision
+} scLink;
+
+typedef enum scJointType {
+  SC_JOINT_FIXED = 0,
+  SC_JOINT_REVOLUTE = 1,   ///< hinge with limits
+  SC_JOINT_CONTINUOUS = 2, ///< hinge without limits
+  SC_JOINT_PRISMATIC = 3,  ///< slider
+  SC_JOINT_FLOATING = 4,   ///< 6 DOF, no constraint
+  SC_JOINT_PLANAR = 5,     ///< motion in the plane normal to axis
+} scJointType;
+
+/// A URDF joint (a tree edge).
+typedef struct scJoint {
+  char *name;
+  int line;
+  scJointType type;
+  int parent, child;    ///< link indices
+  scPose origin;        ///< child link frame in the parent link frame at q=0
+  double axis[3];       ///< unit axis in the joint (= child link) frame
+  bool has_limits;      ///< lower/upper apply (revolute, prismatic)
+  double lower, upper;  ///< position limits [rad or m]
+  double effort;        ///< [N m or N]; 0 if not given
+  double velocity;      ///< [rad/s or m/s]; 0 if not given
+  double damping;       ///< viscous <dynamics damping> [N m s/rad or N s/m]
+  double friction;      ///< Coulomb <dynamics friction> [N m or N]
+  int sid;              ///< index into scModel.sid, -1 if none
+} scJoint;
+
+/// One rigid body of the simulation: links merged through fixed joints.
+typedef struct scBody {
+  int root_link;       ///< the link whose frame is the body's reference
+  double mass;         ///< total mass [kg]
+  double com[3];       ///< centre of mass in the root link frame [m]
+  double inertia[6];   ///< ixx..izz about com, root-link axes [kg m^2]
+  int parent_joint;    ///< moving joint (or -1 root) that holds the body
+  bool is_world;       ///< the fixed ground (root link named "world" and
+                       ///< the links fixed to it): no ODE body is made
+} scBody;
+
+/// sidcar:sid on a joint axis (hinge: torsion; slider: axial).
+typedef struct scJointSid {
+  char *name;          ///< element name (defaults to the joint's)
+  int line;
+  int joint;
+  double offset;       ///< joint position where spl(x) has x = 0 [rad or m]
+  scSidParams params;  ///< owns its curve table (sc_curve_release)
+} scJointSid;
+
+/// sidcar:bushing: a 6-DOF SID element between two links (or a link and the
+/// world) at a frame given in each. Channels 0..2: translation of frame 2
+/// relative to frame 1 along frame 1's x, y, z [m]; 3..5: the rotation
+/// vector of frame 2 relative to frame 1 [rad].
+typedef struct scBushing {
+  char *name;
+  int line;
+  int link1, link2;         ///< link indices; link1 may be -1 (world)
+  scPose frame1, frame2;    ///< bushing frame in each link's frame (in the
+                            ///< world frame for link1 = -1)
+  scSidParams channel[6];   ///< each owns its curve table
+} scBushing;
+
+typedef enum scLoopType {
+  SC_LOOP_REVOLUTE = 0,  ///< hinge about axis (a con-rod on a crank pin)
+  SC_LOOP_SPHERICAL = 1, ///< ball joint
+  SC_LOOP_PRISMATIC = 2, ///< slider along axis (a piston in its bore)
+  SC_LOOP_FIXED = 3,
+} scLoopType;
+
+/// sidcar:loop: a joint that closes a kinematic loop URDF's tree can't.
+typedef struct scLoopJoint {
+  char *name;
+  int line;
+  scLoopType type;
+  int link1, link2;       ///< link indices (link1 may be -1: the world)
+  scPose frame1, frame2;  ///< joint frame in each link's frame; they
+                          ///< coincide when the loop is closed
+  double axis[3];         ///< unit axis in frame 1 (revolute, prismatic)
+} scLoopJoint;
+
+/// sidcar:gear: joint2's rate = ratio * joint1's rate, with backlash.
+typedef struct scGear {
+  char *name;
+  int line;
+  int joint1, joint2;   ///< hinge joints (revolute/continuous)
+  double ratio;         ///< [-], may be negative (external mesh)
+  double backlash;      ///< total angular play at joint2 [rad], >= 0
+} scGear;
+
+/// sidcar:drive: a joint whose position is prescribed (a shaker table, a
+/// steering input). Its child body is moved kinematically; the position
+/// comes from the run's excitation (0 when none).
+typedef struct scDrive {
+  char *name;
+  int line;
+  int joint;  ///< a revolute, continuous or prismatic joint
+} scDrive;
+
+/// A problem that does not stop loading or checking (a missing visual
+/// mesh, a massless link on a moving joint): what keeps a file from being
+/// simulated is a warning with `blocks_run`, and `sidcar run` refuses it.
+typedef struct scDiagnostic {
+  char *message;     ///< "file:line: link 'x': ..."
+  bool blocks_run;   ///< true: the model cannot be simulated
+} scDiagnostic;
+
+typedef struct scModel {
+  char *path;          ///< file it was loaded from
+  char *name;          ///< <robot name>
+  int nlink, njoint, nbody, nvisual, ncollision;
+  int nsid, nbushing, nloop, ngear, ndrive, ndiag;
+  scLink *link;        ///< nlink; link[0] is the root
+  scJoint *joint;      ///< njoint
+  scBody *body;        ///< nbody; body[0] holds the root link
+  scGeom *visual;      ///< nvisual
+  scGeom *collision;   ///< ncollision
+  scJointSid *sid;     ///< nsid
+  scBushing *bushing;  ///< nbushing
+  scLoopJoint *loop;   ///< nloop
+  scGear *gear;        ///< ngear
+  scDrive *drive;      ///< ndrive
+  scDiagnostic *diag;  ///< ndiag warnings, in file order
+} scModel;
+
+/// How to load.
+typedef struct scLoadOptions {
+  /// Colon-separated directories searched for package://NAME/... : a
+  /// package NAME is DIR/NAME. NULL: the environment's ROS_PACKAGE_PATH.
+  const char *package_path;
+} scLoadOptions;
+
+/// Loads and validates a URDF file. On bad input returns NULL with
+/// "file:line: what is wrong" in err. Never aborts on user data.
+scModel *sc_model_load_urdf(const char *path, const scLoadOptions *opt,
+                            scError *err);
+
+/// Frees a model (NULL is fine).
+void sc_model_free(scModel *m);
+
+/// Index of the link/joint with this name, or -1.
+int sc_model_link_index(const scModel *m, const char *name);
+int sc_model_joint_index(const scModel *m, const char *name);
+
+/// True if any diagnostic blocks a run (the first one's message in err).
+bool sc_model_blocks_run(const scModel *m, scError *err);
+
+/// Degrees of freedom: 6 for the root body unless the root link is named
+/// "world" (then it is the fixed ground, as in Gazebo and Drake), plus
+/// each joint's (revolute/continuous/prismatic 1, planar 3, floating 6),
+/// minus the constraints of the loop joints (revolute 5, spherical 3,
+/// prismatic 5, fixed 6). Bushings add no constraint.
+int sc_model_dof(const scModel *m);
+
+/// True if the root link is the world (named "world").
+bool sc_model_root_is_world(const scModel *m);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,126 @@
+#!/usr/bin/env bash
+# --help of sidcar and of every command: exit 0, every option line carries
+# "default:", physical quantities show their unit in brackets; usage errors
+# exit 2.
+#
+# usage: help.sh SIDCAR_EXE
+set -u
+
+if [ $# -ne 1 ]; then
+  echo "usage: $0 SIDCAR_EXE" >&2
+  exit 2
+fi
+EXE=$1
+if [ ! -x "$EXE" ]; then
+  echo "$0: '$EXE' is not an executable" >&2
+  exit 2
+fi
+
+passed=0
+failed=0
+ok() { echo "ok   $*"; passed=$((passed + 1)); }
+bad() { echo "FAIL $*"; failed=$((failed + 1)); }
+
+TMP=$(mktemp -d "${TMPDIR:-/tmp}/sidcar-help-XXXXXX") || exit 2
+trap 'rm -rf -- "$TMP"' EXIT
+
+# expect_exit NAME CODE ARGS...: runs sidcar ARGS, output in $TMP/out, err.
+expect_exit() {
+  local name=$1 code=$2
+  shift 2
+  "$EXE" "$@" >"$TMP/out" 2>"$TMP/err"
+  local rc=$?
+  if [ $rc -eq "$code" ]; then
+    ok "$name: exit $rc"
+    return 0
+  fi
+  bad "$name: exit $rc, expected $code; stderr: $(head -c 200 "$TMP/err")"
+  return 1
+}
+
+# --- sidcar -----------------------------------------------------------------
+if expect_exit "sidcar --help" 0 --help; then
+  if grep -qE '^ +rig( |$)' "$TMP/out"; then
+    ok "sidcar --help lists rig"
+  else
+    bad "sidcar --help does not list rig"
+  fi
+fi
+expect_exit "sidcar -h" 0 -h
+expect_exit "sidcar help" 0 help
+if expect_exit "sidcar (no arguments)" 2; then
+  if [ -s "$TMP/err" ] && [ ! -s "$TMP/out" ]; then
+    ok "sidcar (no arguments): usage on stderr only"
+  else
+    bad "sidcar (no arguments): expected usage on stderr, nothing on stdout"
+  fi
+fi
+if expect_exit "sidcar nosuch" 2 nosuch; then
+  if grep -qF "nosuch" "$TMP/err"; then
+    ok "sidcar nosuch: message names the command"
+  else
+    bad "sidcar nosuch: stderr does not name 'nosuch': $(cat "$TMP/err")"
+  fi
+fi
+
+# --- sidcar rig --help ---------------------------------------------------------
+expect_exit "sidcar rig -h" 0 rig -h
+if expect_exit "sidcar rig --help" 0 rig --help; then
+  help="$TMP/rig_help"
+  cp "$TMP/out" "$help"
+  [ -s "$TMP/err" ] && bad "sidcar rig --help wrote to stderr"
+
+  # every option line has a default
+  lines=0
+  missing=()
+  while IFS= read -r line; do
+    lines=$((lines + 1))
+    case "$line" in
+      *"default:"*) ;;
+      *) missing+=("$line") ;;
+    esac
+  done < <(grep -E '^  --' "$help")
+  if [ $lines -lt 10 ]; then
+    bad "sidcar rig --help: only $lines option lines"
+  elif [ ${#missing[@]} -eq 0 ]; then
+    ok "sidcar rig --help: all $lines option lines have default:"
+  else
+    for line in "${missing[@]}"; do
+      bad "sidcar rig --help: no default: in '$(echo "$line" | tr -s ' ')'"
+    done
+  fi
+
+  # physical quantities show their unit in brackets
+  units=(
+    "k N/m" "loss -" "omega1 1/s" "omega2 1/s" "freq Hz" "amp m"
+    "duration s" "rate Hz" "stop-gap m" "stop-coef N/m^p"
+    "offset m" "ramp s" "stop-exp -" "rebound-gap m" "rebound-coef N/m^p"
+    "rebound-exp -" "ks N/m" "steady-from s"
+  )
+  for entry in "${units[@]}"; do
+    opt=${entry%% *}
+    unit=${entry#* }
+    line=$(grep -E "^  --$opt( |$)" "$help")
+    if [ -z "$line" ]; then
+      bad "sidcar rig --help: --$opt is not listed"
+    elif [ "$(echo "$line" | wc -l)" -ne 1 ]; then
+      bad "sidcar rig --help: --$opt is listed more than once"
+    elif [[ "$line" == *"[$unit]"* ]]; then
+      ok "sidcar rig --help: --$opt [$unit]"
+    else
+      bad "sidcar rig --help: --$opt lacks [$unit]: '$(echo "$line" | tr -s ' ')'"
+    fi
+  done
+
+  # the other options are listed too
+  for opt in input curve stiffness scheme output summary plot help; do
+    if grep -qE "^  --$opt( |$)" "$help"; then
+      ok "sidcar rig --help lists --$opt"
+    else
+      bad "sidcar rig --help does not list --$opt"
+    fi
+  done
+fi
+
+echo "$passed passed, $failed failed"
+[ $failed -eq 0 ]
