@@ -73,6 +73,11 @@ double sc_curve_force_at_zero(const scCurve *curve);
 /// Force and tangent stiffness d spl/dx [N/m] at x, in one evaluation.
 double sc_curve_eval(const scCurve *curve, double x, double *tangent);
 
+/// The same, starting the table search at *hint (an interval index that
+/// the caller keeps between calls, 0 at first) and updating it.
+double sc_curve_eval_hint(const scCurve *curve, double x, double *tangent,
+                          size_t *hint);
+
 #ifdef __cplusplus
 }
 #endif

@@ -59,6 +59,7 @@ typedef struct scSidState {
   // cache, keyed by (dt, omega1, omega2); private
   double c_dt, c_omega1, c_omega2;
   double c_e1, c_phi1, c_e2, c_phi2;
+  size_t c_table_hint; ///< last table interval (search start)
   bool started;    ///< false until the first step (decay2 then starts at 1)
 } scSidState;
 

@@ -155,7 +155,8 @@ static double stop_power(double d, double p, double *dpow_prime) {
   return dp1 * d;
 }
 
-static double table_eval(const scCurve *c, double x, double *tangent) {
+static double table_eval_at(const scCurve *c, double x, double *tangent,
+                            size_t *hint) {
   const double *xs = c->x, *fs = c->f, *ms = c->slope;
   size_t n = c->count;
   if (x <= xs[0]) {
@@ -166,21 +167,49 @@ static double table_eval(const scCurve *c, double x, double *tangent) {
     *tangent = ms[n - 1];
     return fs[n - 1] + ms[n - 1] * (x - xs[n - 1]);
   }
-  size_t lo = 0, hi = n - 1; // xs[lo] <= x < xs[hi]
-  while (hi - lo > 1) {
-    size_t mid = lo + (hi - lo) / 2;
-    if (xs[mid] <= x) lo = mid;
-    else hi = mid;
+  size_t lo;
+  size_t h = *hint;
+  // Deflections move little from step to step: try the last interval and
+  // its neighbours before a binary search.
+  if (h + 1 < n && xs[h] <= x && x < xs[h + 1]) {
+    lo = h;
+  } else if (h + 2 < n && xs[h + 1] <= x && x < xs[h + 2]) {
+    lo = h + 1;
+  } else if (h >= 1 && h < n && xs[h - 1] <= x && x < xs[h]) {
+    lo = h - 1;
+  } else {
+    size_t hi = n - 1; // xs[lo] <= x < xs[hi]
+    lo = 0;
+    while (hi - lo > 1) {
+      size_t mid = lo + (hi - lo) / 2;
+      if (xs[mid] <= x) lo = mid;
+      else hi = mid;
+    }
   }
-  double h = xs[hi] - xs[lo];
-  double t = (x - xs[lo]) / h;
+  *hint = lo;
+  size_t hi = lo + 1;
+  double width = xs[hi] - xs[lo];
+  double inv = 1.0 / width;
+  double t = (x - xs[lo]) * inv;
   double t2 = t * t, t3 = t2 * t;
   double h00 = 2.0 * t3 - 3.0 * t2 + 1.0, h10 = t3 - 2.0 * t2 + t;
   double h01 = -2.0 * t3 + 3.0 * t2, h11 = t3 - t2;
-  *tangent = ((6.0 * t2 - 6.0 * t) * (fs[lo] - fs[hi]) +
-              (3.0 * t2 - 4.0 * t + 1.0) * h * ms[lo] +
-              (3.0 * t2 - 2.0 * t) * h * ms[hi]) / h;
-  return h00 * fs[lo] + h10 * h * ms[lo] + h01 * fs[hi] + h11 * h * ms[hi];
+  *tangent = (6.0 * t2 - 6.0 * t) * (fs[lo] - fs[hi]) * inv +
+             (3.0 * t2 - 4.0 * t + 1.0) * ms[lo] +
+             (3.0 * t2 - 2.0 * t) * ms[hi];
+  return h00 * fs[lo] + h10 * width * ms[lo] + h01 * fs[hi] +
+         h11 * width * ms[hi];
+}
+
+static double table_eval(const scCurve *c, double x, double *tangent) {
+  size_t hint = 0;
+  return table_eval_at(c, x, tangent, &hint);
+}
+
+double sc_curve_eval_hint(const scCurve *c, double x, double *tangent,
+                          size_t *hint) {
+  if (c->kind == SC_CURVE_TABLE) return table_eval_at(c, x, tangent, hint);
+  return sc_curve_eval(c, x, tangent);
 }
 
 double sc_curve_eval(const scCurve *c, double x, double *tangent) {

@@ -135,7 +135,7 @@ scSidForce sc_sid_step(const scSidParams *p, scSidState *s, double x,
 
   scSidForce out;
   double tangent;
-  out.spring = sc_curve_eval(&p->curve, x, &tangent);
+  out.spring = sc_curve_eval_hint(&p->curve, x, &tangent, &s->c_table_hint);
   double ks;
   if (p->stiffness == SC_SID_SECANT) {
     if (fabs(x) < kSecantTiny) {
