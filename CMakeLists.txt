@@ -1,9 +1,13 @@
 cmake_minimum_required(VERSION 3.25)
-project(sidcar VERSION 0.1.0 LANGUAGES C)
+project(sidcar VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
 set(CMAKE_C_EXTENSIONS OFF)
+# C++ only in the thin urdfdom adapter.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "build type" FORCE)
 endif()
@@ -15,8 +19,8 @@ set(SIDCAR_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH
 
 # POSIX (getline, mkstemp, posix_spawn) and M_PI on top of strict C11.
 add_compile_definitions(_DEFAULT_SOURCE _POSIX_C_SOURCE=200809L)
-set(SIDCAR_WARNINGS -Wall -Wextra -pedantic -Wmissing-prototypes
-    -Wstrict-prototypes -Wshadow -Wvla)
+set(SIDCAR_WARNINGS -Wall -Wextra -pedantic -Wshadow -Wvla
+    $<$<COMPILE_LANGUAGE:C>:-Wmissing-prototypes -Wstrict-prototypes>)
 if(SIDCAR_WERROR)
   list(APPEND SIDCAR_WARNINGS -Werror)
 endif()
@@ -41,12 +45,27 @@ add_library(sidcar_io STATIC src/io/table_file.c)
 target_link_libraries(sidcar_io PUBLIC sidcar_base)
 target_compile_options(sidcar_io PRIVATE ${SIDCAR_WARNINGS})
 
+find_package(PkgConfig REQUIRED)
+
+# Layer 2: SID force elements on ODE (the plugin face).
+if(EXISTS ${CMAKE_SOURCE_DIR}/src/ode/CMakeLists.txt)
+  add_subdirectory(src/ode)
+endif()
+# Layer 3: the model and its URDF loader (urdfdom through a C++ adapter).
+if(EXISTS ${CMAKE_SOURCE_DIR}/src/model/CMakeLists.txt)
+  add_subdirectory(src/model)
+endif()
+# Layer 4: the simulation (world from model, step loop, recorder).
+if(EXISTS ${CMAKE_SOURCE_DIR}/src/sim/CMakeLists.txt)
+  add_subdirectory(src/sim)
+endif()
+# The off-screen renderer (OSMesa, PNG); the core does not depend on it.
+if(EXISTS ${CMAKE_SOURCE_DIR}/render/CMakeLists.txt)
+  add_subdirectory(render)
+endif()
+
 # The command-line program.
-add_executable(sidcar
-  src/cli/main.c src/cli/options.c src/cli/output_file.c src/cli/gnuplot.c
-  src/cli/cmd_rig.c)
-target_link_libraries(sidcar PRIVATE sidcar_sid sidcar_io)
-target_compile_options(sidcar PRIVATE ${SIDCAR_WARNINGS})
+add_subdirectory(src/cli)
 
 add_subdirectory(bench)
 
