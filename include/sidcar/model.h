@@ -199,6 +199,17 @@ typedef struct scLoadOptions {
 scModel *sc_model_load_urdf(const char *path, const scLoadOptions *opt,
                             scError *err);
 
+/// The same from a buffer (the fuzzer's entry); `name` stands for the file
+/// in messages and relative mesh paths resolve against `base_dir` (NULL:
+/// the current directory).
+scModel *sc_model_load_urdf_string(const char *xml, size_t len,
+                                   const char *name, const char *base_dir,
+                                   const scLoadOptions *opt, scError *err);
+
+/// World pose of every link at the zero configuration (all joint positions
+/// 0, the root link at the world origin): out has nlink entries.
+void sc_model_link_poses_zero(const scModel *m, scPose *out);
+
 /// Frees a model (NULL is fine).
 void sc_model_free(scModel *m);
 
