@@ -41,7 +41,7 @@ target_link_libraries(sidcar_sid PUBLIC sidcar_base m)
 target_compile_options(sidcar_sid PRIVATE ${SIDCAR_WARNINGS})
 
 # Input files: numeric tables with file:line errors.
-add_library(sidcar_io STATIC src/io/table_file.c)
+add_library(sidcar_io STATIC src/io/table_file.c src/io/output_file.c)
 target_link_libraries(sidcar_io PUBLIC sidcar_base)
 target_compile_options(sidcar_io PRIVATE ${SIDCAR_WARNINGS})
 
@@ -56,7 +56,8 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/src/model/CMakeLists.txt)
   add_subdirectory(src/model)
 endif()
 # Layer 4: the simulation (world from model, step loop, recorder).
-if(EXISTS ${CMAKE_SOURCE_DIR}/src/sim/CMakeLists.txt)
+if(EXISTS ${CMAKE_SOURCE_DIR}/src/sim/CMakeLists.txt AND TARGET sidcar_ode
+   AND TARGET sidcar_model)
   add_subdirectory(src/sim)
 endif()
 # The off-screen renderer (OSMesa, PNG); the core does not depend on it.

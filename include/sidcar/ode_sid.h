@@ -39,11 +39,23 @@ typedef struct scAxisSid {
   const scSidParams *params; ///< not owned: must outlive the element
   scSidState state;          ///< SID state of the channel
   scChannel channel;         ///< values of the last apply
+  /// Hinge only: dJointGetHingeAngle wraps to (-pi, pi]; the element keeps
+  /// a continuous angle by adding each read's change, itself wrapped to
+  /// (-pi, pi], to the angle of the previous read. It follows any number of
+  /// turns as long as the shaft turns less than half a turn between two
+  /// reads (apply or settle). Slider: angle_raw = angle = position.
+  double angle_raw;          ///< last joint position read [rad or m]
+  double angle;              ///< continuous joint position [rad or m]
 } scAxisSid;
 
-/// Attaches SID to a hinge or slider. x = joint position - offset; the
-/// element adds -f along the axis (dJointAddHingeTorque /
-/// dJointAddSliderForce). Fails for another joint type or bad params.
+/// Attaches SID to a hinge or slider. x = joint position - offset (for a
+/// hinge the continuous angle, which starts at dJointGetHingeAngle at init,
+/// in (-pi, pi]); v = dJointGetHingeAngleRate / dJointGetSliderPositionRate.
+/// The element adds -f along the axis (dJointAddHingeTorque /
+/// dJointAddSliderForce: +axis on the joint's first body, -axis on the
+/// second). The state starts at zero (sc_sid_state_zero). Fails, with a
+/// message starting "axis sid: ", for a joint that is 0 or not a hinge or
+/// slider, or bad params (p = NULL, or sc_sid_validate fails).
 bool sc_axis_sid_init(scAxisSid *e, dJointID joint, const scSidParams *p,
                       double offset, scError *err);
 
@@ -56,12 +68,27 @@ void sc_axis_sid_settle(scAxisSid *e);
 // ---------------------------------------------------------------------------
 // 6-DOF SID bushing between two bodies (or a body and the world)
 
-/// Definition of a bushing. Channels 0..2: translation of frame 2 relative
-/// to frame 1 along frame 1's axes; 3..5: rotation vector (log map) of
-/// frame 2 relative to frame 1, in frame 1's axes — no gimbal lock.
+/// Definition of a bushing. Frame 1 (A) is body1's pose times (pos1, quat1);
+/// frame 2 (B) is body2's pose times (pos2, quat2). Channels 0..2 ("x",
+/// "y", "z"): the translation d = R_A^T (p_B - p_A) of frame 2's origin
+/// relative to frame 1's, along frame 1's axes [m]. Channels 3..5 ("rx",
+/// "ry", "rz"): the rotation vector theta = log(R_A^T R_B) of frame 2
+/// relative to frame 1 [rad] — no gimbal lock; its components are the same
+/// in frame 1's and frame 2's axes (R_A^T R_B leaves it unchanged). |theta|
+/// lies in [0, pi]: a twist through half a turn jumps from +pi n to -pi n
+/// (no rubber bushing twists that far).
+///
+/// Rates: d' = R_A^T (v_B(p_B) - v_A(p_B)), where v_X(p) is the velocity of
+/// the point p moving with body X; theta' = J_r^{-1}(theta) R_B^T (omega_B -
+/// omega_A) (right Jacobian of SO(3)). Forces: with F (channels 0..2) and M
+/// (3..5) the channels' totals, f = R_A F acts on body1 and -f on body2,
+/// both at p_B (one line of action); the torque tau = R_B J_r^{-T}(theta) M
+/// (conjugate to theta: M . theta' = tau . (omega_B - omega_A)) acts +tau on
+/// body1 and -tau on body2. Linear and angular momentum are conserved
+/// exactly and the elastic part is conservative.
 typedef struct scBushingDef {
   dBodyID body1;             ///< 0 = the world
-  dBodyID body2;             ///< must not be 0
+  dBodyID body2;             ///< must not be 0, nor body1
   double pos1[3], quat1[4];  ///< frame 1 in body1's frame (world frame if
                              ///< body1 = 0): position [m], quaternion w,x,y,z
   double pos2[3], quat2[4];  ///< frame 2 in body2's frame
@@ -69,17 +96,24 @@ typedef struct scBushingDef {
 } scBushingDef;
 
 typedef struct scOdeBushing {
-  scBushingDef def;
-  scSidState state[6];
+  scBushingDef def;          ///< a copy, quaternions normalised by init
+  scSidState state[6];       ///< SID states of the six channels
   scChannel channel[6];      ///< values of the last apply
-  double force_world[3];     ///< force on body2 in the last apply [N]
-  double torque_world[3];    ///< torque on body2 (about frame 2) [N m]
+  double force_world[3];     ///< force on body2 in the last apply, acting
+                             ///< at frame 2's origin [N] (body1: opposite)
+  double torque_world[3];    ///< torque on body2 about frame 2's origin in
+                             ///< the last apply [N m] (body1: opposite)
 } scOdeBushing;
 
 /// Frames that coincide at the current poses: given frame 1 (in body1),
 /// computes frame 2 in body2's frame so that the bushing starts undeflected.
 void sc_ode_bushing_frame2_from_frame1(scBushingDef *def);
 
+/// Copies the definition and zeroes the states. Fails, with a message that
+/// names the part ("bushing: body2 must not be 0", "bushing: quat1 ...",
+/// "bushing channel rz: loss tg(phi) must be ..."), if body2 is 0 or equals
+/// body1, a position is not finite, a quaternion is not unit within 1e-6,
+/// or a channel's params are NULL or do not pass sc_sid_validate.
 bool sc_ode_bushing_init(scOdeBushing *b, const scBushingDef *def,
                          scError *err);
 
@@ -108,18 +142,25 @@ typedef enum scChannelKind {
 
 typedef struct scForceRegistry scForceRegistry;
 
+/// An empty registry; NULL when out of memory.
 scForceRegistry *sc_force_registry_create(void);
+/// Frees the registry and its copies of names (not the elements); NULL ok.
 void sc_force_registry_destroy(scForceRegistry *r);
 
 /// Registers a callback; `name` (copied) names it in recordings. The
 /// element exposes `nchannel` channels (may be 0) with these names (e.g.
-/// "z", "rx"; copied) and kinds. Returns the entry index, -1 on failure.
+/// "z", "rx"; copied) and kinds (NULL: all linear); `channels` points into
+/// the element (read at each query, not copied). Returns the entry index,
+/// -1 on failure (NULL r, fn or name, nchannel < 0, NULL channels or names
+/// for nchannel > 0, out of memory).
 int sc_force_registry_add(scForceRegistry *r, const char *name, scForceFn fn,
                           void *element, const scChannel *channels,
                           int nchannel, const char *const *channel_names,
                           const scChannelKind *kinds);
 
-/// Shorthands for the built-in elements.
+/// Shorthands for the built-in elements: an axis SID has one channel "x"
+/// (linear for a slider, angular for a hinge); a bushing has six, "x", "y",
+/// "z" (linear) and "rx", "ry", "rz" (angular).
 int sc_force_registry_add_axis_sid(scForceRegistry *r, const char *name,
                                    scAxisSid *e);
 int sc_force_registry_add_bushing(scForceRegistry *r, const char *name,
@@ -128,7 +169,8 @@ int sc_force_registry_add_bushing(scForceRegistry *r, const char *name,
 /// Runs every callback in registration order (call before dWorldStep).
 void sc_force_registry_apply(scForceRegistry *r, double dt);
 
-/// Introspection for recorders.
+/// Introspection for recorders. Out-of-range indices give 0, NULL or
+/// SC_CHANNEL_LINEAR.
 int sc_force_registry_count(const scForceRegistry *r);
 const char *sc_force_registry_name(const scForceRegistry *r, int i);
 int sc_force_registry_channel_count(const scForceRegistry *r, int i);

@@ -9,7 +9,7 @@
 #include "commands.h"
 #include "gnuplot.h"
 #include "options.h"
-#include "output_file.h"
+#include "sidcar/output_file.h"
 #include "sidcar/rig.h"
 #include "sidcar/table_file.h"
 

@@ -13,6 +13,10 @@ typedef struct Command {
 static const Command kCommands[] = {
     {"rig", sc_cmd_rig,
      "drive one SID element with an imposed displacement (test rig)"},
+#ifdef SIDCAR_HAVE_SIM
+    {"run", sc_cmd_run,
+     "simulate a URDF model from static equilibrium; record channels"},
+#endif
 };
 
 static void print_help(FILE *out) {

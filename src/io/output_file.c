@@ -1,5 +1,5 @@
 // All-or-nothing output files (see output_file.h).
-#include "output_file.h"
+#include "sidcar/output_file.h"
 
 #include <errno.h>
 #include <stdlib.h>

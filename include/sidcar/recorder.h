@@ -1,0 +1,47 @@
+/// @file recorder.h
+/// Records a run: channels.csv (a header of element.channel[unit] names,
+/// first column time, then one row per recorded step) and summary.json
+/// (peak, RMS and static value of every column; steps, wall time and
+/// real-time factor). Both files appear whole or not at all.
+#ifndef SIDCAR_RECORDER_H
+#define SIDCAR_RECORDER_H
+
+#include <stdbool.h>
+
+#include "sidcar/error.h"
+#include "sidcar/sim.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct scRecorder scRecorder;
+
+/// Columns: every force element channel (deflection, rate, spring,
+/// damping, total), every bushing's force on its second link in world axes,
+/// and every moving body's COM position and acceleration.
+/// Opens DIR/channels.csv (temporary until sc_recorder_finish).
+scRecorder *sc_recorder_create(const scSim *sim, const char *dir,
+                               scError *err);
+
+/// Appends one row at the simulation's current time.
+bool sc_recorder_row(scRecorder *r, scError *err);
+
+/// Run facts for the summary.
+typedef struct scRunFacts {
+  const char *status;   ///< "ok" or "diverged"
+  const char *message;  ///< the divergence message, or NULL
+  double wall_s;        ///< wall time of the stepping [s]
+} scRunFacts;
+
+/// Writes summary.json and puts both files in place.
+bool sc_recorder_finish(scRecorder *r, const scRunFacts *facts, scError *err);
+
+/// Frees the recorder; discards the files if not finished.
+void sc_recorder_destroy(scRecorder *r);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,91 @@
+/// @file sim.h
+/// The simulation: an ODE world built from a model, its force elements, the
+/// step loop, static equilibrium, and the prescribed inputs. The model is
+/// only read; everything a run changes lives in scSim (the data).
+#ifndef SIDCAR_SIM_H
+#define SIDCAR_SIM_H
+
+#include <stdbool.h>
+
+#include "sidcar/error.h"
+#include "sidcar/model.h"
+#include "sidcar/ode_sid.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/// Options of a run.
+typedef struct scSimOptions {
+  double dt;            ///< time step [s], > 0
+  double gravity[3];    ///< [m/s^2], world frame (z up)
+  bool quickstep;       ///< dWorldQuickStep instead of dWorldStep
+  int quickstep_iters;  ///< iterations of QuickStep
+  double settle_max_s;  ///< longest static-equilibrium search [s] of
+                        ///< simulated time
+  double settle_speed;  ///< settled when every body moves slower than
+                        ///< this [m/s, and rad/s per m of size... rad/s]
+  double max_speed;     ///< a body faster than this [m/s] has diverged
+  double max_rate;      ///< ... or spinning faster than this [rad/s]
+} scSimOptions;
+
+/// dt 1e-4 s, gravity -9.81 z, dWorldStep, settle up to 30 s to 1e-6 m/s,
+/// divergence at 1e3 m/s or 1e5 rad/s.
+scSimOptions sc_sim_default_options(void);
+
+typedef struct scSim scSim;
+
+/// Builds the ODE world. Fails (NULL, message naming the element) if the
+/// model cannot be simulated: see sc_model_blocks_run.
+scSim *sc_sim_create(const scModel *m, const scSimOptions *o, scError *err);
+void sc_sim_destroy(scSim *s);
+
+/// Static equilibrium before t = 0: settles the model under gravity and
+/// preloads with the drives at their current positions, then zeroes every
+/// velocity and sets each SID state settled at its deflection. Fails if it
+/// does not settle within settle_max_s.
+bool sc_sim_settle(scSim *s, scError *err);
+
+/// Prescribes drive `i`'s joint position [m or rad] and rate for the next
+/// step (drives start at 0).
+void sc_sim_set_drive(scSim *s, int i, double position, double rate);
+
+/// Adds a torque [N m] in world axes on the body of `link` for the next
+/// step only (with its reaction nowhere: an external torque).
+void sc_sim_add_link_torque(scSim *s, int link, const double torque[3]);
+
+/// One step of dt: drives, force elements, joint damping, dWorldStep, then
+/// the divergence check. False (message naming the time and the element
+/// or body) if the state is no longer finite or runs away.
+bool sc_sim_step(scSim *s, scError *err);
+
+double sc_sim_time(const scSim *s);
+long sc_sim_steps(const scSim *s);
+const scModel *sc_sim_model(const scSim *s);
+
+/// Force elements, for recording (channels of every SID element).
+const scForceRegistry *sc_sim_forces(const scSim *s);
+
+/// Bushing `i` of the model (NULL if out of range).
+const scOdeBushing *sc_sim_bushing(const scSim *s, int i);
+
+/// World pose of one link now.
+scPose sc_sim_link_pose(const scSim *s, int link);
+
+/// World pose of every link (nlink entries).
+void sc_sim_link_poses(const scSim *s, scPose *out);
+
+/// World position [m], linear velocity [m/s] and acceleration [m/s^2] (of
+/// the last step) of body `b`'s centre of mass; NULL pointers are skipped.
+void sc_sim_body_motion(const scSim *s, int b, double pos[3], double vel[3],
+                        double acc[3]);
+
+/// Total mechanical energy [J] of the moving bodies: kinetic plus
+/// gravitational potential (elastic energy not included).
+double sc_sim_body_energy(const scSim *s);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,371 @@
+// sidcar run: load a model, find its static equilibrium, run it with the
+// prescribed excitation, record channels.csv and summary.json.
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+
+#include "commands.h"
+#include "options.h"
+#include "sidcar/excitation.h"
+#include "sidcar/pose.h"
+#include "sidcar/recorder.h"
+#include "sidcar/sim.h"
+#include "sidcar/table_file.h"
+
+typedef struct RunArgs {
+  const char *file, *output, *package_path, *shake, *shake_file;
+  const char *torque_link, *torque_axis;
+  double duration, dt, shake_freq, shake_amp, shake_sweep_to, shake_ramp;
+  double torque_mean, torque_amp, torque_freq;
+  long record_every;
+  int stepper;
+  bool no_settle;
+} RunArgs;
+
+static const char *const kStepper[] = {"step", "quickstep", NULL};
+
+#define NUM(name, field, unit, def, help) \
+  {name, SC_OPT_NUMBER, &a->field, unit, def, help, NULL, false}
+#define STR(name, field, def, help) \
+  {name, SC_OPT_STRING, &a->field, "", def, help, NULL, false}
+
+static void make_spec(RunArgs *a, scOption *opt, size_t cap,
+                      scCommandSpec *spec, const char **positional) {
+  scOption table[] = {
+      NUM("duration", duration, "s", "1", "simulated time after t = 0"),
+      NUM("dt", dt, "s", "1e-4", "time step"),
+      STR("output", output, "out/<robot name>",
+          "directory for channels.csv and summary.json (created)"),
+      {"record-every", SC_OPT_COUNT, &a->record_every, "steps", "10",
+       "record one row every N steps", NULL, false},
+      {"stepper", SC_OPT_CHOICE, &a->stepper, "", "step",
+       "ODE stepper: dWorldStep (exact) or dWorldQuickStep", kStepper, false},
+      {"no-settle", SC_OPT_FLAG, &a->no_settle, "", "off",
+       "start from the assembled pose instead of the static equilibrium",
+       NULL, false},
+      STR("package-path", package_path, "$ROS_PACKAGE_PATH",
+          "directories for package:// URIs, colon-separated"),
+      STR("shake", shake, "the model's only sidcar:drive",
+          "drive joint moved by the shaker"),
+      NUM("shake-freq", shake_freq, "Hz", "no shaking",
+          "shaker sine frequency (sweep start)"),
+      NUM("shake-amp", shake_amp, "m or rad", "required with --shake-freq",
+          "shaker amplitude"),
+      NUM("shake-sweep-to", shake_sweep_to, "Hz", "no sweep",
+          "sweep linearly to this frequency over --duration"),
+      NUM("shake-ramp", shake_ramp, "s", "0",
+          "shaker amplitude rises linearly over this time"),
+      STR("shake-file", shake_file, "none",
+          "shaker displacement history, columns t [s], position [m or rad]"),
+      STR("torque-link", torque_link, "none",
+          "link that gets an external torque (engine torque reaction)"),
+      STR("torque-axis", torque_axis, "0,1,0",
+          "torque axis in the link's frame, X,Y,Z (normalised)"),
+      NUM("torque-mean", torque_mean, "N*m", "0", "mean torque"),
+      NUM("torque-amp", torque_amp, "N*m", "0", "torque sine amplitude"),
+      NUM("torque-freq", torque_freq, "Hz", "0", "torque sine frequency"),
+      {NULL, 0, NULL, NULL, NULL, NULL, NULL, false},
+  };
+  memcpy(opt, table, sizeof table < cap ? sizeof table : cap);
+  spec->name = "run";
+  spec->usage = "sidcar run FILE.urdf [options]";
+  spec->summary =
+      "Loads FILE.urdf, settles it to static equilibrium under gravity (SID\n"
+      "states start there), runs it for --duration with the excitation given,\n"
+      "and writes DIR/channels.csv (element.channel[unit] columns, time\n"
+      "first) and DIR/summary.json (static, peak and RMS of every column;\n"
+      "steps, wall time, real-time factor). Exit 1 if the run diverges (the\n"
+      "rows recorded so far are kept), 2 on bad input.";
+  spec->options = opt;
+  spec->positional = positional;
+  spec->max_positional = 1;
+}
+
+static bool given(scCommandSpec *spec, const char *name) {
+  return sc_options_find(spec, name)->given;
+}
+
+static int fail(int code, const char *msg) {
+  fprintf(stderr, "sidcar run: %s\n", msg);
+  return code;
+}
+
+static bool parse_axis(const char *text, double axis[3]) {
+  char *end;
+  const char *p = text;
+  for (int i = 0; i < 3; ++i) {
+    axis[i] = strtod(p, &end);
+    if (end == p || !isfinite(axis[i])) return false;
+    p = end;
+    if (i < 2) {
+      if (*p != ',') return false;
+      ++p;
+    }
+  }
+  double n = sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+  if (*p != 0 || !(n > 0.0)) return false;
+  for (int i = 0; i < 3; ++i) axis[i] /= n;
+  return true;
+}
+
+// Creates dir (one level); fine if it exists.
+static bool make_dir(const char *dir, scError *err) {
+  struct stat st;
+  if (stat(dir, &st) == 0) {
+    if (S_ISDIR(st.st_mode)) return true;
+    sc_error_set(err, "option --output: '%s' exists and is not a directory",
+                 dir);
+    return false;
+  }
+  if (mkdir(dir, 0777) != 0) {
+    sc_error_set(err, "option --output: cannot create directory '%s': %s",
+                 dir, strerror(errno));
+    return false;
+  }
+  return true;
+}
+
+typedef struct Excitation {
+  int drive;            // model drive index, -1 none
+  scSignal shake;
+  scTable shake_table;
+  double *shake_t, *shake_v;
+  int torque_link;      // -1 none
+  double torque_axis[3];
+  scSignal torque;
+} Excitation;
+
+static bool make_excitation(scCommandSpec *spec, const RunArgs *a,
+                            const scModel *m, Excitation *x, scError *err) {
+  memset(x, 0, sizeof *x);
+  x->drive = -1;
+  x->torque_link = -1;
+  bool shaking = given(spec, "shake-freq") || a->shake_file;
+  if (given(spec, "shake-freq") && a->shake_file) {
+    sc_error_set(err, "options --shake-freq and --shake-file exclude each "
+                      "other");
+    return false;
+  }
+  if (!shaking && (given(spec, "shake-amp") || given(spec, "shake-sweep-to") ||
+                   given(spec, "shake-ramp"))) {
+    sc_error_set(err, "shaker options need --shake-freq or --shake-file");
+    return false;
+  }
+  if (shaking || a->shake) {
+    if (a->shake) {
+      for (int i = 0; i < m->ndrive; ++i)
+        if (strcmp(m->joint[m->drive[i].joint].name, a->shake) == 0 ||
+            strcmp(m->drive[i].name, a->shake) == 0)
+          x->drive = i;
+      if (x->drive < 0) {
+        sc_error_set(err, "option --shake: '%s' is not a sidcar:drive joint "
+                          "of %s", a->shake, m->path);
+        return false;
+      }
+    } else if (m->ndrive == 1) {
+      x->drive = 0;
+    } else {
+      sc_error_set(err, "option --shake: %s has %d drives; name one",
+                   m->path, m->ndrive);
+      return false;
+    }
+  }
+  if (given(spec, "shake-freq")) {
+    if (!(a->shake_freq > 0.0) || !given(spec, "shake-amp")) {
+      sc_error_set(err, given(spec, "shake-amp")
+                            ? "option --shake-freq must be > 0"
+                            : "option --shake-amp is required with "
+                              "--shake-freq");
+      return false;
+    }
+    if (given(spec, "shake-sweep-to") && !(a->shake_sweep_to > 0.0)) {
+      sc_error_set(err, "option --shake-sweep-to must be > 0");
+      return false;
+    }
+    if (a->shake_ramp < 0.0) {
+      sc_error_set(err, "option --shake-ramp must be >= 0");
+      return false;
+    }
+    x->shake.kind = given(spec, "shake-sweep-to") ? SC_SIGNAL_SWEEP
+                                                  : SC_SIGNAL_SINE;
+    x->shake.amp = a->shake_amp;
+    x->shake.f0_hz = a->shake_freq;
+    x->shake.f1_hz = a->shake_sweep_to;
+    x->shake.sweep_s = a->duration;
+    x->shake.ramp_s = a->shake_ramp;
+  } else if (a->shake_file) {
+    static const char *const names[] = {"t", "position"};
+    if (!sc_table_read(a->shake_file, 2, names, true, 2, &x->shake_table, err))
+      return false;
+    size_t n = x->shake_table.rows;
+    x->shake_t = malloc(n * sizeof(double));
+    x->shake_v = malloc(n * sizeof(double));
+    if (!x->shake_t || !x->shake_v) {
+      sc_error_set(err, "out of memory");
+      return false;
+    }
+    sc_table_column(&x->shake_table, 0, x->shake_t);
+    sc_table_column(&x->shake_table, 1, x->shake_v);
+    x->shake.kind = SC_SIGNAL_TABLE;
+    x->shake.t = x->shake_t;
+    x->shake.v = x->shake_v;
+    x->shake.n = n;
+  }
+  bool torque_opts = given(spec, "torque-axis") || given(spec, "torque-mean") ||
+                     given(spec, "torque-amp") || given(spec, "torque-freq");
+  if (torque_opts && !a->torque_link) {
+    sc_error_set(err, "torque options need --torque-link");
+    return false;
+  }
+  if (a->torque_link) {
+    x->torque_link = sc_model_link_index(m, a->torque_link);
+    if (x->torque_link < 0) {
+      sc_error_set(err, "option --torque-link: no link '%s' in %s",
+                   a->torque_link, m->path);
+      return false;
+    }
+    const char *axis = a->torque_axis ? a->torque_axis : "0,1,0";
+    if (!parse_axis(axis, x->torque_axis)) {
+      sc_error_set(err, "option --torque-axis: '%s' is not a nonzero vector "
+                        "X,Y,Z", axis);
+      return false;
+    }
+    if (given(spec, "torque-amp") && !(a->torque_freq > 0.0)) {
+      sc_error_set(err, "option --torque-freq must be > 0 with --torque-amp");
+      return false;
+    }
+    x->torque.kind = given(spec, "torque-amp") ? SC_SIGNAL_SINE
+                                               : SC_SIGNAL_CONSTANT;
+    x->torque.mean = a->torque_mean;
+    x->torque.amp = a->torque_amp;
+    x->torque.f0_hz = a->torque_freq;
+  }
+  return true;
+}
+
+static void free_excitation(Excitation *x) {
+  sc_table_free(&x->shake_table);
+  free(x->shake_t);
+  free(x->shake_v);
+}
+
+static void apply_excitation(scSim *sim, const Excitation *x, double t) {
+  if (x->drive >= 0) {
+    double rate;
+    double pos = sc_signal_value(&x->shake, t, &rate);
+    sc_sim_set_drive(sim, x->drive, pos, rate);
+  }
+  if (x->torque_link >= 0) {
+    // The axis is given in the link frame: it turns with the link.
+    double tq = sc_signal_value(&x->torque, t, NULL);
+    scPose lp = sc_sim_link_pose(sim, x->torque_link);
+    double axis_w[3];
+    sc_quat_rotate(lp.q, x->torque_axis, axis_w);
+    for (int i = 0; i < 3; ++i) axis_w[i] *= tq;
+    sc_sim_add_link_torque(sim, x->torque_link, axis_w);
+  }
+}
+
+int sc_cmd_run(int argc, char **argv) {
+  RunArgs a;
+  memset(&a, 0, sizeof a);
+  a.duration = 1.0;
+  a.dt = 1e-4;
+  a.record_every = 10;
+  scOption options[32];
+  scCommandSpec spec;
+  const char *positional[1] = {NULL};
+  make_spec(&a, options, sizeof options, &spec, positional);
+  scError err = {{0}};
+  switch (sc_options_parse(&spec, argc, argv, &err)) {
+  case SC_PARSE_HELP:
+    sc_options_print_help(&spec, stdout);
+    return SC_EXIT_OK;
+  case SC_PARSE_ERROR:
+    return fail(SC_EXIT_USAGE, err.message);
+  case SC_PARSE_OK:
+    break;
+  }
+  if (spec.positional_count != 1)
+    return fail(SC_EXIT_USAGE, "give one FILE.urdf (see sidcar run --help)");
+  a.file = positional[0];
+  if (!(a.duration > 0.0))
+    return fail(SC_EXIT_USAGE, "option --duration must be > 0");
+  if (!(a.dt > 0.0) || a.dt > a.duration)
+    return fail(SC_EXIT_USAGE, "option --dt must be > 0 and at most "
+                               "--duration");
+  if (a.record_every < 1)
+    return fail(SC_EXIT_USAGE, "option --record-every must be >= 1");
+  if (a.duration / a.dt > 1e9)
+    return fail(SC_EXIT_USAGE, "options --duration / --dt give more than "
+                               "1e9 steps");
+
+  scLoadOptions lo = {a.package_path};
+  scModel *m = sc_model_load_urdf(a.file, &lo, &err);
+  if (!m) return fail(SC_EXIT_USAGE, err.message);
+  for (int i = 0; i < m->ndiag; ++i)
+    fprintf(stderr, "warning: %s\n", m->diag[i].message);
+  int rc = SC_EXIT_USAGE;
+  Excitation ex;
+  memset(&ex, 0, sizeof ex);
+  scSim *sim = NULL;
+  scRecorder *rec = NULL;
+  char dir[4096];
+  if (a.output) snprintf(dir, sizeof dir, "%s", a.output);
+  else snprintf(dir, sizeof dir, "out/%s", m->name ? m->name : "run");
+  if (sc_model_blocks_run(m, &err) || !make_excitation(&spec, &a, m, &ex, &err))
+    goto done;
+  scSimOptions so = sc_sim_default_options();
+  so.dt = a.dt;
+  so.quickstep = (a.stepper == 1);
+  sim = sc_sim_create(m, &so, &err);
+  if (!sim) goto done;
+  if (!a.output) make_dir("out", &err);
+  if (!make_dir(dir, &err)) goto done;
+  rc = SC_EXIT_FAILED;
+  apply_excitation(sim, &ex, 0.0);
+  if (!a.no_settle && !sc_sim_settle(sim, &err)) goto done;
+  rec = sc_recorder_create(sim, dir, &err);
+  if (!rec || !sc_recorder_row(rec, &err)) goto done;
+
+  long steps = (long)llround(a.duration / a.dt);
+  struct timespec t0, t1;
+  clock_gettime(CLOCK_MONOTONIC, &t0);
+  bool diverged = false;
+  scError run_err = {{0}};
+  for (long i = 1; i <= steps; ++i) {
+    apply_excitation(sim, &ex, sc_sim_time(sim));
+    if (!sc_sim_step(sim, &run_err)) {
+      diverged = true;
+      break;
+    }
+    if (i % a.record_every == 0 && !sc_recorder_row(rec, &err)) goto done;
+  }
+  clock_gettime(CLOCK_MONOTONIC, &t1);
+  scRunFacts facts = {diverged ? "diverged" : "ok",
+                      diverged ? run_err.message : NULL,
+                      (double)(t1.tv_sec - t0.tv_sec) +
+                          1e-9 * (double)(t1.tv_nsec - t0.tv_nsec)};
+  if (!sc_recorder_finish(rec, &facts, &err)) goto done;
+  if (diverged) {
+    snprintf(err.message, sizeof err.message, "%s (rows up to then kept in "
+             "%s/channels.csv)", run_err.message, dir);
+    goto done;
+  }
+  printf("sidcar run: %s: %ld steps of %g s, %.3g s simulated in %.3g s "
+         "(real-time factor %.3g)\n  %s/channels.csv\n  %s/summary.json\n",
+         a.file, sc_sim_steps(sim), a.dt, sc_sim_time(sim), facts.wall_s,
+         facts.wall_s > 0 ? sc_sim_time(sim) / facts.wall_s : 0.0, dir, dir);
+  rc = SC_EXIT_OK;
+
+done:
+  if (rc != SC_EXIT_OK) fprintf(stderr, "sidcar run: %s\n", err.message);
+  sc_recorder_destroy(rec);
+  sc_sim_destroy(sim);
+  free_excitation(&ex);
+  sc_model_free(m);
+  return rc;
+}

@@ -1,0 +1,185 @@
+// Quaternions, rotation vectors and the right Jacobian of SO(3). See
+// rotation.h for the conventions.
+#include "rotation.h"
+
+#include <math.h>
+
+// Below this angle [rad] the J_r^{-1} coefficient is its Taylor series
+// 1/12 + t^2/720 + t^4/30240 (the next term, t^6/1209600, is below 1e-17
+// of it there; the closed form would lose ~1e-11 to cancellation).
+static const double kSeriesAngle = 1e-2;
+
+void sc_quat_mul(const double a[4], const double b[4], double out[4]) {
+  double w = a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3];
+  double x = a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2];
+  double y = a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1];
+  double z = a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0];
+  out[0] = w;
+  out[1] = x;
+  out[2] = y;
+  out[3] = z;
+}
+
+void sc_quat_conj(const double q[4], double out[4]) {
+  out[0] = q[0];
+  out[1] = -q[1];
+  out[2] = -q[2];
+  out[3] = -q[3];
+}
+
+double sc_quat_norm(const double q[4]) {
+  return sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+}
+
+void sc_quat_to_matrix(const double q[4], double R[9]) {
+  double w = q[0], x = q[1], y = q[2], z = q[3];
+  double xx = x * x, yy = y * y, zz = z * z;
+  double xy = x * y, xz = x * z, yz = y * z;
+  double wx = w * x, wy = w * y, wz = w * z;
+  R[0] = 1.0 - 2.0 * (yy + zz);
+  R[1] = 2.0 * (xy - wz);
+  R[2] = 2.0 * (xz + wy);
+  R[3] = 2.0 * (xy + wz);
+  R[4] = 1.0 - 2.0 * (xx + zz);
+  R[5] = 2.0 * (yz - wx);
+  R[6] = 2.0 * (xz - wy);
+  R[7] = 2.0 * (yz + wx);
+  R[8] = 1.0 - 2.0 * (xx + yy);
+}
+
+void sc_quat_from_matrix(const double R[9], double q[4]) {
+  double tr = R[0] + R[4] + R[8];
+  // 4 w^2 - 1 = tr, 4 x^2 - 1 = R00 - R11 - R22 + ..., pick the largest.
+  double cand[4] = {tr, R[0] - R[4] - R[8], R[4] - R[0] - R[8],
+                    R[8] - R[0] - R[4]};
+  int best = 0;
+  for (int i = 1; i < 4; ++i)
+    if (cand[i] > cand[best]) best = i;
+  double s = 2.0 * sqrt(1.0 + cand[best]); // 4 |component|
+  double w, x, y, z;
+  switch (best) {
+  case 0:
+    w = 0.25 * s;
+    x = (R[7] - R[5]) / s;
+    y = (R[2] - R[6]) / s;
+    z = (R[3] - R[1]) / s;
+    break;
+  case 1:
+    x = 0.25 * s;
+    w = (R[7] - R[5]) / s;
+    y = (R[1] + R[3]) / s;
+    z = (R[2] + R[6]) / s;
+    break;
+  case 2:
+    y = 0.25 * s;
+    w = (R[2] - R[6]) / s;
+    x = (R[1] + R[3]) / s;
+    z = (R[5] + R[7]) / s;
+    break;
+  default:
+    z = 0.25 * s;
+    w = (R[3] - R[1]) / s;
+    x = (R[2] + R[6]) / s;
+    y = (R[5] + R[7]) / s;
+    break;
+  }
+  double sign = w < 0.0 ? -1.0 : 1.0;
+  double n = sign / sqrt(w * w + x * x + y * y + z * z);
+  q[0] = w * n;
+  q[1] = x * n;
+  q[2] = y * n;
+  q[3] = z * n;
+}
+
+void sc_rot_exp_quat(const double theta[3], double q[4]) {
+  double t = sqrt(sc_v3_dot(theta, theta));
+  double h = 0.5 * t;
+  // sin(t/2)/t, series below 1e-4 rad (error < 1e-19)
+  double k = t < 1e-4 ? 0.5 - t * t / 48.0 : sin(h) / t;
+  q[0] = cos(h);
+  q[1] = k * theta[0];
+  q[2] = k * theta[1];
+  q[3] = k * theta[2];
+}
+
+void sc_rot_exp_matrix(const double theta[3], double R[9]) {
+  double q[4];
+  sc_rot_exp_quat(theta, q);
+  sc_quat_to_matrix(q, R);
+}
+
+double sc_rot_jr_inv_coef(double t) {
+  if (t < kSeriesAngle) {
+    double t2 = t * t;
+    return 1.0 / 12.0 + t2 * (1.0 / 720.0 + t2 / 30240.0);
+  }
+  // (1 + cos t) / sin t = cot(t/2): finite (0) at t = pi.
+  double h = 0.5 * t;
+  return 1.0 / (t * t) - cos(h) / (2.0 * t * sin(h));
+}
+
+void sc_rot_log_quat(const double q[4], double theta[3], double *jr_coef) {
+  // q and -q are the same rotation; w >= 0 gives the angle in [0, pi].
+  double sign = q[0] < 0.0 ? -1.0 : 1.0;
+  double w = sign * q[0];
+  double vx = sign * q[1], vy = sign * q[2], vz = sign * q[3];
+  double s = sqrt(vx * vx + vy * vy + vz * vz); // |q| sin(t/2)
+  double t = 2.0 * atan2(s, w);                 // any |q| > 0
+  double k;                                     // t / s
+  if (s < 1e-8 * w) {
+    // atan2(s, w) = s/w (1 - s^2/(3 w^2) + ...), s^2/w^2 < 1e-16
+    k = 2.0 / w;
+  } else {
+    k = t / s;
+  }
+  theta[0] = k * vx;
+  theta[1] = k * vy;
+  theta[2] = k * vz;
+  if (jr_coef) {
+    if (t < kSeriesAngle) {
+      *jr_coef = sc_rot_jr_inv_coef(t);
+    } else {
+      // cos(t/2) / sin(t/2) = w / s whatever |q| is.
+      *jr_coef = 1.0 / (t * t) - w / (2.0 * t * s);
+    }
+  }
+}
+
+void sc_rot_log_matrix(const double R[9], double theta[3]) {
+  double q[4];
+  sc_quat_from_matrix(R, q);
+  sc_rot_log_quat(q, theta, NULL);
+}
+
+void sc_rot_jr(const double theta[3], const double v[3], double out[3]) {
+  double t2 = sc_v3_dot(theta, theta), t = sqrt(t2);
+  double a, b; // (1 - cos t)/t^2, (t - sin t)/t^3
+  if (t < 1e-2) { // series: next terms below 1e-16 of a and b
+    a = 0.5 - t2 / 24.0 + t2 * t2 / 720.0;
+    b = 1.0 / 6.0 - t2 / 120.0 + t2 * t2 / 5040.0;
+  } else {
+    a = (1.0 - cos(t)) / t2;
+    b = (t - sin(t)) / (t2 * t);
+  }
+  double c1[3], c2[3];
+  sc_v3_cross(theta, v, c1);
+  sc_v3_cross(theta, c1, c2);
+  for (int i = 0; i < 3; ++i) out[i] = v[i] - a * c1[i] + b * c2[i];
+}
+
+void sc_rot_jr_inv(const double theta[3], double coef, const double v[3],
+                   double out[3]) {
+  double c1[3], c2[3];
+  sc_v3_cross(theta, v, c1);
+  sc_v3_cross(theta, c1, c2);
+  for (int i = 0; i < 3; ++i) out[i] = v[i] + 0.5 * c1[i] + coef * c2[i];
+}
+
+void sc_rot_jr_inv_transpose(const double theta[3], double coef,
+                             const double m[3], double out[3]) {
+  // [theta]x^T = -[theta]x and [theta]x^2 is symmetric.
+  double c1[3], c2[3];
+  sc_v3_cross(theta, m, c1);
+  sc_v3_cross(theta, c1, c2);
+  for (int i = 0; i < 3; ++i) out[i] = m[i] - 0.5 * c1[i] + coef * c2[i];
+}

@@ -1,0 +1,4 @@
+# The simulation layer: ODE world from a model, step loop, recorder.
+add_library(sidcar_sim STATIC sim.c recorder.c excitation.c)
+target_link_libraries(sidcar_sim PUBLIC sidcar_ode sidcar_model sidcar_io)
+target_compile_options(sidcar_sim PRIVATE ${SIDCAR_WARNINGS})

@@ -1,0 +1,216 @@
+// The run recorder: channels.csv and summary.json (see recorder.h).
+#include "sidcar/recorder.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sidcar/output_file.h"
+
+typedef struct Column {
+  char name[160];     // element.channel[unit]
+  const double *src;  // where the value lives (stable during the run)
+  double first, peak, sumsq;
+} Column;
+
+struct scRecorder {
+  const scSim *sim;
+  char dir[4096];
+  scOutputFile csv;
+  Column *col;
+  int ncol, cap;
+  double *body_values;  // 6 per body: position, acceleration
+  long rows;
+};
+
+static bool add_column(scRecorder *r, const double *src, const char *fmt,
+                       ...) __attribute__((format(printf, 3, 4)));
+
+static bool add_column(scRecorder *r, const double *src, const char *fmt,
+                       ...) {
+  if (r->ncol == r->cap) {
+    int nc = r->cap ? 2 * r->cap : 64;
+    Column *c = realloc(r->col, (size_t)nc * sizeof *c);
+    if (!c) return false;
+    r->col = c;
+    r->cap = nc;
+  }
+  Column *c = &r->col[r->ncol++];
+  memset(c, 0, sizeof *c);
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(c->name, sizeof c->name, fmt, ap);
+  va_end(ap);
+  c->src = src;
+  return true;
+}
+
+static const char *unit_x(scChannelKind k) { return k ? "rad" : "m"; }
+static const char *unit_v(scChannelKind k) { return k ? "rad/s" : "m/s"; }
+static const char *unit_f(scChannelKind k) { return k ? "N*m" : "N"; }
+
+static bool make_columns(scRecorder *r) {
+  const scForceRegistry *reg = sc_sim_forces(r->sim);
+  static double zero_time;
+  bool ok = add_column(r, &zero_time, "t[s]");
+  for (int i = 0; ok && i < sc_force_registry_count(reg); ++i) {
+    const char *e = sc_force_registry_name(reg, i);
+    for (int c = 0; ok && c < sc_force_registry_channel_count(reg, i); ++c) {
+      const scChannel *ch = sc_force_registry_channel(reg, i, c);
+      const char *n = sc_force_registry_channel_name(reg, i, c);
+      scChannelKind k = sc_force_registry_channel_kind(reg, i, c);
+      ok = add_column(r, &ch->x, "%s.%s[%s]", e, n, unit_x(k)) &&
+           add_column(r, &ch->v, "%s.%s_rate[%s]", e, n, unit_v(k)) &&
+           add_column(r, &ch->spring, "%s.%s_spring[%s]", e, n, unit_f(k)) &&
+           add_column(r, &ch->damping, "%s.%s_damping[%s]", e, n,
+                      unit_f(k)) &&
+           add_column(r, &ch->total, "%s.%s_force[%s]", e, n, unit_f(k));
+    }
+  }
+  const scModel *m = sc_sim_model(r->sim);
+  static const char axes[] = "xyz";
+  for (int b = 0; ok && b < m->nbushing; ++b) {
+    const scOdeBushing *bu = sc_sim_bushing(r->sim, b);
+    for (int i = 0; ok && i < 3; ++i)
+      ok = add_column(r, &bu->force_world[i], "%s.force_world_%c[N]",
+                      m->bushing[b].name, axes[i]);
+  }
+  r->body_values = calloc((size_t)m->nbody * 6 + 1, sizeof(double));
+  if (!r->body_values) return false;
+  for (int b = 0; ok && b < m->nbody; ++b) {
+    if (m->body[b].is_world) continue;
+    const char *n = m->link[m->body[b].root_link].name;
+    for (int i = 0; ok && i < 3; ++i)
+      ok = add_column(r, &r->body_values[6 * b + i], "%s.com_%c[m]", n,
+                      axes[i]);
+    for (int i = 0; ok && i < 3; ++i)
+      ok = add_column(r, &r->body_values[6 * b + 3 + i], "%s.acc_%c[m/s^2]",
+                      n, axes[i]);
+  }
+  return ok;
+}
+
+scRecorder *sc_recorder_create(const scSim *sim, const char *dir,
+                               scError *err) {
+  scRecorder *r = calloc(1, sizeof *r);
+  if (!r) {
+    sc_error_set(err, "out of memory");
+    return NULL;
+  }
+  r->sim = sim;
+  snprintf(r->dir, sizeof r->dir, "%s", dir);
+  char path[4200];
+  snprintf(path, sizeof path, "%s/channels.csv", dir);
+  if (!make_columns(r)) {
+    sc_error_set(err, "out of memory");
+    sc_recorder_destroy(r);
+    return NULL;
+  }
+  if (!sc_output_open(&r->csv, path, "output", err)) {
+    free(r->col);
+    free(r->body_values);
+    free(r);
+    return NULL;
+  }
+  for (int c = 0; c < r->ncol; ++c)
+    fprintf(r->csv.fp, "%s%s", c ? "," : "", r->col[c].name);
+  fputc('\n', r->csv.fp);
+  return r;
+}
+
+bool sc_recorder_row(scRecorder *r, scError *err) {
+  const scModel *m = sc_sim_model(r->sim);
+  for (int b = 0; b < m->nbody; ++b) {
+    if (m->body[b].is_world) continue;
+    sc_sim_body_motion(r->sim, b, &r->body_values[6 * b], NULL,
+                       &r->body_values[6 * b + 3]);
+  }
+  double t = sc_sim_time(r->sim);
+  FILE *fp = r->csv.fp;
+  for (int c = 0; c < r->ncol; ++c) {
+    Column *col = &r->col[c];
+    double v = c == 0 ? t : *col->src;
+    if (r->rows == 0) col->first = v;
+    if (fabs(v) > col->peak || !isfinite(v)) col->peak = fabs(v);
+    col->sumsq += v * v;
+    fprintf(fp, c ? ",%.9g" : "%.9g", v);
+  }
+  fputc('\n', fp);
+  r->rows++;
+  if (ferror(fp)) {
+    sc_error_set(err, "cannot write %s: %s", r->csv.path, strerror(errno));
+    return false;
+  }
+  return true;
+}
+
+static void json_string(FILE *fp, const char *s) {
+  fputc('"', fp);
+  for (; s && *s; ++s) {
+    unsigned char ch = (unsigned char)*s;
+    if (ch == '"' || ch == '\\') fprintf(fp, "\\%c", ch);
+    else if (ch < 0x20) fprintf(fp, "\\u%04x", ch);
+    else fputc(ch, fp);
+  }
+  fputc('"', fp);
+}
+
+// JSON has no NaN/Inf: write null.
+static void json_number(FILE *fp, double v) {
+  if (isfinite(v)) fprintf(fp, "%.9g", v);
+  else fputs("null", fp);
+}
+
+bool sc_recorder_finish(scRecorder *r, const scRunFacts *f, scError *err) {
+  char path[4200];
+  snprintf(path, sizeof path, "%s/summary.json", r->dir);
+  scOutputFile js;
+  if (!sc_output_open(&js, path, "output", err)) return false;
+  FILE *fp = js.fp;
+  const scSim *s = r->sim;
+  double sim_s = sc_sim_time(s);
+  fprintf(fp, "{\n  \"model\": ");
+  json_string(fp, sc_sim_model(s)->path);
+  fprintf(fp, ",\n  \"status\": ");
+  json_string(fp, f->status);
+  if (f->message) {
+    fprintf(fp, ",\n  \"message\": ");
+    json_string(fp, f->message);
+  }
+  fprintf(fp, ",\n  \"steps\": %ld,\n  \"simulated_time_s\": ", sc_sim_steps(s));
+  json_number(fp, sim_s);
+  fprintf(fp, ",\n  \"rows\": %ld,\n  \"wall_time_s\": ", r->rows);
+  json_number(fp, f->wall_s);
+  fprintf(fp, ",\n  \"real_time_factor\": ");
+  json_number(fp, f->wall_s > 0.0 ? sim_s / f->wall_s : INFINITY);
+  fprintf(fp, ",\n  \"channels\": {");
+  for (int c = 1; c < r->ncol; ++c) {
+    const Column *col = &r->col[c];
+    fprintf(fp, "%s\n    ", c > 1 ? "," : "");
+    json_string(fp, col->name);
+    fprintf(fp, ": {\"static\": ");
+    json_number(fp, col->first);
+    fprintf(fp, ", \"peak\": ");
+    json_number(fp, col->peak);
+    fprintf(fp, ", \"rms\": ");
+    json_number(fp, r->rows ? sqrt(col->sumsq / (double)r->rows) : 0.0);
+    fputc('}', fp);
+  }
+  fprintf(fp, "\n  }\n}\n");
+  // The CSV first, then the summary that describes it.
+  if (!sc_output_commit(&r->csv, err)) {
+    sc_output_discard(&js);
+    return false;
+  }
+  return sc_output_commit(&js, err);
+}
+
+void sc_recorder_destroy(scRecorder *r) {
+  if (!r) return;
+  sc_output_discard(&r->csv);
+  free(r->col);
+  free(r->body_values);
+  free(r);
+}
