@@ -3,3 +3,10 @@
 add_executable(sid_channel_bench sid_channel_bench.c)
 target_link_libraries(sid_channel_bench PRIVATE sidcar_sid)
 target_compile_options(sid_channel_bench PRIVATE ${SIDCAR_WARNINGS})
+
+# SID force elements on ODE against ODE's step alone (needs sidcar_ode).
+if(TARGET sidcar_ode)
+  add_executable(ode_elements_bench ode_elements_bench.c)
+  target_link_libraries(ode_elements_bench PRIVATE sidcar_ode)
+  target_compile_options(ode_elements_bench PRIVATE ${SIDCAR_WARNINGS})
+endif()

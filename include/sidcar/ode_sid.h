@@ -7,6 +7,8 @@
 ///
 /// Units: SI. Translational channels m, m/s, N; rotational rad, rad/s, N m.
 /// Frames: a body's frame is ODE's body frame (at its centre of mass).
+/// Derivations, conventions and what the elements do to vibration:
+/// docs/ode-elements.md.
 #ifndef SIDCAR_ODE_SID_H
 #define SIDCAR_ODE_SID_H
 
@@ -43,9 +45,9 @@ typedef struct scAxisSid {
   /// a continuous angle by adding each read's change, itself wrapped to
   /// (-pi, pi], to the angle of the previous read. It follows any number of
   /// turns as long as the shaft turns less than half a turn between two
-  /// reads (apply or settle). Slider: angle_raw = angle = position.
-  double angle_raw;          ///< last joint position read [rad or m]
-  double angle;              ///< continuous joint position [rad or m]
+  /// reads (apply or settle). Slider: both are the slider position.
+  double raw_last;           ///< joint position at the last read [rad or m]
+  double position;           ///< continuous joint position [rad or m]
 } scAxisSid;
 
 /// Attaches SID to a hinge or slider. x = joint position - offset (for a

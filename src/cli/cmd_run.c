@@ -12,12 +12,13 @@
 #include "sidcar/excitation.h"
 #include "sidcar/pose.h"
 #include "sidcar/recorder.h"
+#include "sidcar/scenario.h"
 #include "sidcar/sim.h"
 #include "sidcar/table_file.h"
 
 typedef struct RunArgs {
   const char *file, *output, *package_path, *shake, *shake_file;
-  const char *torque_link, *torque_axis;
+  const char *torque_link, *torque_axis, *scenario;
   double duration, dt, shake_freq, shake_amp, shake_sweep_to, shake_ramp;
   double torque_mean, torque_amp, torque_freq;
   long record_every;
@@ -35,8 +36,12 @@ static const char *const kStepper[] = {"step", "quickstep", NULL};
 static void make_spec(RunArgs *a, scOption *opt, size_t cap,
                       scCommandSpec *spec, const char **positional) {
   scOption table[] = {
-      NUM("duration", duration, "s", "1", "simulated time after t = 0"),
-      NUM("dt", dt, "s", "1e-4", "time step"),
+      STR("scenario", scenario, "none",
+          "YAML time tables of inputs: drive.<joint> [m or rad], "
+          "torque.<link>.x|y|z [N*m] (docs/scenarios.md)"),
+      NUM("duration", duration, "s", "the scenario's, else 1",
+          "simulated time after t = 0"),
+      NUM("dt", dt, "s", "the scenario's, else 1e-4", "time step"),
       STR("output", output, "out/<robot name>",
           "directory for channels.csv and summary.json (created)"),
       {"record-every", SC_OPT_COUNT, &a->record_every, "steps", "10",
@@ -136,13 +141,77 @@ typedef struct Excitation {
   int torque_link;      // -1 none
   double torque_axis[3];
   scSignal torque;
+  // From a scenario: one input per drive (or NULL) and per torque.
+  const scScenarioInput **drive_input; // ndrive
+  int ntorque;
+  struct { int link; int axis; const scScenarioInput *in; } torque_in[16];
 } Excitation;
 
+// Maps a scenario's inputs to the model: drive.<joint>, torque.<link>.<ax>.
+static bool scenario_inputs(const scScenario *sc, const scModel *m,
+                            Excitation *x, scError *err) {
+  x->drive_input = calloc((size_t)m->ndrive + 1, sizeof *x->drive_input);
+  if (!x->drive_input) {
+    sc_error_set(err, "out of memory");
+    return false;
+  }
+  for (size_t i = 0; i < sc->ninput; ++i) {
+    const scScenarioInput *in = &sc->input[i];
+    const char *n = in->name;
+    bool known = false;
+    if (strncmp(n, "drive.", 6) == 0) {
+      for (int d = 0; d < m->ndrive; ++d) {
+        if (strcmp(m->joint[m->drive[d].joint].name, n + 6) == 0) {
+          x->drive_input[d] = in;
+          known = true;
+        }
+      }
+    } else if (strncmp(n, "torque.", 7) == 0) {
+      const char *dot = strrchr(n, '.');
+      char link[256];
+      size_t len = (size_t)(dot - (n + 7));
+      if (dot > n + 7 && len < sizeof link && dot[1] >= 'x' && dot[1] <= 'z' &&
+          dot[2] == 0) {
+        memcpy(link, n + 7, len);
+        link[len] = 0;
+        int l = sc_model_link_index(m, link);
+        if (l >= 0 && x->ntorque < 16) {
+          x->torque_in[x->ntorque].link = l;
+          x->torque_in[x->ntorque].axis = dot[1] - 'x';
+          x->torque_in[x->ntorque].in = in;
+          x->ntorque++;
+          known = true;
+        }
+      }
+    }
+    if (!known) {
+      sc_error_set(err, "%s:%d: input '%s' does not match this model (it "
+                        "takes drive.<drive joint> and torque.<link>.x|y|z)",
+                   sc->path, in->line, n);
+      return false;
+    }
+  }
+  return true;
+}
+
 static bool make_excitation(scCommandSpec *spec, const RunArgs *a,
-                            const scModel *m, Excitation *x, scError *err) {
+                            const scModel *m, const scScenario *sc,
+                            Excitation *x, scError *err) {
   memset(x, 0, sizeof *x);
   x->drive = -1;
   x->torque_link = -1;
+  if (sc) {
+    static const char *const excl[] = {"shake", "shake-freq", "shake-file",
+                                       "torque-link"};
+    for (size_t i = 0; i < sizeof excl / sizeof excl[0]; ++i) {
+      if (given(spec, excl[i])) {
+        sc_error_set(err, "option --%s cannot be used with --scenario (put "
+                          "the input in the scenario)", excl[i]);
+        return false;
+      }
+    }
+    return scenario_inputs(sc, m, x, err);
+  }
   bool shaking = given(spec, "shake-freq") || a->shake_file;
   if (given(spec, "shake-freq") && a->shake_file) {
     sc_error_set(err, "options --shake-freq and --shake-file exclude each "
@@ -247,12 +316,26 @@ static bool make_excitation(scCommandSpec *spec, const RunArgs *a,
 }
 
 static void free_excitation(Excitation *x) {
+  free(x->drive_input);
   sc_table_free(&x->shake_table);
   free(x->shake_t);
   free(x->shake_v);
 }
 
 static void apply_excitation(scSim *sim, const Excitation *x, double t) {
+  const scModel *m = sc_sim_model(sim);
+  for (int d = 0; x->drive_input && d < m->ndrive; ++d) {
+    if (!x->drive_input[d]) continue;
+    double rate, pos = sc_scenario_value(x->drive_input[d], t, &rate);
+    sc_sim_set_drive(sim, d, pos, rate);
+  }
+  for (int i = 0; i < x->ntorque; ++i) {
+    double local[3] = {0, 0, 0}, w[3];
+    local[x->torque_in[i].axis] = sc_scenario_value(x->torque_in[i].in, t, NULL);
+    scPose lp = sc_sim_link_pose(sim, x->torque_in[i].link);
+    sc_quat_rotate(lp.q, local, w);
+    sc_sim_add_link_torque(sim, x->torque_in[i].link, w);
+  }
   if (x->drive >= 0) {
     double rate;
     double pos = sc_signal_value(&x->shake, t, &rate);
@@ -268,6 +351,8 @@ static void apply_excitation(scSim *sim, const Excitation *x, double t) {
     sc_sim_add_link_torque(sim, x->torque_link, axis_w);
   }
 }
+
+static int run_model(scCommandSpec *spec, RunArgs *a, const scScenario *scen);
 
 int sc_cmd_run(int argc, char **argv) {
   RunArgs a;
@@ -292,6 +377,23 @@ int sc_cmd_run(int argc, char **argv) {
   if (spec.positional_count != 1)
     return fail(SC_EXIT_USAGE, "give one FILE.urdf (see sidcar run --help)");
   a.file = positional[0];
+  scScenario *scen = NULL;
+  if (a.scenario) {
+    scen = sc_scenario_load(a.scenario, &err);
+    if (!scen) return fail(SC_EXIT_USAGE, err.message);
+    if (!given(&spec, "duration") && scen->duration > 0.0)
+      a.duration = scen->duration;
+    if (!given(&spec, "dt") && scen->dt > 0.0) a.dt = scen->dt;
+  }
+  int rc = run_model(&spec, &a, scen);
+  sc_scenario_free(scen);
+  return rc;
+}
+
+static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen) {
+  scCommandSpec spec = *specp;
+  RunArgs a = *ap;
+  scError err = {{0}};
   if (!(a.duration > 0.0))
     return fail(SC_EXIT_USAGE, "option --duration must be > 0");
   if (!(a.dt > 0.0) || a.dt > a.duration)
@@ -316,7 +418,7 @@ int sc_cmd_run(int argc, char **argv) {
   char dir[4096];
   if (a.output) snprintf(dir, sizeof dir, "%s", a.output);
   else snprintf(dir, sizeof dir, "out/%s", m->name ? m->name : "run");
-  if (sc_model_blocks_run(m, &err) || !make_excitation(&spec, &a, m, &ex, &err))
+  if (sc_model_blocks_run(m, &err) || !make_excitation(&spec, &a, m, scen, &ex, &err))
     goto done;
   scSimOptions so = sc_sim_default_options();
   so.dt = a.dt;
@@ -351,8 +453,8 @@ int sc_cmd_run(int argc, char **argv) {
                           1e-9 * (double)(t1.tv_nsec - t0.tv_nsec)};
   if (!sc_recorder_finish(rec, &facts, &err)) goto done;
   if (diverged) {
-    snprintf(err.message, sizeof err.message, "%s (rows up to then kept in "
-             "%s/channels.csv)", run_err.message, dir);
+    sc_error_set(&err, "%s (rows up to then kept in %s/channels.csv)",
+                 run_err.message, dir);
     goto done;
   }
   printf("sidcar run: %s: %ld steps of %g s, %.3g s simulated in %.3g s "

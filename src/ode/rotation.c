@@ -3,51 +3,18 @@
 #include "rotation.h"
 
 #include <math.h>
+#include <stddef.h>
 
 // Below this angle [rad] the J_r^{-1} coefficient is its Taylor series
 // 1/12 + t^2/720 + t^4/30240 (the next term, t^6/1209600, is below 1e-17
 // of it there; the closed form would lose ~1e-11 to cancellation).
 static const double kSeriesAngle = 1e-2;
 
-void sc_quat_mul(const double a[4], const double b[4], double out[4]) {
-  double w = a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3];
-  double x = a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2];
-  double y = a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1];
-  double z = a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0];
-  out[0] = w;
-  out[1] = x;
-  out[2] = y;
-  out[3] = z;
-}
-
-void sc_quat_conj(const double q[4], double out[4]) {
-  out[0] = q[0];
-  out[1] = -q[1];
-  out[2] = -q[2];
-  out[3] = -q[3];
-}
-
-double sc_quat_norm(const double q[4]) {
+double sc_rot_qnorm(const double q[4]) {
   return sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
 }
 
-void sc_quat_to_matrix(const double q[4], double R[9]) {
-  double w = q[0], x = q[1], y = q[2], z = q[3];
-  double xx = x * x, yy = y * y, zz = z * z;
-  double xy = x * y, xz = x * z, yz = y * z;
-  double wx = w * x, wy = w * y, wz = w * z;
-  R[0] = 1.0 - 2.0 * (yy + zz);
-  R[1] = 2.0 * (xy - wz);
-  R[2] = 2.0 * (xz + wy);
-  R[3] = 2.0 * (xy + wz);
-  R[4] = 1.0 - 2.0 * (xx + zz);
-  R[5] = 2.0 * (yz - wx);
-  R[6] = 2.0 * (xz - wy);
-  R[7] = 2.0 * (yz + wx);
-  R[8] = 1.0 - 2.0 * (xx + yy);
-}
-
-void sc_quat_from_matrix(const double R[9], double q[4]) {
+void sc_rot_q_from_matrix(const double R[9], double q[4]) {
   double tr = R[0] + R[4] + R[8];
   // 4 w^2 - 1 = tr, 4 x^2 - 1 = R00 - R11 - R22 + ..., pick the largest.
   double cand[4] = {tr, R[0] - R[4] - R[8], R[4] - R[0] - R[8],
@@ -92,7 +59,7 @@ void sc_quat_from_matrix(const double R[9], double q[4]) {
 }
 
 void sc_rot_exp_quat(const double theta[3], double q[4]) {
-  double t = sqrt(sc_v3_dot(theta, theta));
+  double t = sqrt(sc_rot_dot(theta, theta));
   double h = 0.5 * t;
   // sin(t/2)/t, series below 1e-4 rad (error < 1e-19)
   double k = t < 1e-4 ? 0.5 - t * t / 48.0 : sin(h) / t;
@@ -105,7 +72,7 @@ void sc_rot_exp_quat(const double theta[3], double q[4]) {
 void sc_rot_exp_matrix(const double theta[3], double R[9]) {
   double q[4];
   sc_rot_exp_quat(theta, q);
-  sc_quat_to_matrix(q, R);
+  sc_rot_q_to_matrix(q, R);
 }
 
 double sc_rot_jr_inv_coef(double t) {
@@ -124,12 +91,21 @@ void sc_rot_log_quat(const double q[4], double theta[3], double *jr_coef) {
   double w = sign * q[0];
   double vx = sign * q[1], vy = sign * q[2], vz = sign * q[3];
   double s = sqrt(vx * vx + vy * vy + vz * vz); // |q| sin(t/2)
-  double t = 2.0 * atan2(s, w);                 // any |q| > 0
-  double k;                                     // t / s
-  if (s < 1e-8 * w) {
-    // atan2(s, w) = s/w (1 - s^2/(3 w^2) + ...), s^2/w^2 < 1e-16
-    k = 2.0 / w;
+  double t, k;                                  // the angle and t / s
+  if (s < 0.05 * w) {
+    // u = tan(t/2) < 0.05: atan(u) / u by its series (the first term left
+    // out, u^12 / 13, is below 2e-17), which spares the atan2 for the small
+    // rotations of rubber elements
+    double u = s / w, u2 = u * u;
+    double r = 1.0 / 9.0 - u2 / 11.0; // Horner, from the last term
+    r = 1.0 / 7.0 - u2 * r;
+    r = 1.0 / 5.0 - u2 * r;
+    r = 1.0 / 3.0 - u2 * r;
+    r = 1.0 - u2 * r;
+    k = 2.0 * r / w;
+    t = k * s;
   } else {
+    t = 2.0 * atan2(s, w); // well conditioned up to pi (w -> 0)
     k = t / s;
   }
   theta[0] = k * vx;
@@ -147,13 +123,13 @@ void sc_rot_log_quat(const double q[4], double theta[3], double *jr_coef) {
 
 void sc_rot_log_matrix(const double R[9], double theta[3]) {
   double q[4];
-  sc_quat_from_matrix(R, q);
+  sc_rot_q_from_matrix(R, q);
   sc_rot_log_quat(q, theta, NULL);
 }
 
 void sc_rot_jr(const double theta[3], const double v[3], double out[3]) {
-  double t2 = sc_v3_dot(theta, theta), t = sqrt(t2);
-  double a, b; // (1 - cos t)/t^2, (t - sin t)/t^3
+  double t2 = sc_rot_dot(theta, theta), t = sqrt(t2);
+  double a, b;    // (1 - cos t)/t^2, (t - sin t)/t^3
   if (t < 1e-2) { // series: next terms below 1e-16 of a and b
     a = 0.5 - t2 / 24.0 + t2 * t2 / 720.0;
     b = 1.0 / 6.0 - t2 / 120.0 + t2 * t2 / 5040.0;
@@ -162,24 +138,7 @@ void sc_rot_jr(const double theta[3], const double v[3], double out[3]) {
     b = (t - sin(t)) / (t2 * t);
   }
   double c1[3], c2[3];
-  sc_v3_cross(theta, v, c1);
-  sc_v3_cross(theta, c1, c2);
+  sc_rot_cross(theta, v, c1);
+  sc_rot_cross(theta, c1, c2);
   for (int i = 0; i < 3; ++i) out[i] = v[i] - a * c1[i] + b * c2[i];
-}
-
-void sc_rot_jr_inv(const double theta[3], double coef, const double v[3],
-                   double out[3]) {
-  double c1[3], c2[3];
-  sc_v3_cross(theta, v, c1);
-  sc_v3_cross(theta, c1, c2);
-  for (int i = 0; i < 3; ++i) out[i] = v[i] + 0.5 * c1[i] + coef * c2[i];
-}
-
-void sc_rot_jr_inv_transpose(const double theta[3], double coef,
-                             const double m[3], double out[3]) {
-  // [theta]x^T = -[theta]x and [theta]x^2 is symmetric.
-  double c1[3], c2[3];
-  sc_v3_cross(theta, m, c1);
-  sc_v3_cross(theta, c1, c2);
-  for (int i = 0; i < 3; ++i) out[i] = m[i] - 0.5 * c1[i] + coef * c2[i];
 }

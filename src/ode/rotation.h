@@ -11,17 +11,20 @@
 //   J_r      = I - (1 - cos t)/t^2 [theta]x + (t - sin t)/t^3 [theta]x^2
 //   J_r^{-1} = I + 1/2 [theta]x + (1/t^2 - (1 + cos t)/(2 t sin t)) [theta]x^2
 // (tests/ode/ode_rotation_test.c checks both against finite differences).
+//
+// Every name has the module prefix sc_rot_ so that it cannot meet the
+// model layer's quaternion helpers (include/sidcar/pose.h, src/model).
 #ifndef SIDCAR_ODE_ROTATION_H
 #define SIDCAR_ODE_ROTATION_H
 
 // --- small vector helpers (header-only) -------------------------------------
 
-static inline double sc_v3_dot(const double a[3], const double b[3]) {
+static inline double sc_rot_dot(const double a[3], const double b[3]) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
-static inline void sc_v3_cross(const double a[3], const double b[3],
-                               double out[3]) {
+static inline void sc_rot_cross(const double a[3], const double b[3],
+                                double out[3]) {
   double c0 = a[1] * b[2] - a[2] * b[1];
   double c1 = a[2] * b[0] - a[0] * b[2];
   double c2 = a[0] * b[1] - a[1] * b[0];
@@ -31,8 +34,8 @@ static inline void sc_v3_cross(const double a[3], const double b[3],
 }
 
 /// out = R v
-static inline void sc_m3_mul_v(const double R[9], const double v[3],
-                               double out[3]) {
+static inline void sc_rot_mul_v(const double R[9], const double v[3],
+                                double out[3]) {
   double o0 = R[0] * v[0] + R[1] * v[1] + R[2] * v[2];
   double o1 = R[3] * v[0] + R[4] * v[1] + R[5] * v[2];
   double o2 = R[6] * v[0] + R[7] * v[1] + R[8] * v[2];
@@ -42,8 +45,8 @@ static inline void sc_m3_mul_v(const double R[9], const double v[3],
 }
 
 /// out = R^T v
-static inline void sc_m3_tmul_v(const double R[9], const double v[3],
-                                double out[3]) {
+static inline void sc_rot_tmul_v(const double R[9], const double v[3],
+                                 double out[3]) {
   double o0 = R[0] * v[0] + R[3] * v[1] + R[6] * v[2];
   double o1 = R[1] * v[0] + R[4] * v[1] + R[7] * v[2];
   double o2 = R[2] * v[0] + R[5] * v[1] + R[8] * v[2];
@@ -52,25 +55,56 @@ static inline void sc_m3_tmul_v(const double R[9], const double v[3],
   out[2] = o2;
 }
 
-// --- quaternions --------------------------------------------------------------
+// --- quaternions
+// --------------------------------------------------------------
 
 /// out = a * b (Hamilton product; rotation b first, then a). out may alias.
-void sc_quat_mul(const double a[4], const double b[4], double out[4]);
+static inline void sc_rot_qmul(const double a[4], const double b[4],
+                               double out[4]) {
+  double w = a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3];
+  double x = a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2];
+  double y = a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1];
+  double z = a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0];
+  out[0] = w;
+  out[1] = x;
+  out[2] = y;
+  out[3] = z;
+}
 
 /// out = conjugate of q (the inverse rotation for a unit q). out may alias.
-void sc_quat_conj(const double q[4], double out[4]);
+static inline void sc_rot_qconj(const double q[4], double out[4]) {
+  out[0] = q[0];
+  out[1] = -q[1];
+  out[2] = -q[2];
+  out[3] = -q[3];
+}
 
 /// |q| (Euclidean norm of the four components).
-double sc_quat_norm(const double q[4]);
+double sc_rot_qnorm(const double q[4]);
 
 /// The rotation matrix of a unit quaternion.
-void sc_quat_to_matrix(const double q[4], double R[9]);
+static inline void sc_rot_q_to_matrix(const double q[4], double R[9]) {
+  double w = q[0], x = q[1], y = q[2], z = q[3];
+  double xx = x * x, yy = y * y, zz = z * z;
+  double xy = x * y, xz = x * z, yz = y * z;
+  double wx = w * x, wy = w * y, wz = w * z;
+  R[0] = 1.0 - 2.0 * (yy + zz);
+  R[1] = 2.0 * (xy - wz);
+  R[2] = 2.0 * (xz + wy);
+  R[3] = 2.0 * (xy + wz);
+  R[4] = 1.0 - 2.0 * (xx + zz);
+  R[5] = 2.0 * (yz - wx);
+  R[6] = 2.0 * (xz - wy);
+  R[7] = 2.0 * (yz + wx);
+  R[8] = 1.0 - 2.0 * (xx + yy);
+}
 
 /// A unit quaternion (w >= 0) of a rotation matrix (Shepperd's method: the
 /// largest of w, x, y, z is found first, so it is accurate at any angle).
-void sc_quat_from_matrix(const double R[9], double q[4]);
+void sc_rot_q_from_matrix(const double R[9], double q[4]);
 
-// --- exp and log maps ---------------------------------------------------------
+// --- exp and log maps
+// ---------------------------------------------------------
 
 /// q = exp(theta / 2): the unit quaternion of rotation vector theta [rad].
 void sc_rot_exp_quat(const double theta[3], double q[4]);
@@ -84,10 +118,11 @@ void sc_rot_exp_matrix(const double theta[3], double R[9]);
 /// NULL it receives the [theta]x^2 coefficient of J_r^{-1}(theta).
 void sc_rot_log_quat(const double q[4], double theta[3], double *jr_coef);
 
-/// The rotation vector of a rotation matrix, through sc_quat_from_matrix.
+/// The rotation vector of a rotation matrix, through sc_rot_q_from_matrix.
 void sc_rot_log_matrix(const double R[9], double theta[3]);
 
-// --- right Jacobian -------------------------------------------------------------
+// --- right Jacobian
+// -------------------------------------------------------------
 
 /// 1/t^2 - (1 + cos t) / (2 t sin t), the [theta]x^2 coefficient of J_r^{-1}
 /// at angle t = |theta| in [0, pi] (series for small t; 1/pi^2 at pi).
@@ -97,12 +132,23 @@ double sc_rot_jr_inv_coef(double t);
 void sc_rot_jr(const double theta[3], const double v[3], double out[3]);
 
 /// out = J_r^{-1}(theta) v, with coef = sc_rot_jr_inv_coef(|theta|).
-void sc_rot_jr_inv(const double theta[3], double coef, const double v[3],
-                   double out[3]);
+static inline void sc_rot_jr_inv(const double theta[3], double coef,
+                                 const double v[3], double out[3]) {
+  double c1[3], c2[3];
+  sc_rot_cross(theta, v, c1);
+  sc_rot_cross(theta, c1, c2);
+  for (int i = 0; i < 3; ++i) out[i] = v[i] + 0.5 * c1[i] + coef * c2[i];
+}
 
 /// out = J_r^{-T}(theta) m = m - 1/2 theta x m + coef theta x (theta x m):
 /// the torque (body frame) conjugate to generalised moments m on theta.
-void sc_rot_jr_inv_transpose(const double theta[3], double coef,
-                             const double m[3], double out[3]);
+static inline void sc_rot_jr_inv_transpose(const double theta[3], double coef,
+                                           const double m[3], double out[3]) {
+  // [theta]x^T = -[theta]x and [theta]x^2 is symmetric.
+  double c1[3], c2[3];
+  sc_rot_cross(theta, m, c1);
+  sc_rot_cross(theta, c1, c2);
+  for (int i = 0; i < 3; ++i) out[i] = m[i] - 0.5 * c1[i] + coef * c2[i];
+}
 
 #endif

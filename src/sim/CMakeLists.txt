@@ -1,4 +1,6 @@
 # The simulation layer: ODE world from a model, step loop, recorder.
-add_library(sidcar_sim STATIC sim.c recorder.c excitation.c)
-target_link_libraries(sidcar_sim PUBLIC sidcar_ode sidcar_model sidcar_io)
+add_library(sidcar_sim STATIC sim.c recorder.c excitation.c scenario.c)
+pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
+target_link_libraries(sidcar_sim PUBLIC sidcar_ode sidcar_model sidcar_io
+  PRIVATE PkgConfig::YAML)
 target_compile_options(sidcar_sim PRIVATE ${SIDCAR_WARNINGS})

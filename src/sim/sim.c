@@ -523,6 +523,8 @@ bool sc_sim_settle(scSim *s, scError *err) {
   // constant 10 ms) until every body is still for 0.1 s of simulated time.
   double scale = fmin(0.5, s->opt.dt / 0.01);
   dWorldSetDamping(s->world, scale, scale);
+  // Drives hold their positions while the model settles.
+  for (int i = 0; i < s->model->ndrive; ++i) s->drive[i].rate = 0.0;
   long max_steps = (long)ceil(s->opt.settle_max_s / s->opt.dt);
   long still_needed = (long)ceil(0.1 / s->opt.dt), still = 0;
   bool settled = false;

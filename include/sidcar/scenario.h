@@ -1,0 +1,66 @@
+/// @file scenario.h
+/// A scenario: a YAML file of time tables of driver and test-bench commands
+/// (starter, fuel, throttle, clutch, gear, a shaker's position, ...), read
+/// with libyaml. Format (docs/scenarios.md):
+///
+///     # engine_start: crank, fire, idle
+///     duration: 3.0        # s (optional; the command line may override)
+///     dt: 1.0e-4           # s (optional)
+///     inputs:
+///       starter: {interp: step, points: [[0, 1], [0.8, 0]]}
+///       throttle: [[0, 0], [1.5, 0.2]]      # linear by default
+///
+/// Every error names the file and line.
+#ifndef SIDCAR_SCENARIO_H
+#define SIDCAR_SCENARIO_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "sidcar/error.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum scInterp {
+  SC_INTERP_LINEAR = 0, ///< straight lines between points
+  SC_INTERP_STEP = 1,   ///< each value holds until the next point
+} scInterp;
+
+/// One input: a table of (t, value) points, t strictly increasing; held
+/// constant before the first and after the last point.
+typedef struct scScenarioInput {
+  char *name;      ///< e.g. "starter", "drive.shaker"
+  int line;        ///< source line of its key
+  scInterp interp;
+  size_t n;        ///< number of points, >= 1
+  double *t;       ///< [s]
+  double *v;       ///< value, in the unit the input's consumer defines
+} scScenarioInput;
+
+typedef struct scScenario {
+  char *path;
+  double duration;   ///< [s], 0 if not given
+  double dt;         ///< [s], 0 if not given
+  size_t ninput;
+  scScenarioInput *input;
+} scScenario;
+
+/// Reads a scenario; NULL with "file:line: ..." in err on bad input.
+scScenario *sc_scenario_load(const char *path, scError *err);
+void sc_scenario_free(scScenario *s);
+
+/// The input with this name, or NULL.
+const scScenarioInput *sc_scenario_find(const scScenario *s,
+                                        const char *name);
+
+/// Value of an input at time t [s], and its slope (NULL allowed; 0 for
+/// step interpolation).
+double sc_scenario_value(const scScenarioInput *in, double t, double *rate);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,11 @@
+# Layer 2: SID force elements on ODE (the plugin face): SID on a hinge or
+# slider axis, the 6-DOF bushing, the per-step force registry.
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+
+add_library(sidcar_ode STATIC
+  axis_sid.c
+  bushing.c
+  force_registry.c
+  rotation.c)
+target_link_libraries(sidcar_ode PUBLIC sidcar_sid PkgConfig::ODE)
+target_compile_options(sidcar_ode PRIVATE ${SIDCAR_WARNINGS})

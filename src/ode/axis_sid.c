@@ -1,0 +1,88 @@
+// SID on one joint axis: torsion on a hinge, axial force on a slider.
+#include <math.h>
+#include <string.h>
+
+#include "sidcar/ode_sid.h"
+
+// (-pi, pi]
+static double wrap_pi(double a) {
+  if (a > M_PI || a <= -M_PI) {
+    a = remainder(a, 2.0 * M_PI); // [-pi, pi]
+    if (a <= -M_PI) a += 2.0 * M_PI;
+  }
+  return a;
+}
+
+static double read_raw(const scAxisSid *e) {
+  return e->slider ? (double)dJointGetSliderPosition(e->joint)
+                   : (double)dJointGetHingeAngle(e->joint);
+}
+
+// Reads the joint: continuous position (updating the unwrap) and rate.
+static void read_axis(scAxisSid *e, double *x, double *v) {
+  double raw = read_raw(e);
+  if (e->slider) {
+    e->position = raw;
+    *v = (double)dJointGetSliderPositionRate(e->joint);
+  } else {
+    e->position += wrap_pi(raw - e->raw_last);
+    *v = (double)dJointGetHingeAngleRate(e->joint);
+  }
+  e->raw_last = raw;
+  *x = e->position - e->offset;
+}
+
+bool sc_axis_sid_init(scAxisSid *e, dJointID joint, const scSidParams *p,
+                      double offset, scError *err) {
+  if (!joint) {
+    sc_error_set(err, "axis sid: joint is 0");
+    return false;
+  }
+  dJointType type = dJointGetType(joint);
+  if (type != dJointTypeHinge && type != dJointTypeSlider) {
+    sc_error_set(err,
+                 "axis sid: joint must be a hinge or a slider (ODE "
+                 "joint type %d)",
+                 (int)type);
+    return false;
+  }
+  if (!p) {
+    sc_error_set(err, "axis sid: params are NULL");
+    return false;
+  }
+  if (!sc_sid_validate(p, err)) {
+    sc_error_prefix(err, type == dJointTypeHinge ? "axis sid (hinge)"
+                                                 : "axis sid (slider)");
+    return false;
+  }
+  if (!isfinite(offset)) {
+    sc_error_set(err, "axis sid: offset must be finite (got %g)", offset);
+    return false;
+  }
+  memset(e, 0, sizeof *e);
+  e->joint = joint;
+  e->slider = type == dJointTypeSlider;
+  e->offset = offset;
+  e->params = p;
+  e->state = sc_sid_state_zero();
+  e->raw_last = read_raw(e);
+  e->position = e->raw_last;
+  return true;
+}
+
+void sc_axis_sid_apply(scAxisSid *e, double dt) {
+  double x, v;
+  read_axis(e, &x, &v);
+  scSidForce f = sc_sid_step(e->params, &e->state, x, v, dt);
+  e->channel = (scChannel){x, v, f.spring, f.damping, f.total};
+  if (e->slider)
+    dJointAddSliderForce(e->joint, (dReal)-f.total);
+  else
+    dJointAddHingeTorque(e->joint, (dReal)-f.total);
+}
+
+void sc_axis_sid_settle(scAxisSid *e) {
+  double x, v;
+  read_axis(e, &x, &v);
+  e->state = sc_sid_state_settled(e->params, x);
+}

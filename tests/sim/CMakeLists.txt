@@ -1,0 +1,13 @@
+# The simulation layer: ODE world from a model, settle, step, record.
+if(TARGET sidcar_sim)
+  add_executable(mount_rig_test mount_rig_test.c)
+  target_link_libraries(mount_rig_test PRIVATE sidcar_sim)
+  target_compile_options(mount_rig_test PRIVATE ${SIDCAR_WARNINGS})
+  target_compile_definitions(mount_rig_test PRIVATE
+    SIDCAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_test(NAME mount_rig_test COMMAND mount_rig_test)
+
+  add_test(NAME run_cli
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.sh $<TARGET_FILE:sidcar>
+            ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/run_cli)
+endif()

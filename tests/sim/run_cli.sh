@@ -1,0 +1,93 @@
+#!/usr/bin/env bash
+# sidcar run through the command line: outputs, determinism, divergence,
+# bad input. Usage: run_cli.sh SIDCAR_EXE SOURCE_DIR WORKDIR
+set -u
+exe=$1 src=$2 work=$3
+rm -rf "$work" && mkdir -p "$work"
+pass=0 fail=0
+ok() { pass=$((pass + 1)); echo "ok   $1"; }
+bad() { fail=$((fail + 1)); echo "FAIL $1"; }
+rig="$src/vehicles/mount_rig.urdf"
+args=(--duration 0.3 --shake-freq 12 --shake-amp 5e-4 --record-every 20)
+
+# A shaken run writes both files; the mount channels are named.
+"$exe" run "$rig" "${args[@]}" --output "$work/a" > "$work/a.out" 2> "$work/a.err"
+rc=$?
+[[ $rc -eq 0 ]] && ok "run exits 0" || bad "run exits $rc: $(cat "$work/a.err")"
+[[ -s $work/a/channels.csv && -s $work/a/summary.json ]] \
+  && ok "channels.csv and summary.json written" || bad "outputs missing"
+header=$(head -n 1 "$work/a/channels.csv")
+[[ $header == t\[s\],* ]] && ok "first column is t[s]" || bad "header: ${header:0:60}"
+nmount=$(tr ',' '\n' <<<"$header" | grep -c '^mount_.*\[N\]$')
+[[ $nmount -ge 18 ]] && ok "mount force columns ($nmount)" || bad "mount columns: $nmount"
+rows=$(($(wc -l < "$work/a/channels.csv") - 1))
+[[ $rows -eq 151 ]] && ok "151 rows (t = 0 and every 20 of 3000 steps)" || bad "rows: $rows"
+grep -q '"real_time_factor"' "$work/a/summary.json" && grep -q '"static"' "$work/a/summary.json" \
+  && ok "summary has run facts and channel statistics" || bad "summary content"
+python3 -c "import json,sys; json.load(open(sys.argv[1]))" "$work/a/summary.json" 2>/dev/null \
+  && ok "summary.json is valid JSON" || bad "summary.json does not parse"
+
+# Deterministic: the same inputs give the same bytes (the summary's wall
+# time and real-time factor are the only measured, not computed, values).
+"$exe" run "$rig" "${args[@]}" --output "$work/b" > /dev/null 2>&1
+cmp -s "$work/a/channels.csv" "$work/b/channels.csv" \
+  && ok "channels.csv byte-identical on rerun" || bad "channels.csv differs"
+diff <(grep -v -e wall_time_s -e real_time_factor "$work/a/summary.json") \
+     <(grep -v -e wall_time_s -e real_time_factor "$work/b/summary.json") > /dev/null \
+  && ok "summary.json identical but for timing" || bad "summary.json differs"
+
+# A diverging run: exit 1, message with time and element, rows kept.
+"$exe" run "$src/tests/sim/diverge.urdf" --no-settle --dt 1e-3 --duration 1 \
+  --output "$work/d" > /dev/null 2> "$work/d.err"
+rc=$?
+[[ $rc -eq 1 ]] && ok "divergence exits 1" || bad "divergence exits $rc"
+grep -q 't = .* s:' "$work/d.err" && grep -q 'diverged' "$work/d.err" \
+  && grep -Eq "too_stiff|'mass'" "$work/d.err" \
+  && ok "divergence message names time and element" || bad "message: $(cat "$work/d.err")"
+drows=$(($(wc -l < "$work/d/channels.csv" 2>/dev/null || echo 0) - 1))
+[[ $drows -ge 1 ]] && grep -q '"diverged"' "$work/d/summary.json" \
+  && ok "rows up to the divergence kept ($drows)" || bad "no rows kept"
+
+# Bad input: exit 2, the message names the problem, no output directory.
+expect2() { # name fragment args...
+  local name=$1 frag=$2; shift 2
+  "$exe" run "$@" --output "$work/x_$name" > /dev/null 2> "$work/x.err"
+  local rc=$?
+  if [[ $rc -eq 2 ]] && grep -q -- "$frag" "$work/x.err" && [[ ! -e $work/x_$name/channels.csv ]]; then
+    ok "bad input: $name"
+  else
+    bad "bad input: $name (exit $rc): $(cat "$work/x.err")"
+  fi
+}
+expect2 missing-file "nosuch.urdf" "$work/nosuch.urdf"
+expect2 no-file "FILE.urdf"
+expect2 negative-duration "--duration" "$rig" --duration -1
+expect2 unknown-option "--bogus" "$rig" --bogus 1
+expect2 unknown-drive "--shake" "$rig" --shake nosuch --shake-freq 10 --shake-amp 1e-3
+expect2 amp-without-freq "--shake-freq" "$rig" --shake-amp 1e-3
+expect2 bad-torque-axis "--torque-axis" "$rig" --torque-link block --torque-axis 0,0
+expect2 unknown-torque-link "--torque-link" "$rig" --torque-link nosuch
+expect2 massless-link "arm" "$src/tests/sim/massless.urdf"
+
+# Scenarios: a torque step from vehicles/, and bad scenario files.
+"$exe" run "$rig" --scenario "$src/vehicles/mount_rig_torque_step.yaml" \
+  --duration 0.5 --output "$work/s" > /dev/null 2> "$work/s.err"
+rc=$?
+[[ $rc -eq 0 && -s $work/s/channels.csv ]] && ok "scenario run exits 0" \
+  || bad "scenario run exits $rc: $(cat "$work/s.err")"
+printf 'inputs:\n  torque.block.y: [[0, 0], [1, 5]]\n  nosuch.input: [[0, 1]]\n' > "$work/unknown.yaml"
+expect2 scenario-unknown-input "unknown.yaml:3:" "$rig" --scenario "$work/unknown.yaml"
+printf 'inputs:\n  torque.block.y: [[0, 0], [1, 5]\n' > "$work/syntax.yaml"
+expect2 scenario-yaml-syntax "syntax.yaml:" "$rig" --scenario "$work/syntax.yaml"
+printf 'inputs:\n  torque.block.y: [[0, 0], [1, 5], [0.5, 2]]\n' > "$work/order.yaml"
+expect2 scenario-time-order "order.yaml:2:" "$rig" --scenario "$work/order.yaml"
+printf 'inputs:\n  torque.block.y: [[0, abc]]\n' > "$work/nan.yaml"
+expect2 scenario-not-a-number "nan.yaml:2:" "$rig" --scenario "$work/nan.yaml"
+printf 'duration: -1\n' > "$work/dur.yaml"
+expect2 scenario-negative-duration "dur.yaml:1:" "$rig" --scenario "$work/dur.yaml"
+printf 'inputs:\n  torque.block.y: [[0, 0]]\n' > "$work/ok.yaml"
+expect2 scenario-with-shake-option "--shake-freq" "$rig" --scenario "$work/ok.yaml" --shake-freq 10 --shake-amp 1e-3
+expect2 scenario-missing-file "nosuch.yaml" "$rig" --scenario "$work/nosuch.yaml"
+
+echo "$pass passed, $fail failed"
+[[ $fail -eq 0 ]]
