@@ -10,3 +10,13 @@ if(TARGET sidcar_ode)
   target_link_libraries(ode_elements_bench PRIVATE sidcar_ode)
   target_compile_options(ode_elements_bench PRIVATE ${SIDCAR_WARNINGS})
 endif()
+
+# The off-screen renderer: ms per frame to render and to encode, and a frame
+# loop with the writer's worker against rendering only (needs sidcar_render).
+if(TARGET sidcar_render)
+  add_executable(render_bench render_bench.c)
+  target_link_libraries(render_bench PRIVATE sidcar_render)
+  target_include_directories(render_bench PRIVATE
+    ${PROJECT_SOURCE_DIR}/tests/render)
+  target_compile_options(render_bench PRIVATE ${SIDCAR_WARNINGS})
+endif()

@@ -4,9 +4,20 @@ add_executable(sidcar
   cmd_rig.c)
 target_link_libraries(sidcar PRIVATE sidcar_sid sidcar_io)
 target_compile_options(sidcar PRIVATE ${SIDCAR_WARNINGS})
+# build/sidcar, where the README and tools/ expect it.
+set_target_properties(sidcar PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# sidcar check: the URDF loader's validation and summary.
+target_sources(sidcar PRIVATE cmd_check.c)
+target_link_libraries(sidcar PRIVATE sidcar_model)
 # sidcar run needs the simulation layer (ODE elements + model loader).
 if(TARGET sidcar_sim)
   target_sources(sidcar PRIVATE cmd_run.c)
   target_link_libraries(sidcar PRIVATE sidcar_sim)
   target_compile_definitions(sidcar PRIVATE SIDCAR_HAVE_SIM=1)
+endif()
+# sidcar render: the off-screen renderer (render/), when it is built.
+if(TARGET sidcar_render)
+  target_sources(sidcar PRIVATE cmd_render.c)
+  target_link_libraries(sidcar PRIVATE sidcar_render)
+  target_compile_definitions(sidcar PRIVATE SIDCAR_HAVE_RENDER=1)
 endif()

@@ -13,9 +13,13 @@ typedef struct Command {
 static const Command kCommands[] = {
     {"rig", sc_cmd_rig,
      "drive one SID element with an imposed displacement (test rig)"},
+    {"check", sc_cmd_check, "validate a URDF model and summarise it"},
 #ifdef SIDCAR_HAVE_SIM
     {"run", sc_cmd_run,
      "simulate a URDF model from static equilibrium; record channels"},
+#endif
+#ifdef SIDCAR_HAVE_RENDER
+    {"render", sc_cmd_render, "draw a URDF model off-screen: PNG still, turntable"},
 #endif
 };
 

@@ -1,0 +1,55 @@
+// The sidcar: extension elements: one parser per element (ext_*.c), one
+// row per element in the table of ext.c, and the helpers they share.
+// Adding an element = one function + one table row (+ its page section in
+// docs/urdf-extensions.md).
+#ifndef SIDCAR_MODEL_EXT_H
+#define SIDCAR_MODEL_EXT_H
+
+#include "loader.h"
+
+/// Parses one element; false with the message in ld->err.
+typedef bool (*scExtParse)(scLoader *ld, const scXmlElem *e);
+
+bool sc_ext_sid(scLoader *ld, const scXmlElem *e);      // ext_sid.c
+bool sc_ext_bushing(scLoader *ld, const scXmlElem *e);  // ext_bushing.c
+bool sc_ext_loop(scLoader *ld, const scXmlElem *e);     // ext_joint.c
+bool sc_ext_gear(scLoader *ld, const scXmlElem *e);     // ext_joint.c
+bool sc_ext_drive(scLoader *ld, const scXmlElem *e);    // ext_joint.c
+
+/// The attributes of a SID parameter block (k, loss, omega1, ...).
+extern const char *const sc_ext_sid_attrs[];
+
+/// A SID parameter block: the attributes of e and its <stop>/<table>
+/// children. p owns a table curve on success (and on failure: release it).
+bool sc_ext_sid_block(scLoader *ld, const scXmlElem *e, const char *ctx,
+                      scSidParams *p);
+/// A deep copy of a parameter block (its table copied): false when out
+/// of memory.
+bool sc_ext_sid_copy(scLoader *ld, const scSidParams *from, scSidParams *to);
+
+/// Attribute `attr` names a link; "world" means the ground (-1) where
+/// world_ok, unless the root link is itself named "world".
+bool sc_ext_link(scLoader *ld, const scXmlElem *e, const char *ctx,
+                 const char *attr, bool world_ok, int *out);
+/// Attribute `attr` names a joint whose type is in `types` (a bit per
+/// scJointType); `what` words the allowed types for the message.
+bool sc_ext_joint(scLoader *ld, const scXmlElem *e, const char *ctx,
+                  const char *attr, unsigned types, const char *what,
+                  int *out);
+/// The element's name: attribute `attr`, or def when absent (def NULL:
+/// required). A malloc'd copy in *out.
+bool sc_ext_name(scLoader *ld, const scXmlElem *e, const char *ctx,
+                 const char *def, char **out);
+/// The world pose of frame `f` given in link `link`'s frame (-1: world).
+scPose sc_ext_world(const scLoader *ld, int link, const scPose *f);
+/// Frame `world` expressed in link `link`'s frame at the zero configuration.
+scPose sc_ext_in_link(const scLoader *ld, int link, const scPose *world);
+/// "world" or the link's name, for messages.
+const char *sc_ext_link_name(const scLoader *ld, int link);
+/// The body a link belongs to; -1 (the world) for -1 and for links of the
+/// world body.
+int sc_ext_body(const scLoader *ld, int link);
+
+#define SC_TYPE_BIT(t) (1u << (unsigned)(t))
+
+#endif

@@ -1,0 +1,124 @@
+// The model's functions that do not load: lookups, degrees of freedom,
+// zero-pose kinematics, run readiness, freeing (see sidcar/model.h).
+#include <stdlib.h>
+#include <string.h>
+
+#include "pose.h"
+#include "sidcar/model.h"
+
+static void free_geoms(scGeom *g, int n) {
+  for (int i = 0; g && i < n; ++i) {
+    free(g[i].mesh_uri);
+    free(g[i].mesh_path);
+  }
+  free(g);
+}
+
+void sc_model_free(scModel *m) {
+  if (!m) return;
+  for (int i = 0; m->link && i < m->nlink; ++i) free(m->link[i].name);
+  for (int i = 0; m->joint && i < m->njoint; ++i) free(m->joint[i].name);
+  free_geoms(m->visual, m->nvisual);
+  free_geoms(m->collision, m->ncollision);
+  for (int i = 0; m->sid && i < m->nsid; ++i) {
+    free(m->sid[i].name);
+    sc_curve_release(&m->sid[i].params.curve);
+  }
+  for (int i = 0; m->bushing && i < m->nbushing; ++i) {
+    free(m->bushing[i].name);
+    for (int c = 0; c < 6; ++c)
+      sc_curve_release(&m->bushing[i].channel[c].curve);
+  }
+  for (int i = 0; m->loop && i < m->nloop; ++i) free(m->loop[i].name);
+  for (int i = 0; m->gear && i < m->ngear; ++i) free(m->gear[i].name);
+  for (int i = 0; m->drive && i < m->ndrive; ++i) free(m->drive[i].name);
+  for (int i = 0; m->diag && i < m->ndiag; ++i) free(m->diag[i].message);
+  free(m->link);
+  free(m->joint);
+  free(m->body);
+  free(m->sid);
+  free(m->bushing);
+  free(m->loop);
+  free(m->gear);
+  free(m->drive);
+  free(m->diag);
+  free(m->path);
+  free(m->name);
+  free(m);
+}
+
+int sc_model_link_index(const scModel *m, const char *name) {
+  for (int i = 0; i < m->nlink; ++i)
+    if (strcmp(m->link[i].name, name) == 0) return i;
+  return -1;
+}
+
+int sc_model_joint_index(const scModel *m, const char *name) {
+  for (int i = 0; i < m->njoint; ++i)
+    if (strcmp(m->joint[i].name, name) == 0) return i;
+  return -1;
+}
+
+bool sc_model_root_is_world(const scModel *m) {
+  return m->nlink > 0 && strcmp(m->link[0].name, "world") == 0;
+}
+
+bool sc_model_blocks_run(const scModel *m, scError *err) {
+  for (int i = 0; i < m->ndiag; ++i) {
+    if (m->diag[i].blocks_run) {
+      sc_error_set(err, "%s", m->diag[i].message);
+      return true;
+    }
+  }
+  return false;
+}
+
+int sc_model_dof(const scModel *m) {
+  int dof = sc_model_root_is_world(m) || m->nlink == 0 ? 0 : 6;
+  for (int j = 0; j < m->njoint; ++j) {
+    switch (m->joint[j].type) {
+    case SC_JOINT_FIXED: break;
+    case SC_JOINT_REVOLUTE:
+    case SC_JOINT_CONTINUOUS:
+    case SC_JOINT_PRISMATIC: dof += 1; break;
+    case SC_JOINT_PLANAR: dof += 3; break;
+    case SC_JOINT_FLOATING: dof += 6; break;
+    }
+  }
+  for (int i = 0; i < m->nloop; ++i) {
+    switch (m->loop[i].type) {
+    case SC_LOOP_REVOLUTE:
+    case SC_LOOP_PRISMATIC: dof -= 5; break;
+    case SC_LOOP_SPHERICAL: dof -= 3; break;
+    case SC_LOOP_FIXED: dof -= 6; break;
+    }
+  }
+  return dof;
+}
+
+void sc_model_link_poses_zero(const scModel *m, scPose *out) {
+  if (m->nlink <= 0) return;
+  // The loader puts every link after its parent; other orders take more
+  // passes (at most one per link).
+  bool *done = calloc((size_t)m->nlink, sizeof *done);
+  for (int i = 0; i < m->nlink; ++i) out[i] = sc_pose_identity();
+  if (!done) return;
+  int left = m->nlink;
+  for (int pass = 0; pass < m->nlink && left > 0; ++pass) {
+    for (int i = 0; i < m->nlink; ++i) {
+      if (done[i]) continue;
+      int j = m->link[i].parent_joint;
+      if (j < 0) {
+        done[i] = true;
+        --left;
+        continue;
+      }
+      int p = m->joint[j].parent;
+      if (p < 0 || p >= m->nlink || !done[p]) continue;
+      out[i] = sc_pose_mul(&out[p], &m->joint[j].origin);
+      done[i] = true;
+      --left;
+    }
+  }
+  free(done);
+}

@@ -1,0 +1,12 @@
+<!-- bad: a joint axis of length 0
+     line: 10
+     expect: joint 'axle': <axis>: 'xyz': the axis (0 0 0) has no direction -->
+<robot name="r" xmlns:sidcar="https://sidcar.dev/urdf">
+  <link name="base"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <link name="wheel"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <joint name="axle" type="continuous">
+    <parent link="base"/>
+    <child link="wheel"/>
+    <axis xyz="0 0 0"/>
+  </joint>
+</robot>

@@ -1,0 +1,9 @@
+<!-- bad: joints a->b->c->a: a cycle, no root
+     line: 8
+     expect: joint 'ca' closes a cycle: link 'a' is its own ancestor -->
+<robot name="r">
+  <link name="a"/><link name="b"/><link name="c"/>
+  <joint name="ab" type="fixed"><parent link="a"/><child link="b"/></joint>
+  <joint name="bc" type="fixed"><parent link="b"/><child link="c"/></joint>
+  <joint name="ca" type="fixed"><parent link="c"/><child link="a"/></joint>
+</robot>

@@ -1,0 +1,14 @@
+<!-- bad: a joint with two <origin> elements
+     line: 12
+     expect: joint 'axle': more than one <origin> -->
+<robot name="r" xmlns:sidcar="https://sidcar.dev/urdf">
+  <link name="base"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <link name="wheel"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <joint name="axle" type="continuous">
+    <parent link="base"/>
+    <child link="wheel"/>
+    <axis xyz="0 1 0"/>
+    <origin xyz="0 0 1"/>
+    <origin xyz="0 0 2"/>
+  </joint>
+</robot>

@@ -1,0 +1,14 @@
+<!-- bad: two sidcar:sid on one joint
+     line: 13
+     expect: the joint already has a sidcar:sid (line -->
+<robot name="r" xmlns:sidcar="https://sidcar.dev/urdf">
+  <link name="base"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <link name="wheel"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <joint name="axle" type="continuous">
+    <parent link="base"/>
+    <child link="wheel"/>
+    <axis xyz="0 1 0"/>
+  </joint>
+  <sidcar:sid joint="axle" k="1000" loss="0.2" omega1="1"/>
+  <sidcar:sid joint="axle" name="second" k="1000" loss="0.2" omega1="1"/>
+</robot>

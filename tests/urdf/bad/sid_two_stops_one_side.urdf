@@ -1,0 +1,16 @@
+<!-- bad: two compression stops
+     line: 14
+     expect: a second <stop side='compression'> -->
+<robot name="r" xmlns:sidcar="https://sidcar.dev/urdf">
+  <link name="base"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <link name="wheel"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <joint name="axle" type="continuous">
+    <parent link="base"/>
+    <child link="wheel"/>
+    <axis xyz="0 1 0"/>
+  </joint>
+  <sidcar:sid joint="axle" k="1000" loss="0.2" omega1="1">
+    <stop side="compression" gap="0.1" coef="1e5"/>
+    <stop side="compression" gap="0.2" coef="1e6"/>
+  </sidcar:sid>
+</robot>

@@ -1,0 +1,8 @@
+<!-- bad: a start tag that never closes (malformed XML)
+     line: 7
+     expect: malformed XML -->
+<robot name="r">
+  <link name="a">
+    <visual>
+  </link>
+</robot>
