@@ -8,40 +8,7 @@
 #include <string.h>
 
 #include "sidcar/pose.h"
-
-typedef struct JointDamping {
-  dJointID joint;
-  bool slider;
-  double damping; // [N m s/rad or N s/m]
-} JointDamping;
-
-typedef struct Drive {
-  int joint;          // model joint index
-  dBodyID body;       // kinematic child body
-  double position;    // prescribed [m or rad]
-  double rate;        // [m/s or rad/s]
-} Drive;
-
-struct scSim {
-  const scModel *model;
-  scSimOptions opt;
-  dWorldID world;
-  dJointGroupID joints;
-  dBodyID *body;            // nbody; 0 for the world body
-  scPose *link_in_body;     // nlink: link frame in its ODE body frame
-  scPose *link_zero;        // nlink: world pose at the zero configuration
-  dJointID *joint_id;       // njoint; 0 for fixed/floating/driven joints
-  scAxisSid *axis_sid;      // nsid
-  scOdeBushing *bushing;    // nbushing
-  JointDamping *damping;    // njoint entries max
-  int ndamping;
-  Drive *drive;             // ndrive
-  scForceRegistry *forces;
-  double (*vel_prev)[3];    // nbody
-  double (*acc)[3];         // nbody
-  double time;
-  long steps;
-};
+#include "sim_internal.h"
 
 scSimOptions sc_sim_default_options(void) {
   scSimOptions o;
@@ -57,13 +24,13 @@ scSimOptions sc_sim_default_options(void) {
   return o;
 }
 
-static void pose_to_ode(const scPose *p, dBodyID b) {
+void scs_pose_to_ode(const scPose *p, dBodyID b) {
   dBodySetPosition(b, p->p[0], p->p[1], p->p[2]);
   dQuaternion q = {p->q[0], p->q[1], p->q[2], p->q[3]};
   dBodySetQuaternion(b, q);
 }
 
-static scPose pose_from_ode(dBodyID b) {
+scPose scs_pose_from_ode(dBodyID b) {
   scPose p;
   const dReal *pos = dBodyGetPosition(b);
   const dReal *q = dBodyGetQuaternion(b);
@@ -82,10 +49,10 @@ static scPose body_zero_pose(const scSim *s, int b) {
 }
 
 // World pose of link l now.
-static scPose link_world(const scSim *s, int l) {
+scPose scs_link_world(const scSim *s, int l) {
   int b = s->model->link[l].body;
   if (!s->body[b]) return s->link_zero[l];
-  scPose bp = pose_from_ode(s->body[b]);
+  scPose bp = scs_pose_from_ode(s->body[b]);
   return sc_pose_mul(&bp, &s->link_in_body[l]);
 }
 
@@ -128,7 +95,7 @@ static bool build_bodies(scSim *s, scError *err) {
     s->body[b] = dBodyCreate(s->world);
     dBodySetMass(s->body[b], &mass);
     scPose p = body_zero_pose(s, b);
-    pose_to_ode(&p, s->body[b]);
+    scs_pose_to_ode(&p, s->body[b]);
   }
   for (int l = 0; l < m->nlink; ++l) {
     const scBody *body = &m->body[m->link[l].body];
@@ -139,7 +106,7 @@ static bool build_bodies(scSim *s, scError *err) {
   return true;
 }
 
-static dBodyID link_body(const scSim *s, int link) {
+dBodyID scs_link_body(const scSim *s, int link) {
   return link < 0 ? 0 : s->body[s->model->link[link].body];
 }
 
@@ -149,7 +116,7 @@ static bool build_joints(scSim *s, scError *err) {
     const scJoint *jt = &m->joint[j];
     if (jt->type == SC_JOINT_FIXED || jt->type == SC_JOINT_FLOATING) continue;
     int d = drive_of_joint(m, j);
-    dBodyID child = link_body(s, jt->child), parent = link_body(s, jt->parent);
+    dBodyID child = scs_link_body(s, jt->child), parent = scs_link_body(s, jt->parent);
     if (d >= 0) {
       if (!child) {
         sc_error_set(err, "%s:%d: drive on joint '%s': its child is fixed",
@@ -215,7 +182,7 @@ static bool build_loops(scSim *s, scError *err) {
   const scModel *m = s->model;
   for (int i = 0; i < m->nloop; ++i) {
     const scLoopJoint *lp = &m->loop[i];
-    dBodyID b1 = link_body(s, lp->link1), b2 = link_body(s, lp->link2);
+    dBodyID b1 = scs_link_body(s, lp->link1), b2 = scs_link_body(s, lp->link2);
     if (b1 == b2) {
       sc_error_set(err, "%s:%d: loop '%s' joins a body to itself", m->path,
                    lp->line, lp->name);
@@ -277,8 +244,8 @@ static bool build_elements(scSim *s, scError *err) {
     const scBushing *bu = &m->bushing[i];
     scBushingDef def;
     memset(&def, 0, sizeof def);
-    def.body1 = link_body(s, bu->link1);
-    def.body2 = link_body(s, bu->link2);
+    def.body1 = scs_link_body(s, bu->link1);
+    def.body2 = scs_link_body(s, bu->link2);
     if (def.body1 == def.body2) {
       sc_error_set(err, "%s:%d: bushing '%s' joins links of one rigid body",
                    m->path, bu->line, bu->name);
@@ -401,7 +368,7 @@ void sc_sim_set_drive(scSim *s, int i, double position, double rate) {
 static void apply_drive(scSim *s, const Drive *d) {
   const scModel *m = s->model;
   const scJoint *jt = &m->joint[d->joint];
-  scPose parent = link_world(s, jt->parent);
+  scPose parent = scs_link_world(s, jt->parent);
   scPose motion = sc_pose_identity();
   bool slide = (jt->type == SC_JOINT_PRISMATIC);
   if (slide) {
@@ -416,7 +383,7 @@ static void apply_drive(scSim *s, const Drive *d) {
   scPose com = sc_pose_identity();
   for (int i = 0; i < 3; ++i) com.p[i] = m->body[b].com[i];
   scPose bp = sc_pose_mul(&child, &com);
-  pose_to_ode(&bp, d->body);
+  scs_pose_to_ode(&bp, d->body);
   double axis_w[3];
   sc_quat_rotate(origin.q, jt->axis, axis_w);
   if (slide) {
@@ -435,7 +402,7 @@ static void apply_drive(scSim *s, const Drive *d) {
 }
 
 void sc_sim_add_link_torque(scSim *s, int link, const double torque[3]) {
-  dBodyID b = link_body(s, link);
+  dBodyID b = scs_link_body(s, link);
   if (b) dBodyAddTorque(b, torque[0], torque[1], torque[2]);
 }
 
@@ -583,11 +550,11 @@ const scOdeBushing *sc_sim_bushing(const scSim *s, int i) {
 }
 
 scPose sc_sim_link_pose(const scSim *s, int link) {
-  return link_world(s, link);
+  return scs_link_world(s, link);
 }
 
 void sc_sim_link_poses(const scSim *s, scPose *out) {
-  for (int l = 0; l < s->model->nlink; ++l) out[l] = link_world(s, l);
+  for (int l = 0; l < s->model->nlink; ++l) out[l] = scs_link_world(s, l);
 }
 
 void sc_sim_body_motion(const scSim *s, int b, double pos[3], double vel[3],

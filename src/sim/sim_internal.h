@@ -1,0 +1,51 @@
+// Internal to the simulation layer: the run data (struct scSim) and the
+// helpers that element builders share. One element kind a file (sim.c:
+// bodies, joints, loops, SID elements, drives; more kinds add a builder
+// here and one call in sc_sim_create).
+#ifndef SIDCAR_SIM_INTERNAL_H
+#define SIDCAR_SIM_INTERNAL_H
+
+#include "sidcar/sim.h"
+
+typedef struct JointDamping {
+  dJointID joint;
+  bool slider;
+  double damping; // [N m s/rad or N s/m]
+} JointDamping;
+
+typedef struct Drive {
+  int joint;          // model joint index
+  dBodyID body;       // kinematic child body
+  double position;    // prescribed [m or rad]
+  double rate;        // [m/s or rad/s]
+} Drive;
+
+struct scSim {
+  const scModel *model;
+  scSimOptions opt;
+  dWorldID world;
+  dJointGroupID joints;
+  dBodyID *body;            // nbody; 0 for the world body
+  scPose *link_in_body;     // nlink: link frame in its ODE body frame
+  scPose *link_zero;        // nlink: world pose at the zero configuration
+  dJointID *joint_id;       // njoint; 0 for fixed/floating/driven joints
+  scAxisSid *axis_sid;      // nsid
+  scOdeBushing *bushing;    // nbushing
+  JointDamping *damping;    // njoint entries max
+  int ndamping;
+  Drive *drive;             // ndrive
+  scForceRegistry *forces;
+  double (*vel_prev)[3];    // nbody
+  double (*acc)[3];         // nbody
+  double time;
+  long steps;
+};
+
+// The ODE body of a link (0 for the world and links fixed to it).
+dBodyID scs_link_body(const scSim *s, int link);
+// World pose of a link now.
+scPose scs_link_world(const scSim *s, int link);
+scPose scs_pose_from_ode(dBodyID b);
+void scs_pose_to_ode(const scPose *p, dBodyID b);
+
+#endif
