@@ -66,6 +66,13 @@ const scModel *sc_sim_model(const scSim *s);
 /// Force elements, for recording (channels of every SID element).
 const scForceRegistry *sc_sim_forces(const scSim *s);
 
+/// Recorded scalars other than force-element channels (engine speed,
+/// cylinder pressures, ...): count, column name "element.quantity[unit]",
+/// and where the value lives (valid for the life of the run).
+int sc_sim_probe_count(const scSim *s);
+const char *sc_sim_probe_name(const scSim *s, int i);
+const double *sc_sim_probe_source(const scSim *s, int i);
+
 /// Bushing `i` of the model (NULL if out of range).
 const scOdeBushing *sc_sim_bushing(const scSim *s, int i);
 

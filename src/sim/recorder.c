@@ -69,6 +69,9 @@ static bool make_columns(scRecorder *r) {
            add_column(r, &ch->total, "%s.%s_force[%s]", e, n, unit_f(k));
     }
   }
+  for (int i = 0; ok && i < sc_sim_probe_count(r->sim); ++i)
+    ok = add_column(r, sc_sim_probe_source(r->sim, i), "%s",
+                    sc_sim_probe_name(r->sim, i));
   const scModel *m = sc_sim_model(r->sim);
   static const char axes[] = "xyz";
   for (int b = 0; ok && b < m->nbushing; ++b) {

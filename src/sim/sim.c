@@ -4,6 +4,7 @@
 #include "sidcar/sim.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -353,6 +354,7 @@ void sc_sim_destroy(scSim *s) {
   free(s->drive);
   free(s->vel_prev);
   free(s->acc);
+  free(s->probe);
   free(s);
 }
 
@@ -538,6 +540,28 @@ bool sc_sim_settle(scSim *s, scError *err) {
   s->time = 0.0;
   s->steps = 0;
   return true;
+}
+
+bool scs_add_probe(scSim *s, const char *name, const double *src) {
+  if (s->nprobe == s->probe_cap) {
+    int nc = s->probe_cap ? 2 * s->probe_cap : 16;
+    Probe *p = realloc(s->probe, (size_t)nc * sizeof *p);
+    if (!p) return false;
+    s->probe = p;
+    s->probe_cap = nc;
+  }
+  Probe *p = &s->probe[s->nprobe++];
+  snprintf(p->name, sizeof p->name, "%s", name);
+  p->src = src;
+  return true;
+}
+
+int sc_sim_probe_count(const scSim *s) { return s->nprobe; }
+const char *sc_sim_probe_name(const scSim *s, int i) {
+  return (i >= 0 && i < s->nprobe) ? s->probe[i].name : NULL;
+}
+const double *sc_sim_probe_source(const scSim *s, int i) {
+  return (i >= 0 && i < s->nprobe) ? s->probe[i].src : NULL;
 }
 
 double sc_sim_time(const scSim *s) { return s->time; }

@@ -20,6 +20,13 @@ typedef struct Drive {
   double rate;        // [m/s or rad/s]
 } Drive;
 
+// A recorded scalar that is not a force-element channel (engine speed,
+// cylinder pressure, ...): its column name with unit and where it lives.
+typedef struct Probe {
+  char name[128];
+  const double *src;
+} Probe;
+
 struct scSim {
   const scModel *model;
   scSimOptions opt;
@@ -37,6 +44,8 @@ struct scSim {
   scForceRegistry *forces;
   double (*vel_prev)[3];    // nbody
   double (*acc)[3];         // nbody
+  Probe *probe;
+  int nprobe, probe_cap;
   double time;
   long steps;
 };
@@ -47,5 +56,8 @@ dBodyID scs_link_body(const scSim *s, int link);
 scPose scs_link_world(const scSim *s, int link);
 scPose scs_pose_from_ode(dBodyID b);
 void scs_pose_to_ode(const scPose *p, dBodyID b);
+// Adds a recorded column "name[unit]" read from *src after every step
+// (src must stay valid for the run). False when out of memory.
+bool scs_add_probe(scSim *s, const char *name, const double *src);
 
 #endif
