@@ -17,3 +17,7 @@ cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j"$jobs"
+
+# The URDF loader under libFuzzer (clang, ASan + UBSan) for a bounded time,
+# seeded with the bad, good and zoo corpora (tests/urdf/fuzz.sh).
+bash tests/urdf/fuzz.sh "${SIDCAR_FUZZ_SECONDS:-60}"
