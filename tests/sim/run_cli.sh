@@ -68,6 +68,14 @@ expect2 amp-without-freq "--shake-freq" "$rig" --shake-amp 1e-3
 expect2 bad-torque-axis "--torque-axis" "$rig" --torque-link block --torque-axis 0,0
 expect2 unknown-torque-link "--torque-link" "$rig" --torque-link nosuch
 expect2 massless-link "arm" "$src/tests/sim/massless.urdf"
+expect2 missing-collision-mesh "not_here.stl" "$src/tests/sim/missing_collision_mesh.urdf"
+# ... while check accepts both, with a warning naming the problem.
+for f in massless missing_collision_mesh; do
+  "$exe" check "$src/tests/sim/$f.urdf" > /dev/null 2> "$work/c.err"
+  rc=$?
+  [[ $rc -eq 0 ]] && grep -q '^warning: .*'"$f"'.urdf:[0-9]*:' "$work/c.err" \
+    && ok "check loads $f.urdf with a warning" || bad "check $f: exit $rc: $(cat "$work/c.err")"
+done
 
 # Scenarios: a torque step from vehicles/, and bad scenario files.
 "$exe" run "$rig" --scenario "$src/vehicles/mount_rig_torque_step.yaml" \
