@@ -27,10 +27,17 @@ typedef struct scSimOptions {
                         ///< this [m/s, and rad/s per m of size... rad/s]
   double max_speed;     ///< a body faster than this [m/s] has diverged
   double max_rate;      ///< ... or spinning faster than this [rad/s]
+  bool ground;          ///< a ground plane through the world origin
+  double slope_rad;     ///< ground inclination about the world y axis
+                        ///< [rad]: the road rises towards +x
+  double contact_mu;    ///< Coulomb friction of ground contacts [-]
+  double contact_k;     ///< contact stiffness [N/m]
+  double contact_c;     ///< contact damping [N s/m]
 } scSimOptions;
 
 /// dt 1e-4 s, gravity -9.81 z, dWorldStep, settle up to 30 s to 1e-6 m/s,
-/// divergence at 1e3 m/s or 1e5 rad/s.
+/// divergence at 1e3 m/s or 1e5 rad/s; no ground; contacts mu 1,
+/// k 1e7 N/m, c 1e4 N s/m.
 scSimOptions sc_sim_default_options(void);
 
 typedef struct scSim scSim;
@@ -86,6 +93,9 @@ void sc_sim_link_poses(const scSim *s, scPose *out);
 /// the last step) of body `b`'s centre of mass; NULL pointers are skipped.
 void sc_sim_body_motion(const scSim *s, int b, double pos[3], double vel[3],
                         double acc[3]);
+
+/// Number of contact points in the last step.
+int sc_sim_contact_count(const scSim *s);
 
 /// Total mechanical energy [J] of the moving bodies: kinetic plus
 /// gravitational potential (elastic energy not included).

@@ -23,7 +23,8 @@ typedef struct RunArgs {
   double torque_mean, torque_amp, torque_freq;
   long record_every;
   int stepper;
-  bool no_settle;
+  bool no_settle, ground;
+  double slope;
 } RunArgs;
 
 static const char *const kStepper[] = {"step", "quickstep", NULL};
@@ -51,6 +52,12 @@ static void make_spec(RunArgs *a, scOption *opt, size_t cap,
       {"no-settle", SC_OPT_FLAG, &a->no_settle, "", "off",
        "start from the assembled pose instead of the static equilibrium",
        NULL, false},
+      {"ground", SC_OPT_FLAG, &a->ground, "", "off",
+       "a ground plane through the world origin (collision shapes touch it)",
+       NULL, false},
+      NUM("slope", slope, "%", "0",
+          "road grade: the ground rises towards +x by this (tan(angle) * "
+          "100; negative = descent); implies --ground"),
       STR("package-path", package_path, "$ROS_PACKAGE_PATH",
           "directories for package:// URIs, colon-separated"),
       STR("shake", shake, "the model's only sidcar:drive",
@@ -423,6 +430,8 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen) 
   scSimOptions so = sc_sim_default_options();
   so.dt = a.dt;
   so.quickstep = (a.stepper == 1);
+  so.ground = a.ground || given(&spec, "slope");
+  so.slope_rad = atan(a.slope / 100.0);
   sim = sc_sim_create(m, &so, &err);
   if (!sim) goto done;
   if (!a.output) make_dir("out", &err);

@@ -1,5 +1,5 @@
 # The simulation layer: ODE world from a model, step loop, recorder.
-add_library(sidcar_sim STATIC sim.c recorder.c excitation.c scenario.c)
+add_library(sidcar_sim STATIC sim.c contact.c recorder.c excitation.c scenario.c)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 target_link_libraries(sidcar_sim PUBLIC sidcar_ode sidcar_model sidcar_io
   PRIVATE PkgConfig::YAML)

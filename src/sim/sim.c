@@ -22,6 +22,11 @@ scSimOptions sc_sim_default_options(void) {
   o.settle_speed = 1e-6;
   o.max_speed = 1e3;
   o.max_rate = 1e5;
+  o.ground = false;
+  o.slope_rad = 0.0;
+  o.contact_mu = 1.0;
+  o.contact_k = 1e7;
+  o.contact_c = 1e4;
   return o;
 }
 
@@ -329,7 +334,7 @@ scSim *sc_sim_create(const scModel *m, const scSimOptions *o, scError *err) {
   sc_model_link_poses_zero(m, s->link_zero);
   for (int i = 0; i < m->ndrive; ++i) s->drive[i].joint = m->drive[i].joint;
   if (!build_bodies(s, err) || !build_joints(s, err) || !build_loops(s, err) ||
-      !build_elements(s, err)) {
+      !build_elements(s, err) || !scs_build_collision(s, err)) {
     sc_sim_destroy(s);
     return NULL;
   }
@@ -338,6 +343,7 @@ scSim *sc_sim_create(const scModel *m, const scSimOptions *o, scError *err) {
 
 void sc_sim_destroy(scSim *s) {
   if (!s) return;
+  scs_collision_destroy(s);
   if (s->forces) sc_force_registry_destroy(s->forces);
   if (s->joints) dJointGroupDestroy(s->joints);
   if (s->world) {
@@ -450,6 +456,7 @@ static bool check_state(scSim *s, scError *err) {
 
 static void world_step(scSim *s) {
   for (int i = 0; i < s->model->ndrive; ++i) apply_drive(s, &s->drive[i]);
+  scs_collide(s);
   sc_force_registry_apply(s->forces, s->opt.dt);
   if (s->opt.quickstep) {
     dWorldSetQuickStepNumIterations(s->world, s->opt.quickstep_iters);
@@ -457,6 +464,7 @@ static void world_step(scSim *s) {
   } else {
     dWorldStep(s->world, s->opt.dt);
   }
+  if (s->contacts) dJointGroupEmpty(s->contacts);
 }
 
 bool sc_sim_step(scSim *s, scError *err) {
@@ -565,6 +573,7 @@ const double *sc_sim_probe_source(const scSim *s, int i) {
 }
 
 double sc_sim_time(const scSim *s) { return s->time; }
+int sc_sim_contact_count(const scSim *s) { return s->ncontact_last; }
 long sc_sim_steps(const scSim *s) { return s->steps; }
 const scModel *sc_sim_model(const scSim *s) { return s->model; }
 const scForceRegistry *sc_sim_forces(const scSim *s) { return s->forces; }

@@ -44,6 +44,12 @@ struct scSim {
   scForceRegistry *forces;
   double (*vel_prev)[3];    // nbody
   double (*acc)[3];         // nbody
+  // Collision (contact.c): moving geoms collide with the static ones and
+  // the ground only.
+  dSpaceID moving_space, static_space;
+  dJointGroupID contacts;
+  dGeomID ground;
+  int ncontact_last;
   Probe *probe;
   int nprobe, probe_cap;
   double time;
@@ -59,5 +65,11 @@ void scs_pose_to_ode(const scPose *p, dBodyID b);
 // Adds a recorded column "name[unit]" read from *src after every step
 // (src must stay valid for the run). False when out of memory.
 bool scs_add_probe(scSim *s, const char *name, const double *src);
+
+// contact.c: ODE geoms for the model's collision shapes (and the ground
+// plane when asked), and the contact joints of one step.
+bool scs_build_collision(scSim *s, scError *err);
+void scs_collide(scSim *s);
+void scs_collision_destroy(scSim *s);
 
 #endif

@@ -7,6 +7,11 @@ if(TARGET sidcar_sim)
     SIDCAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_test(NAME mount_rig_test COMMAND mount_rig_test)
 
+  add_executable(contact_test contact_test.c)
+  target_link_libraries(contact_test PRIVATE sidcar_sim)
+  target_compile_options(contact_test PRIVATE ${SIDCAR_WARNINGS})
+  add_test(NAME contact_test COMMAND contact_test)
+
   add_test(NAME run_cli
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.sh $<TARGET_FILE:sidcar>
             ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/run_cli)
