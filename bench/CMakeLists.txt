@@ -20,3 +20,10 @@ if(TARGET sidcar_render)
     ${PROJECT_SOURCE_DIR}/tests/render)
   target_compile_options(render_bench PRIVATE ${SIDCAR_WARNINGS})
 endif()
+
+# Merged fixed joints against ODE fixed joints (why the loader merges).
+if(TARGET sidcar_ode)
+  add_executable(fixed_joint_bench fixed_joint_bench.c)
+  target_link_libraries(fixed_joint_bench PRIVATE sidcar_ode m)
+  target_compile_options(fixed_joint_bench PRIVATE ${SIDCAR_WARNINGS})
+endif()
