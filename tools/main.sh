@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The README's first command: installs what is missing, builds, and runs
-# the main job into out/. For now the main job is the virtual test rig on
-# the paper's appendix example (20, 40 and 60 Hz): CSV, plot and summary.
+# the main job into out/: the virtual test rig on the paper's appendix
+# example (20, 40 and 60 Hz: CSV, plot and summary), then the mount rig
+# through a drive-torque step.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 bash tools/setup.sh
@@ -17,3 +18,7 @@ for hz in 20 40 60; do
     --omega2 1e-4 --stop-gap 0.03 --stop-coef 2e6 --scheme paper \
     --output "out/rig_${hz}hz.csv" --plot "out/rig_${hz}hz.png" --summary
 done
+
+echo "== mount rig, drive-torque step: out/mount_rig/"
+./build/sidcar run vehicles/mount_rig.urdf \
+  --scenario vehicles/mount_rig_torque_step.yaml --output out/mount_rig
