@@ -6,9 +6,10 @@
 // thread), against the same loop rendering only. Ratios are the figure of
 // merit; the absolute milliseconds depend on the machine.
 //
-// Usage: render_bench [frames [repeats]]
+// Usage: render_bench [frames [repeats [example.png]]]
 //   frames   frames per measurement (default 60)
 //   repeats  measurements per case, the minimum reported (default 5)
+//   example  also write the frame that is encoded there (docs/img/)
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -194,6 +195,12 @@ int main(int argc, char **argv) {
   // One rendered frame to encode.
   scRenderer *r = make(1, true);
   scRenderScene s = scene_at(20, true);
+  // Forces at the engine mounts, as a run would show them [N].
+  scRenderArrow mounts[3] = {{{2.3, 0.34, 0.41}, {0, 0, 420}},
+                             {{2.3, -0.34, 0.41}, {0, 40, 380}},
+                             {{2.0, 0, 0.26}, {-150, 0, 260}}};
+  s.overlay.arrow = mounts;
+  s.overlay.narrow = 3;
   if (!sc_render_frame(r, &s, NULL))
     return 1;
   unsigned char *img = malloc((size_t)kW * kH * 3);
@@ -201,6 +208,14 @@ int main(int argc, char **argv) {
     return 1;
   memcpy(img, sc_renderer_pixels(r), (size_t)kW * kH * 3);
   sc_renderer_free(r);
+  if (argc > 3) {
+    scPngSettings st = sc_png_default_settings();
+    scError err = {{0}};
+    if (!sc_png_write(argv[3], img, kW, kH, kW * 3, &st, &err)) {
+      fprintf(stderr, "render_bench: %s\n", err.message);
+      return 1;
+    }
+  }
 
   char dir[] = "/tmp/sidcar-render-bench-XXXXXX";
   if (!mkdtemp(dir)) {
@@ -245,7 +260,7 @@ int main(int argc, char **argv) {
   long cores = sysconf(_SC_NPROCESSORS_ONLN);
   const char *lp = getenv("LP_NUM_THREADS");
   printf("render_bench: %d x %d, 40 primitives, %ld frames x best of %ld, "
-         "%ld cores, LP_NUM_THREADS %s\n\n",
+         "%ld cores, LP_NUM_THREADS %s (the renderer's unless given)\n\n",
          kW, kH, frames, repeats, cores, lp ? lp : "unset");
   double base = rc[2].best;
   printf("%-40s %10s %10s\n", "render (sc_render_frame)", "ms/frame", "ratio");

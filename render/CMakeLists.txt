@@ -1,0 +1,21 @@
+# The off-screen renderer (docs/render.md): OSMesa on Mesa's llvmpipe (no
+# display, no GPU) and libpng. Its own library; the core does not depend on
+# it. It links libOSMesa and NOT libGL as well: with both in one process,
+# frames come out black with no GL error (tests/render checks with ldd).
+pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
+pkg_check_modules(LIBPNG IMPORTED_TARGET GLOBAL libpng)  # tests decode PNGs
+if(NOT OSMESA_FOUND OR NOT LIBPNG_FOUND)
+  message(WARNING "sidcar_render is not built: it needs OSMesa and libpng "
+                  "(Debian: libosmesa6-dev libpng-dev)")
+  return()
+endif()
+find_package(Threads REQUIRED)
+
+add_library(sidcar_render STATIC
+  src/renderer.c src/camera.c src/shapes.c src/mesh_file.c src/font.c
+  src/fxaa.c src/png_write.c src/frame_writer.c)
+target_include_directories(sidcar_render PUBLIC include PRIVATE src)
+target_link_libraries(sidcar_render
+  PUBLIC sidcar_base
+  PRIVATE PkgConfig::OSMESA PkgConfig::LIBPNG Threads::Threads m)
+target_compile_options(sidcar_render PRIVATE ${SIDCAR_WARNINGS})

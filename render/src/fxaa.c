@@ -1,0 +1,153 @@
+// Edge anti-aliasing after drawing, in the manner of FXAA (T. Lottes,
+// 2009; written here from the method's description): where the local luma
+// contrast is high, find the edge's direction and its ends along it, and
+// blend each pixel with its neighbour across the edge by how far the pixel
+// is from the nearer end (a long, nearly straight edge gets the staircase
+// smoothed); thin features that alias within a pixel get a blend by their
+// contrast with the 3 x 3 mean. On the CPU: llvmpipe fills 4 samples a
+// pixel (supersampling or MSAA) at about 15 ms a 1280 x 720 frame, this
+// costs about 2 ms.
+#include <stdint.h>
+#include <string.h>
+
+#include "render_internal.h"
+
+// Contrast below max(kThresholdMin, brightest >> kThresholdShift) (of 255)
+// is not an edge.
+enum { kThresholdMin = 16, kThresholdShift = 2 };
+static const float kSubpixel = 0.75f; // strength of the sub-pixel blend
+// The walk along an edge looks at these distances [px] each way (longer
+// strides further out, as FXAA's quality presets do).
+static const int kStride[] = {1, 2, 3, 5, 8};
+enum { kSteps = sizeof kStride / sizeof kStride[0], kSearch = 8 };
+enum { kMaxWidth = 8192 }; // the renderer's largest image
+
+static inline int clampi(int v, int lo, int hi) {
+  return v < lo ? lo : v > hi ? hi : v;
+}
+
+// Plain comparisons: fminf and fabsf may be library calls, which cost more
+// than the rest of the test of a pixel.
+static inline float min2(float a, float b) { return a < b ? a : b; }
+static inline float max2(float a, float b) { return a > b ? a : b; }
+static inline float absf(float a) { return a < 0.0f ? -a : a; }
+
+// The pixels x0 <= x < x1 of row y (0 < y < h - 1, 0 < x0, x1 < w) whose
+// contrast makes them candidates, as flags; plain integer loops the
+// compiler vectorises.
+static void candidates(const unsigned char *L, int w, int y, int x0, int x1,
+                       unsigned char *flag) {
+  const unsigned char *r0 = L + (size_t)(y - 1) * w, *r1 = r0 + w, *r2 = r1 + w;
+  for (int x = x0; x < x1; ++x) {
+    unsigned m = r1[x], nn = r0[x], s = r2[x], e = r1[x + 1], ww = r1[x - 1];
+    unsigned lo = m < nn ? m : nn, hi = m > nn ? m : nn;
+    lo = lo < s ? lo : s;
+    hi = hi > s ? hi : s;
+    lo = lo < e ? lo : e;
+    hi = hi > e ? hi : e;
+    lo = lo < ww ? lo : ww;
+    hi = hi > ww ? hi : ww;
+    unsigned th = hi >> kThresholdShift;
+    th = th > kThresholdMin ? th : kThresholdMin;
+    flag[x] = (unsigned char)(hi - lo >= th);
+  }
+}
+
+void sc_render_fxaa(const unsigned char *in, unsigned char *out,
+                    unsigned char *luma, int w, int h, int rx0, int ry0,
+                    int rx1, int ry1) {
+  memcpy(out, in, (size_t)w * h * 3);
+  // Pixels on the image's border are left as they are.
+  int x0 = rx0 > 1 ? rx0 : 1, y0 = ry0 > 1 ? ry0 : 1;
+  int x1 = rx1 < w - 1 ? rx1 : w - 1, y1 = ry1 < h - 1 ? ry1 : h - 1;
+  if (x0 >= x1 || y0 >= y1)
+    return;
+  // Luma where the tests and the walks along edges read it.
+  int lx0 = x0 - kSearch - 1, lx1 = x1 + kSearch + 1;
+  int ly0 = y0 - kSearch - 1, ly1 = y1 + kSearch + 1;
+  lx0 = lx0 < 0 ? 0 : lx0;
+  ly0 = ly0 < 0 ? 0 : ly0;
+  lx1 = lx1 > w ? w : lx1;
+  ly1 = ly1 > h ? h : ly1;
+  for (int y = ly0; y < ly1; ++y) {
+    const unsigned char *p = in + ((size_t)y * w + lx0) * 3;
+    unsigned char *l = luma + (size_t)y * w;
+    for (int x = lx0; x < lx1; ++x, p += 3)
+      l[x] = (unsigned char)((77u * p[0] + 150u * p[1] + 29u * p[2]) >> 8);
+  }
+  unsigned char flag_row[kMaxWidth];
+  unsigned char *flag = flag_row;
+  for (int y = y0; y < y1; ++y) {
+    candidates(luma, w, y, x0, x1, flag);
+    for (int x = x0; x < x1; ++x) {
+      if (!flag[x])
+        continue;
+      size_t i = (size_t)y * w + x;
+      unsigned char *o = out + 3 * i;
+      const unsigned char *c = in + 3 * i;
+      const unsigned char *L = luma;
+      float m = L[i], nn = L[i - w], s = L[i + w], e = L[i + 1], ww = L[i - 1];
+      float lo = min2(min2(min2(m, nn), min2(s, e)), ww);
+      float hi = max2(max2(max2(m, nn), max2(s, e)), ww);
+      float range = hi - lo;
+      float nw = L[i - w - 1], ne = L[i - w + 1], sw = L[i + w - 1],
+            se = L[i + w + 1];
+      // Sub-pixel: contrast of the centre with its neighbourhood.
+      float mean = (2.0f * (nn + s + e + ww) + nw + ne + sw + se) / 12.0f;
+      float sub = min2(absf(mean - m) / range, 1.0f);
+      sub = sub * sub * (3.0f - 2.0f * sub);
+      sub = sub * sub * kSubpixel;
+      // A horizontal edge has its luma change across rows.
+      float horiz = absf(nw + sw - 2.0f * ww) + 2.0f * absf(nn + s - 2.0f * m) +
+                    absf(ne + se - 2.0f * e);
+      float vert = absf(nw + ne - 2.0f * nn) + 2.0f * absf(ww + e - 2.0f * m) +
+                   absf(sw + se - 2.0f * s);
+      bool horizontal = horiz >= vert;
+      float g1 = (horizontal ? nn : ww) - m, g2 = (horizontal ? s : e) - m;
+      bool first = absf(g1) >= absf(g2);
+      // The neighbour across the edge: a step of one row or column.
+      int across = horizontal ? (first ? -w : w) : (first ? -1 : 1);
+      float other = first ? m + g1 : m + g2;
+      float edge = 0.5f * (m + other);
+      float scaled = 0.25f * max2(absf(g1), absf(g2));
+      // Walk along the edge both ways: the edge's luma is the mean of the
+      // pixel row (or column) and the one across; it ends where that mean
+      // leaves the edge's value.
+      int along = horizontal ? 1 : w;
+      int pos = horizontal ? x : y, limit = horizontal ? w - 1 : h - 1;
+      int dist[2] = {kSearch + 1, kSearch + 1};
+      float end_luma[2] = {edge, edge};
+      for (int dir = 0; dir < 2; ++dir) {
+        int sign = dir ? 1 : -1;
+        for (int step = 0; step < kSteps; ++step) {
+          int k = kStride[step];
+          int q = pos + sign * k;
+          if (q < 0 || q > limit)
+            break;
+          size_t j = i + (ptrdiff_t)(sign * k) * along;
+          float v = 0.5f * ((float)L[j] + (float)L[(ptrdiff_t)j + across]);
+          if (absf(v - edge) >= scaled) {
+            dist[dir] = k;
+            end_luma[dir] = v;
+            break;
+          }
+        }
+      }
+      int near = dist[0] <= dist[1] ? 0 : 1;
+      float len = (float)(dist[0] + dist[1]);
+      // Blend only towards the end whose luma lies on the other side of
+      // the edge's value from the centre (the staircase step there).
+      bool centre_darker = m < edge;
+      bool good = (end_luma[near] - edge < 0.0f) != centre_darker &&
+                  dist[near] <= kSearch;
+      float blend = good ? 0.5f - (float)dist[near] / len : 0.0f;
+      blend = max2(blend, sub);
+      if (!(blend > 0.0f))
+        continue;
+      const unsigned char *a = in + 3 * (size_t)((ptrdiff_t)i + across);
+      int f = clampi((int)(blend * 256.0f + 0.5f), 0, 256);
+      for (int k = 0; k < 3; ++k)
+        o[k] = (unsigned char)((c[k] * (256 - f) + a[k] * f + 128) >> 8);
+    }
+  }
+}

@@ -1,0 +1,88 @@
+// Internal parts of the renderer, shared between its files (not installed).
+#ifndef SIDCAR_RENDER_INTERNAL_H
+#define SIDCAR_RENDER_INTERNAL_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "sidcar/error.h"
+#include "sidcar/model.h"
+#include "sidcar/render.h"
+
+// --- triangle meshes (mesh_file.c, shapes.c) --------------------------------
+
+// A triangle soup: 3 vertices per triangle, each position then normal
+// (6 floats), in the mesh's own frame.
+typedef struct scTriMesh {
+  float *vn; // 6 * 3 * ntri floats
+  size_t ntri;
+  double lo[3], hi[3]; // bounding box of the positions
+} scTriMesh;
+
+void sc_render_trimesh_free(scTriMesh *m);
+
+// Loads an STL (binary or ASCII) or OBJ file, chosen by content and
+// extension. False with "path: what is wrong" (or "path:line: ...").
+bool sc_render_mesh_load(const char *path, scTriMesh *out, scError *err);
+
+// The same from memory; `name` stands for the file in messages and its
+// extension picks the format.
+bool sc_render_mesh_load_memory(const char *name, const unsigned char *data,
+                                size_t len, scTriMesh *out, scError *err);
+
+// Unit primitives: a box with edges 1 centred at the origin; a cylinder of
+// radius 1 and length 1 along z centred at the origin; a sphere of radius
+// 1; a cone of radius 1 from z = 0 to its apex at z = 1.
+bool sc_render_shape_box(scTriMesh *out);
+bool sc_render_shape_cylinder(scTriMesh *out, int segments);
+bool sc_render_shape_sphere(scTriMesh *out, int segments, int rings);
+bool sc_render_shape_cone(scTriMesh *out, int segments);
+
+// Computes lo/hi from the vertices.
+void sc_render_trimesh_bounds(scTriMesh *m);
+
+// --- poses and camera (camera.c) ---------------------------------------------
+
+// Column-major 4x4 (OpenGL's layout) of a pose.
+void sc_render_pose_matrix(const scPose *p, double m[16]);
+// a * b (both poses): the pose of b's frame in a's parent.
+scPose sc_render_pose_mul(const scPose *a, const scPose *b);
+// R(q) v + p.
+void sc_render_pose_apply(const scPose *p, const double v[3], double out[3]);
+
+// View and projection matrices (column-major) of a resolved view.
+void sc_render_view_matrices(const scRenderView *v, double view[16],
+                             double proj[16]);
+
+// --- edge anti-aliasing (fxaa.c) --------------------------------------------
+
+// Reads the RGB image `in`, writes it to `out` (not the same buffer) with
+// the pixels of the rectangle x0 <= x < x1, y0 <= y < y1 smoothed; luma
+// is scratch of w * h bytes.
+void sc_render_fxaa(const unsigned char *in, unsigned char *out,
+                    unsigned char *luma, int w, int h, int x0, int y0, int x1,
+                    int y1);
+
+// --- text and images (font.c) ------------------------------------------------
+
+enum { SC_GLYPH_W = 5, SC_GLYPH_H = 9, SC_GLYPH_ASCENT = 7 };
+
+// The glyph for byte c (printable ASCII; anything else is a box): bit
+// (4 - x) of row y is pixel (x, y), y = 0 the top row.
+const unsigned char *sc_render_font_glyph(unsigned char c);
+
+// Characters that a UTF-8 string shows (a multi-byte sequence shows as one
+// box).
+int sc_render_text_length(const char *s);
+
+// Draws text into an RGB image with its top-left corner at (x, y), each
+// font pixel as a scale x scale square, clipped to the image.
+void sc_render_draw_text(unsigned char *rgb, int w, int h, int x, int y,
+                         int scale, const unsigned char colour[3],
+                         const char *text);
+
+// Blends a rectangle of colour over the image with opacity alpha (0..1).
+void sc_render_fill_rect(unsigned char *rgb, int w, int h, int x, int y, int rw,
+                         int rh, const unsigned char colour[3], double alpha);
+
+#endif

@@ -1,0 +1,1347 @@
+// The renderer: an OSMesa context (Mesa's llvmpipe, no display, no GPU)
+// drawing with legacy fixed-function OpenGL: the model's visuals lit by a
+// key and a fill light, the ground with its grid (a small fragment
+// shader), the planar shadow, force arrows; anti-aliased by fxaa.c or by
+// supersampling and a box filter; the text overlay drawn into the final
+// image (docs/render.md).
+#define GL_GLEXT_PROTOTYPES
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <GL/osmesa.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "render_internal.h"
+
+enum {
+  kMinSize = 16,
+  kMaxSize = 8192,
+  kMaxSupersample = 4,
+  kConeSegments = 16,
+  kLevels = 4, // levels of detail of the curved primitives
+};
+
+// Segments around a cylinder and a sphere at each level of detail; a
+// visual gets the coarsest level whose edges are at most kEdgePx long on
+// the image (curved primitives are most of a scene's triangles, and
+// llvmpipe's cost is mostly per triangle).
+static const int kRoundSegments[kLevels] = {12, 24, 48, 96};
+static const double kEdgePx = 6.0;
+
+// The look: colours [0..1] and lights. Light directions point towards the
+// light, in the world frame; the key light casts the shadows.
+static const GLfloat kBackground[4] = {0.80f, 0.84f, 0.88f, 1.0f};
+static const double kDefaultColour[4] = {0.72, 0.72, 0.74, 1.0};
+static const double kArrowColour[4] = {1.0, 0.55, 0.05, 1.0};
+// The key light comes from above the default camera's side (azimuth 60
+// deg), the fill from its right, so that the faces in view differ.
+static const double kKeyDir[3] = {0.45, 0.55, 1.0};
+static const double kFillDir[3] = {0.8, -0.45, 0.3};
+static const GLfloat kKeyDiffuse[4] = {0.70f, 0.70f, 0.68f, 1.0f};
+static const GLfloat kFillDiffuse[4] = {0.28f, 0.29f, 0.32f, 1.0f};
+static const GLfloat kAmbient[4] = {0.30f, 0.30f, 0.32f, 1.0f};
+static const GLfloat kSpecular[4] = {0.22f, 0.22f, 0.22f, 1.0f};
+static const GLfloat kShininess = 24.0f;
+static const GLfloat kShadowAlpha = 0.30f;
+// The model fills this fraction of the image's half-width or half-height
+// when the camera frames it.
+static const double kFrameFill = 0.85;
+
+typedef struct GpuMesh {
+  GLuint vbo;
+  GLsizei nvert;
+  double lo[3], hi[3]; // bounding box in the mesh frame
+} GpuMesh;
+
+typedef struct MeshEntry {
+  char *path;
+  bool ok;
+  GpuMesh gpu;
+} MeshEntry;
+
+struct scRenderer {
+  scRendererDef def;
+  int rw, rh; // drawing size: size * supersample
+  OSMesaContext ctx;
+  unsigned char *buffer; // rw * rh * 4, RGBA, bottom row first
+  unsigned char *pixels; // width * height * 3, RGB, top row first
+  unsigned char *pre;    // the image before fxaa (NULL without it)
+  unsigned char *luma;   // fxaa's scratch
+  GpuMesh box, cone;
+  GpuMesh cylinder[kLevels], sphere[kLevels]; // coarse to fine
+  GLuint ground_prog;
+  MeshEntry *mesh;
+  int nmesh, capmesh;
+  char **warned; // messages given, so that each is given once
+  int nwarned, capwarned;
+};
+
+// One visual ready to draw: its mesh, world matrix and colour.
+typedef struct Item {
+  const GpuMesh *mesh;
+  double m[16];
+  double rgba[4];
+  double depth;  // squared distance from the eye, for transparent ones
+  int round;     // 0: not round; 1: cylinder; 2: sphere (level of detail)
+  double radius; // of a round one [m]
+  bool closed;   // a primitive: back faces can be culled
+} Item;
+
+scRendererDef sc_renderer_default_def(void) {
+  scRendererDef d;
+  memset(&d, 0, sizeof d);
+  d.width = 1280;
+  d.height = 720;
+  d.supersample = 1;
+  d.fxaa = true;
+  d.warn_unresolved = true;
+  return d;
+}
+
+int sc_renderer_width(const scRenderer *r) { return r->def.width; }
+int sc_renderer_height(const scRenderer *r) { return r->def.height; }
+const unsigned char *sc_renderer_pixels(const scRenderer *r) {
+  return r->pixels;
+}
+
+static bool make_current(scRenderer *r, scError *err) {
+  if (!OSMesaMakeCurrent(r->ctx, r->buffer, GL_UNSIGNED_BYTE, r->rw, r->rh)) {
+    sc_error_set(err,
+                 "render: OSMesa cannot make its context current at "
+                 "%d x %d",
+                 r->rw, r->rh);
+    return false;
+  }
+  return true;
+}
+
+static void warn_once(scRenderer *r, const char *msg) {
+  if (!r->def.warn)
+    return;
+  for (int i = 0; i < r->nwarned; ++i)
+    if (strcmp(r->warned[i], msg) == 0)
+      return;
+  if (r->nwarned == r->capwarned) {
+    int cap = r->capwarned ? 2 * r->capwarned : 16;
+    char **w = realloc(r->warned, (size_t)cap * sizeof *w);
+    if (!w)
+      return;
+    r->warned = w;
+    r->capwarned = cap;
+  }
+  char *copy = malloc(strlen(msg) + 1);
+  if (!copy)
+    return;
+  strcpy(copy, msg);
+  r->warned[r->nwarned++] = copy;
+  r->def.warn(r->def.warn_user, msg);
+}
+
+static bool upload(const scTriMesh *m, GpuMesh *g) {
+  memset(g, 0, sizeof *g);
+  glGenBuffers(1, &g->vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, g->vbo);
+  glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(m->ntri * 18 * sizeof(float)),
+               m->vn, GL_STATIC_DRAW);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  g->nvert = (GLsizei)(m->ntri * 3);
+  memcpy(g->lo, m->lo, sizeof g->lo);
+  memcpy(g->hi, m->hi, sizeof g->hi);
+  return glGetError() == GL_NO_ERROR;
+}
+
+static bool upload_shape(bool made, scTriMesh *m, GpuMesh *g) {
+  bool ok = made && upload(m, g);
+  sc_render_trimesh_free(m);
+  return ok;
+}
+
+// The ground's fragment shader: a checker of grid cells with lines on the
+// cell borders, computed per pixel (llvmpipe samples textures slowly: a
+// mipmapped grid texture cost 10 ms a frame, this about 2). Lines and
+// checker fade to their mean where the cells shrink below a few pixels, so
+// that the distance does not alias; the fog is the fixed-function one's.
+static const char *const kGroundVertex =
+    "#version 120\n"
+    "varying vec2 cell;\n"
+    "varying float depth;\n"
+    "void main() {\n"
+    "  cell = gl_MultiTexCoord0.xy;\n"
+    "  depth = -(gl_ModelViewMatrix * gl_Vertex).z;\n"
+    "  gl_Position = ftransform();\n"
+    "}\n";
+static const char *const kGroundFragment =
+    "#version 120\n"
+    "varying vec2 cell;\n"
+    "varying float depth;\n"
+    "uniform vec3 light_cell, dark_cell, line_colour, fog_colour;\n"
+    "uniform float line_half, fog_start, fog_end;\n"
+    "void main() {\n"
+    "  vec2 w = fwidth(cell);\n"
+    "  vec2 d = abs(fract(cell + 0.5) - 0.5);\n"
+    "  vec2 on = 1.0 - smoothstep(vec2(line_half) - 0.5 * w,\n"
+    "                             vec2(line_half) + 0.5 * w, d);\n"
+    "  float line = max(on.x, on.y);\n"
+    "  vec2 k = floor(cell);\n"
+    "  float odd = mod(k.x + k.y, 2.0);\n"
+    "  vec3 c = mix(mix(light_cell, dark_cell, odd), line_colour, line);\n"
+    "  vec3 mean = mix(0.5 * (light_cell + dark_cell), line_colour,\n"
+    "                  4.0 * line_half);\n"
+    "  c = mix(c, mean, clamp(3.0 * max(w.x, w.y) - 0.5, 0.0, 1.0));\n"
+    "  float f = clamp((fog_end - depth) / (fog_end - fog_start), 0.0, 1.0);\n"
+    "  gl_FragColor = vec4(mix(fog_colour, c, f), 1.0);\n"
+    "}\n";
+
+static GLuint compile(GLenum type, const char *src) {
+  GLuint sh = glCreateShader(type);
+  glShaderSource(sh, 1, &src, NULL);
+  glCompileShader(sh);
+  GLint ok = 0;
+  glGetShaderiv(sh, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    glDeleteShader(sh);
+    return 0;
+  }
+  return sh;
+}
+
+static bool make_ground_program(scRenderer *r) {
+  GLuint vs = compile(GL_VERTEX_SHADER, kGroundVertex);
+  GLuint fs = compile(GL_FRAGMENT_SHADER, kGroundFragment);
+  if (!vs || !fs)
+    return false;
+  r->ground_prog = glCreateProgram();
+  glAttachShader(r->ground_prog, vs);
+  glAttachShader(r->ground_prog, fs);
+  glLinkProgram(r->ground_prog);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = 0;
+  glGetProgramiv(r->ground_prog, GL_LINK_STATUS, &ok);
+  return ok != 0;
+}
+
+// LP_NUM_THREADS for llvmpipe, unless the environment has it: Mesa reads
+// it when it makes its screen, at the first context of the process.
+static void set_raster_threads(int n) {
+  if (getenv("LP_NUM_THREADS"))
+    return;
+  if (n == 0) {
+    long cores = sysconf(_SC_NPROCESSORS_ONLN);
+    n = cores > 1 ? (int)(cores - 1) : 1;
+  }
+  char text[16];
+  snprintf(text, sizeof text, "%d", n);
+  setenv("LP_NUM_THREADS", text, 0);
+}
+
+scRenderer *sc_renderer_create(const scRendererDef *def, scError *err) {
+  if (def->width < kMinSize || def->width > kMaxSize ||
+      def->height < kMinSize || def->height > kMaxSize) {
+    sc_error_set(err,
+                 "render: image size %d x %d is out of range (%d to %d "
+                 "pixels a side)",
+                 def->width, def->height, kMinSize, kMaxSize);
+    return NULL;
+  }
+  if (def->supersample < 1 || def->supersample > kMaxSupersample) {
+    sc_error_set(err, "render: supersample %d is out of range (1 to %d)",
+                 def->supersample, kMaxSupersample);
+    return NULL;
+  }
+  if (def->raster_threads < 0 || def->raster_threads > 256) {
+    sc_error_set(err, "render: raster_threads %d is out of range (0 to 256)",
+                 def->raster_threads);
+    return NULL;
+  }
+  set_raster_threads(def->raster_threads);
+  scRenderer *r = calloc(1, sizeof *r);
+  if (!r) {
+    sc_error_set(err, "render: out of memory");
+    return NULL;
+  }
+  r->def = *def;
+  r->rw = def->width * def->supersample;
+  r->rh = def->height * def->supersample;
+  // RGBA: Mesa 22's OSMESA_RGB still stores 4 bytes a pixel (the frame
+  // comes out striped), so the conversion to RGB is ours (downsample).
+  r->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
+  if (!r->ctx) {
+    sc_error_set(err, "render: OSMesa cannot create a context");
+    free(r);
+    return NULL;
+  }
+  GLint maxw = 0, maxh = 0;
+  OSMesaGetIntegerv(OSMESA_MAX_WIDTH, &maxw);
+  OSMesaGetIntegerv(OSMESA_MAX_HEIGHT, &maxh);
+  if ((maxw > 0 && r->rw > maxw) || (maxh > 0 && r->rh > maxh)) {
+    sc_error_set(err,
+                 "render: %d x %d (size x supersample) is larger than "
+                 "OSMesa's %d x %d",
+                 r->rw, r->rh, maxw, maxh);
+    OSMesaDestroyContext(r->ctx);
+    free(r);
+    return NULL;
+  }
+  r->buffer = malloc((size_t)r->rw * r->rh * 4);
+  r->pixels = calloc((size_t)def->width * def->height, 3);
+  if (def->fxaa) {
+    r->pre = malloc((size_t)def->width * def->height * 3);
+    r->luma = malloc((size_t)def->width * def->height);
+  }
+  if (!r->buffer || !r->pixels || (def->fxaa && (!r->pre || !r->luma))) {
+    sc_error_set(err, "render: out of memory for a %d x %d image", r->rw,
+                 r->rh);
+    sc_renderer_free(r);
+    return NULL;
+  }
+  if (!make_current(r, err)) {
+    sc_renderer_free(r);
+    return NULL;
+  }
+  GLint vp[2] = {0, 0};
+  glGetIntegerv(GL_MAX_VIEWPORT_DIMS, vp);
+  if (r->rw > vp[0] || r->rh > vp[1]) {
+    sc_error_set(err,
+                 "render: %d x %d (size x supersample) is larger than "
+                 "the largest viewport %d x %d",
+                 r->rw, r->rh, vp[0], vp[1]);
+    sc_renderer_free(r);
+    return NULL;
+  }
+  scTriMesh m;
+  bool ok = upload_shape(sc_render_shape_box(&m), &m, &r->box) &&
+            upload_shape(sc_render_shape_cone(&m, kConeSegments), &m, &r->cone);
+  for (int i = 0; ok && i < kLevels; ++i) {
+    int n = kRoundSegments[i];
+    ok = upload_shape(sc_render_shape_cylinder(&m, n), &m, &r->cylinder[i]) &&
+         upload_shape(sc_render_shape_sphere(&m, n, n / 2), &m, &r->sphere[i]);
+  }
+  ok = ok && make_ground_program(r);
+  if (!ok || glGetError() != GL_NO_ERROR) {
+    sc_error_set(err, "render: cannot set up the primitives (out of memory "
+                      "or an OpenGL error)");
+    sc_renderer_free(r);
+    return NULL;
+  }
+  return r;
+}
+
+void sc_renderer_free(scRenderer *r) {
+  if (!r)
+    return;
+  if (r->ctx && r->buffer &&
+      OSMesaMakeCurrent(r->ctx, r->buffer, GL_UNSIGNED_BYTE, r->rw, r->rh)) {
+    GpuMesh *shapes[2 + 2 * kLevels] = {&r->box, &r->cone};
+    for (int i = 0; i < kLevels; ++i) {
+      shapes[2 + 2 * i] = &r->cylinder[i];
+      shapes[3 + 2 * i] = &r->sphere[i];
+    }
+    for (int i = 0; i < 2 + 2 * kLevels; ++i)
+      if (shapes[i]->vbo)
+        glDeleteBuffers(1, &shapes[i]->vbo);
+    for (int i = 0; i < r->nmesh; ++i)
+      if (r->mesh[i].gpu.vbo)
+        glDeleteBuffers(1, &r->mesh[i].gpu.vbo);
+    if (r->ground_prog)
+      glDeleteProgram(r->ground_prog);
+  }
+  for (int i = 0; i < r->nmesh; ++i)
+    free(r->mesh[i].path);
+  free(r->mesh);
+  for (int i = 0; i < r->nwarned; ++i)
+    free(r->warned[i]);
+  free(r->warned);
+  if (r->ctx)
+    OSMesaDestroyContext(r->ctx);
+  free(r->buffer);
+  free(r->pixels);
+  free(r->pre);
+  free(r->luma);
+  free(r);
+}
+
+// --- the model's visuals
+// ------------------------------------------------------
+
+static const char *link_name(const scModel *m, int link) {
+  return link >= 0 && link < m->nlink && m->link[link].name ? m->link[link].name
+                                                            : "?";
+}
+
+// The mesh of a visual, loaded the first time; NULL (with one warning)
+// when it cannot be drawn.
+static const GpuMesh *mesh_of(scRenderer *r, const scModel *m,
+                              const scGeom *g) {
+  char msg[1024];
+  if (!g->mesh_path) {
+    if (!r->def.warn_unresolved)
+      return NULL;
+    snprintf(msg, sizeof msg,
+             "link '%s': mesh '%s' was not found; visual "
+             "skipped",
+             link_name(m, g->link),
+             g->mesh_uri ? g->mesh_uri : "(no file name)");
+    warn_once(r, msg);
+    return NULL;
+  }
+  for (int i = 0; i < r->nmesh; ++i)
+    if (strcmp(r->mesh[i].path, g->mesh_path) == 0)
+      return r->mesh[i].ok ? &r->mesh[i].gpu : NULL;
+  if (r->nmesh == r->capmesh) {
+    int cap = r->capmesh ? 2 * r->capmesh : 16;
+    MeshEntry *e = realloc(r->mesh, (size_t)cap * sizeof *e);
+    if (!e)
+      return NULL;
+    r->mesh = e;
+    r->capmesh = cap;
+  }
+  MeshEntry *e = &r->mesh[r->nmesh];
+  memset(e, 0, sizeof *e);
+  e->path = malloc(strlen(g->mesh_path) + 1);
+  if (!e->path)
+    return NULL;
+  strcpy(e->path, g->mesh_path);
+  r->nmesh++;
+  scTriMesh tm;
+  scError err = {{0}};
+  if (!sc_render_mesh_load(g->mesh_path, &tm, &err)) {
+    snprintf(msg, sizeof msg, "link '%s': %s; visual skipped",
+             link_name(m, g->link), err.message);
+    warn_once(r, msg);
+    return NULL;
+  }
+  e->ok = upload(&tm, &e->gpu);
+  sc_render_trimesh_free(&tm);
+  if (!e->ok) {
+    snprintf(msg, sizeof msg,
+             "link '%s': mesh '%s' is too large to draw; "
+             "visual skipped",
+             link_name(m, g->link), g->mesh_path);
+    warn_once(r, msg);
+  }
+  return e->ok ? &e->gpu : NULL;
+}
+
+static bool finite_pose(const scPose *p) {
+  for (int i = 0; i < 3; ++i)
+    if (!isfinite(p->p[i]))
+      return false;
+  double n = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    if (!isfinite(p->q[i]))
+      return false;
+    n += p->q[i] * p->q[i];
+  }
+  return n > 0.0;
+}
+
+static void scale_columns(double m[16], double sx, double sy, double sz) {
+  for (int i = 0; i < 3; ++i) {
+    m[i] *= sx;
+    m[4 + i] *= sy;
+    m[8 + i] *= sz;
+  }
+}
+
+// The visual's mesh and world matrix (mesh frame to world); false when it
+// is not drawn.
+static bool visual_item(scRenderer *r, const scModel *m, const scPose *pose,
+                        const scGeom *g, Item *it) {
+  if (g->link < 0 || g->link >= m->nlink)
+    return false;
+  scPose world = sc_render_pose_mul(&pose[g->link], &g->origin);
+  sc_render_pose_matrix(&world, it->m);
+  it->round = 0;
+  it->radius = 0.0;
+  it->closed = true;
+  switch (g->type) {
+  case SC_GEOM_BOX:
+    it->mesh = &r->box;
+    scale_columns(it->m, g->size[0], g->size[1], g->size[2]);
+    break;
+  case SC_GEOM_CYLINDER:
+    it->mesh = &r->cylinder[0]; // the level is chosen with the view
+    it->round = 1;
+    it->radius = fabs(g->size[0]);
+    scale_columns(it->m, g->size[0], g->size[0], g->size[1]);
+    break;
+  case SC_GEOM_SPHERE:
+    it->mesh = &r->sphere[0];
+    it->round = 2;
+    it->radius = fabs(g->size[0]);
+    scale_columns(it->m, g->size[0], g->size[0], g->size[0]);
+    break;
+  case SC_GEOM_MESH:
+    it->mesh = mesh_of(r, m, g);
+    it->closed = false; // files' windings cannot be trusted
+    if (!it->mesh)
+      return false;
+    scale_columns(it->m, g->size[0], g->size[1], g->size[2]);
+    break;
+  default:
+    return false;
+  }
+  bool unset = g->rgba[0] == 0.0 && g->rgba[1] == 0.0 && g->rgba[2] == 0.0 &&
+               g->rgba[3] == 0.0;
+  for (int i = 0; i < 4; ++i) {
+    double c = unset ? kDefaultColour[i] : g->rgba[i];
+    it->rgba[i] = c < 0.0 ? 0.0 : c > 1.0 ? 1.0 : c;
+  }
+  if (it->rgba[3] <= 0.0)
+    it->rgba[3] = 1.0; // documented: alpha 0 = opaque
+  return true;
+}
+
+static void grow_box(const Item *it, double lo[3], double hi[3]) {
+  for (int c = 0; c < 8; ++c) {
+    double v[3] = {c & 1 ? it->mesh->hi[0] : it->mesh->lo[0],
+                   c & 2 ? it->mesh->hi[1] : it->mesh->lo[1],
+                   c & 4 ? it->mesh->hi[2] : it->mesh->lo[2]};
+    for (int i = 0; i < 3; ++i) {
+      double w = it->m[i] * v[0] + it->m[4 + i] * v[1] + it->m[8 + i] * v[2] +
+                 it->m[12 + i];
+      if (w < lo[i])
+        lo[i] = w;
+      if (w > hi[i])
+        hi[i] = w;
+    }
+  }
+}
+
+static bool check_scene(const scRenderScene *s, scError *err) {
+  if (s->model) {
+    if (!s->link_pose || s->nlink != s->model->nlink) {
+      sc_error_set(err,
+                   "render: %d link poses given for a model of %d "
+                   "links",
+                   s->link_pose ? s->nlink : 0, s->model->nlink);
+      return false;
+    }
+    for (int i = 0; i < s->nlink; ++i) {
+      if (!finite_pose(&s->link_pose[i])) {
+        sc_error_set(err,
+                     "render: link '%s': pose is not finite (or its "
+                     "quaternion is zero)",
+                     link_name(s->model, i));
+        return false;
+      }
+    }
+  }
+  const scRenderCamera *c = &s->camera;
+  if (!(c->fov_deg > 1.0 && c->fov_deg < 170.0)) {
+    sc_error_set(err,
+                 "render: camera field of view %g deg is out of range "
+                 "(1 to 170)",
+                 c->fov_deg);
+    return false;
+  }
+  if (c->mode < SC_CAMERA_FRAME || c->mode > SC_CAMERA_ORBIT) {
+    sc_error_set(err, "render: unknown camera mode %d", (int)c->mode);
+    return false;
+  }
+  if (c->mode == SC_CAMERA_FIXED) {
+    double d = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      if (!isfinite(c->eye[i]) || !isfinite(c->target[i])) {
+        sc_error_set(err, "render: camera eye and target must be finite");
+        return false;
+      }
+      d += (c->eye[i] - c->target[i]) * (c->eye[i] - c->target[i]);
+    }
+    if (!(d > 0.0)) {
+      sc_error_set(err, "render: camera eye and target are the same point");
+      return false;
+    }
+  } else {
+    if (!isfinite(c->azimuth_deg) || !(c->elevation_deg > -90.0) ||
+        !(c->elevation_deg < 90.0) || !(c->distance_m >= 0.0) ||
+        !isfinite(c->distance_m) || !isfinite(c->orbit_rate_deg_s)) {
+      sc_error_set(err, "render: camera azimuth, elevation (-90..90 deg), "
+                        "distance (>= 0 m) or orbit rate out of range");
+      return false;
+    }
+    if (c->mode == SC_CAMERA_FOLLOW &&
+        (!s->model || c->link < 0 || c->link >= s->model->nlink)) {
+      sc_error_set(err,
+                   "render: camera follows link %d, which the model "
+                   "does not have",
+                   c->link);
+      return false;
+    }
+    if (c->mode == SC_CAMERA_ORBIT && c->link >= 0 &&
+        (!s->model || c->link >= s->model->nlink)) {
+      sc_error_set(err,
+                   "render: camera orbits link %d, which the model "
+                   "does not have",
+                   c->link);
+      return false;
+    }
+  }
+  const scRenderGround *g = &s->ground;
+  if (!isfinite(g->height_m) || !(fabs(g->slope_rad) < 1.4) ||
+      !(g->grid_m >= 0.0) || !isfinite(g->grid_m)) {
+    sc_error_set(err, "render: ground height, slope (|slope| < 1.4 rad) or "
+                      "grid (>= 0 m) out of range");
+    return false;
+  }
+  const scRenderOverlay *o = &s->overlay;
+  if (o->show_arrows && o->narrow > 0) {
+    if (!o->arrow || !(o->arrow_m_per_n > 0.0) || !isfinite(o->arrow_m_per_n)) {
+      sc_error_set(err, "render: force arrows need an array and a scale "
+                        "arrow_m_per_n > 0");
+      return false;
+    }
+  }
+  if (!isfinite(o->time_s) ||
+      (o->has_engine_speed && !isfinite(o->engine_speed_rad_s)) ||
+      (o->has_vehicle_speed && !isfinite(o->vehicle_speed_m_s))) {
+    sc_error_set(err, "render: overlay time or speeds are not finite");
+    return false;
+  }
+  return true;
+}
+
+// Items for every visual that can be drawn (NULL meshes left out), and
+// their bounding box (lo > hi when there are none). The caller frees.
+static Item *collect(scRenderer *r, const scModel *m, const scPose *pose,
+                     int *count, double lo[3], double hi[3]) {
+  for (int i = 0; i < 3; ++i) {
+    lo[i] = INFINITY;
+    hi[i] = -INFINITY;
+  }
+  *count = 0;
+  if (!m || m->nvisual <= 0)
+    return NULL;
+  Item *items = malloc((size_t)m->nvisual * sizeof *items);
+  if (!items)
+    return NULL;
+  for (int v = 0; v < m->nvisual; ++v) {
+    Item *it = &items[*count];
+    if (!visual_item(r, m, pose, &m->visual[v], it))
+      continue;
+    grow_box(it, lo, hi);
+    ++*count;
+  }
+  return items;
+}
+
+static bool bounds_of(scRenderer *r, const scModel *m, const scPose *pose,
+                      int nlink, double lo[3], double hi[3]) {
+  int n = 0;
+  Item *items = collect(r, m, pose, &n, lo, hi);
+  free(items);
+  if (n > 0)
+    return true;
+  // No visual: the links' origins.
+  for (int l = 0; m && l < nlink; ++l)
+    for (int i = 0; i < 3; ++i) {
+      if (pose[l].p[i] < lo[i])
+        lo[i] = pose[l].p[i];
+      if (pose[l].p[i] > hi[i])
+        hi[i] = pose[l].p[i];
+    }
+  return m && nlink > 0;
+}
+
+bool sc_render_bounds(scRenderer *r, const scModel *m, const scPose *pose,
+                      int nlink, double lo[3], double hi[3]) {
+  if (!m || !pose || nlink != m->nlink || !make_current(r, NULL))
+    return false;
+  return bounds_of(r, m, pose, nlink, lo, hi);
+}
+
+// --- the camera -------------------------------------------------------------
+
+static double ground_z(const scRenderGround *g, double x) {
+  return g->height_m + x * tan(g->slope_rad);
+}
+
+static double grid_of(const scRenderGround *g, const double lo[3],
+                      const double hi[3]) {
+  if (g->grid_m > 0.0)
+    return g->grid_m;
+  double size = fmax(hi[0] - lo[0], hi[1] - lo[1]);
+  if (!(size > 0.0))
+    size = 1.0;
+  return pow(10.0, floor(log10(0.5 * size)));
+}
+
+// The view for a scene whose visuals span lo..hi (lo > hi: none).
+static void resolve_view(const scRenderScene *s, const double lo_in[3],
+                         const double hi_in[3], int width, int height,
+                         scRenderView *v) {
+  const scRenderCamera *c = &s->camera;
+  double lo[3], hi[3];
+  for (int i = 0; i < 3; ++i) {
+    lo[i] = lo_in[i] <= hi_in[i] ? lo_in[i] : -0.5;
+    hi[i] = lo_in[i] <= hi_in[i] ? hi_in[i] : 0.5;
+  }
+  double centre[3], radius = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    centre[i] = 0.5 * (lo[i] + hi[i]);
+    radius += 0.25 * (hi[i] - lo[i]) * (hi[i] - lo[i]);
+  }
+  radius = sqrt(radius);
+  if (!(radius > 1e-6))
+    radius = 1e-6;
+  memset(v, 0, sizeof *v);
+  v->fov_deg = c->fov_deg;
+  v->width = width;
+  v->height = height;
+  if (c->mode == SC_CAMERA_FIXED) {
+    memcpy(v->eye, c->eye, sizeof v->eye);
+    memcpy(v->target, c->target, sizeof v->target);
+  } else {
+    bool on_link = c->mode == SC_CAMERA_FOLLOW ||
+                   (c->mode == SC_CAMERA_ORBIT && c->link >= 0);
+    if (on_link) {
+      const double *p = s->link_pose[c->link].p;
+      for (int i = 0; i < 3; ++i)
+        v->target[i] = p[i] + c->target[i];
+    } else {
+      memcpy(v->target, centre, sizeof centre);
+    }
+    double az = c->azimuth_deg;
+    if (c->mode == SC_CAMERA_ORBIT)
+      az += c->orbit_rate_deg_s * s->overlay.time_s;
+    az *= M_PI / 180.0;
+    double el = c->elevation_deg * M_PI / 180.0;
+    double dir[3] = {cos(el) * cos(az), cos(el) * sin(az), sin(el)};
+    double dist = c->distance_m;
+    if (!(dist > 0.0)) {
+      // The distance at which every corner of the box is inside the
+      // frame: for a corner at lateral offsets x, y and depth z towards
+      // the camera, |x| <= (d - z) tan(half fov), and the same for y.
+      double f[3] = {-dir[0], -dir[1], -dir[2]};
+      double up[3] = {0, 0, 1};
+      if (fabs(dir[2]) > 0.999) { // looking straight down or up
+        up[1] = 1.0;
+        up[2] = 0.0;
+      }
+      double sx[3] = {f[1] * up[2] - f[2] * up[1], f[2] * up[0] - f[0] * up[2],
+                      f[0] * up[1] - f[1] * up[0]};
+      double n = sqrt(sx[0] * sx[0] + sx[1] * sx[1] + sx[2] * sx[2]);
+      for (int i = 0; i < 3; ++i)
+        sx[i] /= n;
+      double uy[3] = {sx[1] * f[2] - sx[2] * f[1], sx[2] * f[0] - sx[0] * f[2],
+                      sx[0] * f[1] - sx[1] * f[0]};
+      double ty = tan(0.5 * c->fov_deg * M_PI / 180.0) * kFrameFill;
+      double tx = ty * width / height;
+      dist = 0.0;
+      for (int k = 0; k < 8; ++k) {
+        double p[3] = {k & 1 ? hi[0] : lo[0], k & 2 ? hi[1] : lo[1],
+                       k & 4 ? hi[2] : lo[2]};
+        double rel[3] = {p[0] - v->target[0], p[1] - v->target[1],
+                         p[2] - v->target[2]};
+        double x = rel[0] * sx[0] + rel[1] * sx[1] + rel[2] * sx[2];
+        double y = rel[0] * uy[0] + rel[1] * uy[1] + rel[2] * uy[2];
+        double z = rel[0] * dir[0] + rel[1] * dir[1] + rel[2] * dir[2];
+        dist = fmax(dist, z + fabs(x) / tx);
+        dist = fmax(dist, z + fabs(y) / ty);
+        dist = fmax(dist, z + 0.05 * radius);
+      }
+    }
+    for (int i = 0; i < 3; ++i)
+      v->eye[i] = v->target[i] + dist * dir[i];
+  }
+  double f[3], len = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    f[i] = v->target[i] - v->eye[i];
+    len += f[i] * f[i];
+  }
+  len = sqrt(len);
+  v->up[2] = 1.0;
+  if (fabs(f[2]) > 0.999 * len) { // looking straight down or up
+    v->up[1] = 1.0;
+    v->up[2] = 0.0;
+  }
+  // Clipping: far enough for the ground's fogged edge, near as far out as
+  // the model and the ground below the eye allow.
+  double d_centre = 0.0;
+  for (int i = 0; i < 3; ++i)
+    d_centre += (centre[i] - v->eye[i]) * (centre[i] - v->eye[i]);
+  d_centre = sqrt(d_centre);
+  double extent =
+      fmax(100.0 * grid_of(&s->ground, lo, hi), 20.0 * (d_centre + radius));
+  v->far_m = 1.5 * extent;
+  double near = 0.5 * (d_centre - radius);
+  if (s->ground.show) {
+    double above = fabs(v->eye[2] - ground_z(&s->ground, v->eye[0])) *
+                   cos(s->ground.slope_rad);
+    near = fmin(near, 0.5 * above);
+  }
+  v->near_m = fmax(near, 1e-4 * v->far_m);
+}
+
+bool sc_render_view(scRenderer *r, const scRenderScene *s, scRenderView *out,
+                    scError *err) {
+  if (!check_scene(s, err) || !make_current(r, err))
+    return false;
+  double lo[3], hi[3];
+  bounds_of(r, s->model, s->link_pose, s->nlink, lo, hi);
+  resolve_view(s, lo, hi, r->def.width, r->def.height, out);
+  return true;
+}
+
+// --- drawing ----------------------------------------------------------------
+
+static void draw_mesh(const GpuMesh *g) {
+  glBindBuffer(GL_ARRAY_BUFFER, g->vbo);
+  glVertexPointer(3, GL_FLOAT, 6 * sizeof(float), (const void *)0);
+  glNormalPointer(GL_FLOAT, 6 * sizeof(float),
+                  (const void *)(3 * sizeof(float)));
+  glDrawArrays(GL_TRIANGLES, 0, g->nvert);
+}
+
+static double det3(const double m[16]) {
+  return m[0] * (m[5] * m[10] - m[9] * m[6]) -
+         m[4] * (m[1] * m[10] - m[9] * m[2]) +
+         m[8] * (m[1] * m[6] - m[5] * m[2]);
+}
+
+// Draws an item; `cull`: closed primitives lose their back faces (a
+// mirroring scale turns the winding over).
+static void draw_item(const Item *it, bool cull) {
+  if (cull && it->closed) {
+    glEnable(GL_CULL_FACE);
+    glFrontFace(det3(it->m) < 0.0 ? GL_CW : GL_CCW);
+  } else {
+    glDisable(GL_CULL_FACE);
+  }
+  glPushMatrix();
+  glMultMatrixd(it->m);
+  draw_mesh(it->mesh);
+  glPopMatrix();
+}
+
+// The level of detail of each round item for this view: the coarsest
+// whose edges project to at most kEdgePx pixels.
+static void choose_levels(scRenderer *r, Item *items, int count,
+                          const scRenderView *v) {
+  double focal = 0.5 * v->height / tan(0.5 * v->fov_deg * M_PI / 180.0);
+  for (int i = 0; i < count; ++i) {
+    Item *it = &items[i];
+    if (!it->round)
+      continue;
+    double d = 0.0;
+    for (int k = 0; k < 3; ++k)
+      d += (it->m[12 + k] - v->eye[k]) * (it->m[12 + k] - v->eye[k]);
+    d = fmax(sqrt(d) - it->radius, v->near_m);
+    double needed = 2.0 * M_PI * it->radius * focal / d / kEdgePx;
+    int level = 0;
+    while (level + 1 < kLevels && kRoundSegments[level] < needed)
+      ++level;
+    it->mesh = it->round == 1 ? &r->cylinder[level] : &r->sphere[level];
+  }
+}
+
+static void set_light(GLenum light, const double dir[3],
+                      const GLfloat diffuse[4], bool specular) {
+  double n = sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
+  GLfloat pos[4] = {(GLfloat)(dir[0] / n), (GLfloat)(dir[1] / n),
+                    (GLfloat)(dir[2] / n), 0.0f};
+  static const GLfloat zero[4] = {0, 0, 0, 1};
+  glLightfv(light, GL_POSITION, pos);
+  glLightfv(light, GL_DIFFUSE, diffuse);
+  glLightfv(light, GL_AMBIENT, zero);
+  glLightfv(light, GL_SPECULAR, specular ? kSpecular : zero);
+  glEnable(light);
+}
+
+// Lambert factor of the lights on a surface with unit normal n.
+static double lit(const double n[3]) {
+  const double *dirs[2] = {kKeyDir, kFillDir};
+  const GLfloat *diffuse[2] = {kKeyDiffuse, kFillDiffuse};
+  double sum = kAmbient[0];
+  for (int i = 0; i < 2; ++i) {
+    const double *d = dirs[i];
+    double len = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    double c = (n[0] * d[0] + n[1] * d[1] + n[2] * d[2]) / len;
+    if (c > 0.0)
+      sum += diffuse[i][0] * c;
+  }
+  return sum;
+}
+
+static void draw_ground(scRenderer *r, const scRenderGround *g,
+                        const scRenderView *v, double grid, double fog_start,
+                        double fog_end) {
+  double extent = v->far_m / 1.5;
+  double cx = v->target[0], cy = v->target[1];
+  double c = cos(g->slope_rad), t = tan(g->slope_rad);
+  // The cell colours as lit on flat ground, scaled by the light on this
+  // slope (the plane is flat: one factor for all of it).
+  double n[3] = {-sin(g->slope_rad), 0.0, c}, flat[3] = {0.0, 0.0, 1.0};
+  double k = lit(n) / lit(flat);
+  GLuint p = r->ground_prog;
+  glUseProgram(p);
+  glUniform3f(glGetUniformLocation(p, "light_cell"), (GLfloat)(0.66 * k),
+              (GLfloat)(0.66 * k), (GLfloat)(0.645 * k));
+  glUniform3f(glGetUniformLocation(p, "dark_cell"), (GLfloat)(0.60 * k),
+              (GLfloat)(0.60 * k), (GLfloat)(0.585 * k));
+  glUniform3f(glGetUniformLocation(p, "line_colour"), (GLfloat)(0.44 * k),
+              (GLfloat)(0.44 * k), (GLfloat)(0.44 * k));
+  glUniform3f(glGetUniformLocation(p, "fog_colour"), kBackground[0],
+              kBackground[1], kBackground[2]);
+  glUniform1f(glGetUniformLocation(p, "line_half"), 0.018f);
+  glUniform1f(glGetUniformLocation(p, "fog_start"), (GLfloat)fog_start);
+  glUniform1f(glGetUniformLocation(p, "fog_end"), (GLfloat)fog_end);
+  glBegin(GL_QUADS);
+  static const double corner[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+  for (int i = 0; i < 4; ++i) {
+    double x = cx + corner[i][0] * extent, y = cy + corner[i][1] * extent;
+    // Cell coordinates: distance along the surface, in grid cells.
+    glTexCoord2d(x / c / grid, y / grid);
+    glVertex3d(x, y, g->height_m + x * t);
+  }
+  glEnd();
+  glUseProgram(0);
+}
+
+// Projects onto the ground plane along the key light: the shadow matrix
+// (P.L) I - L P^T for the plane P and the directional light L.
+static void shadow_matrix(const scRenderGround *g, double m[16]) {
+  double n = sqrt(kKeyDir[0] * kKeyDir[0] + kKeyDir[1] * kKeyDir[1] +
+                  kKeyDir[2] * kKeyDir[2]);
+  double L[4] = {kKeyDir[0] / n, kKeyDir[1] / n, kKeyDir[2] / n, 0.0};
+  // Plane -sin(s) x + cos(s) z - h cos(s) = 0.
+  double s = sin(g->slope_rad), c = cos(g->slope_rad);
+  double P[4] = {-s, 0.0, c, -g->height_m * c};
+  double dot = P[0] * L[0] + P[1] * L[1] + P[2] * L[2] + P[3] * L[3];
+  for (int col = 0; col < 4; ++col)
+    for (int row = 0; row < 4; ++row)
+      m[col * 4 + row] = (row == col ? dot : 0.0) - L[row] * P[col];
+}
+
+// The key light must be above the ground to cast shadows on it.
+static bool light_above(const scRenderGround *g) {
+  return -sin(g->slope_rad) * kKeyDir[0] + cos(g->slope_rad) * kKeyDir[2] > 0.1;
+}
+
+static void draw_arrows(scRenderer *r, const scRenderOverlay *o,
+                        double radius) {
+  double rs = 0.008 * radius, rh = 0.022 * radius;
+  glColor4dv(kArrowColour);
+  for (int a = 0; a < o->narrow; ++a) {
+    const double *p = o->arrow[a].point, *f = o->arrow[a].force;
+    double len =
+        o->arrow_m_per_n * sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
+    if (!isfinite(len) || !(len > 1e-3 * radius))
+      continue;
+    bool finite = isfinite(p[0]) && isfinite(p[1]) && isfinite(p[2]);
+    if (!finite)
+      continue;
+    double z[3] = {f[0], f[1], f[2]},
+           n = sqrt(z[0] * z[0] + z[1] * z[1] + z[2] * z[2]);
+    for (int i = 0; i < 3; ++i)
+      z[i] /= n;
+    // Any x, y that complete z to a right-handed frame.
+    double helper[3] = {1, 0, 0};
+    if (fabs(z[0]) > 0.9) {
+      helper[0] = 0;
+      helper[1] = 1;
+    }
+    double x[3] = {helper[1] * z[2] - helper[2] * z[1],
+                   helper[2] * z[0] - helper[0] * z[2],
+                   helper[0] * z[1] - helper[1] * z[0]};
+    double xn = sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+    for (int i = 0; i < 3; ++i)
+      x[i] /= xn;
+    double y[3] = {z[1] * x[2] - z[2] * x[1], z[2] * x[0] - z[0] * x[2],
+                   z[0] * x[1] - z[1] * x[0]};
+    double head = fmin(0.4 * len, 0.07 * radius), shaft = len - head;
+    double m[16];
+    // Shaft: the unit cylinder centred at half its length.
+    for (int i = 0; i < 3; ++i) {
+      m[i] = x[i] * rs;
+      m[4 + i] = y[i] * rs;
+      m[8 + i] = z[i] * shaft;
+      m[12 + i] = p[i] + z[i] * 0.5 * shaft;
+    }
+    m[3] = m[7] = m[11] = 0.0;
+    m[15] = 1.0;
+    glPushMatrix();
+    glMultMatrixd(m);
+    draw_mesh(&r->cylinder[1]);
+    glPopMatrix();
+    // Head: the unit cone from the end of the shaft.
+    for (int i = 0; i < 3; ++i) {
+      m[i] = x[i] * rh;
+      m[4 + i] = y[i] * rh;
+      m[8 + i] = z[i] * head;
+      m[12 + i] = p[i] + z[i] * shaft;
+    }
+    glPushMatrix();
+    glMultMatrixd(m);
+    draw_mesh(&r->cone);
+    glPopMatrix();
+  }
+}
+
+static int by_depth_far_first(const void *a, const void *b) {
+  double da = ((const Item *)a)->depth, db = ((const Item *)b)->depth;
+  return da > db ? -1 : da < db ? 1 : 0;
+}
+
+// Box filter of the S x S blocks of the RGBA drawing (bottom row first)
+// into the RGB image (top row first); S is a constant in each copy, so
+// that the division is a multiply.
+#define DOWNSAMPLE(S)                                                          \
+  static void downsample_##S(const scRenderer *r, unsigned char *dst) {        \
+    int w = r->def.width, h = r->def.height;                                   \
+    for (int y = 0; y < h; ++y) {                                              \
+      unsigned char *out = dst + (size_t)y * w * 3;                            \
+      const unsigned char *row =                                               \
+          r->buffer + (size_t)(r->rh - (y + 1) * S) * r->rw * 4;               \
+      for (int x = 0; x < w; ++x) {                                            \
+        unsigned s0 = 0, s1 = 0, s2 = 0;                                       \
+        for (int dy = 0; dy < S; ++dy) {                                       \
+          const unsigned char *p = row + ((size_t)dy * r->rw + x * S) * 4;     \
+          for (int dx = 0; dx < S; ++dx, p += 4) {                             \
+            s0 += p[0];                                                        \
+            s1 += p[1];                                                        \
+            s2 += p[2];                                                        \
+          }                                                                    \
+        }                                                                      \
+        out[3 * x + 0] = (unsigned char)((s0 + S * S / 2) / (S * S));          \
+        out[3 * x + 1] = (unsigned char)((s1 + S * S / 2) / (S * S));          \
+        out[3 * x + 2] = (unsigned char)((s2 + S * S / 2) / (S * S));          \
+      }                                                                        \
+    }                                                                          \
+  }
+DOWNSAMPLE(1)
+DOWNSAMPLE(2)
+DOWNSAMPLE(3)
+DOWNSAMPLE(4)
+#undef DOWNSAMPLE
+
+static void downsample(const scRenderer *r, unsigned char *dst) {
+  switch (r->def.supersample) {
+  case 1:
+    downsample_1(r, dst);
+    break;
+  case 2:
+    downsample_2(r, dst);
+    break;
+  case 3:
+    downsample_3(r, dst);
+    break;
+  default:
+    downsample_4(r, dst);
+    break;
+  }
+}
+
+static void draw_overlay_text(scRenderer *r, const scRenderScene *s) {
+  const scRenderOverlay *o = &s->overlay;
+  char lines[6][160];
+  int n = 0;
+  if (o->title && *o->title)
+    snprintf(lines[n++], sizeof lines[0], "%s", o->title);
+  if (o->has_time)
+    snprintf(lines[n++], sizeof lines[0], "t = %.3f s", o->time_s);
+  if (o->has_engine_speed)
+    snprintf(lines[n++], sizeof lines[0], "engine %.0f rpm",
+             o->engine_speed_rad_s * 60.0 / (2.0 * M_PI));
+  if (o->has_vehicle_speed)
+    snprintf(lines[n++], sizeof lines[0], "speed %.1f km/h",
+             o->vehicle_speed_m_s * 3.6);
+  if (o->show_arrows && o->narrow > 0)
+    snprintf(lines[n++], sizeof lines[0], "arrows: 1 m = %.4g N",
+             1.0 / o->arrow_m_per_n);
+  if (n == 0)
+    return;
+  int w = r->def.width, h = r->def.height;
+  int scale = (int)floor(h / 360.0 + 0.5);
+  if (scale < 1)
+    scale = 1;
+  int cw = (SC_GLYPH_W + 1) * scale, lh = (SC_GLYPH_H + 3) * scale;
+  int pad = 4 * scale, margin = 6 * scale;
+  int longest = 0;
+  for (int i = 0; i < n; ++i) {
+    int len = sc_render_text_length(lines[i]);
+    if (len > longest)
+      longest = len;
+  }
+  static const unsigned char panel[3] = {16, 18, 22}, ink[3] = {242, 242, 242};
+  sc_render_fill_rect(r->pixels, w, h, margin, margin,
+                      longest * cw - scale + 2 * pad,
+                      n * lh - 3 * scale + 2 * pad, panel, 0.6);
+  for (int i = 0; i < n; ++i)
+    sc_render_draw_text(r->pixels, w, h, margin + pad, margin + pad + i * lh,
+                        scale, ink, lines[i]);
+}
+
+// The image rectangle [px] that holds everything that can have hard
+// edges: the visuals' bounding box, its shadow on the ground and the
+// arrows (the ground's grid is smooth already, the sky flat). fxaa works
+// only there. False when a point is behind the camera: the whole image.
+static bool edge_rect(const scRenderScene *s, const scRenderView *v,
+                      const double lo[3], const double hi[3], bool shadow,
+                      int rect[4]) {
+  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  double sm[16];
+  if (shadow)
+    shadow_matrix(&s->ground, sm);
+  int npoint = lo[0] <= hi[0] ? 8 : 0;
+  const scRenderOverlay *o = &s->overlay;
+  int narrow = o->show_arrows ? o->narrow : 0;
+  for (int k = 0; k < npoint * (shadow ? 2 : 1) + 2 * narrow; ++k) {
+    double p[3];
+    if (k < npoint * (shadow ? 2 : 1)) {
+      int c = k % 8;
+      p[0] = c & 1 ? hi[0] : lo[0];
+      p[1] = c & 2 ? hi[1] : lo[1];
+      p[2] = c & 4 ? hi[2] : lo[2];
+      if (k >= 8) { // onto the ground along the key light
+        double q[4];
+        for (int i = 0; i < 4; ++i)
+          q[i] =
+              sm[i] * p[0] + sm[4 + i] * p[1] + sm[8 + i] * p[2] + sm[12 + i];
+        for (int i = 0; i < 3; ++i)
+          p[i] = q[i] / q[3];
+      }
+    } else {
+      int a = (k - npoint * (shadow ? 2 : 1)) / 2;
+      bool tip = (k - npoint * (shadow ? 2 : 1)) % 2;
+      for (int i = 0; i < 3; ++i)
+        p[i] = o->arrow[a].point[i] +
+               (tip ? o->arrow_m_per_n * o->arrow[a].force[i] : 0.0);
+    }
+    double q[2];
+    if (!sc_render_project(v, p, q) || !isfinite(q[0]) || !isfinite(q[1]))
+      return false;
+    x0 = fmin(x0, q[0]);
+    y0 = fmin(y0, q[1]);
+    x1 = fmax(x1, q[0]);
+    y1 = fmax(y1, q[1]);
+  }
+  // A margin for the arrows' thickness and rounding.
+  const double m = 0.05 * (v->width + v->height) * (narrow > 0) + 3.0;
+  x0 = fmax(x0 - m, 0.0);
+  y0 = fmax(y0 - m, 0.0);
+  x1 = fmin(x1 + m, (double)v->width);
+  y1 = fmin(y1 + m, (double)v->height);
+  if (!(x0 < x1 && y0 < y1)) {
+    rect[0] = rect[1] = rect[2] = rect[3] = 0; // nothing to smooth
+    return true;
+  }
+  rect[0] = (int)floor(x0);
+  rect[1] = (int)floor(y0);
+  rect[2] = (int)ceil(x1);
+  rect[3] = (int)ceil(y1);
+  return true;
+}
+
+bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
+  if (!check_scene(s, err) || !make_current(r, err))
+    return false;
+  int count = 0;
+  double lo[3], hi[3];
+  Item *items = collect(r, s->model, s->link_pose, &count, lo, hi);
+  if (s->model && s->model->nvisual > 0 && !items) {
+    sc_error_set(err, "render: out of memory");
+    return false;
+  }
+  if (count == 0)
+    bounds_of(r, s->model, s->link_pose, s->nlink, lo, hi);
+  scRenderView v;
+  resolve_view(s, lo, hi, r->def.width, r->def.height, &v);
+  choose_levels(r, items, count, &v);
+  double radius = 0.0;
+  for (int i = 0; i < 3; ++i)
+    radius += lo[i] <= hi[i] ? 0.25 * (hi[i] - lo[i]) * (hi[i] - lo[i]) : 0.0;
+  radius = sqrt(radius);
+  if (!(radius > 0.0))
+    radius = 0.5;
+
+  double view[16], proj[16];
+  sc_render_view_matrices(&v, view, proj);
+  glViewport(0, 0, r->rw, r->rh);
+  glClearColor(kBackground[0], kBackground[1], kBackground[2], 1.0f);
+  glClearStencil(0);
+  glClearDepth(1.0);
+  glDepthMask(GL_TRUE);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  glMatrixMode(GL_PROJECTION);
+  glLoadMatrixd(proj);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadMatrixd(view);
+
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDisable(GL_CULL_FACE);
+  glShadeModel(GL_SMOOTH);
+  glEnable(GL_NORMALIZE);
+  glEnable(GL_LIGHTING);
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, kAmbient);
+  set_light(GL_LIGHT0, kKeyDir, kKeyDiffuse, true);
+  set_light(GL_LIGHT1, kFillDir, kFillDiffuse, false);
+  glEnable(GL_COLOR_MATERIAL);
+  glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+  glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, kSpecular);
+  glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, kShininess);
+  glEnable(GL_FOG);
+  glFogi(GL_FOG_MODE, GL_LINEAR);
+  glFogfv(GL_FOG_COLOR, kBackground);
+  double d_target = 0.0;
+  for (int i = 0; i < 3; ++i)
+    d_target += (v.target[i] - v.eye[i]) * (v.target[i] - v.eye[i]);
+  d_target = sqrt(d_target);
+  double fog_start = d_target + 2.0 * radius, fog_end = v.far_m / 1.5;
+  glFogf(GL_FOG_START, (GLfloat)fog_start);
+  glFogf(GL_FOG_END, (GLfloat)fog_end);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_NORMAL_ARRAY);
+  glDisable(GL_BLEND);
+
+  // Opaque visuals first: the ground drawn after them is depth-tested
+  // against them, so that llvmpipe shades none of the ground they hide.
+  int ntrans = 0;
+  for (int i = 0; i < count; ++i) {
+    if (items[i].rgba[3] < 1.0) {
+      ++ntrans;
+      continue;
+    }
+    glColor4dv(items[i].rgba);
+    draw_item(&items[i], true);
+  }
+  glDisable(GL_CULL_FACE);
+
+  const scRenderGround *g = &s->ground;
+  if (g->show) {
+    // The ground marks the stencil where it is seen, so that shadows fall
+    // only on it, darken each pixel once, and need no depth test. It
+    // writes no depth: nothing drawn later lies under it.
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_ALWAYS, 1, 0xff);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+    glDepthMask(GL_FALSE);
+    draw_ground(r, g, &v, grid_of(g, lo, hi), fog_start, fog_end);
+    if (g->shadow && count > 0 && light_above(g)) {
+      double sm[16];
+      shadow_matrix(g, sm);
+      glDisable(GL_LIGHTING);
+      glDisable(GL_DEPTH_TEST);
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+      glStencilFunc(GL_EQUAL, 1, 0xff);
+      glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+      glColor4f(0.0f, 0.0f, 0.0f, kShadowAlpha);
+      glPushMatrix();
+      glMultMatrixd(sm);
+      for (int i = 0; i < count; ++i) {
+        // Shadows need no detail: the coarsest level.
+        Item coarse = items[i];
+        if (coarse.round)
+          coarse.mesh = coarse.round == 1 ? &r->cylinder[0] : &r->sphere[0];
+        draw_item(&coarse, false);
+      }
+      glPopMatrix();
+      glDisable(GL_BLEND);
+      glEnable(GL_DEPTH_TEST);
+      glEnable(GL_LIGHTING);
+    }
+    glDepthMask(GL_TRUE);
+    glDisable(GL_STENCIL_TEST);
+  }
+
+  // The translucent visuals, far to near, over the ground.
+  if (ntrans > 0) {
+    Item *trans = malloc((size_t)ntrans * sizeof *trans);
+    if (trans) {
+      int k = 0;
+      for (int i = 0; i < count; ++i) {
+        if (items[i].rgba[3] >= 1.0)
+          continue;
+        trans[k] = items[i];
+        double d = 0.0;
+        for (int j = 0; j < 3; ++j)
+          d +=
+              (items[i].m[12 + j] - v.eye[j]) * (items[i].m[12 + j] - v.eye[j]);
+        trans[k++].depth = d;
+      }
+      qsort(trans, (size_t)ntrans, sizeof *trans, by_depth_far_first);
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+      glDepthMask(GL_FALSE);
+      for (int i = 0; i < ntrans; ++i) {
+        glColor4dv(trans[i].rgba);
+        draw_item(&trans[i], true);
+      }
+      glDepthMask(GL_TRUE);
+      glDisable(GL_BLEND);
+      glDisable(GL_CULL_FACE);
+      free(trans);
+    }
+  }
+  free(items);
+
+  // Force arrows over everything (a mount is inside the body).
+  const scRenderOverlay *o = &s->overlay;
+  if (o->show_arrows && o->narrow > 0) {
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glDisable(GL_FOG);
+    glEnable(GL_CULL_FACE);
+    glFrontFace(GL_CCW);
+    draw_arrows(r, o, radius);
+    glDisable(GL_CULL_FACE);
+  }
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glDisableClientState(GL_NORMAL_ARRAY);
+  glFinish();
+  GLenum e = glGetError();
+  if (e != GL_NO_ERROR) {
+    sc_error_set(err, "render: OpenGL error 0x%x", (unsigned)e);
+    return false;
+  }
+  if (r->def.fxaa) {
+    downsample(r, r->pre);
+    int rect[4] = {0, 0, r->def.width, r->def.height};
+    bool shadow = g->show && g->shadow && count > 0 && light_above(g);
+    if (!edge_rect(s, &v, lo, hi, shadow, rect)) {
+      rect[0] = rect[1] = 0;
+      rect[2] = r->def.width;
+      rect[3] = r->def.height;
+    }
+    sc_render_fxaa(r->pre, r->pixels, r->luma, r->def.width, r->def.height,
+                   rect[0], rect[1], rect[2], rect[3]);
+  } else {
+    downsample(r, r->pixels);
+  }
+  if (o->show_text)
+    draw_overlay_text(r, s);
+  return true;
+}
+
+scRenderScene sc_render_scene_default(const scModel *model,
+                                      const scPose *link_pose) {
+  scRenderScene s;
+  memset(&s, 0, sizeof s);
+  s.model = model;
+  s.link_pose = link_pose;
+  s.nlink = model ? model->nlink : 0;
+  s.camera.mode = SC_CAMERA_FRAME;
+  s.camera.fov_deg = 40.0;
+  s.camera.link = -1;
+  s.camera.azimuth_deg = 60.0;
+  s.camera.elevation_deg = 20.0;
+  s.camera.distance_m = 0.0;
+  s.camera.orbit_rate_deg_s = 30.0;
+  s.ground.show = true;
+  s.ground.height_m = 0.0;
+  s.ground.slope_rad = 0.0;
+  s.ground.grid_m = 0.0;
+  s.ground.shadow = true;
+  s.overlay.show_text = true;
+  s.overlay.show_arrows = true;
+  s.overlay.arrow_m_per_n = 1e-3;
+  return s;
+}

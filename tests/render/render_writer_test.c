@@ -1,0 +1,295 @@
+// PNG encoding and the frame writer: every setting decodes to the pixels
+// given; frames land as DIR/frame_NNNNNN.png in push order, byte-identical
+// across runs; the ffmpeg pipe gets the raw frames (a stand-in ffmpeg
+// script records them), and a missing ffmpeg gives a clear message.
+#include <png.h>
+#include <stdlib.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "render_internal.h"
+#include "sidcar/render.h"
+#include "test.h"
+
+static char g_dir[64];
+enum { kW = 97, kH = 61 }; // odd sizes: rows are not 4-byte aligned
+
+// A frame with a gradient, a frame-dependent square, and noise (so that
+// the filters and compression have something to do).
+static void make_frame(unsigned char *rgb, int frame) {
+  unsigned s = 12345u + (unsigned)frame * 7919u;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      unsigned char *p = rgb + ((size_t)y * kW + x) * 3;
+      s = s * 1103515245u + 12345u;
+      bool in = x >= 10 + frame * 5 && x < 30 + frame * 5 && y >= 20 && y < 40;
+      p[0] = (unsigned char)(in ? 250 : x * 2);
+      p[1] = (unsigned char)(y * 4);
+      p[2] = (unsigned char)((s >> 16) & 0x3f);
+    }
+}
+
+static unsigned char *read_file(const char *path, size_t *len) {
+  FILE *fp = fopen(path, "rb");
+  if (!fp)
+    return NULL;
+  fseek(fp, 0, SEEK_END);
+  long n = ftell(fp);
+  fseek(fp, 0, SEEK_SET);
+  unsigned char *d = malloc(n > 0 ? (size_t)n : 1);
+  if (d && fread(d, 1, (size_t)n, fp) != (size_t)n) {
+    free(d);
+    d = NULL;
+  }
+  fclose(fp);
+  *len = (size_t)n;
+  return d;
+}
+
+// Decodes a PNG (memory) to RGB with libpng's simplified API.
+static bool decode(const unsigned char *png, size_t len, unsigned char *rgb,
+                   int w, int h) {
+  png_image im;
+  memset(&im, 0, sizeof im);
+  im.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_memory(&im, png, len))
+    return false;
+  im.format = PNG_FORMAT_RGB;
+  bool ok = (int)im.width == w && (int)im.height == h &&
+            png_image_finish_read(&im, NULL, rgb, 0, NULL);
+  png_image_free(&im);
+  return ok;
+}
+
+static void test_png_settings_round_trip(void) {
+  unsigned char rgb[kW * kH * 3], back[kW * kH * 3];
+  make_frame(rgb, 0);
+  for (int level = 0; level <= 9; level += 3)
+    for (int f = SC_PNG_FILTER_NONE; f <= SC_PNG_FILTER_ADAPTIVE; ++f) {
+      scPngSettings st = {level, (scPngFilter)f};
+      unsigned char *png = NULL;
+      size_t len = 0;
+      scError err = {{0}};
+      ENSURE(sc_png_encode(rgb, kW, kH, kW * 3, &st, &png, &len, &err));
+      memset(back, 0, sizeof back);
+      bool ok = decode(png, len, back, kW, kH);
+      free(png);
+      ENSURE(ok);
+      ENSURE(memcmp(rgb, back, sizeof rgb) == 0);
+    }
+  scPngSettings bad = {10, SC_PNG_FILTER_NONE};
+  unsigned char *png = NULL;
+  size_t len = 0;
+  scError err = {{0}};
+  ENSURE(!sc_png_encode(rgb, kW, kH, kW * 3, &bad, &png, &len, &err));
+  ENSURE(strstr(err.message, "level") != NULL);
+}
+
+// sc_png_write: the file appears whole; a bad path leaves nothing.
+static void test_png_write(void) {
+  unsigned char rgb[kW * kH * 3], back[kW * kH * 3];
+  make_frame(rgb, 1);
+  char path[128];
+  snprintf(path, sizeof path, "%s/one.png", g_dir);
+  scPngSettings st = sc_png_default_settings();
+  scError err = {{0}};
+  ENSURE(sc_png_write(path, rgb, kW, kH, kW * 3, &st, &err));
+  size_t len;
+  unsigned char *d = read_file(path, &len);
+  ENSURE(d != NULL);
+  bool ok = decode(d, len, back, kW, kH);
+  free(d);
+  ENSURE(ok && memcmp(rgb, back, sizeof rgb) == 0);
+  struct stat sb;
+  ENSURE(stat(path, &sb) == 0 && (sb.st_mode & 0044) != 0); // umask 022
+  unlink(path);
+  snprintf(path, sizeof path, "%s/no/such/dir/x.png", g_dir);
+  ENSURE(!sc_png_write(path, rgb, kW, kH, kW * 3, &st, &err));
+  ENSURE(strstr(err.message, "x.png") != NULL);
+}
+
+static bool write_frames(const char *dir, int n, int first, scError *err) {
+  scFrameWriterDef def = sc_frame_writer_default_def(kW, kH);
+  def.frames_dir = dir;
+  def.first_index = first;
+  def.queue_frames = 2; // pushes wait for the worker
+  scFrameWriter *w = sc_frame_writer_create(&def, err);
+  if (!w)
+    return false;
+  unsigned char rgb[kW * kH * 3];
+  bool ok = true;
+  for (int i = 0; i < n && ok; ++i) {
+    make_frame(rgb, i);
+    ok = sc_frame_writer_push(w, rgb, err);
+  }
+  ok = ok && sc_frame_writer_count(w) == n;
+  return sc_frame_writer_close(w, err) && ok;
+}
+
+static void test_frames_in_order_and_identical(void) {
+  char a[128], b[128];
+  snprintf(a, sizeof a, "%s/run_a", g_dir);
+  snprintf(b, sizeof b, "%s/run_b/", g_dir); // a trailing slash is fine
+  scError err = {{0}};
+  bool ok = write_frames(a, 7, 0, &err) && write_frames(b, 7, 0, &err);
+  if (!ok)
+    fprintf(stderr, "%s\n", err.message);
+  ENSURE(ok);
+  unsigned char want[kW * kH * 3], got[kW * kH * 3];
+  for (int i = 0; i < 7; ++i) {
+    char pa[160], pb[160];
+    snprintf(pa, sizeof pa, "%s/frame_%06d.png", a, i);
+    snprintf(pb, sizeof pb, "%s/run_b/frame_%06d.png", g_dir, i);
+    size_t la, lb;
+    unsigned char *da = read_file(pa, &la), *db = read_file(pb, &lb);
+    bool same = da && db && la == lb && memcmp(da, db, la) == 0;
+    make_frame(want, i);
+    bool right = da && decode(da, la, got, kW, kH) &&
+                 memcmp(want, got, sizeof want) == 0;
+    free(da);
+    free(db);
+    ENSURE(same);  // byte-identical across runs
+    ENSURE(right); // frame i holds the i-th push
+    unlink(pa);
+    unlink(pb);
+  }
+  char extra[160];
+  snprintf(extra, sizeof extra, "%s/frame_000007.png", a);
+  ENSURE(access(extra, F_OK) != 0);
+  rmdir(a);
+  snprintf(extra, sizeof extra, "%s/run_b", g_dir);
+  rmdir(extra);
+}
+
+static void test_first_index_and_bad_dir(void) {
+  char dir[128];
+  snprintf(dir, sizeof dir, "%s/numbered", g_dir);
+  scError err = {{0}};
+  ENSURE(write_frames(dir, 2, 41, &err));
+  char p[160];
+  snprintf(p, sizeof p, "%s/frame_000041.png", dir);
+  ENSURE(access(p, F_OK) == 0);
+  unlink(p);
+  snprintf(p, sizeof p, "%s/frame_000042.png", dir);
+  ENSURE(access(p, F_OK) == 0);
+  unlink(p);
+  rmdir(dir);
+  // A file where the directory should be.
+  snprintf(p, sizeof p, "%s/plain_file", g_dir);
+  FILE *fp = fopen(p, "w");
+  ENSURE(fp != NULL);
+  fclose(fp);
+  ENSURE(!write_frames(p, 1, 0, &err));
+  ENSURE(strstr(err.message, "not a directory") != NULL);
+  unlink(p);
+  scFrameWriterDef def = sc_frame_writer_default_def(kW, kH);
+  ENSURE(!sc_frame_writer_create(&def, &err)); // neither dir nor video
+  ENSURE(strstr(err.message, "neither") != NULL);
+}
+
+// A missing ffmpeg: the message says it is not installed and how to get
+// it, by name on PATH or by path.
+static void test_no_ffmpeg_message(void) {
+  scFrameWriterDef def = sc_frame_writer_default_def(kW, kH);
+  char video[128];
+  snprintf(video, sizeof video, "%s/out.mp4", g_dir);
+  def.video_path = video;
+  def.ffmpeg = "sidcar-test-no-such-ffmpeg";
+  scError err = {{0}};
+  ENSURE(sc_frame_writer_create(&def, &err) == NULL);
+  ENSURE(strstr(err.message, "not installed") != NULL);
+  ENSURE(strstr(err.message, "apt-get install ffmpeg") != NULL);
+  def.ffmpeg = "/nonexistent/bin/ffmpeg";
+  ENSURE(sc_frame_writer_create(&def, &err) == NULL);
+  ENSURE(strstr(err.message, "/nonexistent/bin/ffmpeg") != NULL);
+  ENSURE(access(video, F_OK) != 0);
+}
+
+// A stand-in ffmpeg (a shell script) receives the frames raw on its
+// standard input with the size and rate on its command line; one that
+// fails is reported.
+static void test_ffmpeg_pipe(void) {
+  char script[128], video[128], args[128];
+  snprintf(script, sizeof script, "%s/fake-ffmpeg", g_dir);
+  snprintf(video, sizeof video, "%s/out.mp4", g_dir);
+  snprintf(args, sizeof args, "%s/args.txt", g_dir);
+  FILE *fp = fopen(script, "w");
+  ENSURE(fp != NULL);
+  // The last argument is the output file.
+  fprintf(fp,
+          "#!/bin/sh\necho \"$@\" > '%s'\n"
+          "for last in \"$@\"; do :; done\ncat > \"$last\"\n",
+          args);
+  fclose(fp);
+  chmod(script, 0755);
+  scFrameWriterDef def = sc_frame_writer_default_def(kW, kH);
+  def.video_path = video;
+  def.ffmpeg = script;
+  def.fps = 25.0;
+  scError err = {{0}};
+  scFrameWriter *w = sc_frame_writer_create(&def, &err);
+  if (!w)
+    fprintf(stderr, "%s\n", err.message);
+  ENSURE(w != NULL);
+  unsigned char rgb[kW * kH * 3];
+  bool ok = true;
+  for (int i = 0; i < 5; ++i) {
+    make_frame(rgb, i);
+    ok = ok && sc_frame_writer_push(w, rgb, &err);
+  }
+  ok = sc_frame_writer_close(w, &err) && ok;
+  if (!ok)
+    fprintf(stderr, "%s\n", err.message);
+  ENSURE(ok);
+  size_t len = 0, alen = 0;
+  unsigned char *d = read_file(video, &len);
+  unsigned char *a = read_file(args, &alen);
+  ENSURE(d != NULL && a != NULL);
+  make_frame(rgb, 4);
+  bool last_frame = len == 5u * sizeof rgb &&
+                    memcmp(d + 4 * sizeof rgb, rgb, sizeof rgb) == 0;
+  a[alen ? alen - 1 : 0] = 0;
+  bool has_size = strstr((char *)a, "-video_size 97x61") != NULL &&
+                  strstr((char *)a, "-framerate 25") != NULL &&
+                  strstr((char *)a, "rgb24") != NULL;
+  free(d);
+  free(a);
+  ENSURE(last_frame);
+  ENSURE(has_size);
+  unlink(video);
+  unlink(args);
+
+  // An ffmpeg that exits at once with status 3.
+  fp = fopen(script, "w");
+  ENSURE(fp != NULL);
+  fprintf(fp, "#!/bin/sh\nexit 3\n");
+  fclose(fp);
+  w = sc_frame_writer_create(&def, &err);
+  ENSURE(w != NULL);
+  ok = true;
+  for (int i = 0; i < 50 && ok; ++i)
+    ok = sc_frame_writer_push(w, rgb, &err);
+  ok = sc_frame_writer_close(w, &err) && ok;
+  ENSURE(!ok);
+  ENSURE(strstr(err.message, "ffmpeg") != NULL);
+  unlink(script);
+}
+
+int main(int argc, char **argv) {
+  unsetenv("DISPLAY");
+  umask(022);
+  const char *filter = argc > 1 ? argv[1] : NULL;
+  snprintf(g_dir, sizeof g_dir, "/tmp/sidcar-frames-XXXXXX");
+  if (!mkdtemp(g_dir)) {
+    perror("mkdtemp");
+    return 1;
+  }
+  RUN_TEST(test_png_settings_round_trip, filter);
+  RUN_TEST(test_png_write, filter);
+  RUN_TEST(test_frames_in_order_and_identical, filter);
+  RUN_TEST(test_first_index_and_bad_dir, filter);
+  RUN_TEST(test_no_ffmpeg_message, filter);
+  RUN_TEST(test_ffmpeg_pipe, filter);
+  rmdir(g_dir);
+  TEST_MAIN_END();
+}
