@@ -40,6 +40,11 @@ add_library(sidcar_sid STATIC src/sid/curve.c src/sid/sid.c src/sid/rig.c)
 target_link_libraries(sidcar_sid PUBLIC sidcar_base m)
 target_compile_options(sidcar_sid PRIVATE ${SIDCAR_WARNINGS})
 
+# The engine layer: cylinder pressure, friction, starter, governor (libm).
+if(EXISTS ${CMAKE_SOURCE_DIR}/src/engine/CMakeLists.txt)
+  add_subdirectory(src/engine)
+endif()
+
 # Input files: numeric tables with file:line errors.
 add_library(sidcar_io STATIC src/io/table_file.c src/io/output_file.c)
 target_link_libraries(sidcar_io PUBLIC sidcar_base)

@@ -27,3 +27,24 @@ if(TARGET sidcar_ode)
   target_link_libraries(fixed_joint_bench PRIVATE sidcar_ode m)
   target_compile_options(fixed_joint_bench PRIVATE ${SIDCAR_WARNINGS})
 endif()
+
+# engine_start on vehicles/powertrain.urdf: real-time factor, the split of
+# time, dWorldStep against dWorldQuickStep (needs sidcar_sim).
+if(TARGET sidcar_sim)
+  add_executable(engine_start_bench engine_start_bench.c)
+  target_link_libraries(engine_start_bench PRIVATE sidcar_sim)
+  target_include_directories(engine_start_bench PRIVATE
+    ${PROJECT_SOURCE_DIR}/src/sim)
+  target_compile_options(engine_start_bench PRIVATE ${SIDCAR_WARNINGS})
+  target_compile_definitions(engine_start_bench PRIVATE
+    SIDCAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endif()
+
+# The driveline run-up's real-time factor (needs sidcar_sim).
+if(TARGET sidcar_sim)
+  add_executable(driveline_bench driveline_bench.c)
+  target_link_libraries(driveline_bench PRIVATE sidcar_sim)
+  target_compile_options(driveline_bench PRIVATE ${SIDCAR_WARNINGS})
+  target_compile_definitions(driveline_bench PRIVATE
+    SIDCAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endif()

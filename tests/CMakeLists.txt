@@ -28,7 +28,7 @@ add_test(NAME cli_help
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/help.sh $<TARGET_FILE:sidcar>)
 
 # Areas with their own test folders (each has a CMakeLists.txt).
-foreach(area ode urdf sim render)
+foreach(area engine ode urdf sim render)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -16,6 +16,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "sidcar/engine.h"
 #include "sidcar/error.h"
 #include "sidcar/sid.h"
 
@@ -161,6 +162,35 @@ typedef struct scDrive {
   int joint;  ///< a revolute, continuous or prismatic joint
 } scDrive;
 
+/// sidcar:crank_torque: the torque of an inline 4-cylinder 4-stroke engine
+/// on its crank hinge (docs/driveline.md): the mean torque (a run input,
+/// `crank_torque.<name>` [N m]) plus the engine's 2nd order (the firing
+/// order), from gas pressure and from the reciprocating masses:
+///   T = T_m + (gas_order2 T_m - 2 m_osc r^2 w^2) sin(2 theta)
+/// with theta the crank angle from cylinder 1's TDC (the joint position)
+/// and w the crank rate. The torque acts on the joint's child (+axis) with
+/// its reaction on the parent.
+typedef struct scCrankTorque {
+  char *name;
+  int line;
+  int joint;          ///< the crank's revolute/continuous joint
+  double gas_order2;  ///< order-2 gas-torque amplitude / mean torque [-]
+  double osc_mass;    ///< reciprocating mass per cylinder [kg], >= 0
+  double crank_radius;///< crank throw r = stroke / 2 [m], >= 0
+} scCrankTorque;
+
+/// sidcar:engine: a reciprocating engine on the mechanism: gas forces on
+/// the pistons (reaction on the block), starter, friction and dyno torques
+/// on the crank (docs/engine.md).
+typedef struct scEngineDef {
+  char *name;
+  int line;
+  int crank;                       ///< the crank's hinge joint (parent: block)
+  int npiston;                     ///< = params.ncyl
+  int piston[SC_ENGINE_MAX_CYL];   ///< prismatic joints, cylinder 1 first
+  scEngineParams params;
+} scEngineDef;
+
 /// A problem that does not stop loading or checking (a missing visual
 /// mesh, a massless link on a moving joint): what keeps a file from being
 /// simulated is a warning with `blocks_run`, and `sidcar run` refuses it.
@@ -174,6 +204,7 @@ typedef struct scModel {
   char *name;          ///< <robot name>
   int nlink, njoint, nbody, nvisual, ncollision;
   int nsid, nbushing, nloop, ngear, ndrive, ndiag;
+  int ncrank_torque;
   scLink *link;        ///< nlink; link[0] is the root
   scJoint *joint;      ///< njoint
   scBody *body;        ///< nbody; body[0] holds the root link
@@ -184,6 +215,9 @@ typedef struct scModel {
   scLoopJoint *loop;   ///< nloop
   scGear *gear;        ///< ngear
   scDrive *drive;      ///< ndrive
+  int nengine;
+  scEngineDef *engine; ///< nengine
+  scCrankTorque *crank_torque; ///< ncrank_torque
   scDiagnostic *diag;  ///< ndiag warnings, in file order
 } scModel;
 

@@ -27,6 +27,8 @@ typedef struct scSimOptions {
                         ///< this [m/s, and rad/s per m of size... rad/s]
   double max_speed;     ///< a body faster than this [m/s] has diverged
   double max_rate;      ///< ... or spinning faster than this [rad/s]
+  double erp, cfm;      ///< ODE's global error reduction and constraint
+                        ///< force mixing; 0: ODE's defaults (0.2, 1e-10)
   bool ground;          ///< a ground plane through the world origin
   double slope_rad;     ///< ground inclination about the world y axis
                         ///< [rad]: the road rises towards +x
@@ -57,6 +59,22 @@ bool sc_sim_settle(scSim *s, scError *err);
 /// step (drives start at 0).
 void sc_sim_set_drive(scSim *s, int i, double position, double rate);
 
+/// Mean torque [N m] of sidcar:crank_torque `i` from the next step on
+/// (starts at 0).
+void sc_sim_set_crank_torque(scSim *s, int i, double mean);
+
+/// Index of the sidcar:crank_torque named `name`, or -1.
+int sc_sim_crank_torque_index(const scSim *s, const char *name);
+
+/// Turns the mechanism that hinge `joint` drives at `rate` [rad/s] as one
+/// rigid gear train: the joint's child (its parent must be fixed to the
+/// world) and everything hinged to it (relative rates 0) or geared to it
+/// (sidcar:gear ratios) get the matching angular and linear velocities.
+/// Deflections and SID states are not touched. Call it after
+/// sc_sim_settle to start a run at speed. Fails for a joint that is not a
+/// simulated hinge on the world.
+bool sc_sim_spin(scSim *s, int joint, double rate, scError *err);
+
 /// Adds a torque [N m] in world axes on the body of `link` for the next
 /// step only (with its reaction nowhere: an external torque).
 void sc_sim_add_link_torque(scSim *s, int link, const double torque[3]);
@@ -82,6 +100,9 @@ const double *sc_sim_probe_source(const scSim *s, int i);
 
 /// Bushing `i` of the model (NULL if out of range).
 const scOdeBushing *sc_sim_bushing(const scSim *s, int i);
+
+/// SID element `i` on a joint axis (model.sid[i]; NULL if out of range).
+const scAxisSid *sc_sim_axis_sid(const scSim *s, int i);
 
 /// World pose of one link now.
 scPose sc_sim_link_pose(const scSim *s, int link);

@@ -128,6 +128,14 @@ static void print_summary(FILE *out, const scModel *m) {
   for (int i = 0; i < m->ndrive; ++i)
     fprintf(out, "  drive '%s' on joint '%s'\n", m->drive[i].name,
             m->joint[m->drive[i].joint].name);
+  if (m->ncrank_torque > 0)
+    fprintf(out, "crank torques   %d\n", m->ncrank_torque);
+  for (int i = 0; i < m->ncrank_torque; ++i)
+    fprintf(out, "  crank_torque '%s' on joint '%s': inline 4, gas order 2 "
+            "%g x mean, reciprocating %g kg at %g m\n",
+            m->crank_torque[i].name, m->joint[m->crank_torque[i].joint].name,
+            m->crank_torque[i].gas_order2, m->crank_torque[i].osc_mass,
+            m->crank_torque[i].crank_radius);
   fprintf(out, "body masses [kg] (each named by its root link)\n");
   double total = 0.0;
   for (int b = 0; b < m->nbody; ++b) {

@@ -107,47 +107,6 @@ static bool given(scCommandSpec *spec, const char *name) {
   return sc_options_find(spec, name)->given;
 }
 
-static bool parse_vec3(const char *text, const char *option, double v[3],
-                       scError *err) {
-  char *end = NULL;
-  const char *p = text;
-  for (int i = 0; i < 3; ++i) {
-    v[i] = strtod(p, &end);
-    if (end == p || !isfinite(v[i]) || (i < 2 && *end != ',') ||
-        (i == 2 && *end != 0)) {
-      sc_error_set(err,
-                   "option --%s: '%s' is not X,Y,Z (three numbers in "
-                   "metres)",
-                   option, text);
-      return false;
-    }
-    p = end + 1;
-  }
-  return true;
-}
-
-static bool parse_size(const char *text, int *w, int *h, scError *err) {
-  char *end = NULL;
-  long a = strtol(text, &end, 10);
-  long b = 0;
-  bool ok = end != text && (*end == 'x' || *end == 'X');
-  if (ok) {
-    const char *p = end + 1;
-    b = strtol(p, &end, 10);
-    ok = end != p && *end == 0;
-  }
-  if (!ok || a < 16 || b < 16 || a > 8192 || b > 8192) {
-    sc_error_set(err,
-                 "option --size: '%s' is not WIDTHxHEIGHT with 16 to "
-                 "8192 pixels a side",
-                 text);
-    return false;
-  }
-  *w = (int)a;
-  *h = (int)b;
-  return true;
-}
-
 // The parent directory of `path` exists, and `path` is not a directory.
 static bool check_output_path(const char *path, const char *option,
                               scError *err) {
@@ -200,7 +159,7 @@ static bool make_scene(scCommandSpec *spec, const RenderArgs *a,
   if (a->video && !check_output_path(a->video, "video", err))
     return false;
   int w = 1280, h = 720;
-  if (a->size && !parse_size(a->size, &w, &h, err))
+  if (a->size && !sc_parse_size(a->size, &w, &h, err))
     return false;
   def->width = w;
   def->height = h;
@@ -225,13 +184,13 @@ static bool make_scene(scCommandSpec *spec, const RenderArgs *a,
     sc_error_set(err, "option --eye needs --camera fixed");
     return false;
   }
-  if (a->eye && !parse_vec3(a->eye, "eye", c->eye, err))
+  if (a->eye && !sc_parse_vec3(a->eye, "eye", c->eye, err))
     return false;
   if (a->target && c->mode != SC_CAMERA_FIXED && c->mode != SC_CAMERA_FOLLOW) {
     sc_error_set(err, "option --target needs --camera fixed or follow");
     return false;
   }
-  if (a->target && !parse_vec3(a->target, "target", c->target, err))
+  if (a->target && !sc_parse_vec3(a->target, "target", c->target, err))
     return false;
   c->link = -1;
   if (a->follow) {

@@ -14,6 +14,7 @@
 #include "sidcar/recorder.h"
 #include "sidcar/scenario.h"
 #include "sidcar/sim.h"
+#include "sidcar/sim_engine.h"
 #include "sidcar/table_file.h"
 
 typedef struct RunArgs {
@@ -21,6 +22,7 @@ typedef struct RunArgs {
   const char *torque_link, *torque_axis, *scenario;
   double duration, dt, shake_freq, shake_amp, shake_sweep_to, shake_ramp;
   double torque_mean, torque_amp, torque_freq;
+  double erp;
   long record_every;
   int stepper;
   bool no_settle, ground;
@@ -39,10 +41,14 @@ static void make_spec(RunArgs *a, scOption *opt, size_t cap,
   scOption table[] = {
       STR("scenario", scenario, "none",
           "YAML time tables of inputs: drive.<joint> [m or rad], "
-          "torque.<link>.x|y|z [N*m] (docs/scenarios.md)"),
+          "torque.<link>.x|y|z [N*m]; with a sidcar:engine starter, fuel, "
+          "throttle, governor, fuel_cmd, dyno [N*m] (docs/scenarios.md)"),
       NUM("duration", duration, "s", "the scenario's, else 1",
           "simulated time after t = 0"),
       NUM("dt", dt, "s", "the scenario's, else 1e-4", "time step"),
+      NUM("erp", erp, "-", "ODE's, 0.2",
+          "ODE's error reduction: the share of joint and loop drift "
+          "corrected each step, 0..1 (docs/engine.md)"),
       STR("output", output, "out/<robot name>",
           "directory for channels.csv and summary.json (created)"),
       {"record-every", SC_OPT_COUNT, &a->record_every, "steps", "10",
@@ -105,20 +111,12 @@ static int fail(int code, const char *msg) {
   return code;
 }
 
+// A nonzero direction X,Y,Z, normalised.
 static bool parse_axis(const char *text, double axis[3]) {
-  char *end;
-  const char *p = text;
-  for (int i = 0; i < 3; ++i) {
-    axis[i] = strtod(p, &end);
-    if (end == p || !isfinite(axis[i])) return false;
-    p = end;
-    if (i < 2) {
-      if (*p != ',') return false;
-      ++p;
-    }
-  }
+  scError ignored;
+  if (!sc_parse_vec3(text, "torque-axis", axis, &ignored)) return false;
   double n = sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
-  if (*p != 0 || !(n > 0.0)) return false;
+  if (!(n > 0.0)) return false;
   for (int i = 0; i < 3; ++i) axis[i] /= n;
   return true;
 }
@@ -152,6 +150,15 @@ typedef struct Excitation {
   const scScenarioInput **drive_input; // ndrive
   int ntorque;
   struct { int link; int axis; const scScenarioInput *in; } torque_in[16];
+  // engine inputs (starter, fuel, throttle, governor, fuel_cmd, dyno) of
+  // the model's sidcar:engine
+  int nengine_in;
+  const scScenarioInput *engine_in[16];
+  // sidcar:crank_torque means (crank_torque.<name>) and start rates
+  // (spin.<joint>, the value at t = 0)
+  int ncrank, nspin;
+  struct { int i; const scScenarioInput *in; } crank_in[16];
+  struct { int joint; const scScenarioInput *in; } spin_in[16];
 } Excitation;
 
 // Maps a scenario's inputs to the model: drive.<joint>, torque.<link>.<ax>.
@@ -190,10 +197,32 @@ static bool scenario_inputs(const scScenario *sc, const scModel *m,
           known = true;
         }
       }
+    } else if (strncmp(n, "crank_torque.", 13) == 0) {
+      for (int c = 0; c < m->ncrank_torque && x->ncrank < 16; ++c) {
+        if (strcmp(m->crank_torque[c].name, n + 13) == 0) {
+          x->crank_in[x->ncrank].i = c;
+          x->crank_in[x->ncrank++].in = in;
+          known = true;
+        }
+      }
+    } else if (strncmp(n, "spin.", 5) == 0) {
+      int j = sc_model_joint_index(m, n + 5);
+      if (j >= 0 && x->nspin < 16) {
+        x->spin_in[x->nspin].joint = j;
+        x->spin_in[x->nspin++].in = in;
+        known = true;
+      }
+    } else if (sc_sim_engine_input_known(n) && m->nengine > 0 &&
+               x->nengine_in < 16) {
+      x->engine_in[x->nengine_in++] = in;
+      known = true;
     }
     if (!known) {
       sc_error_set(err, "%s:%d: input '%s' does not match this model (it "
-                        "takes drive.<drive joint> and torque.<link>.x|y|z)",
+                        "takes drive.<drive joint>, torque.<link>.x|y|z, "
+                        "crank_torque.<name>, spin.<joint> and, "
+                        "with a sidcar:engine, starter, fuel, throttle, "
+                        "governor, fuel_cmd, dyno)",
                    sc->path, in->line, n);
       return false;
     }
@@ -330,6 +359,12 @@ static void free_excitation(Excitation *x) {
 }
 
 static void apply_excitation(scSim *sim, const Excitation *x, double t) {
+  for (int i = 0; i < x->ncrank; ++i)
+    sc_sim_set_crank_torque(sim, x->crank_in[i].i,
+                            sc_scenario_value(x->crank_in[i].in, t, NULL));
+  for (int i = 0; i < x->nengine_in; ++i)
+    sc_sim_engine_set(sim, 0, x->engine_in[i]->name,
+                      sc_scenario_value(x->engine_in[i], t, NULL));
   const scModel *m = sc_sim_model(sim);
   for (int d = 0; x->drive_input && d < m->ndrive; ++d) {
     if (!x->drive_input[d]) continue;
@@ -430,6 +465,13 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen) 
   scSimOptions so = sc_sim_default_options();
   so.dt = a.dt;
   so.quickstep = (a.stepper == 1);
+  if (given(&spec, "erp")) {
+    if (!(a.erp > 0.0 && a.erp <= 1.0)) {
+      sc_error_set(&err, "option --erp must be in (0, 1] (got %g)", a.erp);
+      goto done;
+    }
+    so.erp = a.erp;
+  }
   so.ground = a.ground || given(&spec, "slope");
   so.slope_rad = atan(a.slope / 100.0);
   sim = sc_sim_create(m, &so, &err);
@@ -439,6 +481,10 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen) 
   rc = SC_EXIT_FAILED;
   apply_excitation(sim, &ex, 0.0);
   if (!a.no_settle && !sc_sim_settle(sim, &err)) goto done;
+  for (int i = 0; i < ex.nspin; ++i)
+    if (!sc_sim_spin(sim, ex.spin_in[i].joint,
+                     sc_scenario_value(ex.spin_in[i].in, 0.0, NULL), &err))
+      goto done;
   rec = sc_recorder_create(sim, dir, &err);
   if (!rec || !sc_recorder_row(rec, &err)) goto done;
 

@@ -19,7 +19,7 @@ static const Command kCommands[] = {
      "simulate a URDF model from static equilibrium; record channels"},
 #endif
 #ifdef SIDCAR_HAVE_RENDER
-    {"render", sc_cmd_render, "draw a URDF model off-screen: PNG still, turntable"},
+    {"render", sc_cmd_render, "draw a URDF model off-screen (PNG, video)"},
 #endif
 };
 

@@ -159,3 +159,45 @@ void sc_options_print_help(const scCommandSpec *spec, FILE *out) {
   }
   fprintf(out, "  %-22s %s\n", "--help", "print this help and exit; default: off");
 }
+
+bool sc_parse_vec3(const char *text, const char *option, double v[3],
+                       scError *err) {
+  char *end = NULL;
+  const char *p = text;
+  for (int i = 0; i < 3; ++i) {
+    v[i] = strtod(p, &end);
+    if (end == p || !isfinite(v[i]) || (i < 2 && *end != ',') ||
+        (i == 2 && *end != 0)) {
+      sc_error_set(err,
+                   "option --%s: '%s' is not X,Y,Z (three numbers in "
+                   "metres)",
+                   option, text);
+      return false;
+    }
+    p = end + 1;
+  }
+  return true;
+}
+
+bool sc_parse_size(const char *text, int *w, int *h, scError *err) {
+  char *end = NULL;
+  long a = strtol(text, &end, 10);
+  long b = 0;
+  bool ok = end != text && (*end == 'x' || *end == 'X');
+  if (ok) {
+    const char *p = end + 1;
+    b = strtol(p, &end, 10);
+    ok = end != p && *end == 0;
+  }
+  if (!ok || a < 16 || b < 16 || a > 8192 || b > 8192) {
+    sc_error_set(err,
+                 "option --size: '%s' is not WIDTHxHEIGHT with 16 to "
+                 "8192 pixels a side",
+                 text);
+    return false;
+  }
+  *w = (int)a;
+  *h = (int)b;
+  return true;
+}
+

@@ -50,4 +50,10 @@ void sc_options_print_help(const scCommandSpec *spec, FILE *out);
 // The entry for --NAME, for checks like "given together".
 scOption *sc_options_find(scCommandSpec *spec, const char *name);
 
+// "X,Y,Z" (three finite numbers) for --option; message names the option.
+bool sc_parse_vec3(const char *text, const char *option, double v[3],
+                   scError *err);
+// "WIDTHxHEIGHT" for --size, 16 to 8192 pixels a side.
+bool sc_parse_size(const char *text, int *w, int *h, scError *err);
+
 #endif

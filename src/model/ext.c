@@ -16,7 +16,8 @@ typedef struct scExtKind {
 static const scExtKind kExt[] = {
     {"sidcar:sid", sc_ext_sid},     {"sidcar:bushing", sc_ext_bushing},
     {"sidcar:loop", sc_ext_loop},   {"sidcar:gear", sc_ext_gear},
-    {"sidcar:drive", sc_ext_drive},
+    {"sidcar:drive", sc_ext_drive}, {"sidcar:crank_torque", sc_ext_crank_torque},
+    {"sidcar:engine", sc_ext_engine},
 };
 enum { kExtCount = sizeof kExt / sizeof kExt[0] };
 

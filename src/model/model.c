@@ -32,6 +32,10 @@ void sc_model_free(scModel *m) {
   for (int i = 0; m->loop && i < m->nloop; ++i) free(m->loop[i].name);
   for (int i = 0; m->gear && i < m->ngear; ++i) free(m->gear[i].name);
   for (int i = 0; m->drive && i < m->ndrive; ++i) free(m->drive[i].name);
+  for (int i = 0; m->engine && i < m->nengine; ++i) free(m->engine[i].name);
+  free(m->engine);
+  for (int i = 0; m->crank_torque && i < m->ncrank_torque; ++i)
+    free(m->crank_torque[i].name);
   for (int i = 0; m->diag && i < m->ndiag; ++i) free(m->diag[i].message);
   free(m->link);
   free(m->joint);
@@ -41,6 +45,7 @@ void sc_model_free(scModel *m) {
   free(m->loop);
   free(m->gear);
   free(m->drive);
+  free(m->crank_torque);
   free(m->diag);
   free(m->path);
   free(m->name);

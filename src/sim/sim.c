@@ -297,11 +297,6 @@ scSim *sc_sim_create(const scModel *m, const scSimOptions *o, scError *err) {
     sc_error_set(err, "time step must be > 0 (got %g)", o->dt);
     return NULL;
   }
-  if (m->ngear > 0) {
-    sc_error_set(err, "%s:%d: gear '%s': gear couplings are not simulated "
-                      "yet", m->path, m->gear[0].line, m->gear[0].name);
-    return NULL;
-  }
   scSim *s = calloc(1, sizeof *s);
   if (!s) {
     sc_error_set(err, "out of memory");
@@ -313,6 +308,8 @@ scSim *sc_sim_create(const scModel *m, const scSimOptions *o, scError *err) {
   s->world = dWorldCreate();
   s->joints = dJointGroupCreate(0);
   dWorldSetGravity(s->world, o->gravity[0], o->gravity[1], o->gravity[2]);
+  if (o->erp > 0.0) dWorldSetERP(s->world, o->erp);
+  if (o->cfm > 0.0) dWorldSetCFM(s->world, o->cfm);
   s->body = calloc((size_t)m->nbody, sizeof *s->body);
   s->link_in_body = calloc((size_t)m->nlink, sizeof *s->link_in_body);
   s->link_zero = calloc((size_t)m->nlink, sizeof *s->link_zero);
@@ -323,10 +320,12 @@ scSim *sc_sim_create(const scModel *m, const scSimOptions *o, scError *err) {
   s->drive = calloc((size_t)m->ndrive + 1, sizeof *s->drive);
   s->vel_prev = calloc((size_t)m->nbody, sizeof *s->vel_prev);
   s->acc = calloc((size_t)m->nbody, sizeof *s->acc);
+  s->gear = calloc((size_t)m->ngear + 1, sizeof *s->gear);
+  s->crank = calloc((size_t)m->ncrank_torque + 1, sizeof *s->crank);
   s->forces = sc_force_registry_create();
   if (!s->body || !s->link_in_body || !s->link_zero || !s->joint_id ||
       !s->axis_sid || !s->bushing || !s->damping || !s->drive ||
-      !s->vel_prev || !s->acc || !s->forces) {
+      !s->vel_prev || !s->acc || !s->forces || !s->gear || !s->crank) {
     sc_error_set(err, "out of memory");
     sc_sim_destroy(s);
     return NULL;
@@ -334,7 +333,9 @@ scSim *sc_sim_create(const scModel *m, const scSimOptions *o, scError *err) {
   sc_model_link_poses_zero(m, s->link_zero);
   for (int i = 0; i < m->ndrive; ++i) s->drive[i].joint = m->drive[i].joint;
   if (!build_bodies(s, err) || !build_joints(s, err) || !build_loops(s, err) ||
-      !build_elements(s, err) || !scs_build_collision(s, err)) {
+      !build_elements(s, err) || !scs_build_collision(s, err) ||
+      !scs_build_gears(s, err) || !scs_build_crank_torques(s, err) ||
+      !scs_build_engines(s, err)) {
     sc_sim_destroy(s);
     return NULL;
   }
@@ -360,6 +361,9 @@ void sc_sim_destroy(scSim *s) {
   free(s->drive);
   free(s->vel_prev);
   free(s->acc);
+  free(s->gear);
+  free(s->crank);
+  scs_free_engines(s);
   free(s->probe);
   free(s);
 }
@@ -580,6 +584,10 @@ const scForceRegistry *sc_sim_forces(const scSim *s) { return s->forces; }
 
 const scOdeBushing *sc_sim_bushing(const scSim *s, int i) {
   return (i >= 0 && i < s->model->nbushing) ? &s->bushing[i] : NULL;
+}
+
+const scAxisSid *sc_sim_axis_sid(const scSim *s, int i) {
+  return (i >= 0 && i < s->model->nsid) ? &s->axis_sid[i] : NULL;
 }
 
 scPose sc_sim_link_pose(const scSim *s, int link) {

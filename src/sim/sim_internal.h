@@ -27,6 +27,17 @@ typedef struct Probe {
   const double *src;
 } Probe;
 
+// sidcar:crank_torque at run time (crank_torque.c).
+typedef struct CrankTorque {
+  const scCrankTorque *def;
+  dJointID joint;     // the crank hinge
+  double mean;        // [N m], the run's input
+  double raw_last;    // hinge angle at the last read [rad]
+  double angle;       // continuous crank angle [rad]
+  double rpm;         // crank rate [rpm]
+  double torque;      // applied in the last step [N m]
+} CrankTorque;
+
 struct scSim {
   const scModel *model;
   scSimOptions opt;
@@ -41,6 +52,10 @@ struct scSim {
   JointDamping *damping;    // njoint entries max
   int ndamping;
   Drive *drive;             // ndrive
+  dJointID *gear;           // ngear: ODE transmission joints (gear.c)
+  CrankTorque *crank;       // ncrank_torque (crank_torque.c)
+  struct EngineElement *engine; // nengine (engine_element.c)
+  int nengine;
   scForceRegistry *forces;
   double (*vel_prev)[3];    // nbody
   double (*acc)[3];         // nbody
@@ -65,6 +80,17 @@ void scs_pose_to_ode(const scPose *p, dBodyID b);
 // Adds a recorded column "name[unit]" read from *src after every step
 // (src must stay valid for the run). False when out of memory.
 bool scs_add_probe(scSim *s, const char *name, const double *src);
+
+// Builders of the driveline elements, called from sc_sim_create.
+bool scs_build_gears(scSim *s, scError *err);        // gear.c
+bool scs_build_crank_torques(scSim *s, scError *err); // crank_torque.c
+// sidcar:engine elements (engine_element.c); scs_free_engines in destroy.
+typedef struct EngineElement EngineElement;
+bool scs_build_engines(scSim *s, scError *err);
+void scs_free_engines(scSim *s);
+// World axis line of a revolute/continuous joint now: a point and the unit
+// axis (gear.c).
+void scs_joint_line(const scSim *s, int joint, double p[3], double a[3]);
 
 // contact.c: ODE geoms for the model's collision shapes (and the ground
 // plane when asked), and the contact joints of one step.

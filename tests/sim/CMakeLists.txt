@@ -12,6 +12,15 @@ if(TARGET sidcar_sim)
   target_compile_options(contact_test PRIVATE ${SIDCAR_WARNINGS})
   add_test(NAME contact_test COMMAND contact_test)
 
+  foreach(t gear_test driveline_test)
+    add_executable(${t} ${t}.c)
+    target_link_libraries(${t} PRIVATE sidcar_sim)
+    target_compile_options(${t} PRIVATE ${SIDCAR_WARNINGS})
+    target_compile_definitions(${t} PRIVATE
+      SIDCAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    add_test(NAME ${t} COMMAND ${t})
+  endforeach()
+
   add_test(NAME run_cli
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.sh $<TARGET_FILE:sidcar>
             ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/run_cli)

@@ -97,5 +97,14 @@ printf 'inputs:\n  torque.block.y: [[0, 0]]\n' > "$work/ok.yaml"
 expect2 scenario-with-shake-option "--shake-freq" "$rig" --scenario "$work/ok.yaml" --shake-freq 10 --shake-amp 1e-3
 expect2 scenario-missing-file "nosuch.yaml" "$rig" --scenario "$work/nosuch.yaml"
 
+# The driveline with its scenario: the crank_torque and spin inputs, the
+# engine columns.
+"$exe" run "$src/vehicles/driveline.urdf" --scenario "$src/vehicles/driveline_startup.yaml" \
+  --duration 0.2 --record-every 100 --output "$work/dl" > /dev/null 2> "$work/dl.err"
+rc=$?
+[[ $rc -eq 0 ]] && head -n 1 "$work/dl/channels.csv" | grep -q 'engine.speed\[rpm\]' \
+  && awk -F, 'NR == 3 { exit !($0 != "") }' "$work/dl/channels.csv" \
+  && ok "driveline scenario runs (crank_torque, spin)" || bad "driveline run exits $rc: $(cat "$work/dl.err")"
+
 echo "$pass passed, $fail failed"
 [[ $fail -eq 0 ]]

@@ -1,0 +1,11 @@
+<!-- bad: no gas_order2
+     line: 10
+     expect: missing attribute 'gas_order2' -->
+<robot name="rig" xmlns:sidcar="https://sidcar.dev/urdf">
+  <link name="world"/>
+  <link name="crank"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <joint name="crank_bearing" type="continuous">
+    <parent link="world"/><child link="crank"/><axis xyz="0 0 1"/>
+  </joint>
+  <sidcar:crank_torque name="e" joint="crank_bearing" osc_mass="0.5" crank_radius="0.04"/>
+</robot>
