@@ -1,14 +1,21 @@
 #!/usr/bin/env bash
 # The README's first command: installs what is missing, builds, and runs
-# the main job into out/: the virtual test rig on the paper's appendix
-# example (20, 40 and 60 Hz: CSV, plot and summary), then the mount rig
-# through a drive-torque step.
+# the main job into out/: the engine start of the powertrain on its SID
+# mounts (crank, first firings, run-up, idle) with animation frames and
+# plots; then the mount rig through a drive-torque step, and the virtual
+# test rig on the paper's appendix example (20, 40 and 60 Hz).
+# (The whole-vehicle startup of the global car model replaces the engine
+# start here once it exists.)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 bash tools/setup.sh
 cmake -S . -B build
 cmake --build build -j"$(nproc)"
 mkdir -p out
+echo "== engine start on the mounts: out/engine_start/ (frames in out/engine_start/frames)"
+./build/sidcar run vehicles/powertrain.urdf --scenario vehicles/engine_start.yaml \
+  --output out/engine_start --frames out/engine_start/frames --arrows
+bash tools/plot_engine.sh out/engine_start
 # The appendix's element: k1 = (2 pi 2 Hz)^2 * 400 kg, tg(phi) = 0.4,
 # omega_1 = 0.2 1/s, omega_2 = 1e-4 1/s, stop 2e6 (x - 0.03)^2 N.
 for hz in 20 40 60; do

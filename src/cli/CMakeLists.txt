@@ -17,7 +17,7 @@ if(TARGET sidcar_sim)
 endif()
 # sidcar render: the off-screen renderer (render/), when it is built.
 if(TARGET sidcar_render)
-  target_sources(sidcar PRIVATE cmd_render.c)
+  target_sources(sidcar PRIVATE cmd_render.c run_frames.c)
   target_link_libraries(sidcar PRIVATE sidcar_render)
   target_compile_definitions(sidcar PRIVATE SIDCAR_HAVE_RENDER=1)
 endif()

@@ -16,6 +16,9 @@
 #include "sidcar/sim.h"
 #include "sidcar/sim_engine.h"
 #include "sidcar/table_file.h"
+#ifdef SIDCAR_HAVE_RENDER
+#include "run_frames.h"
+#endif
 
 typedef struct RunArgs {
   const char *file, *output, *package_path, *shake, *shake_file;
@@ -25,8 +28,9 @@ typedef struct RunArgs {
   double erp;
   long record_every;
   int stepper;
-  bool no_settle, ground;
-  double slope;
+  bool no_settle, ground, arrows;
+  double slope, fps;
+  const char *frames, *video, *size, *follow;
 } RunArgs;
 
 static const char *const kStepper[] = {"step", "quickstep", NULL};
@@ -64,6 +68,17 @@ static void make_spec(RunArgs *a, scOption *opt, size_t cap,
       NUM("slope", slope, "%", "0",
           "road grade: the ground rises towards +x by this (tan(angle) * "
           "100; negative = descent); implies --ground"),
+      STR("frames", frames, "none",
+          "write animation frames DIR/frame_000000.png ... (needs the "
+          "renderer)"),
+      STR("video", video, "none",
+          "also pipe the frames to ffmpeg into FILE.mp4 (needs ffmpeg)"),
+      NUM("fps", fps, "1/s", "30", "frames per second of simulated time"),
+      STR("size", size, "1280x720", "frame size WIDTHxHEIGHT [px]"),
+      STR("follow", follow, "none (a still camera framing the model at "
+          "t = 0)", "link the camera follows"),
+      {"arrows", SC_OPT_FLAG, &a->arrows, "", "off",
+       "draw the bushings' forces as arrows in the frames", NULL, false},
       STR("package-path", package_path, "$ROS_PACKAGE_PATH",
           "directories for package:// URIs, colon-separated"),
       STR("shake", shake, "the model's only sidcar:drive",
@@ -402,6 +417,7 @@ int sc_cmd_run(int argc, char **argv) {
   a.duration = 1.0;
   a.dt = 1e-4;
   a.record_every = 10;
+  a.fps = 30.0;
   scOption options[32];
   scCommandSpec spec;
   const char *positional[1] = {NULL};
@@ -441,6 +457,14 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen) 
   if (!(a.dt > 0.0) || a.dt > a.duration)
     return fail(SC_EXIT_USAGE, "option --dt must be > 0 and at most "
                                "--duration");
+  if (!(a.fps > 0.0) || a.fps > 1000.0)
+    return fail(SC_EXIT_USAGE, "option --fps must be > 0 and at most 1000");
+#ifndef SIDCAR_HAVE_RENDER
+  if (a.frames || a.video)
+    return fail(SC_EXIT_USAGE, "options --frames and --video need the "
+                               "renderer, which this sidcar was built "
+                               "without (libosmesa6-dev, libpng-dev)");
+#endif
   if (a.record_every < 1)
     return fail(SC_EXIT_USAGE, "option --record-every must be >= 1");
   if (a.duration / a.dt > 1e9)
@@ -457,6 +481,9 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen) 
   memset(&ex, 0, sizeof ex);
   scSim *sim = NULL;
   scRecorder *rec = NULL;
+#ifdef SIDCAR_HAVE_RENDER
+  scRunFrames *frames = NULL;
+#endif
   char dir[4096];
   if (a.output) snprintf(dir, sizeof dir, "%s", a.output);
   else snprintf(dir, sizeof dir, "out/%s", m->name ? m->name : "run");
@@ -487,6 +514,18 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen) 
       goto done;
   rec = sc_recorder_create(sim, dir, &err);
   if (!rec || !sc_recorder_row(rec, &err)) goto done;
+#ifdef SIDCAR_HAVE_RENDER
+  if (a.frames || a.video) {
+    scRunFramesDef fd = {a.frames, a.video, a.fps, 1280, 720, a.follow,
+                         a.arrows, so.ground, so.slope_rad};
+    if (a.size && !sc_parse_size(a.size, &fd.width, &fd.height, &err)) {
+      rc = SC_EXIT_USAGE;
+      goto done;
+    }
+    frames = sc_run_frames_create(&fd, sim, &err);
+    if (!frames || !sc_run_frames_step(frames, sim, &err)) goto done;
+  }
+#endif
 
   long steps = (long)llround(a.duration / a.dt);
   struct timespec t0, t1;
@@ -500,8 +539,21 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen) 
       break;
     }
     if (i % a.record_every == 0 && !sc_recorder_row(rec, &err)) goto done;
+#ifdef SIDCAR_HAVE_RENDER
+    if (frames && !sc_run_frames_step(frames, sim, &err)) goto done;
+#endif
   }
   clock_gettime(CLOCK_MONOTONIC, &t1);
+#ifdef SIDCAR_HAVE_RENDER
+  long nframes = sc_run_frames_count(frames);
+  bool frames_ok = sc_run_frames_close(frames, &err);
+  frames = NULL;
+  if (!frames_ok) goto done;
+  if (nframes > 0)
+    printf("sidcar run: %ld frames in %s%s%s\n", nframes,
+           a.frames ? a.frames : "", a.frames && a.video ? " and " : "",
+           a.video ? a.video : "");
+#endif
   scRunFacts facts = {diverged ? "diverged" : "ok",
                       diverged ? run_err.message : NULL,
                       (double)(t1.tv_sec - t0.tv_sec) +
@@ -520,6 +572,9 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen) 
 
 done:
   if (rc != SC_EXIT_OK) fprintf(stderr, "sidcar run: %s\n", err.message);
+#ifdef SIDCAR_HAVE_RENDER
+  sc_run_frames_close(frames, NULL);
+#endif
   sc_recorder_destroy(rec);
   sc_sim_destroy(sim);
   free_excitation(&ex);

@@ -106,5 +106,21 @@ rc=$?
   && awk -F, 'NR == 3 { exit !($0 != "") }' "$work/dl/channels.csv" \
   && ok "driveline scenario runs (crank_torque, spin)" || bad "driveline run exits $rc: $(cat "$work/dl.err")"
 
+# Frames (when sidcar has the renderer): 0.2 s at 30 fps is 7 frames,
+# t = 0 included; the same run gives the same bytes.
+if "$exe" --help | grep -q '^  render'; then
+  for k in 1 2; do
+    "$exe" run "$rig" --duration 0.2 --shake-freq 12 --shake-amp 5e-4 --frames "$work/f$k" --size 320x180 \
+      --arrows --output "$work/fo$k" > /dev/null 2> "$work/f.err"
+  done
+  n=$(ls "$work/f1" | grep -c '^frame_[0-9]\{6\}\.png$')
+  [[ $n -eq 7 ]] && ok "7 frames for 0.2 s at 30 fps" || bad "frames: $n $(cat "$work/f.err")"
+  same=1
+  for f in "$work"/f1/*.png; do cmp -s "$f" "$work/f2/$(basename "$f")" || same=0; done
+  [[ $same -eq 1 ]] && ok "frames byte-identical on rerun" || bad "frames differ"
+  expect2 bad-size "--size" "$rig" --frames "$work/fx" --size 10x10
+  expect2 bad-fps "--fps" "$rig" --frames "$work/fx" --fps 0
+fi
+
 echo "$pass passed, $fail failed"
 [[ $fail -eq 0 ]]
