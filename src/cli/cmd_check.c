@@ -156,17 +156,9 @@ int sc_cmd_check(int argc, char **argv) {
   const char *positional[1] = {NULL};
   scCommandSpec spec;
   make_spec(&a, options, sizeof options, positional, &spec);
+  int parsed = sc_options_parse_command(&spec, argc, argv);
+  if (parsed >= 0) return parsed;
   scError err = {{0}};
-  switch (sc_options_parse(&spec, argc, argv, &err)) {
-  case SC_PARSE_HELP:
-    sc_options_print_help(&spec, stdout);
-    return SC_EXIT_OK;
-  case SC_PARSE_ERROR:
-    fprintf(stderr, "sidcar check: %s\n", err.message);
-    return SC_EXIT_USAGE;
-  case SC_PARSE_OK:
-    break;
-  }
   if (spec.positional_count != 1) {
     fprintf(stderr, "sidcar check: give one URDF file (see sidcar check "
                     "--help)\n");

@@ -26,10 +26,10 @@ static const char *const kCameras[] = {"frame", "fixed", "follow", "orbit",
 static const char *const kAa[] = {"none", "fxaa", "2x", "3x", "4x", NULL};
 enum { kAaNone, kAaFxaa, kAa2, kAa3, kAa4 };
 
-#define NUM(name, field, unit, def, help)                                      \
-  { name, SC_OPT_NUMBER, &a->field, unit, def, help, NULL, false }
-#define STR(name, field, def, help)                                            \
-  { name, SC_OPT_STRING, &a->field, "", def, help, NULL, false }
+#define NUM(name, field, unit, def, help) \
+  SC_OPT_NUM(name, &a->field, unit, def, help)
+#define STR(name, field, def, help) \
+  SC_OPT_STR(name, &a->field, def, help)
 #define FLAG(name, field, help)                                                \
   { name, SC_OPT_FLAG, &a->field, "", "off", help, NULL, false }
 
@@ -103,10 +103,6 @@ static void make_spec(RenderArgs *a, scOption *opt, size_t cap,
   spec->max_positional = 1;
 }
 
-static bool given(scCommandSpec *spec, const char *name) {
-  return sc_options_find(spec, name)->given;
-}
-
 // The parent directory of `path` exists, and `path` is not a directory.
 static bool check_output_path(const char *path, const char *option,
                               scError *err) {
@@ -163,12 +159,12 @@ static bool make_scene(scCommandSpec *spec, const RenderArgs *a,
     return false;
   def->width = w;
   def->height = h;
-  int aa = given(spec, "aa") ? a->aa : animate ? kAaFxaa : kAa3;
+  int aa = sc_options_given(spec, "aa") ? a->aa : animate ? kAaFxaa : kAa3;
   def->fxaa = aa == kAaFxaa;
   def->supersample = aa >= kAa2 ? aa - kAa2 + 2 : 1;
 
   scRenderCamera *c = &s->camera;
-  if (given(spec, "camera"))
+  if (sc_options_given(spec, "camera"))
     c->mode = (scCameraMode)a->camera;
   else if (a->eye)
     c->mode = SC_CAMERA_FIXED;
@@ -207,9 +203,9 @@ static bool make_scene(scCommandSpec *spec, const RenderArgs *a,
   } else if (c->mode == SC_CAMERA_FOLLOW) {
     c->link = 0;
   }
-  if (given(spec, "azimuth"))
+  if (sc_options_given(spec, "azimuth"))
     c->azimuth_deg = a->azimuth;
-  if (given(spec, "elevation")) {
+  if (sc_options_given(spec, "elevation")) {
     if (!(a->elevation > -90.0 && a->elevation < 90.0)) {
       sc_error_set(err,
                    "option --elevation must be between -90 and 90 deg "
@@ -219,14 +215,14 @@ static bool make_scene(scCommandSpec *spec, const RenderArgs *a,
     }
     c->elevation_deg = a->elevation;
   }
-  if (given(spec, "distance")) {
+  if (sc_options_given(spec, "distance")) {
     if (!(a->distance > 0.0)) {
       sc_error_set(err, "option --distance must be > 0 (got %g)", a->distance);
       return false;
     }
     c->distance_m = a->distance;
   }
-  if (given(spec, "fov")) {
+  if (sc_options_given(spec, "fov")) {
     if (!(a->fov > 1.0 && a->fov < 170.0)) {
       sc_error_set(err, "option --fov must be between 1 and 170 deg (got %g)",
                    a->fov);
@@ -249,7 +245,7 @@ static bool make_scene(scCommandSpec *spec, const RenderArgs *a,
     return false;
   }
   g->slope_rad = a->slope_deg * M_PI / 180.0;
-  if (given(spec, "grid")) {
+  if (sc_options_given(spec, "grid")) {
     if (!(a->grid > 0.0)) {
       sc_error_set(err, "option --grid must be > 0 (got %g)", a->grid);
       return false;
@@ -263,14 +259,14 @@ static bool make_scene(scCommandSpec *spec, const RenderArgs *a,
       sc_error_set(err, "option --fps must be > 0 and <= 240 (got %g)", a->fps);
       return false;
     }
-    if (given(spec, "duration") && !(a->duration > 0.0)) {
+    if (sc_options_given(spec, "duration") && !(a->duration > 0.0)) {
       sc_error_set(err, "option --duration must be > 0 (got %g)", a->duration);
       return false;
     }
   } else {
     static const char *const anim[] = {"duration", "fps", "orbit-rate"};
     for (size_t i = 0; i < sizeof anim / sizeof anim[0]; ++i) {
-      if (given(spec, anim[i])) {
+      if (sc_options_given(spec, anim[i])) {
         sc_error_set(err,
                      "option --%s belongs to an animation (--frames or "
                      "--video)",
@@ -290,7 +286,7 @@ static bool settle_view(scRenderer *r, scCommandSpec *spec, const RenderArgs *a,
                         scError *err) {
   double lo[3], hi[3];
   bool bounded = sc_render_bounds(r, m, s->link_pose, m->nlink, lo, hi);
-  if (given(spec, "ground-z"))
+  if (sc_options_given(spec, "ground-z"))
     s->ground.height_m = a->ground_z;
   else if (bounded)
     // The ground, z = height + x tan(slope), just under the lowest
@@ -344,7 +340,7 @@ static int animate(const RenderArgs *a, scCommandSpec *spec, scRenderer *r,
     return SC_EXIT_FAILED;
   }
   double rate = s->camera.orbit_rate_deg_s;
-  double duration = given(spec, "duration") ? a->duration
+  double duration = sc_options_given(spec, "duration") ? a->duration
                     : rate != 0.0           ? 360.0 / fabs(rate)
                                             : 10.0;
   long n = (long)floor(duration * a->fps + 0.5);
@@ -377,17 +373,9 @@ int sc_cmd_render(int argc, char **argv) {
   const char *positional[1] = {NULL};
   scCommandSpec spec;
   make_spec(&a, options, sizeof options, positional, &spec);
+  int parsed = sc_options_parse_command(&spec, argc, argv);
+  if (parsed >= 0) return parsed;
   scError err = {{0}};
-  switch (sc_options_parse(&spec, argc, argv, &err)) {
-  case SC_PARSE_HELP:
-    sc_options_print_help(&spec, stdout);
-    return SC_EXIT_OK;
-  case SC_PARSE_ERROR:
-    fprintf(stderr, "sidcar render: %s\n", err.message);
-    return SC_EXIT_USAGE;
-  case SC_PARSE_OK:
-    break;
-  }
   if (spec.positional_count != 1) {
     fprintf(stderr, "sidcar render: give one URDF file (see sidcar render "
                     "--help)\n");

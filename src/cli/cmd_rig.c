@@ -30,7 +30,7 @@ static const char *const kStiffness[] = {"secant", "tangent", "fixed", NULL};
 static const char *const kScheme[] = {"exact", "paper", NULL};
 
 #define NUM(name, field, unit, def, help) \
-  {name, SC_OPT_NUMBER, &a->field, unit, def, help, NULL, false}
+  SC_OPT_NUM(name, &a->field, unit, def, help)
 
 static void make_spec(RigArgs *a, scOption *opt, size_t cap,
                       scCommandSpec *spec) {
@@ -105,15 +105,6 @@ static void make_spec(RigArgs *a, scOption *opt, size_t cap,
   spec->max_positional = 0;
 }
 
-static int usage_error(const char *msg) {
-  fprintf(stderr, "sidcar rig: %s\n", msg);
-  return SC_EXIT_USAGE;
-}
-
-static bool given(scCommandSpec *spec, const char *name) {
-  return sc_options_find(spec, name)->given;
-}
-
 // Fills t, x (n samples) from --input or from the generator.
 static bool make_input(scCommandSpec *spec, const RigArgs *a, double **t,
                        double **x, size_t *n, scError *err) {
@@ -121,7 +112,7 @@ static bool make_input(scCommandSpec *spec, const RigArgs *a, double **t,
                                     "duration", "rate"};
   if (a->input) {
     for (size_t i = 0; i < sizeof gen / sizeof gen[0]; ++i) {
-      if (given(spec, gen[i])) {
+      if (sc_options_given(spec, gen[i])) {
         sc_error_set(err, "option --%s belongs to the generator; it cannot "
                           "be used with --input", gen[i]);
         return false;
@@ -145,7 +136,7 @@ static bool make_input(scCommandSpec *spec, const RigArgs *a, double **t,
   }
   static const char *const required[] = {"freq", "amp", "duration", "rate"};
   for (size_t i = 0; i < sizeof required / sizeof required[0]; ++i) {
-    if (!given(spec, required[i])) {
+    if (!sc_options_given(spec, required[i])) {
       sc_error_set(err, "option --%s is required (give --input FILE, or the "
                         "generator --freq --amp --duration --rate)",
                    required[i]);
@@ -192,8 +183,8 @@ static bool make_stop(scCommandSpec *spec, const char *side, double gap,
   snprintf(gap_name, sizeof gap_name, "%s-gap", side);
   snprintf(coef_name, sizeof coef_name, "%s-coef", side);
   snprintf(exp_name, sizeof exp_name, "%s-exp", side);
-  bool g = given(spec, gap_name), c = given(spec, coef_name);
-  if (!g && !c && !given(spec, exp_name)) return true;
+  bool g = sc_options_given(spec, gap_name), c = sc_options_given(spec, coef_name);
+  if (!g && !c && !sc_options_given(spec, exp_name)) return true;
   if (!g && !c) {
     sc_error_set(err, "option --%s needs --%s and --%s", exp_name, gap_name,
                  coef_name);
@@ -222,13 +213,13 @@ static bool make_stop(scCommandSpec *spec, const char *side, double gap,
 static bool make_params(scCommandSpec *spec, const RigArgs *a, scSidParams *p,
                         scError *err) {
   *p = sc_sid_default(0.0, a->loss, a->omega1);
-  p->omega2 = given(spec, "omega2") ? a->omega2 : a->omega1;
+  p->omega2 = sc_options_given(spec, "omega2") ? a->omega2 : a->omega1;
   p->stiffness = (scSidStiffness)a->stiffness;
   p->scheme = (scSidScheme)a->scheme;
   p->fixed_ks = a->ks;
   static const char *const named[] = {"loss", "omega1"};
   for (size_t i = 0; i < 2; ++i) {
-    if (!given(spec, named[i])) {
+    if (!sc_options_given(spec, named[i])) {
       sc_error_set(err, "option --%s is required", named[i]);
       return false;
     }
@@ -244,7 +235,7 @@ static bool make_params(scCommandSpec *spec, const RigArgs *a, scSidParams *p,
     return false;
   }
   bool fixed = (p->stiffness == SC_SID_FIXED);
-  if (fixed != given(spec, "ks")) {
+  if (fixed != sc_options_given(spec, "ks")) {
     sc_error_set(err, fixed ? "option --stiffness fixed needs --ks"
                             : "option --ks needs --stiffness fixed");
     return false;
@@ -258,7 +249,7 @@ static bool make_params(scCommandSpec *spec, const RigArgs *a, scSidParams *p,
       "rebound-gap", "rebound-coef", "rebound-exp"};
   if (a->curve) {
     for (size_t i = 0; i < sizeof analytic / sizeof analytic[0]; ++i) {
-      if (given(spec, analytic[i])) {
+      if (sc_options_given(spec, analytic[i])) {
         sc_error_set(err, "option --%s cannot be used with --curve (the "
                           "table is the whole backbone)", analytic[i]);
         return false;
@@ -283,7 +274,7 @@ static bool make_params(scCommandSpec *spec, const RigArgs *a, scSidParams *p,
     sc_table_free(&tab);
     return ok;
   }
-  if (!given(spec, "k")) {
+  if (!sc_options_given(spec, "k")) {
     sc_error_set(err, "option --k is required (or give --curve FILE)");
     return false;
   }
@@ -386,16 +377,9 @@ int sc_cmd_rig(int argc, char **argv) {
   scOption options[40];
   scCommandSpec spec;
   make_spec(&a, options, sizeof options, &spec);
+  int parsed = sc_options_parse_command(&spec, argc, argv);
+  if (parsed >= 0) return parsed;
   scError err = {{0}};
-  switch (sc_options_parse(&spec, argc, argv, &err)) {
-  case SC_PARSE_HELP:
-    sc_options_print_help(&spec, stdout);
-    return SC_EXIT_OK;
-  case SC_PARSE_ERROR:
-    return usage_error(err.message);
-  case SC_PARSE_OK:
-    break;
-  }
 
   int rc = SC_EXIT_USAGE;
   double *t = NULL, *x = NULL, *v = NULL, *f = NULL;
@@ -424,7 +408,7 @@ int sc_cmd_rig(int argc, char **argv) {
 
   scRigSummary summary;
   if (a.summary) {
-    double from = given(&spec, "steady-from") ? a.steady_from
+    double from = sc_options_given(&spec, "steady-from") ? a.steady_from
                   : (!a.input && a.ramp > 0.0)
                       ? a.ramp : t[0] + 0.5 * (t[n - 1] - t[0]);
     if (!sc_rig_analyze(&p, t, x, f, n, from, a.input ? 0.0 : a.freq,

@@ -36,9 +36,9 @@ typedef struct RunArgs {
 static const char *const kStepper[] = {"step", "quickstep", NULL};
 
 #define NUM(name, field, unit, def, help) \
-  {name, SC_OPT_NUMBER, &a->field, unit, def, help, NULL, false}
+  SC_OPT_NUM(name, &a->field, unit, def, help)
 #define STR(name, field, def, help) \
-  {name, SC_OPT_STRING, &a->field, "", def, help, NULL, false}
+  SC_OPT_STR(name, &a->field, def, help)
 
 static void make_spec(RunArgs *a, scOption *opt, size_t cap,
                       scCommandSpec *spec, const char **positional) {
@@ -115,10 +115,6 @@ static void make_spec(RunArgs *a, scOption *opt, size_t cap,
   spec->options = opt;
   spec->positional = positional;
   spec->max_positional = 1;
-}
-
-static bool given(scCommandSpec *spec, const char *name) {
-  return sc_options_find(spec, name)->given;
 }
 
 static int fail(int code, const char *msg) {
@@ -255,7 +251,7 @@ static bool make_excitation(scCommandSpec *spec, const RunArgs *a,
     static const char *const excl[] = {"shake", "shake-freq", "shake-file",
                                        "torque-link"};
     for (size_t i = 0; i < sizeof excl / sizeof excl[0]; ++i) {
-      if (given(spec, excl[i])) {
+      if (sc_options_given(spec, excl[i])) {
         sc_error_set(err, "option --%s cannot be used with --scenario (put "
                           "the input in the scenario)", excl[i]);
         return false;
@@ -263,14 +259,14 @@ static bool make_excitation(scCommandSpec *spec, const RunArgs *a,
     }
     return scenario_inputs(sc, m, x, err);
   }
-  bool shaking = given(spec, "shake-freq") || a->shake_file;
-  if (given(spec, "shake-freq") && a->shake_file) {
+  bool shaking = sc_options_given(spec, "shake-freq") || a->shake_file;
+  if (sc_options_given(spec, "shake-freq") && a->shake_file) {
     sc_error_set(err, "options --shake-freq and --shake-file exclude each "
                       "other");
     return false;
   }
-  if (!shaking && (given(spec, "shake-amp") || given(spec, "shake-sweep-to") ||
-                   given(spec, "shake-ramp"))) {
+  if (!shaking && (sc_options_given(spec, "shake-amp") || sc_options_given(spec, "shake-sweep-to") ||
+                   sc_options_given(spec, "shake-ramp"))) {
     sc_error_set(err, "shaker options need --shake-freq or --shake-file");
     return false;
   }
@@ -293,15 +289,15 @@ static bool make_excitation(scCommandSpec *spec, const RunArgs *a,
       return false;
     }
   }
-  if (given(spec, "shake-freq")) {
-    if (!(a->shake_freq > 0.0) || !given(spec, "shake-amp")) {
-      sc_error_set(err, given(spec, "shake-amp")
+  if (sc_options_given(spec, "shake-freq")) {
+    if (!(a->shake_freq > 0.0) || !sc_options_given(spec, "shake-amp")) {
+      sc_error_set(err, sc_options_given(spec, "shake-amp")
                             ? "option --shake-freq must be > 0"
                             : "option --shake-amp is required with "
                               "--shake-freq");
       return false;
     }
-    if (given(spec, "shake-sweep-to") && !(a->shake_sweep_to > 0.0)) {
+    if (sc_options_given(spec, "shake-sweep-to") && !(a->shake_sweep_to > 0.0)) {
       sc_error_set(err, "option --shake-sweep-to must be > 0");
       return false;
     }
@@ -309,7 +305,7 @@ static bool make_excitation(scCommandSpec *spec, const RunArgs *a,
       sc_error_set(err, "option --shake-ramp must be >= 0");
       return false;
     }
-    x->shake.kind = given(spec, "shake-sweep-to") ? SC_SIGNAL_SWEEP
+    x->shake.kind = sc_options_given(spec, "shake-sweep-to") ? SC_SIGNAL_SWEEP
                                                   : SC_SIGNAL_SINE;
     x->shake.amp = a->shake_amp;
     x->shake.f0_hz = a->shake_freq;
@@ -334,8 +330,8 @@ static bool make_excitation(scCommandSpec *spec, const RunArgs *a,
     x->shake.v = x->shake_v;
     x->shake.n = n;
   }
-  bool torque_opts = given(spec, "torque-axis") || given(spec, "torque-mean") ||
-                     given(spec, "torque-amp") || given(spec, "torque-freq");
+  bool torque_opts = sc_options_given(spec, "torque-axis") || sc_options_given(spec, "torque-mean") ||
+                     sc_options_given(spec, "torque-amp") || sc_options_given(spec, "torque-freq");
   if (torque_opts && !a->torque_link) {
     sc_error_set(err, "torque options need --torque-link");
     return false;
@@ -353,11 +349,11 @@ static bool make_excitation(scCommandSpec *spec, const RunArgs *a,
                         "X,Y,Z", axis);
       return false;
     }
-    if (given(spec, "torque-amp") && !(a->torque_freq > 0.0)) {
+    if (sc_options_given(spec, "torque-amp") && !(a->torque_freq > 0.0)) {
       sc_error_set(err, "option --torque-freq must be > 0 with --torque-amp");
       return false;
     }
-    x->torque.kind = given(spec, "torque-amp") ? SC_SIGNAL_SINE
+    x->torque.kind = sc_options_given(spec, "torque-amp") ? SC_SIGNAL_SINE
                                                : SC_SIGNAL_CONSTANT;
     x->torque.mean = a->torque_mean;
     x->torque.amp = a->torque_amp;
@@ -422,16 +418,9 @@ int sc_cmd_run(int argc, char **argv) {
   scCommandSpec spec;
   const char *positional[1] = {NULL};
   make_spec(&a, options, sizeof options, &spec, positional);
+  int parsed = sc_options_parse_command(&spec, argc, argv);
+  if (parsed >= 0) return parsed;
   scError err = {{0}};
-  switch (sc_options_parse(&spec, argc, argv, &err)) {
-  case SC_PARSE_HELP:
-    sc_options_print_help(&spec, stdout);
-    return SC_EXIT_OK;
-  case SC_PARSE_ERROR:
-    return fail(SC_EXIT_USAGE, err.message);
-  case SC_PARSE_OK:
-    break;
-  }
   if (spec.positional_count != 1)
     return fail(SC_EXIT_USAGE, "give one FILE.urdf (see sidcar run --help)");
   a.file = positional[0];
@@ -439,9 +428,9 @@ int sc_cmd_run(int argc, char **argv) {
   if (a.scenario) {
     scen = sc_scenario_load(a.scenario, &err);
     if (!scen) return fail(SC_EXIT_USAGE, err.message);
-    if (!given(&spec, "duration") && scen->duration > 0.0)
+    if (!sc_options_given(&spec, "duration") && scen->duration > 0.0)
       a.duration = scen->duration;
-    if (!given(&spec, "dt") && scen->dt > 0.0) a.dt = scen->dt;
+    if (!sc_options_given(&spec, "dt") && scen->dt > 0.0) a.dt = scen->dt;
   }
   int rc = run_model(&spec, &a, scen);
   sc_scenario_free(scen);
@@ -492,14 +481,14 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen) 
   scSimOptions so = sc_sim_default_options();
   so.dt = a.dt;
   so.quickstep = (a.stepper == 1);
-  if (given(&spec, "erp")) {
+  if (sc_options_given(&spec, "erp")) {
     if (!(a.erp > 0.0 && a.erp <= 1.0)) {
       sc_error_set(&err, "option --erp must be in (0, 1] (got %g)", a.erp);
       goto done;
     }
     so.erp = a.erp;
   }
-  so.ground = a.ground || given(&spec, "slope");
+  so.ground = a.ground || sc_options_given(&spec, "slope");
   so.slope_rad = atan(a.slope / 100.0);
   sim = sc_sim_create(m, &so, &err);
   if (!sim) goto done;

@@ -3,6 +3,7 @@
 
 #include <errno.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -10,6 +11,26 @@ scOption *sc_options_find(scCommandSpec *spec, const char *name) {
   for (scOption *o = spec->options; o->name; ++o)
     if (strcmp(o->name, name) == 0) return o;
   return NULL;
+}
+
+bool sc_options_given(scCommandSpec *spec, const char *name) {
+  scOption *o = sc_options_find(spec, name);
+  return o && o->given;
+}
+
+int sc_options_parse_command(scCommandSpec *spec, int argc, char **argv) {
+  scError err = {{0}};
+  switch (sc_options_parse(spec, argc, argv, &err)) {
+  case SC_PARSE_HELP:
+    sc_options_print_help(spec, stdout);
+    return 0;
+  case SC_PARSE_ERROR:
+    fprintf(stderr, "sidcar %s: %s\n", spec->name, err.message);
+    return 2;
+  case SC_PARSE_OK:
+    break;
+  }
+  return -1;
 }
 
 static bool set_value(scOption *o, const char *text, scError *err) {

@@ -50,6 +50,20 @@ void sc_options_print_help(const scCommandSpec *spec, FILE *out);
 // The entry for --NAME, for checks like "given together".
 scOption *sc_options_find(scCommandSpec *spec, const char *name);
 
+// True if --NAME was on the command line.
+bool sc_options_given(scCommandSpec *spec, const char *name);
+
+// Parses a command's arguments: returns -1 to go on, or the exit code to
+// return at once (0 after printing --help, 2 after printing the error as
+// "sidcar NAME: message").
+int sc_options_parse_command(scCommandSpec *spec, int argc, char **argv);
+
+// Table rows for the common kinds of option.
+#define SC_OPT_NUM(name, target, unit, def, help) \
+  {name, SC_OPT_NUMBER, target, unit, def, help, NULL, false}
+#define SC_OPT_STR(name, target, def, help) \
+  {name, SC_OPT_STRING, target, "", def, help, NULL, false}
+
 // "X,Y,Z" (three finite numbers) for --option; message names the option.
 bool sc_parse_vec3(const char *text, const char *option, double v[3],
                    scError *err);
