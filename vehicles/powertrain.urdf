@@ -46,7 +46,8 @@
 -->
 <robot name="powertrain" xmlns:sidcar="https://sidcar.dev/urdf">
   <material name="body_grey"><color rgba="0.45 0.47 0.50 1"/></material>
-  <material name="block_red"><color rgba="0.70 0.18 0.15 1"/></material>
+  <!-- The block is drawn translucent so the crank, rods and pistons show. -->
+  <material name="block_red"><color rgba="0.70 0.18 0.15 0.35"/></material>
   <material name="alu"><color rgba="0.75 0.76 0.78 1"/></material>
   <material name="steel"><color rgba="0.35 0.36 0.38 1"/></material>
   <material name="rubber"><color rgba="0.10 0.10 0.10 1"/></material>
