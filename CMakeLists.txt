@@ -36,7 +36,8 @@ target_include_directories(sidcar_base PUBLIC include)
 target_compile_options(sidcar_base PRIVATE ${SIDCAR_WARNINGS})
 
 # Layer 1: the SID law and the rig analysis (libm only).
-add_library(sidcar_sid STATIC src/sid/curve.c src/sid/sid.c src/sid/rig.c)
+add_library(sidcar_sid STATIC src/sid/curve.c src/sid/sid.c src/sid/rig.c
+  src/sid/tire_law.c)
 target_link_libraries(sidcar_sid PUBLIC sidcar_base m)
 target_compile_options(sidcar_sid PRIVATE ${SIDCAR_WARNINGS})
 
@@ -46,8 +47,9 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/src/engine/CMakeLists.txt)
 endif()
 
 # Input files: numeric tables with file:line errors.
-add_library(sidcar_io STATIC src/io/table_file.c src/io/output_file.c)
-target_link_libraries(sidcar_io PUBLIC sidcar_base)
+add_library(sidcar_io STATIC src/io/table_file.c src/io/output_file.c
+  src/io/mesh_file.c)
+target_link_libraries(sidcar_io PUBLIC sidcar_base m)
 target_compile_options(sidcar_io PRIVATE ${SIDCAR_WARNINGS})
 
 find_package(PkgConfig REQUIRED)

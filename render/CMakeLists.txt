@@ -12,10 +12,10 @@ endif()
 find_package(Threads REQUIRED)
 
 add_library(sidcar_render STATIC
-  src/renderer.c src/camera.c src/shapes.c src/mesh_file.c src/font.c
+  src/renderer.c src/camera.c src/shapes.c src/font.c
   src/fxaa.c src/png_write.c src/frame_writer.c)
 target_include_directories(sidcar_render PUBLIC include PRIVATE src)
 target_link_libraries(sidcar_render
-  PUBLIC sidcar_base
+  PUBLIC sidcar_base sidcar_io
   PRIVATE PkgConfig::OSMESA PkgConfig::LIBPNG Threads::Threads m)
 target_compile_options(sidcar_render PRIVATE ${SIDCAR_WARNINGS})

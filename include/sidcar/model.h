@@ -19,6 +19,7 @@
 #include "sidcar/engine.h"
 #include "sidcar/error.h"
 #include "sidcar/sid.h"
+#include "sidcar/tire_law.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -191,6 +192,32 @@ typedef struct scEngineDef {
   scEngineParams params;
 } scEngineDef;
 
+/// sidcar:tire: a slip-based tire on a wheel hinge's child (the wheel),
+/// rolling on the run's ground plane (docs/tire.md).
+typedef struct scTire {
+  char *name;
+  int line;
+  int joint;            ///< the wheel's revolute/continuous joint
+  scTireParams params;
+} scTire;
+
+/// sidcar:clutch: a dry friction clutch between the child bodies of two
+/// hinges on a common axis (flywheel: joint1's child, disc: joint2's),
+/// about joint1's axis. Capacity = engagement x surfaces x mu x
+/// clamp_force x radius, the engagement (0..1) a run input
+/// (docs/clutch.md).
+typedef struct scClutch {
+  char *name;
+  int line;
+  int joint1, joint2;   ///< revolute/continuous joints
+  double mu;            ///< friction coefficient of the facings [-]
+  double clamp_force;   ///< clamp (diaphragm spring) force, fully
+                        ///< engaged [N]
+  double radius;        ///< effective friction radius [m]
+  double surfaces;      ///< friction surfaces (2 for a single plate)
+  double lock_speed;    ///< |slip| below which it reports locked [rad/s]
+} scClutch;
+
 /// A problem that does not stop loading or checking (a missing visual
 /// mesh, a massless link on a moving joint): what keeps a file from being
 /// simulated is a warning with `blocks_run`, and `sidcar run` refuses it.
@@ -218,6 +245,10 @@ typedef struct scModel {
   int nengine;
   scEngineDef *engine; ///< nengine
   scCrankTorque *crank_torque; ///< ncrank_torque
+  int ntire;
+  scTire *tire;        ///< ntire
+  int nclutch;
+  scClutch *clutch;    ///< nclutch
   scDiagnostic *diag;  ///< ndiag warnings, in file order
 } scModel;
 

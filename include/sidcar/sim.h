@@ -9,7 +9,9 @@
 
 #include "sidcar/error.h"
 #include "sidcar/model.h"
+#include "sidcar/clutch.h"
 #include "sidcar/ode_sid.h"
+#include "sidcar/tire.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -66,17 +68,38 @@ void sc_sim_set_crank_torque(scSim *s, int i, double mean);
 /// Index of the sidcar:crank_torque named `name`, or -1.
 int sc_sim_crank_torque_index(const scSim *s, const char *name);
 
+/// State of sidcar:tire `i` after the last step (load, slips, forces);
+/// NULL if out of range.
+const scTireState *sc_sim_tire_state(const scSim *s, int i);
+
+/// Index of the sidcar:tire named `name`, or -1.
+int sc_sim_tire_index(const scSim *s, const char *name);
+
+/// Engagement (0..1: the fraction of the torque capacity; 1, fully
+/// engaged, at the start) of sidcar:clutch `i` from the next step on.
+void sc_sim_set_clutch(scSim *s, int i, double engagement);
+
+/// Index of the sidcar:clutch named `name`, or -1.
+int sc_sim_clutch_index(const scSim *s, const char *name);
+
+/// State of sidcar:clutch `i` after the last step (slip, torque, locked,
+/// friction work); NULL if out of range.
+const scClutchState *sc_sim_clutch_state(const scSim *s, int i);
+
 /// Turns the mechanism that hinge `joint` drives at `rate` [rad/s] as one
 /// rigid gear train: the joint's child (its parent must be fixed to the
 /// world) and everything hinged to it (relative rates 0) or geared to it
-/// (sidcar:gear ratios) get the matching angular and linear velocities.
+/// (sidcar:gear ratios) or joined by an engaged sidcar:clutch (capacity >
+/// 0 now) get the matching angular and linear velocities.
 /// Deflections and SID states are not touched. Call it after
 /// sc_sim_settle to start a run at speed. Fails for a joint that is not a
 /// simulated hinge on the world.
 bool sc_sim_spin(scSim *s, int joint, double rate, scError *err);
 
 /// Adds a torque [N m] in world axes on the body of `link` for the next
-/// step only (with its reaction nowhere: an external torque).
+/// step only (with its reaction nowhere: an external torque). Added before
+/// sc_sim_settle, it acts throughout the settling: the static equilibrium
+/// then includes it.
 void sc_sim_add_link_torque(scSim *s, int link, const double torque[3]);
 
 /// One step of dt: drives, force elements, joint damping, dWorldStep, then

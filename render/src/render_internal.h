@@ -7,28 +7,12 @@
 
 #include "sidcar/error.h"
 #include "sidcar/model.h"
+#include "sidcar/mesh_file.h"
 #include "sidcar/render.h"
 
 // --- triangle meshes (mesh_file.c, shapes.c) --------------------------------
 
-// A triangle soup: 3 vertices per triangle, each position then normal
-// (6 floats), in the mesh's own frame.
-typedef struct scTriMesh {
-  float *vn; // 6 * 3 * ntri floats
-  size_t ntri;
-  double lo[3], hi[3]; // bounding box of the positions
-} scTriMesh;
-
-void sc_render_trimesh_free(scTriMesh *m);
-
-// Loads an STL (binary or ASCII) or OBJ file, chosen by content and
-// extension. False with "path: what is wrong" (or "path:line: ...").
-bool sc_render_mesh_load(const char *path, scTriMesh *out, scError *err);
-
-// The same from memory; `name` stands for the file in messages and its
-// extension picks the format.
-bool sc_render_mesh_load_memory(const char *name, const unsigned char *data,
-                                size_t len, scTriMesh *out, scError *err);
+// Meshes: include/sidcar/mesh_file.h (scTriMesh, sc_mesh_load, ...).
 
 // Unit primitives: a box with edges 1 centred at the origin; a cylinder of
 // radius 1 and length 1 along z centred at the origin; a sphere of radius
@@ -38,8 +22,6 @@ bool sc_render_shape_cylinder(scTriMesh *out, int segments);
 bool sc_render_shape_sphere(scTriMesh *out, int segments, int rings);
 bool sc_render_shape_cone(scTriMesh *out, int segments);
 
-// Computes lo/hi from the vertices.
-void sc_render_trimesh_bounds(scTriMesh *m);
 
 // --- poses and camera (camera.c) ---------------------------------------------
 

@@ -156,7 +156,7 @@ static bool upload(const scTriMesh *m, GpuMesh *g) {
 
 static bool upload_shape(bool made, scTriMesh *m, GpuMesh *g) {
   bool ok = made && upload(m, g);
-  sc_render_trimesh_free(m);
+  sc_mesh_free(m);
   return ok;
 }
 
@@ -409,14 +409,14 @@ static const GpuMesh *mesh_of(scRenderer *r, const scModel *m,
   r->nmesh++;
   scTriMesh tm;
   scError err = {{0}};
-  if (!sc_render_mesh_load(g->mesh_path, &tm, &err)) {
+  if (!sc_mesh_load(g->mesh_path, &tm, &err)) {
     snprintf(msg, sizeof msg, "link '%s': %s; visual skipped",
              link_name(m, g->link), err.message);
     warn_once(r, msg);
     return NULL;
   }
   e->ok = upload(&tm, &e->gpu);
-  sc_render_trimesh_free(&tm);
+  sc_mesh_free(&tm);
   if (!e->ok) {
     snprintf(msg, sizeof msg,
              "link '%s': mesh '%s' is too large to draw; "

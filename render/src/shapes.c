@@ -44,7 +44,7 @@ static bool finish(Builder *b, scTriMesh *out) {
   }
   out->vn = b->vn;
   out->ntri = b->ntri;
-  sc_render_trimesh_bounds(out);
+  sc_mesh_bounds(out);
   return true;
 }
 
@@ -130,25 +130,4 @@ bool sc_render_shape_cone(scTriMesh *out, int segments) {
   return finish(&b, out);
 }
 
-void sc_render_trimesh_bounds(scTriMesh *m) {
-  for (int i = 0; i < 3; ++i) {
-    m->lo[i] = m->ntri ? INFINITY : 0.0;
-    m->hi[i] = m->ntri ? -INFINITY : 0.0;
-  }
-  for (size_t v = 0; v < m->ntri * 3; ++v)
-    for (int i = 0; i < 3; ++i) {
-      double x = m->vn[v * 6 + i];
-      if (x < m->lo[i])
-        m->lo[i] = x;
-      if (x > m->hi[i])
-        m->hi[i] = x;
-    }
-}
 
-void sc_render_trimesh_free(scTriMesh *m) {
-  if (!m)
-    return;
-  free(m->vn);
-  m->vn = NULL;
-  m->ntri = 0;
-}

@@ -21,7 +21,10 @@ static void make_spec(CheckArgs *a, scOption *opt, size_t cap,
        "(DIR/NAME/PATH)", NULL, false},
       {NULL, 0, NULL, NULL, NULL, NULL, NULL, false},
   };
-  memcpy(opt, table, sizeof table < cap ? sizeof table : cap);
+  _Static_assert(sizeof table <= SC_MAX_OPTIONS * sizeof(scOption),
+                 "option table larger than SC_MAX_OPTIONS");
+  (void)cap;
+  memcpy(opt, table, sizeof table);
   spec->name = "check";
   spec->usage = "sidcar check FILE.urdf [--package-path DIRS]";
   spec->summary =
@@ -128,6 +131,19 @@ static void print_summary(FILE *out, const scModel *m) {
   for (int i = 0; i < m->ndrive; ++i)
     fprintf(out, "  drive '%s' on joint '%s'\n", m->drive[i].name,
             m->joint[m->drive[i].joint].name);
+  if (m->ntire > 0) fprintf(out, "tires           %d\n", m->ntire);
+  for (int i = 0; i < m->ntire; ++i)
+    fprintf(out, "  tire '%s' on joint '%s': radius %g m, kz %g N/m, mu %g\n",
+            m->tire[i].name, m->joint[m->tire[i].joint].name,
+            m->tire[i].params.radius, m->tire[i].params.kz,
+            m->tire[i].params.mu);
+  if (m->nclutch > 0) fprintf(out, "clutches        %d\n", m->nclutch);
+  for (int i = 0; i < m->nclutch; ++i)
+    fprintf(out, "  clutch '%s' between joints '%s' and '%s': capacity %g "
+            "N m\n", m->clutch[i].name, m->joint[m->clutch[i].joint1].name,
+            m->joint[m->clutch[i].joint2].name,
+            m->clutch[i].surfaces * m->clutch[i].mu *
+                m->clutch[i].clamp_force * m->clutch[i].radius);
   if (m->ncrank_torque > 0)
     fprintf(out, "crank torques   %d\n", m->ncrank_torque);
   for (int i = 0; i < m->ncrank_torque; ++i)
@@ -152,7 +168,7 @@ static void print_summary(FILE *out, const scModel *m) {
 
 int sc_cmd_check(int argc, char **argv) {
   CheckArgs a = {NULL};
-  scOption options[4];
+  scOption options[SC_MAX_OPTIONS];
   const char *positional[1] = {NULL};
   scCommandSpec spec;
   make_spec(&a, options, sizeof options, positional, &spec);

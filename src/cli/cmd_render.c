@@ -84,7 +84,10 @@ static void make_spec(RenderArgs *a, scOption *opt, size_t cap,
           "turntable speed of the camera"),
       {NULL, 0, NULL, NULL, NULL, NULL, NULL, false},
   };
-  memcpy(opt, table, sizeof table < cap ? sizeof table : cap);
+  _Static_assert(sizeof table <= SC_MAX_OPTIONS * sizeof(scOption),
+                 "option table larger than SC_MAX_OPTIONS");
+  (void)cap;
+  memcpy(opt, table, sizeof table);
   spec->name = "render";
   spec->usage = "sidcar render FILE.urdf (--output STILL.png | --frames DIR "
                 "| --video FILE.mp4) [options]";
@@ -369,7 +372,7 @@ int sc_cmd_render(int argc, char **argv) {
   memset(&a, 0, sizeof a);
   a.fps = 30.0;
   a.orbit_rate = 30.0;
-  scOption options[40];
+  scOption options[SC_MAX_OPTIONS];
   const char *positional[1] = {NULL};
   scCommandSpec spec;
   make_spec(&a, options, sizeof options, positional, &spec);

@@ -86,7 +86,10 @@ static void make_spec(RigArgs *a, scOption *opt, size_t cap,
        false},
       {NULL, 0, NULL, NULL, NULL, NULL, NULL, false},
   };
-  memcpy(opt, table, sizeof table < cap ? sizeof table : cap);
+  _Static_assert(sizeof table <= SC_MAX_OPTIONS * sizeof(scOption),
+                 "option table larger than SC_MAX_OPTIONS");
+  (void)cap;
+  memcpy(opt, table, sizeof table);
   static const char *no_positional[1];
   spec->name = "rig";
   spec->usage = "sidcar rig (--input FILE | --freq HZ --amp M --duration S "
@@ -374,7 +377,7 @@ int sc_cmd_rig(int argc, char **argv) {
   memset(&a, 0, sizeof a);
   a.stop_exp = 2.0;
   a.rebound_exp = 2.0;
-  scOption options[40];
+  scOption options[SC_MAX_OPTIONS];
   scCommandSpec spec;
   make_spec(&a, options, sizeof options, &spec);
   int parsed = sc_options_parse_command(&spec, argc, argv);

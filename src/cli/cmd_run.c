@@ -102,7 +102,10 @@ static void make_spec(RunArgs *a, scOption *opt, size_t cap,
       NUM("torque-freq", torque_freq, "Hz", "0", "torque sine frequency"),
       {NULL, 0, NULL, NULL, NULL, NULL, NULL, false},
   };
-  memcpy(opt, table, sizeof table < cap ? sizeof table : cap);
+  _Static_assert(sizeof table <= SC_MAX_OPTIONS * sizeof(scOption),
+                 "option table larger than SC_MAX_OPTIONS");
+  (void)cap;
+  memcpy(opt, table, sizeof table);
   spec->name = "run";
   spec->usage = "sidcar run FILE.urdf [options]";
   spec->summary =
@@ -169,6 +172,9 @@ typedef struct Excitation {
   // (spin.<joint>, the value at t = 0)
   int ncrank, nspin;
   struct { int i; const scScenarioInput *in; } crank_in[16];
+  // sidcar:clutch engagements (clutch.<name>, 0..1)
+  int nclutch;
+  struct { int i; const scScenarioInput *in; } clutch_in[16];
   struct { int joint; const scScenarioInput *in; } spin_in[16];
 } Excitation;
 
@@ -216,6 +222,14 @@ static bool scenario_inputs(const scScenario *sc, const scModel *m,
           known = true;
         }
       }
+    } else if (strncmp(n, "clutch.", 7) == 0) {
+      for (int c = 0; c < m->nclutch && x->nclutch < 16; ++c) {
+        if (strcmp(m->clutch[c].name, n + 7) == 0) {
+          x->clutch_in[x->nclutch].i = c;
+          x->clutch_in[x->nclutch++].in = in;
+          known = true;
+        }
+      }
     } else if (strncmp(n, "spin.", 5) == 0) {
       int j = sc_model_joint_index(m, n + 5);
       if (j >= 0 && x->nspin < 16) {
@@ -231,7 +245,8 @@ static bool scenario_inputs(const scScenario *sc, const scModel *m,
     if (!known) {
       sc_error_set(err, "%s:%d: input '%s' does not match this model (it "
                         "takes drive.<drive joint>, torque.<link>.x|y|z, "
-                        "crank_torque.<name>, spin.<joint> and, "
+                        "crank_torque.<name>, clutch.<name>, "
+                        "spin.<joint> and, "
                         "with a sidcar:engine, starter, fuel, throttle, "
                         "governor, fuel_cmd, dyno)",
                    sc->path, in->line, n);
@@ -370,6 +385,9 @@ static void free_excitation(Excitation *x) {
 }
 
 static void apply_excitation(scSim *sim, const Excitation *x, double t) {
+  for (int i = 0; i < x->nclutch; ++i)
+    sc_sim_set_clutch(sim, x->clutch_in[i].i,
+                      sc_scenario_value(x->clutch_in[i].in, t, NULL));
   for (int i = 0; i < x->ncrank; ++i)
     sc_sim_set_crank_torque(sim, x->crank_in[i].i,
                             sc_scenario_value(x->crank_in[i].in, t, NULL));
@@ -414,7 +432,7 @@ int sc_cmd_run(int argc, char **argv) {
   a.dt = 1e-4;
   a.record_every = 10;
   a.fps = 30.0;
-  scOption options[32];
+  scOption options[SC_MAX_OPTIONS];
   scCommandSpec spec;
   const char *positional[1] = {NULL};
   make_spec(&a, options, sizeof options, &spec, positional);

@@ -16,6 +16,9 @@ typedef enum scOptKind {
   SC_OPT_FLAG,   // bool, takes no value
 } scOptKind;
 
+// Room for a command's option table (checked at compile time).
+enum { SC_MAX_OPTIONS = 64 };
+
 typedef struct scOption {
   const char *name;           // "k" for --k
   scOptKind kind;

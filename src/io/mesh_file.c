@@ -13,7 +13,7 @@
 #include <string.h>
 #include <strings.h>
 
-#include "render_internal.h"
+#include "sidcar/mesh_file.h"
 
 static const double kCreaseDeg = 40.0;
 // Files larger than this are refused rather than read (a mistake, not a
@@ -246,7 +246,7 @@ static bool soup_finish(Soup *s, const char *name, scTriMesh *out,
       out->vn[v * 6 + 3 + i] = (float)n[i];
   }
   soup_free(s);
-  sc_render_trimesh_bounds(out);
+  sc_mesh_bounds(out);
   return true;
 }
 
@@ -584,7 +584,7 @@ static const char *extension(const char *name) {
   return dot ? dot + 1 : "";
 }
 
-bool sc_render_mesh_load_memory(const char *name, const unsigned char *data,
+bool sc_mesh_load_memory(const char *name, const unsigned char *data,
                                 size_t len, scTriMesh *out, scError *err) {
   memset(out, 0, sizeof *out);
   const char *ext = extension(name);
@@ -618,7 +618,7 @@ bool sc_render_mesh_load_memory(const char *name, const unsigned char *data,
   return ok;
 }
 
-bool sc_render_mesh_load(const char *path, scTriMesh *out, scError *err) {
+bool sc_mesh_load(const char *path, scTriMesh *out, scError *err) {
   memset(out, 0, sizeof *out);
   FILE *fp = fopen(path, "rb");
   if (!fp) {
@@ -656,8 +656,31 @@ bool sc_render_mesh_load(const char *path, scTriMesh *out, scError *err) {
   }
   fclose(fp);
   if (ok)
-    ok = sc_render_mesh_load_memory(path, data ? data : (unsigned char *)"",
+    ok = sc_mesh_load_memory(path, data ? data : (unsigned char *)"",
                                     len, out, err);
   free(data);
   return ok;
+}
+
+void sc_mesh_bounds(scTriMesh *m) {
+  for (int i = 0; i < 3; ++i) {
+    m->lo[i] = m->ntri ? INFINITY : 0.0;
+    m->hi[i] = m->ntri ? -INFINITY : 0.0;
+  }
+  for (size_t v = 0; v < m->ntri * 3; ++v)
+    for (int i = 0; i < 3; ++i) {
+      double x = m->vn[v * 6 + i];
+      if (x < m->lo[i])
+        m->lo[i] = x;
+      if (x > m->hi[i])
+        m->hi[i] = x;
+    }
+}
+
+void sc_mesh_free(scTriMesh *m) {
+  if (!m)
+    return;
+  free(m->vn);
+  m->vn = NULL;
+  m->ntri = 0;
 }

@@ -17,7 +17,8 @@ static const scExtKind kExt[] = {
     {"sidcar:sid", sc_ext_sid},     {"sidcar:bushing", sc_ext_bushing},
     {"sidcar:loop", sc_ext_loop},   {"sidcar:gear", sc_ext_gear},
     {"sidcar:drive", sc_ext_drive}, {"sidcar:crank_torque", sc_ext_crank_torque},
-    {"sidcar:engine", sc_ext_engine},
+    {"sidcar:engine", sc_ext_engine},   {"sidcar:tire", sc_ext_tire},
+    {"sidcar:clutch", sc_ext_clutch},
 };
 enum { kExtCount = sizeof kExt / sizeof kExt[0] };
 

@@ -17,6 +17,8 @@ bool sc_ext_gear(scLoader *ld, const scXmlElem *e);     // ext_joint.c
 bool sc_ext_drive(scLoader *ld, const scXmlElem *e);    // ext_joint.c
 bool sc_ext_engine(scLoader *ld, const scXmlElem *e);   // ext_engine.c
 bool sc_ext_crank_torque(scLoader *ld, const scXmlElem *e); // ext_crank_torque.c
+bool sc_ext_tire(scLoader *ld, const scXmlElem *e);     // ext_tire.c
+bool sc_ext_clutch(scLoader *ld, const scXmlElem *e);   // ext_clutch.c
 
 /// The attributes of a SID parameter block (k, loss, omega1, ...).
 extern const char *const sc_ext_sid_attrs[];

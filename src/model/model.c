@@ -36,6 +36,10 @@ void sc_model_free(scModel *m) {
   free(m->engine);
   for (int i = 0; m->crank_torque && i < m->ncrank_torque; ++i)
     free(m->crank_torque[i].name);
+  for (int i = 0; m->tire && i < m->ntire; ++i) free(m->tire[i].name);
+  free(m->tire);
+  for (int i = 0; m->clutch && i < m->nclutch; ++i) free(m->clutch[i].name);
+  free(m->clutch);
   for (int i = 0; m->diag && i < m->ndiag; ++i) free(m->diag[i].message);
   free(m->link);
   free(m->joint);

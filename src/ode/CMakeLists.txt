@@ -6,6 +6,8 @@ add_library(sidcar_ode STATIC
   axis_sid.c
   bushing.c
   force_registry.c
-  rotation.c)
+  rotation.c
+  tire.c
+  clutch.c)
 target_link_libraries(sidcar_ode PUBLIC sidcar_sid PkgConfig::ODE)
 target_compile_options(sidcar_ode PRIVATE ${SIDCAR_WARNINGS})

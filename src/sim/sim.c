@@ -320,12 +320,14 @@ scSim *sc_sim_create(const scModel *m, const scSimOptions *o, scError *err) {
   s->drive = calloc((size_t)m->ndrive + 1, sizeof *s->drive);
   s->vel_prev = calloc((size_t)m->nbody, sizeof *s->vel_prev);
   s->acc = calloc((size_t)m->nbody, sizeof *s->acc);
+  s->ext_torque = calloc((size_t)m->nbody + 1, sizeof *s->ext_torque);
   s->gear = calloc((size_t)m->ngear + 1, sizeof *s->gear);
   s->crank = calloc((size_t)m->ncrank_torque + 1, sizeof *s->crank);
   s->forces = sc_force_registry_create();
   if (!s->body || !s->link_in_body || !s->link_zero || !s->joint_id ||
       !s->axis_sid || !s->bushing || !s->damping || !s->drive ||
-      !s->vel_prev || !s->acc || !s->forces || !s->gear || !s->crank) {
+      !s->vel_prev || !s->acc || !s->ext_torque || !s->forces || !s->gear ||
+      !s->crank) {
     sc_error_set(err, "out of memory");
     sc_sim_destroy(s);
     return NULL;
@@ -335,7 +337,8 @@ scSim *sc_sim_create(const scModel *m, const scSimOptions *o, scError *err) {
   if (!build_bodies(s, err) || !build_joints(s, err) || !build_loops(s, err) ||
       !build_elements(s, err) || !scs_build_collision(s, err) ||
       !scs_build_gears(s, err) || !scs_build_crank_torques(s, err) ||
-      !scs_build_engines(s, err)) {
+      !scs_build_engines(s, err) || !scs_build_tires(s, err) ||
+      !scs_build_clutches(s, err)) {
     sc_sim_destroy(s);
     return NULL;
   }
@@ -361,9 +364,12 @@ void sc_sim_destroy(scSim *s) {
   free(s->drive);
   free(s->vel_prev);
   free(s->acc);
+  free(s->ext_torque);
   free(s->gear);
   free(s->crank);
   scs_free_engines(s);
+  scs_free_tires(s);
+  scs_free_clutches(s);
   free(s->probe);
   free(s);
 }
@@ -414,8 +420,21 @@ static void apply_drive(scSim *s, const Drive *d) {
 }
 
 void sc_sim_add_link_torque(scSim *s, int link, const double torque[3]) {
-  dBodyID b = scs_link_body(s, link);
-  if (b) dBodyAddTorque(b, torque[0], torque[1], torque[2]);
+  if (!scs_link_body(s, link)) return;
+  double *t = s->ext_torque[s->model->link[link].body];
+  for (int i = 0; i < 3; ++i) t[i] += torque[i];
+}
+
+static void apply_external_torques(scSim *s) {
+  for (int b = 0; b < s->model->nbody; ++b) {
+    const double *t = s->ext_torque[b];
+    if (s->body[b] && (t[0] != 0.0 || t[1] != 0.0 || t[2] != 0.0))
+      dBodyAddTorque(s->body[b], t[0], t[1], t[2]);
+  }
+}
+
+static void clear_external_torques(scSim *s) {
+  memset(s->ext_torque, 0, (size_t)s->model->nbody * sizeof *s->ext_torque);
 }
 
 static bool check_state(scSim *s, scError *err) {
@@ -462,17 +481,20 @@ static void world_step(scSim *s) {
   for (int i = 0; i < s->model->ndrive; ++i) apply_drive(s, &s->drive[i]);
   scs_collide(s);
   sc_force_registry_apply(s->forces, s->opt.dt);
+  apply_external_torques(s);
   if (s->opt.quickstep) {
     dWorldSetQuickStepNumIterations(s->world, s->opt.quickstep_iters);
     dWorldQuickStep(s->world, s->opt.dt);
   } else {
     dWorldStep(s->world, s->opt.dt);
   }
+  scs_clutches_after_step(s);
   if (s->contacts) dJointGroupEmpty(s->contacts);
 }
 
 bool sc_sim_step(scSim *s, scError *err) {
   world_step(s);
+  clear_external_torques(s);
   s->time += s->opt.dt;
   s->steps++;
   for (int b = 0; b < s->model->nbody; ++b) {
@@ -521,6 +543,7 @@ bool sc_sim_settle(scSim *s, scError *err) {
     }
   }
   dWorldSetDamping(s->world, 0.0, 0.0);
+  clear_external_torques(s);
   if (!settled) {
     sc_error_set(err, "static equilibrium not found within %g s (bodies "
                       "still move at %.3g m/s): the model may have a free "
@@ -549,6 +572,7 @@ bool sc_sim_settle(scSim *s, scError *err) {
       ch->total = ch->spring;
     }
   }
+  scs_clutches_refresh(s);
   s->time = 0.0;
   s->steps = 0;
   return true;

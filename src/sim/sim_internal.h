@@ -6,6 +6,8 @@
 #define SIDCAR_SIM_INTERNAL_H
 
 #include "sidcar/sim.h"
+#include "sidcar/clutch.h"
+#include "sidcar/tire.h"
 
 typedef struct JointDamping {
   dJointID joint;
@@ -55,15 +57,24 @@ struct scSim {
   dJointID *gear;           // ngear: ODE transmission joints (gear.c)
   CrankTorque *crank;       // ncrank_torque (crank_torque.c)
   struct EngineElement *engine; // nengine (engine_element.c)
+  struct TireElement *tire;  // model ntire (tire.c)
+  struct ClutchElement *clutch; // model nclutch (clutch.c)
   int nengine;
   scForceRegistry *forces;
   double (*vel_prev)[3];    // nbody
   double (*acc)[3];         // nbody
+  double (*ext_torque)[3];  // nbody: external torque [N m] for the next
+                            // step (or the whole of a settle)
   // Collision (contact.c): moving geoms collide with the static ones and
   // the ground only.
   dSpaceID moving_space, static_space;
   dJointGroupID contacts;
   dGeomID ground;
+  // Collision meshes: ODE's trimesh data and the arrays it points into.
+  dTriMeshDataID *trimesh;
+  double **trimesh_vertices;
+  dTriIndex **trimesh_indices;
+  int ntrimesh;
   int ncontact_last;
   Probe *probe;
   int nprobe, probe_cap;
@@ -88,6 +99,21 @@ bool scs_build_crank_torques(scSim *s, scError *err); // crank_torque.c
 typedef struct EngineElement EngineElement;
 bool scs_build_engines(scSim *s, scError *err);
 void scs_free_engines(scSim *s);
+// sidcar:tire elements (tire.c); scs_free_tires in destroy.
+typedef struct TireElement TireElement;
+bool scs_build_tires(scSim *s, scError *err);
+void scs_free_tires(scSim *s);
+// sidcar:clutch elements (clutch.c): built after the joints; after_step
+// reads each motor's torque after the ODE step; refresh zeroes the
+// friction work and reads the rates (after sc_sim_settle, sc_sim_spin).
+typedef struct ClutchElement ClutchElement;
+bool scs_build_clutches(scSim *s, scError *err);
+void scs_clutches_after_step(scSim *s);
+void scs_clutches_refresh(scSim *s);
+// True when clutch i has a capacity > 0 now (sc_sim_spin passes a start
+// rate across it).
+bool scs_clutch_engaged(const scSim *s, int i);
+void scs_free_clutches(scSim *s);
 // World axis line of a revolute/continuous joint now: a point and the unit
 // axis (gear.c).
 void scs_joint_line(const scSim *s, int joint, double p[3], double a[3]);

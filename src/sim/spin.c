@@ -1,6 +1,7 @@
 // sc_sim_spin: start a gear train at speed. Every body gets a rigid
 // rotation (a point on its axis and an angular velocity), passed on from a
-// body to the bodies hinged on it (relative rate 0) and across gears.
+// body to the bodies hinged on it (relative rate 0), across gears, and
+// across clutches that are engaged (capacity > 0) when it is called.
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -40,6 +41,21 @@ bool sc_sim_spin(scSim *s, int joint, double rate, scError *err) {
   for (int k = 0; k < 3; ++k) sc[b0].w[k] = rate * a[k];
   for (bool grew = true; grew;) {
     grew = false;
+    for (int c = 0; c < m->nclutch; ++c) { // across an engaged clutch
+      if (!scs_clutch_engaged(s, c)) continue;
+      const int js[2] = {m->clutch[c].joint1, m->clutch[c].joint2};
+      for (int e = 0; e < 2; ++e) {
+        int from = m->link[m->joint[js[e]].child].body;
+        int to = m->link[m->joint[js[1 - e]].child].body;
+        if (!sc[from].set || sc[to].set) continue;
+        double pt[3], at[3];
+        scs_joint_line(s, js[1 - e], pt, at);
+        sc[to].set = true; // the same angular velocity, about its own hinge
+        memcpy(sc[to].p, pt, sizeof pt);
+        memcpy(sc[to].w, sc[from].w, sizeof sc[to].w);
+        grew = true;
+      }
+    }
     for (int j = 0; j < m->njoint; ++j) { // hinged on a turning body
       int pb = m->link[m->joint[j].parent].body;
       int cb = m->link[m->joint[j].child].body;
@@ -87,5 +103,6 @@ bool sc_sim_spin(scSim *s, int joint, double rate, scError *err) {
   for (int i = 0; i < m->ncrank_torque; ++i)
     if (s->crank[i].joint)
       s->crank[i].rpm = dJointGetHingeAngleRate(s->crank[i].joint) * 30.0 / M_PI;
+  scs_clutches_refresh(s);
   return true;
 }

@@ -20,7 +20,7 @@ static int cube_triangles(float tri[12][9]) {
       for (int i = 0; i < 3; ++i)
         tri[t][v * 3 + i] = m.vn[t * 18 + v * 6 + i];
   int n = (int)m.ntri;
-  sc_render_trimesh_free(&m);
+  sc_mesh_free(&m);
   return n;
 }
 
@@ -76,21 +76,21 @@ static void test_stl_binary(void) {
   ENSURE(d != NULL);
   scTriMesh m;
   scError err = {{0}};
-  bool ok = sc_render_mesh_load_memory("cube.stl", d, len, &m, &err);
+  bool ok = sc_mesh_load_memory("cube.stl", d, len, &m, &err);
   if (!ok)
     fprintf(stderr, "%s\n", err.message);
   free(d);
   ENSURE(ok);
   ensure_cube(&m);
-  sc_render_trimesh_free(&m);
+  sc_mesh_free(&m);
   // A header that starts with "solid": the size decides.
   d = binary_stl("solid but binary", &len);
   ENSURE(d != NULL);
-  ok = sc_render_mesh_load_memory("CUBE.STL", d, len, &m, &err);
+  ok = sc_mesh_load_memory("CUBE.STL", d, len, &m, &err);
   free(d);
   ENSURE(ok);
   ensure_cube(&m);
-  sc_render_trimesh_free(&m);
+  sc_mesh_free(&m);
 }
 
 static void test_stl_ascii(void) {
@@ -110,19 +110,19 @@ static void test_stl_ascii(void) {
   sprintf(text + at, "endsolid cube\n");
   scTriMesh m;
   scError err = {{0}};
-  bool ok = sc_render_mesh_load_memory("cube.stl", (unsigned char *)text,
+  bool ok = sc_mesh_load_memory("cube.stl", (unsigned char *)text,
                                        strlen(text), &m, &err);
   if (!ok)
     fprintf(stderr, "%s\n", err.message);
   free(text);
   ENSURE(ok);
   ensure_cube(&m);
-  sc_render_trimesh_free(&m);
+  sc_mesh_free(&m);
 }
 
 static bool load_text(const char *name, const char *text, scTriMesh *m,
                       scError *err) {
-  return sc_render_mesh_load_memory(name, (const unsigned char *)text,
+  return sc_mesh_load_memory(name, (const unsigned char *)text,
                                     strlen(text), m, err);
 }
 
@@ -150,7 +150,7 @@ static void test_obj(void) {
     ENSURE_NEAR(m.vn[v * 6 + 5], 1.0, 1e-6);
   // The third triangle's corners are vertices 5, 6, 7.
   ENSURE_NEAR(m.vn[6 * 6 + 2], 1.0, 0.0);
-  sc_render_trimesh_free(&m);
+  sc_mesh_free(&m);
 }
 
 static void test_bad_files(void) {
@@ -188,12 +188,12 @@ static void test_bad_files(void) {
   put32(d + 80, 13);
   scTriMesh m;
   scError err = {{0}};
-  bool ok = sc_render_mesh_load_memory("short.stl", d, len, &m, &err);
+  bool ok = sc_mesh_load_memory("short.stl", d, len, &m, &err);
   free(d);
   ENSURE(!ok);
   ENSURE(strstr(err.message, "short.stl") != NULL);
   // A missing file.
-  ok = sc_render_mesh_load("/nonexistent/x.stl", &m, &err);
+  ok = sc_mesh_load("/nonexistent/x.stl", &m, &err);
   ENSURE(!ok);
   ENSURE(strstr(err.message, "cannot open") != NULL);
 }
@@ -224,7 +224,7 @@ static void test_smoothing(void) {
     ENSURE_NEAR(n[1], p[1] / r, 1e-5);
     ENSURE_NEAR(n[2], 0.0, 1e-6);
   }
-  sc_render_trimesh_free(&m);
+  sc_mesh_free(&m);
 }
 
 // --- mesh visuals

@@ -12,7 +12,7 @@ if(TARGET sidcar_sim)
   target_compile_options(contact_test PRIVATE ${SIDCAR_WARNINGS})
   add_test(NAME contact_test COMMAND contact_test)
 
-  foreach(t gear_test driveline_test)
+  foreach(t gear_test driveline_test tire_test clutch_test)
     add_executable(${t} ${t}.c)
     target_link_libraries(${t} PRIVATE sidcar_sim)
     target_compile_options(${t} PRIVATE ${SIDCAR_WARNINGS})

@@ -143,10 +143,38 @@ static void test_mounts_balance_a_drive_torque(void) {
   sc_model_free(m);
 }
 
+// A torque added before sc_sim_settle is part of the static equilibrium:
+// right after settling, the mounts already balance it.
+static void test_settle_includes_a_torque_preload(void) {
+  scModel *m;
+  scSim *s = make_sim(&m);
+  ENSURE(s);
+  scError err = {{0}};
+  int l = sc_model_link_index(m, "block");
+  const double torque[3] = {0.0, 400.0, 0.0};
+  sc_sim_add_link_torque(s, l, torque);
+  ENSURE(sc_sim_settle(s, &err));
+  double com[3], my = 0.0;
+  sc_sim_body_motion(s, m->link[l].body, com, NULL, NULL);
+  for (int i = 0; i < m->nbushing; ++i) {
+    const scOdeBushing *b = sc_sim_bushing(s, i);
+    dVector3 pb;
+    dBodyGetRelPointPos(b->def.body2, b->def.pos2[0], b->def.pos2[1],
+                        b->def.pos2[2], pb);
+    const double *f = b->force_world;
+    my += (pb[2] - com[2]) * f[0] - (pb[0] - com[0]) * f[2] + b->torque_world[1];
+  }
+  printf("  after settling under 400 N m: mount moment about y %.2f N m\n", my);
+  ENSURE_NEAR(my, -400.0, 4.0);
+  sc_sim_destroy(s);
+  sc_model_free(m);
+}
+
 int main(int argc, char **argv) {
   const char *filter = argc > 1 ? argv[1] : NULL;
   RUN_TEST(test_static_equilibrium_carries_the_weight, filter);
   RUN_TEST(test_sid_states_bounded_over_60_s, filter);
   RUN_TEST(test_mounts_balance_a_drive_torque, filter);
+  RUN_TEST(test_settle_includes_a_torque_preload, filter);
   TEST_MAIN_END();
 }

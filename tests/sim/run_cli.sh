@@ -106,6 +106,23 @@ rc=$?
   && awk -F, 'NR == 3 { exit !($0 != "") }' "$work/dl/channels.csv" \
   && ok "driveline scenario runs (crank_torque, spin)" || bad "driveline run exits $rc: $(cat "$work/dl.err")"
 
+# The clutch rig: clutch.<name> engages at 0.05 s; it locks 0.08 s later
+# (I1 I2 dw / (C (I1 + I2))) with 200 J of friction work.
+"$exe" run "$src/tests/sim/clutch_rig.urdf" --scenario "$src/tests/sim/clutch_engage.yaml" \
+  --no-settle --output "$work/cl" > /dev/null 2> "$work/cl.err"
+rc=$?
+if [[ $rc -eq 0 ]] && python3 - "$work/cl/channels.csv" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+lock = next(float(r["t[s]"]) for r in rows if r["clutch.locked[-]"] == "1")
+last = rows[-1]
+assert abs(lock - 0.13) < 2e-4, lock
+assert abs(float(last["clutch.dissipated[J]"]) - 200.0) < 1e-6, last
+assert abs(float(last["clutch.slip[rad/s]"])) < 1e-3, last
+PY
+then ok "clutch scenario: engages at 0.05 s, locks at 0.13 s, 200 J"
+else bad "clutch scenario (rc $rc): $(cat "$work/cl.err")"; fi
+
 # Frames (when sidcar has the renderer): 0.2 s at 30 fps is 7 frames,
 # t = 0 included; the same run gives the same bytes.
 if "$exe" --help | grep -q '^  render'; then
