@@ -100,6 +100,26 @@ static void test_sid_states_bounded_over_60_s(void) {
   sc_model_free(m);
 }
 
+// Moment [N m] of all mount forces and torques on the block about its
+// centre of mass, world axes.
+static void mount_moment(const scSim *s, const scModel *m, int block_link,
+                         double moment[3]) {
+  double com[3];
+  sc_sim_body_motion(s, m->link[block_link].body, com, NULL, NULL);
+  moment[0] = moment[1] = moment[2] = 0.0;
+  for (int i = 0; i < m->nbushing; ++i) {
+    const scOdeBushing *b = sc_sim_bushing(s, i);
+    dVector3 pb;
+    dBodyGetRelPointPos(b->def.body2, b->def.pos2[0], b->def.pos2[1],
+                        b->def.pos2[2], pb);
+    double r[3] = {pb[0] - com[0], pb[1] - com[1], pb[2] - com[2]};
+    const double *f = b->force_world;
+    moment[0] += r[1] * f[2] - r[2] * f[1] + b->torque_world[0];
+    moment[1] += r[2] * f[0] - r[0] * f[2] + b->torque_world[1];
+    moment[2] += r[0] * f[1] - r[1] * f[0] + b->torque_world[2];
+  }
+}
+
 // A constant 600 N m about the crank axis (the drive-torque reaction): once
 // the motion has died away, the mounts' forces and torques balance it about
 // the block's centre of mass (gravity acts there and adds no moment).
@@ -119,19 +139,8 @@ static void test_mounts_balance_a_drive_torque(void) {
     sc_sim_add_link_torque(s, l, w);
     ENSURE(sc_sim_step(s, &err));
   }
-  double com[3], moment[3] = {0, 0, 0};
-  sc_sim_body_motion(s, m->link[l].body, com, NULL, NULL);
-  for (int i = 0; i < m->nbushing; ++i) {
-    const scOdeBushing *b = sc_sim_bushing(s, i);
-    dVector3 pb;
-    dBodyGetRelPointPos(b->def.body2, b->def.pos2[0], b->def.pos2[1],
-                        b->def.pos2[2], pb);
-    double r[3] = {pb[0] - com[0], pb[1] - com[1], pb[2] - com[2]};
-    const double *f = b->force_world;
-    moment[0] += r[1] * f[2] - r[2] * f[1] + b->torque_world[0];
-    moment[1] += r[2] * f[0] - r[0] * f[2] + b->torque_world[1];
-    moment[2] += r[0] * f[1] - r[1] * f[0] + b->torque_world[2];
-  }
+  double moment[3];
+  mount_moment(s, m, l, moment);
   scPose p = sc_sim_link_pose(s, l);
   double axis[3] = {0, 1, 0}, w[3];
   sc_quat_rotate(p.q, axis, w);
@@ -154,16 +163,9 @@ static void test_settle_includes_a_torque_preload(void) {
   const double torque[3] = {0.0, 400.0, 0.0};
   sc_sim_add_link_torque(s, l, torque);
   ENSURE(sc_sim_settle(s, &err));
-  double com[3], my = 0.0;
-  sc_sim_body_motion(s, m->link[l].body, com, NULL, NULL);
-  for (int i = 0; i < m->nbushing; ++i) {
-    const scOdeBushing *b = sc_sim_bushing(s, i);
-    dVector3 pb;
-    dBodyGetRelPointPos(b->def.body2, b->def.pos2[0], b->def.pos2[1],
-                        b->def.pos2[2], pb);
-    const double *f = b->force_world;
-    my += (pb[2] - com[2]) * f[0] - (pb[0] - com[0]) * f[2] + b->torque_world[1];
-  }
+  double moment[3];
+  mount_moment(s, m, l, moment);
+  double my = moment[1];
   printf("  after settling under 400 N m: mount moment about y %.2f N m\n", my);
   ENSURE_NEAR(my, -400.0, 4.0);
   sc_sim_destroy(s);
