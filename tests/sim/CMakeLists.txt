@@ -12,6 +12,13 @@ if(TARGET sidcar_sim)
   target_compile_options(contact_test PRIVATE ${SIDCAR_WARNINGS})
   add_test(NAME contact_test COMMAND contact_test)
 
+  add_executable(car_chassis_test car_chassis_test.c)
+  target_link_libraries(car_chassis_test PRIVATE sidcar_sim)
+  target_compile_options(car_chassis_test PRIVATE ${SIDCAR_WARNINGS})
+  target_compile_definitions(car_chassis_test PRIVATE
+    SIDCAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_test(NAME car_chassis_test COMMAND car_chassis_test)
+
   foreach(t gear_test driveline_test tire_test clutch_test)
     add_executable(${t} ${t}.c)
     target_link_libraries(${t} PRIVATE sidcar_sim)
