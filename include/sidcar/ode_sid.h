@@ -34,6 +34,29 @@ typedef struct scChannel {
 // ---------------------------------------------------------------------------
 // SID on a joint axis: hinge (torsion) or slider (axial force)
 
+/// A slider's position and its true rate. ODE's dJointGetSliderPositionRate
+/// projects only the two centres of mass' velocities on the axis and leaves
+/// out the rotation terms: while the bodies turn together (a car body
+/// pitching on a prismatic suspension whose carrier is far from the body's
+/// centre of mass) it is not the rate of dJointGetSliderPosition, and a
+/// damper fed with it can put energy in. This measures the axis fixed in
+/// the second body and a point fixed in each body, and differentiates
+/// exactly: x = x0 + a . r, x' = (w2 x a) . r + a . r'.
+typedef struct scSliderFrame {
+  dJointID joint;
+  dBodyID body1, body2; ///< the joint's bodies (body2 may be 0: the world)
+  double axis2[3];      ///< slider axis in body2's frame (world if none)
+  double point2[3];     ///< body1's centre at init, in body2's frame
+  double x0;            ///< dJointGetSliderPosition at init [m]
+} scSliderFrame;
+
+/// Records the frame at the joint's current pose (call once, at rest or
+/// not: x then continues from dJointGetSliderPosition).
+void sc_slider_frame_init(scSliderFrame *f, dJointID slider);
+
+/// Position [m] and its exact rate [m/s] now.
+void sc_slider_frame_read(const scSliderFrame *f, double *x, double *v);
+
 typedef struct scAxisSid {
   dJointID joint;            ///< a hinge or a slider joint
   bool slider;               ///< true for a slider (set by init)
@@ -48,6 +71,7 @@ typedef struct scAxisSid {
   /// reads (apply or settle). Slider: both are the slider position.
   double raw_last;           ///< joint position at the last read [rad or m]
   double position;           ///< continuous joint position [rad or m]
+  scSliderFrame slider_frame; ///< slider only: position and exact rate
 } scAxisSid;
 
 /// Attaches SID to a hinge or slider. x = joint position - offset (for a

@@ -4,6 +4,7 @@ pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 
 add_library(sidcar_ode STATIC
   axis_sid.c
+  slider_frame.c
   bushing.c
   force_registry.c
   rotation.c

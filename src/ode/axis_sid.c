@@ -14,16 +14,20 @@ static double wrap_pi(double a) {
 }
 
 static double read_raw(const scAxisSid *e) {
-  return e->slider ? (double)dJointGetSliderPosition(e->joint)
-                   : (double)dJointGetHingeAngle(e->joint);
+  if (e->slider) {
+    double x, v;
+    sc_slider_frame_read(&e->slider_frame, &x, &v);
+    return x;
+  }
+  return (double)dJointGetHingeAngle(e->joint);
 }
 
 // Reads the joint: continuous position (updating the unwrap) and rate.
 static void read_axis(scAxisSid *e, double *x, double *v) {
   double raw = read_raw(e);
   if (e->slider) {
-    e->position = raw;
-    *v = (double)dJointGetSliderPositionRate(e->joint);
+    // dJointGetSliderPositionRate leaves out the rotation terms.
+    sc_slider_frame_read(&e->slider_frame, &e->position, v);
   } else {
     e->position += wrap_pi(raw - e->raw_last);
     *v = (double)dJointGetHingeAngleRate(e->joint);
@@ -65,6 +69,7 @@ bool sc_axis_sid_init(scAxisSid *e, dJointID joint, const scSidParams *p,
   e->offset = offset;
   e->params = p;
   e->state = sc_sid_state_zero();
+  if (e->slider) sc_slider_frame_init(&e->slider_frame, joint);
   e->raw_last = read_raw(e);
   e->position = e->raw_last;
   return true;

@@ -65,9 +65,11 @@ scPose scs_link_world(const scSim *s, int l) {
 static void joint_damping_apply(void *element, double dt) {
   (void)dt;
   JointDamping *d = element;
-  if (d->slider)
-    dJointAddSliderForce(d->joint, -d->damping * dJointGetSliderPositionRate(d->joint));
-  else
+  if (d->slider) {
+    double x, v; // ODE's own slider rate leaves out the rotation terms
+    sc_slider_frame_read(&d->slider_frame, &x, &v);
+    dJointAddSliderForce(d->joint, -d->damping * v);
+  } else
     dJointAddHingeTorque(d->joint, -d->damping * dJointGetHingeAngleRate(d->joint));
 }
 
@@ -178,6 +180,7 @@ static bool build_joints(scSim *s, scError *err) {
       JointDamping *jd = &s->damping[s->ndamping++];
       jd->joint = id;
       jd->slider = (jt->type == SC_JOINT_PRISMATIC);
+      if (jd->slider) sc_slider_frame_init(&jd->slider_frame, id);
       jd->damping = jt->damping;
     }
   }

@@ -12,6 +12,7 @@
 typedef struct JointDamping {
   dJointID joint;
   bool slider;
+  scSliderFrame slider_frame; // slider: position and exact rate
   double damping; // [N m s/rad or N s/m]
 } JointDamping;
 
