@@ -1,28 +1,14 @@
 // A slider's position and exact rate (see scSliderFrame in ode_sid.h).
 #include <string.h>
 
+#include "rotation.h"
 #include "sidcar/ode_sid.h"
 
-// out = R^T v for an ODE rotation (row-major 3x4).
-static void rot_t(const dReal *R, const double v[3], double out[3]) {
+// ODE's rotation (row-major 3x4) as rotation.h's 3x3.
+static void rot9(dBodyID b, double R[9]) {
+  const dReal *r = dBodyGetRotation(b);
   for (int i = 0; i < 3; ++i)
-    out[i] = R[0 * 4 + i] * v[0] + R[1 * 4 + i] * v[1] + R[2 * 4 + i] * v[2];
-}
-
-// out = R v.
-static void rot(const dReal *R, const double v[3], double out[3]) {
-  for (int i = 0; i < 3; ++i)
-    out[i] = R[i * 4 + 0] * v[0] + R[i * 4 + 1] * v[1] + R[i * 4 + 2] * v[2];
-}
-
-static void cross(const double a[3], const double b[3], double out[3]) {
-  double r[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
-                 a[0] * b[1] - a[1] * b[0]};
-  memcpy(out, r, sizeof r);
-}
-
-static double dot(const double a[3], const double b[3]) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    for (int j = 0; j < 3; ++j) R[3 * i + j] = (double)r[4 * i + j];
 }
 
 void sc_slider_frame_init(scSliderFrame *f, dJointID slider) {
@@ -38,11 +24,12 @@ void sc_slider_frame_init(scSliderFrame *f, dJointID slider) {
   const dReal *p1 = dBodyGetPosition(f->body1);
   double c[3] = {p1[0], p1[1], p1[2]};
   if (f->body2) {
-    const dReal *R2 = dBodyGetRotation(f->body2);
+    double R2[9];
+    rot9(f->body2, R2);
     const dReal *p2 = dBodyGetPosition(f->body2);
     double d[3] = {c[0] - p2[0], c[1] - p2[1], c[2] - p2[2]};
-    rot_t(R2, a, f->axis2);
-    rot_t(R2, d, f->point2);
+    sc_rot_tmul_v(R2, a, f->axis2);
+    sc_rot_tmul_v(R2, d, f->point2);
   } else {
     memcpy(f->axis2, a, sizeof a);
     memcpy(f->point2, c, sizeof c);
@@ -59,19 +46,20 @@ void sc_slider_frame_read(const scSliderFrame *f, double *x, double *v) {
   const dReal *v1 = dBodyGetLinearVel(f->body1);
   double a[3], q[3], w2[3] = {0, 0, 0}, vq[3] = {0, 0, 0};
   if (f->body2) {
-    const dReal *R2 = dBodyGetRotation(f->body2);
+    double R2[9];
+    rot9(f->body2, R2);
     const dReal *p2 = dBodyGetPosition(f->body2);
     const dReal *vb = dBodyGetLinearVel(f->body2);
     const dReal *wb = dBodyGetAngularVel(f->body2);
     double rq[3];
-    rot(R2, f->axis2, a);
-    rot(R2, f->point2, rq);
+    sc_rot_mul_v(R2, f->axis2, a);
+    sc_rot_mul_v(R2, f->point2, rq);
     for (int i = 0; i < 3; ++i) {
       q[i] = p2[i] + rq[i]; // the point of body2 where body1's centre was
       w2[i] = wb[i];
     }
     double wr[3];
-    cross(w2, rq, wr);
+    sc_rot_cross(w2, rq, wr);
     for (int i = 0; i < 3; ++i) vq[i] = vb[i] + wr[i];
   } else {
     memcpy(a, f->axis2, sizeof a);
@@ -80,7 +68,7 @@ void sc_slider_frame_read(const scSliderFrame *f, double *x, double *v) {
   double r[3] = {p1[0] - q[0], p1[1] - q[1], p1[2] - q[2]};
   double dr[3] = {v1[0] - vq[0], v1[1] - vq[1], v1[2] - vq[2]};
   double wa[3];
-  cross(w2, a, wa);
-  *x = f->x0 + dot(a, r);
-  *v = dot(wa, r) + dot(a, dr);
+  sc_rot_cross(w2, a, wa);
+  *x = f->x0 + sc_rot_dot(a, r);
+  *v = sc_rot_dot(wa, r) + sc_rot_dot(a, dr);
 }
