@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "cli_model.h"
 #include "commands.h"
 #include "options.h"
 #include "sidcar/model.h"
@@ -174,18 +175,8 @@ int sc_cmd_check(int argc, char **argv) {
   make_spec(&a, options, sizeof options, positional, &spec);
   int parsed = sc_options_parse_command(&spec, argc, argv);
   if (parsed >= 0) return parsed;
-  scError err = {{0}};
-  if (spec.positional_count != 1) {
-    fprintf(stderr, "sidcar check: give one URDF file (see sidcar check "
-                    "--help)\n");
-    return SC_EXIT_USAGE;
-  }
-  scLoadOptions opt = {a.package_path};
-  scModel *m = sc_model_load_urdf(positional[0], &opt, &err);
-  if (!m) {
-    fprintf(stderr, "sidcar check: %s\n", err.message);
-    return SC_EXIT_USAGE;
-  }
+  scModel *m = sc_cli_load_model(&spec, a.package_path);
+  if (!m) return SC_EXIT_USAGE;
   for (int i = 0; i < m->ndiag; ++i)
     fprintf(stderr, "warning: %s%s\n", m->diag[i].message,
             m->diag[i].blocks_run ? " [blocks a run]" : "");

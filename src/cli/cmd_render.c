@@ -7,6 +7,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "cli_model.h"
 #include "commands.h"
 #include "options.h"
 #include "sidcar/model.h"
@@ -379,17 +380,8 @@ int sc_cmd_render(int argc, char **argv) {
   int parsed = sc_options_parse_command(&spec, argc, argv);
   if (parsed >= 0) return parsed;
   scError err = {{0}};
-  if (spec.positional_count != 1) {
-    fprintf(stderr, "sidcar render: give one URDF file (see sidcar render "
-                    "--help)\n");
-    return SC_EXIT_USAGE;
-  }
-  scLoadOptions lo = {a.package_path};
-  scModel *m = sc_model_load_urdf(positional[0], &lo, &err);
-  if (!m) {
-    fprintf(stderr, "sidcar render: %s\n", err.message);
-    return SC_EXIT_USAGE;
-  }
+  scModel *m = sc_cli_load_model(&spec, a.package_path);
+  if (!m) return SC_EXIT_USAGE;
   // The loader's warnings about visuals (a mesh not found, a visual
   // dropped): what is not drawn. The others (masses, collision shapes)
   // concern a run; sidcar check lists them.

@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 #include <time.h>
 
+#include "cli_model.h"
 #include "commands.h"
 #include "options.h"
 #include "sidcar/excitation.h"
@@ -478,9 +479,8 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen) 
     return fail(SC_EXIT_USAGE, "options --duration / --dt give more than "
                                "1e9 steps");
 
-  scLoadOptions lo = {a.package_path};
-  scModel *m = sc_model_load_urdf(a.file, &lo, &err);
-  if (!m) return fail(SC_EXIT_USAGE, err.message);
+  scModel *m = sc_cli_load_model(&spec, a.package_path);
+  if (!m) return SC_EXIT_USAGE;
   for (int i = 0; i < m->ndiag; ++i)
     fprintf(stderr, "warning: %s\n", m->diag[i].message);
   int rc = SC_EXIT_USAGE;
