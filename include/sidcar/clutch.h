@@ -32,23 +32,27 @@ typedef struct scClutchState {
 typedef struct scOdeClutch {
   dJointID motor;         ///< the AMotor (owned: destroyed with the world
                           ///< or by sc_ode_clutch_destroy)
-  dBodyID body1, body2;
-  double axis_body1[3];   ///< the axis in body 1's frame (unit)
+  dBodyID body1, body2;   ///< body1 may be 0: the world
+  double axis_body1[3];   ///< the axis in body 1's frame (world frame for
+                          ///< body1 = 0), unit
   double lock_speed;      ///< |slip| below which locked = 1 [rad/s]
   dJointFeedback fb;
   double slip_begin;      ///< slip at the start of the step [rad/s]
   scClutchState state;
 } scOdeClutch;
 
-/// Creates the motor between b1 and b2 (both bodies) about the world axis
-/// `axis` (which turns with body 1). Capacity starts at 0. False with a
-/// message for a zero body or axis.
+/// Creates the motor between b1 and b2 about the world axis `axis` (which
+/// turns with body 1). b1 = 0 is the world (a brake on a fixed housing):
+/// the axis is then fixed in the world and w1 = 0. Capacity starts at 0,
+/// with the motor disabled. False with a message for b2 = 0, b1 = b2 or a
+/// zero axis.
 bool sc_ode_clutch_init(scOdeClutch *c, dWorldID world, dBodyID b1,
                         dBodyID b2, const double axis[3], double lock_speed,
                         const char **why);
 
 /// Sets the capacity [N m] (>= 0) for the next step and notes the slip at
-/// its start: call before dWorldStep.
+/// its start: call before dWorldStep. At capacity 0 the motor is disabled
+/// (dJointDisable): it adds no constraint row and nothing to the step.
 void sc_ode_clutch_before_step(scOdeClutch *c, double capacity);
 
 /// Reads the motor's torque and the rates after dWorldStep over dt [s];

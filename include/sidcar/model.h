@@ -145,13 +145,17 @@ typedef struct scLoopJoint {
   double axis[3];         ///< unit axis in frame 1 (revolute, prismatic)
 } scLoopJoint;
 
-/// sidcar:gear: joint2's rate = ratio * joint1's rate, with backlash.
+/// sidcar:gear: joint2's rate = ratio * joint1's rate, with backlash. The
+/// rates are the child bodies' rates about their axes relative to the
+/// housing, the body both axes are fixed in (docs/urdf-extensions.md).
 typedef struct scGear {
   char *name;
   int line;
   int joint1, joint2;   ///< hinge joints (revolute/continuous)
   double ratio;         ///< [-], may be negative (external mesh)
   double backlash;      ///< total angular play at joint2 [rad], >= 0
+  int select;           ///< 0: always engaged; N >= 1: engaged while the
+                        ///< run's input `gear` is N
 } scGear;
 
 /// sidcar:drive: a joint whose position is prescribed (a shaker table, a
@@ -218,6 +222,41 @@ typedef struct scClutch {
   double lock_speed;    ///< |slip| below which it reports locked [rad/s]
 } scClutch;
 
+/// sidcar:damper: a shock absorber on a slider or hinge axis: -F(rate)
+/// along the joint axis between parent and child (docs/urdf-extensions.md).
+typedef struct scDamper {
+  char *name;
+  int line;
+  int joint;            ///< revolute, continuous or prismatic
+  scCurve curve;        ///< F [N or N m] of the rate [m/s or rad/s]:
+                        ///< monotone through 0:0; owns its table
+} scDamper;
+
+/// sidcar:shaft: a half-shaft, torsional SID between two links (link1 may
+/// be -1, the world) about the line from point1 (the inner CV joint centre,
+/// in link1's frame) to point2 (the outer one, in link2's frame), taken
+/// anew at every step. It carries only a torque about that line; the twist
+/// is the integral of the relative rate about it (docs/urdf-extensions.md).
+typedef struct scShaft {
+  char *name;
+  int line;
+  int link1, link2;     ///< link indices; link1 may be -1 (world)
+  double point1[3];     ///< inner joint centre in link1's frame [m]
+  double point2[3];     ///< outer joint centre in link2's frame [m]
+  scSidParams params;   ///< twist [rad] to torque [N m]; owns its table
+} scShaft;
+
+/// sidcar:brake: a friction brake on a hinge between its parent (or the
+/// world) and its child. Capacity = brake input (0..1, a run input) x
+/// torque_max (docs/urdf-extensions.md).
+typedef struct scBrake {
+  char *name;
+  int line;
+  int joint;            ///< revolute/continuous joint
+  double torque_max;    ///< capacity at full input [N m], >= 0
+  double lock_speed;    ///< |slip| below which it reports locked [rad/s]
+} scBrake;
+
 /// A problem that does not stop loading or checking (a missing visual
 /// mesh, a massless link on a moving joint): what keeps a file from being
 /// simulated is a warning with `blocks_run`, and `sidcar run` refuses it.
@@ -249,6 +288,12 @@ typedef struct scModel {
   scTire *tire;        ///< ntire
   int nclutch;
   scClutch *clutch;    ///< nclutch
+  int ndamper;
+  scDamper *damper;    ///< ndamper
+  int nshaft;
+  scShaft *shaft;      ///< nshaft
+  int nbrake;
+  scBrake *brake;      ///< nbrake
   scDiagnostic *diag;  ///< ndiag warnings, in file order
 } scModel;
 

@@ -29,6 +29,8 @@ typedef struct scChannel {
   double spring;  ///< spl(x) [N or N m]
   double damping; ///< SID damping term [N or N m]
   double total;   ///< spring + damping: what the element applies [N or N m]
+  double y;       ///< SID strain integral after the step [m s or rad s]:
+                  ///< bounded only with omega_2 > 0 under a static preload
 } scChannel;
 
 // ---------------------------------------------------------------------------
@@ -129,6 +131,9 @@ typedef struct scOdeBushing {
                              ///< at frame 2's origin [N] (body1: opposite)
   double torque_world[3];    ///< torque on body2 about frame 2's origin in
                              ///< the last apply [N m] (body1: opposite)
+  double point_world[3];     ///< frame 2's origin, where force_world acts,
+                             ///< in the last apply [m]: with torque_world
+                             ///< it gives the moment about any axis
 } scOdeBushing;
 
 /// Frames that coincide at the current poses: given frame 1 (in body1),

@@ -6,6 +6,7 @@
 ///     # engine_start: crank, fire, idle
 ///     duration: 3.0        # s (optional; the command line may override)
 ///     dt: 1.0e-4           # s (optional)
+///     slope: 15            # road grade % (optional; a ground plane)
 ///     inputs:
 ///       starter: {interp: step, points: [[0, 1], [0.8, 0]]}
 ///       throttle: [[0, 0], [1.5, 0.2]]      # linear by default
@@ -43,6 +44,9 @@ typedef struct scScenario {
   char *path;
   double duration;   ///< [s], 0 if not given
   double dt;         ///< [s], 0 if not given
+  double slope_pct;  ///< road grade [%] (rise per run x 100), if has_slope
+  bool has_slope;    ///< `slope:` given: the run has a ground plane at that
+                     ///< grade (the command line's --slope overrides)
   size_t ninput;
   scScenarioInput *input;
 } scScenario;

@@ -10,6 +10,7 @@
 #include "sidcar/error.h"
 #include "sidcar/model.h"
 #include "sidcar/clutch.h"
+#include "sidcar/ode_shaft.h"
 #include "sidcar/ode_sid.h"
 #include "sidcar/tire.h"
 
@@ -61,6 +62,15 @@ bool sc_sim_settle(scSim *s, scError *err);
 /// step (drives start at 0).
 void sc_sim_set_drive(scSim *s, int i, double position, double rate);
 
+/// Zero position [m or rad] of sidcar:sid `i` (scAxisSid.offset: the
+/// joint position where spl(x) has x = 0) from the next step on; starts
+/// at the model's `offset`. Moving it moves the spring's rest position
+/// (a steering column turned by the driver's hands). Not finite: ignored.
+void sc_sim_set_sid_offset(scSim *s, int i, double offset);
+
+/// Index of the sidcar:sid named `name`, or -1.
+int sc_sim_sid_index(const scSim *s, const char *name);
+
 /// Mean torque [N m] of sidcar:crank_torque `i` from the next step on
 /// (starts at 0).
 void sc_sim_set_crank_torque(scSim *s, int i, double mean);
@@ -82,14 +92,44 @@ void sc_sim_set_clutch(scSim *s, int i, double engagement);
 /// Index of the sidcar:clutch named `name`, or -1.
 int sc_sim_clutch_index(const scSim *s, const char *name);
 
+/// Selects gear N (0: neutral; the start): from now on the sidcar:gear
+/// meshes with `select="N"` are engaged, the other selectable ones not
+/// (meshes without `select` always are). A mesh engages at zero phase
+/// error and matches the speeds in the next step: a synchronizer as an
+/// instantaneous, momentum-conserving speed match (docs/urdf-extensions.md).
+void sc_sim_set_gear(scSim *s, int gear);
+
+/// The gear selected now.
+int sc_sim_gear(const scSim *s);
+
 /// State of sidcar:clutch `i` after the last step (slip, torque, locked,
 /// friction work); NULL if out of range.
 const scClutchState *sc_sim_clutch_state(const scSim *s, int i);
 
+/// Brake input (0..1: the fraction of torque_max; 0, released, at the
+/// start) of sidcar:brake `i`, or of every brake for i = -1, from the next
+/// step on.
+void sc_sim_set_brake(scSim *s, int i, double input);
+
+/// Index of the sidcar:brake named `name`, or -1.
+int sc_sim_brake_index(const scSim *s, const char *name);
+
+/// ODE state of sidcar:brake `i` after the last step (body 1 the parent,
+/// body 2 the wheel: slip = parent - wheel rate, torque on the wheel);
+/// NULL if out of range.
+const scClutchState *sc_sim_brake_state(const scSim *s, int i);
+
+/// sidcar:shaft `i` (twist, torque, axis, dissipated work); NULL if out of
+/// range.
+const scOdeShaft *sc_sim_shaft(const scSim *s, int i);
+
+/// Index of the sidcar:shaft named `name`, or -1.
+int sc_sim_shaft_index(const scSim *s, const char *name);
+
 /// Turns the mechanism that hinge `joint` drives at `rate` [rad/s] as one
 /// rigid gear train: the joint's child (its parent must be fixed to the
 /// world) and everything hinged to it (relative rates 0) or geared to it
-/// (sidcar:gear ratios) or joined by an engaged sidcar:clutch (capacity >
+/// (the ratios of the engaged sidcar:gear meshes, relative to their housing) or joined by an engaged sidcar:clutch (capacity >
 /// 0 now) get the matching angular and linear velocities.
 /// Deflections and SID states are not touched. Call it after
 /// sc_sim_settle to start a run at speed. Fails for a joint that is not a
@@ -144,6 +184,15 @@ int sc_sim_contact_count(const scSim *s);
 /// Total mechanical energy [J] of the moving bodies: kinetic plus
 /// gravitational potential (elastic energy not included).
 double sc_sim_body_energy(const scSim *s);
+
+/// Angular velocity [rad/s], world axes, of the body of `link` (0 for a
+/// link fixed to the world).
+void sc_sim_link_angular_velocity(const scSim *s, int link, double w[3]);
+
+/// Total angular momentum [N m s], world axes, of the moving bodies about
+/// the world point `about` [m].
+void sc_sim_angular_momentum(const scSim *s, const double about[3],
+                             double L[3]);
 
 #ifdef __cplusplus
 }

@@ -145,6 +145,29 @@ static void print_summary(FILE *out, const scModel *m) {
             m->joint[m->clutch[i].joint2].name,
             m->clutch[i].surfaces * m->clutch[i].mu *
                 m->clutch[i].clamp_force * m->clutch[i].radius);
+  if (m->ndamper > 0) fprintf(out, "dampers         %d\n", m->ndamper);
+  for (int i = 0; i < m->ndamper; ++i) {
+    const scCurve *c = &m->damper[i].curve;
+    bool slide = m->joint[m->damper[i].joint].type == SC_JOINT_PRISMATIC;
+    if (c->kind == SC_CURVE_LINEAR)
+      fprintf(out, "  damper '%s' on joint '%s': linear, c %g %s\n",
+              m->damper[i].name, m->joint[m->damper[i].joint].name, c->k,
+              slide ? "N s/m" : "N m s/rad");
+    else
+      fprintf(out, "  damper '%s' on joint '%s': curve of %zu points\n",
+              m->damper[i].name, m->joint[m->damper[i].joint].name, c->count);
+  }
+  if (m->nshaft > 0) fprintf(out, "shafts          %d\n", m->nshaft);
+  for (int i = 0; i < m->nshaft; ++i)
+    fprintf(out, "  shaft '%s' from link '%s' to link '%s'\n",
+            m->shaft[i].name,
+            m->shaft[i].link1 < 0 ? "world" : m->link[m->shaft[i].link1].name,
+            m->link[m->shaft[i].link2].name);
+  if (m->nbrake > 0) fprintf(out, "brakes          %d\n", m->nbrake);
+  for (int i = 0; i < m->nbrake; ++i)
+    fprintf(out, "  brake '%s' on joint '%s': up to %g N m\n",
+            m->brake[i].name, m->joint[m->brake[i].joint].name,
+            m->brake[i].torque_max);
   if (m->ncrank_torque > 0)
     fprintf(out, "crank torques   %d\n", m->ncrank_torque);
   for (int i = 0; i < m->ncrank_torque; ++i)

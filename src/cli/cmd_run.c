@@ -176,8 +176,24 @@ typedef struct Excitation {
   // sidcar:clutch engagements (clutch.<name>, 0..1)
   int nclutch;
   struct { int i; const scScenarioInput *in; } clutch_in[16];
+  // the selected gear (sidcar:gear select="N"; 0 neutral), or NULL
+  const scScenarioInput *gear_in;
+  // sidcar:brake inputs (0..1): `brake` (i = -1, every brake) first, then
+  // brake.<name>, which overrides it for one
+  int nbrake;
+  struct { int i; const scScenarioInput *in; } brake_in[16];
   struct { int joint; const scScenarioInput *in; } spin_in[16];
+  // sidcar:sid zero positions (offset.<name> [m or rad]: steering)
+  int noffset;
+  struct { int i; const scScenarioInput *in; } offset_in[16];
 } Excitation;
+
+// True when the model has a sidcar:gear with `select` (it takes `gear`).
+static bool selectable_gears(const scModel *m) {
+  for (int i = 0; i < m->ngear; ++i)
+    if (m->gear[i].select) return true;
+  return false;
+}
 
 // Maps a scenario's inputs to the model: drive.<joint>, torque.<link>.<ax>.
 static bool scenario_inputs(const scScenario *sc, const scModel *m,
@@ -231,6 +247,42 @@ static bool scenario_inputs(const scScenario *sc, const scModel *m,
           known = true;
         }
       }
+    } else if (strcmp(n, "brake") == 0 && m->nbrake > 0 && x->nbrake < 16) {
+      memmove(&x->brake_in[1], &x->brake_in[0],
+              (size_t)x->nbrake * sizeof x->brake_in[0]); // first
+      x->brake_in[0].i = -1;
+      x->brake_in[0].in = in;
+      x->nbrake++;
+      known = true;
+    } else if (strncmp(n, "brake.", 6) == 0) {
+      int b = -1;
+      for (int k = 0; k < m->nbrake; ++k)
+        if (strcmp(m->brake[k].name, n + 6) == 0) b = k;
+      if (b >= 0 && x->nbrake < 16) {
+        x->brake_in[x->nbrake].i = b;
+        x->brake_in[x->nbrake++].in = in;
+        known = true;
+      }
+    } else if (strncmp(n, "offset.", 7) == 0) {
+      for (int k = 0; k < m->nsid && x->noffset < 16; ++k) {
+        if (strcmp(m->sid[k].name, n + 7) == 0) {
+          x->offset_in[x->noffset].i = k;
+          x->offset_in[x->noffset++].in = in;
+          known = true;
+        }
+      }
+    } else if (strcmp(n, "gear") == 0 && selectable_gears(m)) {
+      for (size_t k = 0; k < in->n; ++k) {
+        if (!(in->v[k] >= 0.0 && in->v[k] <= 1000.0) ||
+            in->v[k] != floor(in->v[k])) {
+          sc_error_set(err, "%s:%d: input 'gear': %g (at t = %g s) is not a "
+                            "whole number from 0 (neutral) to 1000",
+                       sc->path, in->line, in->v[k], in->t[k]);
+          return false;
+        }
+      }
+      x->gear_in = in;
+      known = true;
     } else if (strncmp(n, "spin.", 5) == 0) {
       int j = sc_model_joint_index(m, n + 5);
       if (j >= 0 && x->nspin < 16) {
@@ -246,8 +298,9 @@ static bool scenario_inputs(const scScenario *sc, const scModel *m,
     if (!known) {
       sc_error_set(err, "%s:%d: input '%s' does not match this model (it "
                         "takes drive.<drive joint>, torque.<link>.x|y|z, "
-                        "crank_torque.<name>, clutch.<name>, "
-                        "spin.<joint> and, "
+                        "crank_torque.<name>, clutch.<name>, gear, brake, "
+                        "brake.<name>, "
+                        "spin.<joint>, offset.<sidcar:sid> and, "
                         "with a sidcar:engine, starter, fuel, throttle, "
                         "governor, fuel_cmd, dyno)",
                    sc->path, in->line, n);
@@ -386,9 +439,17 @@ static void free_excitation(Excitation *x) {
 }
 
 static void apply_excitation(scSim *sim, const Excitation *x, double t) {
+  for (int i = 0; i < x->noffset; ++i)
+    sc_sim_set_sid_offset(sim, x->offset_in[i].i,
+                          sc_scenario_value(x->offset_in[i].in, t, NULL));
   for (int i = 0; i < x->nclutch; ++i)
     sc_sim_set_clutch(sim, x->clutch_in[i].i,
                       sc_scenario_value(x->clutch_in[i].in, t, NULL));
+  if (x->gear_in) // whole numbers between points: the nearest
+    sc_sim_set_gear(sim, (int)lround(sc_scenario_value(x->gear_in, t, NULL)));
+  for (int i = 0; i < x->nbrake; ++i)
+    sc_sim_set_brake(sim, x->brake_in[i].i,
+                     sc_scenario_value(x->brake_in[i].in, t, NULL));
   for (int i = 0; i < x->ncrank; ++i)
     sc_sim_set_crank_torque(sim, x->crank_in[i].i,
                             sc_scenario_value(x->crank_in[i].in, t, NULL));
@@ -506,7 +567,15 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen) 
     }
     so.erp = a.erp;
   }
-  so.ground = a.ground || sc_options_given(&spec, "slope");
+  // The road: --slope, else the scenario's slope, else flat (if --ground).
+  bool slope_given = sc_options_given(&spec, "slope");
+  if (slope_given && !(fabs(a.slope) <= 100.0)) {
+    sc_error_set(&err, "option --slope must be within -100..100 %% (got %g)",
+                 a.slope);
+    goto done;
+  }
+  if (!slope_given && scen && scen->has_slope) a.slope = scen->slope_pct;
+  so.ground = a.ground || slope_given || (scen && scen->has_slope);
   so.slope_rad = atan(a.slope / 100.0);
   sim = sc_sim_create(m, &so, &err);
   if (!sim) goto done;

@@ -19,6 +19,9 @@ static const scExtKind kExt[] = {
     {"sidcar:drive", sc_ext_drive}, {"sidcar:crank_torque", sc_ext_crank_torque},
     {"sidcar:engine", sc_ext_engine},   {"sidcar:tire", sc_ext_tire},
     {"sidcar:clutch", sc_ext_clutch},
+    {"sidcar:damper", sc_ext_damper},
+    {"sidcar:shaft", sc_ext_shaft},
+    {"sidcar:brake", sc_ext_brake},
 };
 enum { kExtCount = sizeof kExt / sizeof kExt[0] };
 

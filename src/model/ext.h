@@ -19,6 +19,9 @@ bool sc_ext_engine(scLoader *ld, const scXmlElem *e);   // ext_engine.c
 bool sc_ext_crank_torque(scLoader *ld, const scXmlElem *e); // ext_crank_torque.c
 bool sc_ext_tire(scLoader *ld, const scXmlElem *e);     // ext_tire.c
 bool sc_ext_clutch(scLoader *ld, const scXmlElem *e);   // ext_clutch.c
+bool sc_ext_damper(scLoader *ld, const scXmlElem *e);   // ext_damper.c
+bool sc_ext_shaft(scLoader *ld, const scXmlElem *e);    // ext_shaft.c
+bool sc_ext_brake(scLoader *ld, const scXmlElem *e);    // ext_brake.c
 
 /// The attributes of a SID parameter block (k, loss, omega1, ...).
 extern const char *const sc_ext_sid_attrs[];

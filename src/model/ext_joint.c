@@ -79,7 +79,7 @@ bool sc_ext_loop(scLoader *ld, const scXmlElem *e) {
 bool sc_ext_gear(scLoader *ld, const scXmlElem *e) {
   scModel *m = ld->m;
   static const char *const attrs[] = {"name", "joint1", "joint2", "ratio",
-                                      "backlash", NULL};
+                                      "backlash", "select", NULL};
   char ctx[300] = "sidcar:gear";
   const char *gn = sc_xml_attr(e, "name");
   if (gn) snprintf(ctx, sizeof ctx, "sidcar:gear '%.80s'", gn);
@@ -118,6 +118,13 @@ bool sc_ext_gear(scLoader *ld, const scXmlElem *e) {
   if (!(g->backlash >= 0.0))
     return sc_ld_error(ld, e->line, "%s: 'backlash' must be >= 0 (got %g "
                        "rad)", ctx, g->backlash);
+  double sel = 0.0;
+  if (!sc_ld_number(ld, e, ctx, "select", false, &sel)) return false;
+  if (sc_xml_attr(e, "select") && (!(sel >= 1.0 && sel <= 1000.0) ||
+                                   sel != floor(sel)))
+    return sc_ld_error(ld, e->line, "%s: 'select' must be a whole number "
+                       "from 1 to 1000 (the gear; got %g)", ctx, sel);
+  g->select = (int)sel;
   return true;
 }
 

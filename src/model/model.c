@@ -40,6 +40,18 @@ void sc_model_free(scModel *m) {
   free(m->tire);
   for (int i = 0; m->clutch && i < m->nclutch; ++i) free(m->clutch[i].name);
   free(m->clutch);
+  for (int i = 0; m->damper && i < m->ndamper; ++i) {
+    free(m->damper[i].name);
+    sc_curve_release(&m->damper[i].curve);
+  }
+  free(m->damper);
+  for (int i = 0; m->shaft && i < m->nshaft; ++i) {
+    free(m->shaft[i].name);
+    sc_curve_release(&m->shaft[i].params.curve);
+  }
+  free(m->shaft);
+  for (int i = 0; m->brake && i < m->nbrake; ++i) free(m->brake[i].name);
+  free(m->brake);
   for (int i = 0; m->diag && i < m->ndiag; ++i) free(m->diag[i].message);
   free(m->link);
   free(m->joint);

@@ -9,6 +9,8 @@ add_library(sidcar_ode STATIC
   force_registry.c
   rotation.c
   tire.c
-  clutch.c)
+  clutch.c
+  damper.c
+  shaft.c)
 target_link_libraries(sidcar_ode PUBLIC sidcar_sid PkgConfig::ODE)
 target_compile_options(sidcar_ode PRIVATE ${SIDCAR_WARNINGS})

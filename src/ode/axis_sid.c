@@ -79,7 +79,7 @@ void sc_axis_sid_apply(scAxisSid *e, double dt) {
   double x, v;
   read_axis(e, &x, &v);
   scSidForce f = sc_sid_step(e->params, &e->state, x, v, dt);
-  e->channel = (scChannel){x, v, f.spring, f.damping, f.total};
+  e->channel = (scChannel){x, v, f.spring, f.damping, f.total, e->state.y};
   if (e->slider)
     dJointAddSliderForce(e->joint, (dReal)-f.total);
   else

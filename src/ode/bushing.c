@@ -191,7 +191,8 @@ void sc_ode_bushing_apply(scOdeBushing *b, double dt) {
   for (int c = 0; c < 6; ++c) {
     scSidForce f =
         sc_sid_step(b->def.channel[c], &b->state[c], k.x[c], k.v[c], dt);
-    b->channel[c] = (scChannel){k.x[c], k.v[c], f.spring, f.damping, f.total};
+    b->channel[c] = (scChannel){k.x[c], k.v[c], f.spring, f.damping,
+                                f.total, b->state[c].y};
     gen[c] = f.total;
   }
   // f = R_A F on body1, -f on body2, both at p_B; tau = R_B J_r^{-T} M on
@@ -203,6 +204,7 @@ void sc_ode_bushing_apply(scOdeBushing *b, double dt) {
   for (int i = 0; i < 3; ++i) {
     b->force_world[i] = -fw[i];
     b->torque_world[i] = -tw[i];
+    b->point_world[i] = k.pB[i];
   }
   if (b->def.body1) {
     dBodyAddForceAtPos(b->def.body1, (dReal)fw[0], (dReal)fw[1], (dReal)fw[2],

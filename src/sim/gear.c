@@ -1,16 +1,33 @@
-// sidcar:gear on ODE's transmission joint (dJointCreateTransmission,
-// parallel-axes mode): one external mesh between the child bodies of two
-// hinges with parallel, distinct axes. ODE's constraint is on the bodies'
-// absolute rotations, so the gear housing is the world: the model's root
-// must be the fixed ground, and "joint rate" below means the child body's
-// rate about the joint axis relative to the world (the joint rate itself
-// when the joint's parent is fixed to the world). See docs/driveline.md.
+// sidcar:gear on ODE's transmission joint (dJointCreateTransmission): one
+// mesh between the child bodies of two hinges. ODE constrains the two
+// contact-point velocities along the tooth normal (linear and angular
+// parts) and measures the phase of each gear against the line of centres,
+// so a rigid motion common to both gears cancels: the rates it couples are
+// relative to the housing, the body both axes are fixed in (a gearbox on
+// its mounts, a differential carrier). Parallel axes use ODE's
+// parallel-axes mode, intersecting axes (bevel gears) its
+// intersecting-axes mode. docs/urdf-extensions.md, docs/driveline.md.
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "sidcar/pose.h"
 #include "sim_internal.h"
+
+static const double kLineTol = 1e-6;  // [m] two lines meet or coincide
+static const double kAxisTol = 1e-9;  // [-] |a1 x a2| of parallel axes
+static const double kCone = 0.1;      // [m] bevel cone distance (below)
+
+static double dot3(const double a[3], const double b[3]) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+static void cross3(const double a[3], const double b[3], double c[3]) {
+  c[0] = a[1] * b[2] - a[2] * b[1];
+  c[1] = a[2] * b[0] - a[0] * b[2];
+  c[2] = a[0] * b[1] - a[1] * b[0];
+}
 
 void scs_joint_line(const scSim *s, int joint, double p[3], double a[3]) {
   const scJoint *jt = &s->model->joint[joint];
@@ -29,17 +46,182 @@ void scs_joint_line(const scSim *s, int joint, double p[3], double a[3]) {
   for (int i = 0; i < 3; ++i) p[i] = cw->p[i];
 }
 
+static bool same_line(const double p[3], const double a[3], const double q[3],
+                      const double b[3]) {
+  double c[3], d[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]}, e[3];
+  cross3(a, b, c);
+  cross3(a, d, e); // distance of q from line (p, a)
+  return sqrt(dot3(c, c)) <= kAxisTol && sqrt(dot3(e, e)) <= kLineTol;
+}
+
+static bool is_hinge(const scJoint *j) {
+  return j->type == SC_JOINT_REVOLUTE || j->type == SC_JOINT_CONTINUOUS;
+}
+
+// Marks the bodies a hinge's axis line is fixed in: its parent, and every
+// body joined to one of those by a hinge on the same line.
+static void line_bodies(const scSim *s, int joint, bool *in) {
+  const scModel *m = s->model;
+  double p[3], a[3];
+  scs_joint_line(s, joint, p, a);
+  memset(in, 0, (size_t)m->nbody * sizeof *in);
+  in[m->link[m->joint[joint].parent].body] = true;
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (int k = 0; k < m->njoint; ++k) {
+      const scJoint *jk = &m->joint[k];
+      int pb = m->link[jk->parent].body, cb = m->link[jk->child].body;
+      if (!is_hinge(jk) || in[pb] == in[cb]) continue;
+      double q[3], b[3];
+      scs_joint_line(s, k, q, b);
+      if (!same_line(p, a, q, b)) continue;
+      in[pb] = in[cb] = true;
+      grew = true;
+    }
+  }
+}
+
+// The housing: a body both axes are fixed in, other than the two gears;
+// -1 if there is none.
+static int find_housing(const scSim *s, const scGear *g) {
+  const scModel *m = s->model;
+  bool *in1 = calloc((size_t)m->nbody, sizeof *in1);
+  bool *in2 = calloc((size_t)m->nbody, sizeof *in2);
+  int h = -1;
+  if (in1 && in2) {
+    line_bodies(s, g->joint1, in1);
+    line_bodies(s, g->joint2, in2);
+    int c1 = m->link[m->joint[g->joint1].child].body;
+    int c2 = m->link[m->joint[g->joint2].child].body;
+    for (int b = 0; b < m->nbody && h < 0; ++b)
+      if (in1[b] && in2[b] && b != c1 && b != c2) h = b;
+  }
+  free(in1);
+  free(in2);
+  return h;
+}
+
+// Parallel axes: anchor 2 on axis 2 in the plane of anchor 1, normal to
+// the axes. Joint rates r_i = w_i . a_i; ODE's one external mesh gives
+// w2 . a1 = -rho w1 . a1, so r2 = ratio r1 needs rho = -ratio sign(dot).
+static bool place_parallel(const scSim *s, const scGear *g, dJointID id,
+                           const char **why) {
+  double p1[3], a1[3], p2[3], a2[3], d[3], along = 0.0, dist = 0.0;
+  scs_joint_line(s, g->joint1, p1, a1);
+  scs_joint_line(s, g->joint2, p2, a2);
+  for (int k = 0; k < 3; ++k) along += (p2[k] - p1[k]) * a1[k];
+  for (int k = 0; k < 3; ++k) {
+    d[k] = p2[k] - p1[k] - along * a1[k];
+    dist += d[k] * d[k];
+  }
+  dist = sqrt(dist);
+  if (!(dist > kLineTol)) {
+    *why = "are coaxial; a mesh needs two axes apart (the centre distance) "
+           "or intersecting (bevel gears)";
+    return false;
+  }
+  double rho = -g->ratio * (dot3(a1, a2) > 0 ? 1.0 : -1.0);
+  if (!(rho > 0.0)) {
+    *why = "are parallel: one mesh turns the shafts opposite ways, this "
+           "ratio the same way (give a negative ratio, or two gears)";
+    return false;
+  }
+  dJointSetTransmissionMode(id, dTransmissionParallelAxes);
+  dJointSetTransmissionAnchor1(id, p1[0], p1[1], p1[2]);
+  dJointSetTransmissionAnchor2(id, p1[0] + d[0], p1[1] + d[1], p1[2] + d[2]);
+  dJointSetTransmissionAxis(id, a1[0], a1[1], a1[2]);
+  dJointSetTransmissionRatio(id, rho);
+  // ODE's backlash is a length at the pitch point, free for |delta| <
+  // backlash: the total play at gear 2 is 2 backlash / r2, r2 =
+  // dist / (1 + rho).
+  dJointSetTransmissionBacklash(id, 0.5 * g->backlash * dist / (1.0 + rho));
+  return true;
+}
+
+// Intersecting axes (bevel gears): the pitch cones share the apex X, the
+// axes' intersection. Gear i sits on the side e_i = s_i a_i of X with its
+// pitch circle's centre at anchor_i = X + L cos(gamma_i) e_i (cone
+// half-angles gamma_1 + gamma_2 = Sigma, the angle between e_1 and e_2;
+// radii r_i = L sin(gamma_i)); ODE puts the contact where both pitch planes
+// and the plane of the axes meet. Rolling cones turn oppositely about
+// e_1, e_2: w2 = -(r1 / r2) w1, so ratio = -s1 s2 r1 / r2: s2 = 1 and
+// s1 = -sign(ratio). ODE's phase error has the velocity constraint's sign
+// only with its axes pointing from the anchors to the apex (n_i = -e_i)
+// and n1 . n2 >= 0 (else it flips axis 1): so the mesh takes the acute
+// side of the axes, Sigma <= 90 deg (tests/sim/gear_car_test.c: axes the
+// other way diverge at once; without the tilt below a 90 deg mesh may
+// flip). L only scales the tooth force, not the torques about the axes.
+static bool place_bevel(const scSim *s, const scGear *g, dJointID id,
+                        const char **why) {
+  double p1[3], a1[3], p2[3], a2[3], n[3], w[3];
+  scs_joint_line(s, g->joint1, p1, a1);
+  scs_joint_line(s, g->joint2, p2, a2);
+  cross3(a1, a2, n);
+  double sn = sqrt(dot3(n, n)), c12 = dot3(a1, a2);
+  for (int k = 0; k < 3; ++k) w[k] = p1[k] - p2[k];
+  if (fabs(dot3(w, n)) / sn > kLineTol) {
+    *why = "are neither parallel nor intersecting (skew axes: no "
+           "sidcar:gear for them)";
+    return false;
+  }
+  // X: the midpoint of the lines' nearest points.
+  double d = dot3(a1, w), e = dot3(a2, w), den = 1.0 - c12 * c12;
+  double t1 = (c12 * e - d) / den, t2 = (e - c12 * d) / den, X[3];
+  for (int k = 0; k < 3; ++k)
+    X[k] = 0.5 * (p1[k] + t1 * a1[k] + p2[k] + t2 * a2[k]);
+  double s1 = g->ratio > 0 ? -1.0 : 1.0;
+  if (fabs(c12) > kAxisTol && s1 * c12 < 0.0) {
+    *why = "meet at an angle where this ratio puts the mesh on the obtuse "
+           "side, which ODE's intersecting-axes mode does not keep (the "
+           "ratio's sign must be opposite to that of axis1 . axis2)";
+    return false;
+  }
+  double e1[3], e2[3];
+  for (int k = 0; k < 3; ++k) e1[k] = s1 * a1[k], e2[k] = a2[k];
+  double sigma = acos(fmin(1.0, dot3(e1, e2))), q = fabs(g->ratio);
+  double g1 = atan2(q * sin(sigma), 1.0 + q * cos(sigma)), g2 = sigma - g1;
+  double n1[3], n2[3], A1[3], A2[3];
+  for (int k = 0; k < 3; ++k) {
+    A1[k] = X[k] + kCone * cos(g1) * e1[k];
+    A2[k] = X[k] + kCone * cos(g2) * e2[k];
+    // Tilted 1e-9 towards n2: n1 . n2 > 0 beyond round-off at 90 deg.
+    n1[k] = -e1[k] - 1e-9 * e2[k];
+    n2[k] = -e2[k];
+  }
+  dJointSetTransmissionMode(id, dTransmissionIntersectingAxes);
+  dJointSetTransmissionAnchor1(id, A1[0], A1[1], A1[2]);
+  dJointSetTransmissionAnchor2(id, A2[0], A2[1], A2[2]);
+  dJointSetTransmissionAxis1(id, n1[0], n1[1], n1[2]);
+  dJointSetTransmissionAxis2(id, n2[0], n2[1], n2[2]);
+  dJointSetTransmissionBacklash(id, 0.5 * g->backlash * kCone * sin(g2));
+  return true;
+}
+
+// Sets the mesh's geometry from the joints' lines now; ODE takes a new
+// phase reference (zero error) at its next step.
+static bool place(const scSim *s, int i, const char **why) {
+  const GearElement *ge = &s->gear[i];
+  const scGear *g = &s->model->gear[i];
+  return ge->bevel ? place_bevel(s, g, ge->joint, why)
+                   : place_parallel(s, g, ge->joint, why);
+}
+
+static bool add_probes(scSim *s, int i) {
+  const scGear *g = &s->model->gear[i];
+  char name[128];
+  snprintf(name, sizeof name, "%.80s.torque[N*m]", g->name);
+  if (!scs_add_probe(s, name, &s->gear[i].torque)) return false;
+  if (!g->select) return true;
+  snprintf(name, sizeof name, "%.80s.engaged[-]", g->name);
+  return scs_add_probe(s, name, &s->gear[i].engaged_rec);
+}
+
 bool scs_build_gears(scSim *s, scError *err) {
   const scModel *m = s->model;
   for (int i = 0; i < m->ngear; ++i) {
     const scGear *g = &m->gear[i];
     const scJoint *j1 = &m->joint[g->joint1], *j2 = &m->joint[g->joint2];
-    if (!sc_model_root_is_world(m)) {
-      sc_error_set(err, "%s:%d: gear '%s': the gear housing is the world: "
-                        "the root link must be 'world' (the fixed ground)",
-                   m->path, g->line, g->name);
-      return false;
-    }
+    GearElement *ge = &s->gear[i];
     dBodyID b1 = scs_link_body(s, j1->child), b2 = scs_link_body(s, j2->child);
     if (!b1 || !b2 || b1 == b2) {
       sc_error_set(err, "%s:%d: gear '%s': joints '%s' and '%s' must turn two "
@@ -47,55 +229,92 @@ bool scs_build_gears(scSim *s, scError *err) {
                    j1->name, j2->name);
       return false;
     }
-    double p1[3], a1[3], p2[3], a2[3];
+    ge->housing = find_housing(s, g);
+    if (ge->housing < 0) {
+      sc_error_set(err, "%s:%d: gear '%s': the axes of '%s' and '%s' are not "
+                        "fixed in one body (a housing): hinge both on one "
+                        "body, or on bodies joined by hinges on the same "
+                        "axis line", m->path, g->line, g->name, j1->name,
+                   j2->name);
+      return false;
+    }
+    double p1[3], a1[3], p2[3], a2[3], c[3];
     scs_joint_line(s, g->joint1, p1, a1);
     scs_joint_line(s, g->joint2, p2, a2);
-    double c[3] = {a1[1] * a2[2] - a1[2] * a2[1], a1[2] * a2[0] - a1[0] * a2[2],
-                   a1[0] * a2[1] - a1[1] * a2[0]};
-    double dot = a1[0] * a2[0] + a1[1] * a2[1] + a1[2] * a2[2];
-    if (sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]) > 1e-9) {
-      sc_error_set(err, "%s:%d: gear '%s': the axes of '%s' and '%s' are not "
-                        "parallel (only parallel-axis gears are simulated)",
-                   m->path, g->line, g->name, j1->name, j2->name);
+    cross3(a1, a2, c);
+    ge->bevel = sqrt(dot3(c, c)) > kAxisTol;
+    ge->joint = dJointCreateTransmission(s->world, s->joints);
+    dJointAttach(ge->joint, b1, b2);
+    dJointSetFeedback(ge->joint, &ge->fb);
+    const char *why = "";
+    if (!place(s, i, &why)) {
+      sc_error_set(err, "%s:%d: gear '%s': the axes of '%s' and '%s' %s",
+                   m->path, g->line, g->name, j1->name, j2->name, why);
       return false;
     }
-    // Anchor 2 on axis 2 in the plane of anchor 1, normal to the axes.
-    double d[3], along = 0.0, dist = 0.0;
-    for (int k = 0; k < 3; ++k) along += (p2[k] - p1[k]) * a1[k];
-    for (int k = 0; k < 3; ++k) {
-      d[k] = p2[k] - p1[k] - along * a1[k];
-      dist += d[k] * d[k];
-    }
-    dist = sqrt(dist);
-    if (!(dist > 1e-6)) {
-      sc_error_set(err, "%s:%d: gear '%s': '%s' and '%s' are coaxial; a mesh "
-                        "needs two axes apart (the centre distance)", m->path,
-                   g->line, g->name, j1->name, j2->name);
+    ge->engaged = g->select == 0; // selectable meshes start in neutral
+    if (!ge->engaged) dJointDisable(ge->joint);
+    ge->engaged_rec = ge->engaged ? 1.0 : 0.0;
+    if (!add_probes(s, i)) {
+      sc_error_set(err, "out of memory");
       return false;
     }
-    // Joint rates r_i = w_i . a_i; ODE's one external mesh gives
-    // w2 . a1 = -rho w1 . a1, so r2 = ratio r1 needs rho = -ratio sign(dot).
-    double rho = -g->ratio * (dot > 0 ? 1.0 : -1.0);
-    if (!(rho > 0.0)) {
-      sc_error_set(err, "%s:%d: gear '%s': ratio %g turns both shafts the "
-                        "same way; one mesh of parallel axes turns them "
-                        "opposite (give a negative ratio, or two gears)",
-                   m->path, g->line, g->name, g->ratio);
-      return false;
-    }
-    dJointID id = dJointCreateTransmission(s->world, s->joints);
-    dJointAttach(id, b1, b2);
-    dJointSetTransmissionMode(id, dTransmissionParallelAxes);
-    dJointSetTransmissionAnchor1(id, p1[0], p1[1], p1[2]);
-    dJointSetTransmissionAnchor2(id, p1[0] + d[0], p1[1] + d[1], p1[2] + d[2]);
-    dJointSetTransmissionAxis(id, a1[0], a1[1], a1[2]);
-    dJointSetTransmissionRatio(id, rho);
-    // ODE's backlash is a length at the pitch point, free for |delta| <
-    // backlash: the total play at gear 2 is 2 backlash / r2, r2 =
-    // dist / (1 + rho).
-    if (g->backlash > 0.0)
-      dJointSetTransmissionBacklash(id, 0.5 * g->backlash * dist / (1.0 + rho));
-    s->gear[i] = id;
   }
   return true;
 }
+
+// The mesh torque on joint 2's child about its axis line: ODE's feedback
+// torque is about the body's centre of mass, so add the force's moment.
+void scs_gears_after_step(scSim *s) {
+  for (int i = 0; i < s->model->ngear; ++i) {
+    GearElement *ge = &s->gear[i];
+    ge->torque = 0.0;
+    if (!ge->engaged) continue;
+    double p[3], a[3], r[3], mf[3];
+    scs_joint_line(s, s->model->gear[i].joint2, p, a);
+    const dReal *com = dBodyGetPosition(dJointGetBody(ge->joint, 1));
+    for (int k = 0; k < 3; ++k) r[k] = com[k] - p[k];
+    double f[3] = {ge->fb.f2[0], ge->fb.f2[1], ge->fb.f2[2]};
+    double t[3] = {ge->fb.t2[0], ge->fb.t2[1], ge->fb.t2[2]};
+    cross3(r, f, mf);
+    for (int k = 0; k < 3; ++k) t[k] += mf[k];
+    ge->torque = dot3(t, a);
+  }
+}
+
+// The static equilibrium with free play is not unique, and a shaft in its
+// backlash gap, held by nothing else (neutral), bounces between the flanks
+// instead of settling: the meshes settle without play, then take it back
+// with a fresh reference, so each run starts mid-gap.
+void scs_gears_settle(scSim *s, bool begin) {
+  for (int i = 0; i < s->model->ngear; ++i) {
+    const char *why = "";
+    if (begin) dJointSetTransmissionBacklash(s->gear[i].joint, 0.0);
+    else place(s, i, &why); // checked when built
+  }
+}
+
+bool scs_gear_engaged(const scSim *s, int g) {
+  return g >= 0 && g < s->model->ngear && s->gear[g].engaged;
+}
+
+void sc_sim_set_gear(scSim *s, int gear) {
+  s->gear_selected = gear;
+  for (int i = 0; i < s->model->ngear; ++i) {
+    GearElement *ge = &s->gear[i];
+    int sel = s->model->gear[i].select;
+    bool want = sel == 0 || sel == gear;
+    if (want == ge->engaged) continue;
+    const char *why = "";
+    // A fresh reference from the lines now: the mesh engages at zero phase
+    // error and ODE's velocity row matches the speeds in one step.
+    if (want && !place(s, i, &why)) continue; // checked when built
+    if (want) dJointEnable(ge->joint);
+    else dJointDisable(ge->joint);
+    ge->engaged = want;
+    ge->engaged_rec = want ? 1.0 : 0.0;
+    if (!want) ge->torque = 0.0;
+  }
+}
+
+int sc_sim_gear(const scSim *s) { return s->gear_selected; }

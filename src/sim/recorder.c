@@ -66,7 +66,8 @@ static bool make_columns(scRecorder *r) {
            add_column(r, &ch->spring, "%s.%s_spring[%s]", e, n, unit_f(k)) &&
            add_column(r, &ch->damping, "%s.%s_damping[%s]", e, n,
                       unit_f(k)) &&
-           add_column(r, &ch->total, "%s.%s_force[%s]", e, n, unit_f(k));
+           add_column(r, &ch->total, "%s.%s_force[%s]", e, n, unit_f(k)) &&
+           add_column(r, &ch->y, "%s.%s_y[%s*s]", e, n, unit_x(k));
     }
   }
   for (int i = 0; ok && i < sc_sim_probe_count(r->sim); ++i)
@@ -78,6 +79,12 @@ static bool make_columns(scRecorder *r) {
     const scOdeBushing *bu = sc_sim_bushing(r->sim, b);
     for (int i = 0; ok && i < 3; ++i)
       ok = add_column(r, &bu->force_world[i], "%s.force_world_%c[N]",
+                      m->bushing[b].name, axes[i]);
+    for (int i = 0; ok && i < 3; ++i)
+      ok = add_column(r, &bu->torque_world[i], "%s.torque_world_%c[N*m]",
+                      m->bushing[b].name, axes[i]);
+    for (int i = 0; ok && i < 3; ++i)
+      ok = add_column(r, &bu->point_world[i], "%s.point_world_%c[m]",
                       m->bushing[b].name, axes[i]);
   }
   r->body_values = calloc((size_t)m->nbody * 6 + 1, sizeof(double));

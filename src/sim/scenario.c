@@ -128,6 +128,12 @@ static bool parse_root(Ctx *c, scScenario *s) {
     } else if (ks && strcmp(ks, "dt") == 0) {
       if (!number(c, v, "dt", &s->dt)) return false;
       if (!(s->dt > 0.0)) return fail(c, v, "dt must be > 0");
+    } else if (ks && strcmp(ks, "slope") == 0) {
+      // Road grade [%]: a scenario of a hill start carries its hill.
+      if (!number(c, v, "slope", &s->slope_pct)) return false;
+      if (!(fabs(s->slope_pct) <= 100.0))
+        return fail(c, v, "slope must be within -100..100 % (45 degrees)");
+      s->has_slope = true;
     } else if (ks && strcmp(ks, "inputs") == 0) {
       if (v->type != YAML_MAPPING_NODE)
         return fail(c, v, "inputs must be a mapping of input names");
@@ -151,7 +157,7 @@ static bool parse_root(Ctx *c, scScenario *s) {
     } else {
       char msg[200];
       snprintf(msg, sizeof msg, "unknown key '%.40s' (expected duration, dt, "
-               "inputs)", ks ? ks : "?");
+               "slope, inputs)", ks ? ks : "?");
       return fail(c, k, msg);
     }
   }

@@ -341,7 +341,9 @@ scSim *sc_sim_create(const scModel *m, const scSimOptions *o, scError *err) {
       !build_elements(s, err) || !scs_build_collision(s, err) ||
       !scs_build_gears(s, err) || !scs_build_crank_torques(s, err) ||
       !scs_build_engines(s, err) || !scs_build_tires(s, err) ||
-      !scs_build_clutches(s, err)) {
+      !scs_build_clutches(s, err) || !scs_build_dampers(s, err) ||
+      !scs_build_shafts(s, err) || !scs_build_brakes(s, err) ||
+      !scs_build_vehicle(s, err)) {
     sc_sim_destroy(s);
     return NULL;
   }
@@ -373,8 +375,23 @@ void sc_sim_destroy(scSim *s) {
   scs_free_engines(s);
   scs_free_tires(s);
   scs_free_clutches(s);
+  scs_free_dampers(s);
+  scs_free_shafts(s);
+  scs_free_brakes(s);
+  scs_free_vehicle(s);
   free(s->probe);
   free(s);
+}
+
+void sc_sim_set_sid_offset(scSim *s, int i, double offset) {
+  if (i >= 0 && i < s->model->nsid && isfinite(offset))
+    s->axis_sid[i].offset = offset;
+}
+
+int sc_sim_sid_index(const scSim *s, const char *name) {
+  for (int i = 0; i < s->model->nsid; ++i)
+    if (strcmp(s->model->sid[i].name, name) == 0) return i;
+  return -1;
 }
 
 void sc_sim_set_drive(scSim *s, int i, double position, double rate) {
@@ -492,6 +509,8 @@ static void world_step(scSim *s) {
     dWorldStep(s->world, s->opt.dt);
   }
   scs_clutches_after_step(s);
+  scs_brakes_after_step(s);
+  scs_gears_after_step(s);
   if (s->contacts) dJointGroupEmpty(s->contacts);
 }
 
@@ -508,18 +527,22 @@ bool sc_sim_step(scSim *s, scError *err) {
       s->vel_prev[b][i] = v[i];
     }
   }
+  scs_vehicle_update(s);
   return check_state(s, err);
 }
 
-static double max_body_speed(const scSim *s) {
+// The largest linear [m/s] or angular [rad/s] speed of a moving body, and
+// that body (for the message when the model does not settle).
+static double max_body_speed(const scSim *s, int *which) {
   double worst = 0.0;
+  *which = -1;
   for (int b = 0; b < s->model->nbody; ++b) {
     if (!s->body[b] || dBodyIsKinematic(s->body[b])) continue;
     const dReal *v = dBodyGetLinearVel(s->body[b]);
     const dReal *w = dBodyGetAngularVel(s->body[b]);
     double sp = fmax(sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]),
                      sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]));
-    if (!(sp <= worst)) worst = sp; // NaN propagates
+    if (!(sp <= worst)) worst = sp, *which = b; // NaN propagates
   }
   return worst;
 }
@@ -535,9 +558,11 @@ bool sc_sim_settle(scSim *s, scError *err) {
   long still_needed = (long)ceil(0.1 / s->opt.dt), still = 0;
   bool settled = false;
   double speed = 0.0;
+  int fastest = -1;
+  scs_gears_settle(s, true);
   for (long i = 0; i < max_steps; ++i) {
     world_step(s);
-    speed = max_body_speed(s);
+    speed = max_body_speed(s, &fastest);
     if (!isfinite(speed)) break;
     still = speed < s->opt.settle_speed ? still + 1 : 0;
     if (still >= still_needed) {
@@ -547,10 +572,14 @@ bool sc_sim_settle(scSim *s, scError *err) {
   }
   dWorldSetDamping(s->world, 0.0, 0.0);
   clear_external_torques(s);
+  scs_gears_settle(s, false);
   if (!settled) {
-    sc_error_set(err, "static equilibrium not found within %g s (bodies "
-                      "still move at %.3g m/s): the model may have a free "
-                      "mechanism or no support", s->opt.settle_max_s, speed);
+    const char *who = fastest >= 0
+        ? s->model->link[s->model->body[fastest].root_link].name : "?";
+    sc_error_set(err, "static equilibrium not found within %g s (link '%s' "
+                      "still moves at %.3g m/s or rad/s): the model may have "
+                      "a free mechanism or no support", s->opt.settle_max_s,
+                 who, speed);
     return false;
   }
   for (int b = 0; b < s->model->nbody; ++b) {
@@ -576,6 +605,9 @@ bool sc_sim_settle(scSim *s, scError *err) {
     }
   }
   scs_clutches_refresh(s);
+  scs_shafts_settle(s);
+  scs_brakes_refresh(s);
+  scs_vehicle_update(s);
   s->time = 0.0;
   s->steps = 0;
   return true;
@@ -664,4 +696,36 @@ double sc_sim_body_energy(const scSim *s) {
                       s->opt.gravity[2] * p[2]);
   }
   return e;
+}
+
+void sc_sim_link_angular_velocity(const scSim *s, int link, double w[3]) {
+  dBodyID id = scs_link_body(s, link);
+  const dReal *aw = id ? dBodyGetAngularVel(id) : NULL;
+  for (int i = 0; i < 3; ++i) w[i] = aw ? aw[i] : 0.0;
+}
+
+void sc_sim_angular_momentum(const scSim *s, const double about[3],
+                             double L[3]) {
+  L[0] = L[1] = L[2] = 0.0;
+  for (int b = 0; b < s->model->nbody; ++b) {
+    dBodyID id = s->body[b];
+    if (!id) continue;
+    dMass mass;
+    dBodyGetMass(id, &mass);
+    const dReal *v = dBodyGetLinearVel(id), *w = dBodyGetAngularVel(id);
+    const dReal *p = dBodyGetPosition(id), *R = dBodyGetRotation(id);
+    double wb[3], iw[3], r[3]; // R I R^T w, with I in body axes
+    for (int i = 0; i < 3; ++i)
+      wb[i] = R[0 * 4 + i] * w[0] + R[1 * 4 + i] * w[1] + R[2 * 4 + i] * w[2];
+    for (int i = 0; i < 3; ++i)
+      iw[i] = mass.I[i * 4 + 0] * wb[0] + mass.I[i * 4 + 1] * wb[1] +
+              mass.I[i * 4 + 2] * wb[2];
+    for (int i = 0; i < 3; ++i) {
+      L[i] += R[i * 4 + 0] * iw[0] + R[i * 4 + 1] * iw[1] + R[i * 4 + 2] * iw[2];
+      r[i] = p[i] - about[i];
+    }
+    L[0] += mass.mass * (r[1] * v[2] - r[2] * v[1]);
+    L[1] += mass.mass * (r[2] * v[0] - r[0] * v[2]);
+    L[2] += mass.mass * (r[0] * v[1] - r[1] * v[0]);
+  }
 }

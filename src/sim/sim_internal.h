@@ -7,6 +7,7 @@
 
 #include "sidcar/sim.h"
 #include "sidcar/clutch.h"
+#include "sidcar/ode_shaft.h"
 #include "sidcar/tire.h"
 
 typedef struct JointDamping {
@@ -41,6 +42,17 @@ typedef struct CrankTorque {
   double torque;      // applied in the last step [N m]
 } CrankTorque;
 
+// sidcar:gear at run time (gear.c).
+typedef struct GearElement {
+  dJointID joint;     // ODE transmission joint
+  int housing;        // model body both axes are fixed in
+  bool bevel;         // intersecting axes (else parallel)
+  bool engaged;       // enabled in ODE now
+  dJointFeedback fb;  // ODE's constraint force of the last step
+  double torque;      // mesh torque on joint2's child about axis 2 [N m]
+  double engaged_rec; // 1 engaged, 0 not (recorded)
+} GearElement;
+
 struct scSim {
   const scModel *model;
   scSimOptions opt;
@@ -55,11 +67,16 @@ struct scSim {
   JointDamping *damping;    // njoint entries max
   int ndamping;
   Drive *drive;             // ndrive
-  dJointID *gear;           // ngear: ODE transmission joints (gear.c)
+  GearElement *gear;        // ngear (gear.c)
+  int gear_selected;        // the run's input `gear` (0: neutral)
   CrankTorque *crank;       // ncrank_torque (crank_torque.c)
   struct EngineElement *engine; // nengine (engine_element.c)
   struct TireElement *tire;  // model ntire (tire.c)
   struct ClutchElement *clutch; // model nclutch (clutch.c)
+  scOdeShaft *shaft;        // model nshaft (shaft.c)
+  struct BrakeElement *brake; // model nbrake (brake.c)
+  struct DamperElement *damper; // model ndamper (damper.c)
+  struct VehicleProbes *vehicle; // free root with tires (vehicle.c)
   int nengine;
   scForceRegistry *forces;
   double (*vel_prev)[3];    // nbody
@@ -95,6 +112,12 @@ bool scs_add_probe(scSim *s, const char *name, const double *src);
 
 // Builders of the driveline elements, called from sc_sim_create.
 bool scs_build_gears(scSim *s, scError *err);        // gear.c
+// Reads each mesh's torque after the ODE step (gear.c).
+void scs_gears_after_step(scSim *s);
+// Gear play off while the model settles (begin true), back after it.
+void scs_gears_settle(scSim *s, bool begin);
+// True when gear g is engaged now (always, without `select`).
+bool scs_gear_engaged(const scSim *s, int g);
 bool scs_build_crank_torques(scSim *s, scError *err); // crank_torque.c
 // sidcar:engine elements (engine_element.c); scs_free_engines in destroy.
 typedef struct EngineElement EngineElement;
@@ -115,6 +138,29 @@ void scs_clutches_refresh(scSim *s);
 // rate across it).
 bool scs_clutch_engaged(const scSim *s, int i);
 void scs_free_clutches(scSim *s);
+// sidcar:shaft elements (shaft.c): built after the joints; settle sets
+// each SID state at its twist after sc_sim_settle zeroed the velocities;
+// restart forgets the last step after velocities were set (sc_sim_spin).
+bool scs_build_shafts(scSim *s, scError *err);
+void scs_shafts_settle(scSim *s);
+void scs_shafts_restart(scSim *s);
+void scs_free_shafts(scSim *s);
+// sidcar:brake elements (brake.c): like the clutches.
+typedef struct BrakeElement BrakeElement;
+bool scs_build_brakes(scSim *s, scError *err);
+void scs_brakes_after_step(scSim *s);
+void scs_brakes_refresh(scSim *s);
+void scs_free_brakes(scSim *s);
+// sidcar:damper elements (damper.c): after the joints; fails when a
+// curve's steepest slope breaks c dt / m_eff < 2.
+typedef struct DamperElement DamperElement;
+bool scs_build_dampers(scSim *s, scError *err);
+void scs_free_dampers(scSim *s);
+// Vehicle probes (vehicle.c) of a free root body with tires: speed,
+// accelerations in its axes, pitch; update after each step and settle.
+bool scs_build_vehicle(scSim *s, scError *err);
+void scs_vehicle_update(scSim *s);
+void scs_free_vehicle(scSim *s);
 // World axis line of a revolute/continuous joint now: a point and the unit
 // axis (gear.c).
 void scs_joint_line(const scSim *s, int joint, double p[3], double a[3]);

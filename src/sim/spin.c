@@ -1,7 +1,8 @@
 // sc_sim_spin: start a gear train at speed. Every body gets a rigid
-// rotation (a point on its axis and an angular velocity), passed on from a
-// body to the bodies hinged on it (relative rate 0), across gears, and
-// across clutches that are engaged (capacity > 0) when it is called.
+// motion (angular velocity and the velocity of the world origin), passed
+// on from a body to the bodies hinged on it (relative rate 0), across
+// engaged gears (rates relative to their housing), and across clutches
+// that are engaged (capacity > 0) when it is called.
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -10,12 +11,20 @@
 
 typedef struct Screw {
   bool set;
-  double p[3]; // a point on the axis [m]
-  double w[3]; // angular velocity [rad/s]
+  double w[3];  // angular velocity [rad/s]
+  double v0[3]; // velocity of the point at the world origin [m/s]
 } Screw;
 
 static double dot3(const double a[3], const double b[3]) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+// Adds a rotation w about the line through p.
+static void add_rotation(Screw *sc, const double w[3], const double p[3]) {
+  for (int k = 0; k < 3; ++k) sc->w[k] += w[k];
+  sc->v0[0] -= w[1] * p[2] - w[2] * p[1];
+  sc->v0[1] -= w[2] * p[0] - w[0] * p[2];
+  sc->v0[2] -= w[0] * p[1] - w[1] * p[0];
 }
 
 bool sc_sim_spin(scSim *s, int joint, double rate, scError *err) {
@@ -37,8 +46,10 @@ bool sc_sim_spin(scSim *s, int joint, double rate, scError *err) {
   scs_joint_line(s, joint, p, a);
   int b0 = m->link[m->joint[joint].child].body;
   sc[b0].set = true;
-  memcpy(sc[b0].p, p, sizeof p);
-  for (int k = 0; k < 3; ++k) sc[b0].w[k] = rate * a[k];
+  for (int k = 0; k < 3; ++k) a[k] *= rate;
+  add_rotation(&sc[b0], a, p);
+  // Gears in a moving housing wait for it (lenient: it stays at rest).
+  bool lenient = false;
   for (bool grew = true; grew;) {
     grew = false;
     for (int c = 0; c < m->nclutch; ++c) { // across an engaged clutch
@@ -51,8 +62,7 @@ bool sc_sim_spin(scSim *s, int joint, double rate, scError *err) {
         double pt[3], at[3];
         scs_joint_line(s, js[1 - e], pt, at);
         sc[to].set = true; // the same angular velocity, about its own hinge
-        memcpy(sc[to].p, pt, sizeof pt);
-        memcpy(sc[to].w, sc[from].w, sizeof sc[to].w);
+        add_rotation(&sc[to], sc[from].w, pt);
         grew = true;
       }
     }
@@ -68,32 +78,35 @@ bool sc_sim_spin(scSim *s, int joint, double rate, scError *err) {
       const scGear *gr = &m->gear[g];
       int b1 = m->link[m->joint[gr->joint1].child].body;
       int b2 = m->link[m->joint[gr->joint2].child].body;
-      double p1[3], a1[3], p2[3], a2[3];
+      int h = s->gear[g].housing;
+      if (!scs_gear_engaged(s, g) || sc[b1].set == sc[b2].set ||
+          (s->body[h] && !sc[h].set && !lenient))
+        continue;
+      Screw zero = {false, {0, 0, 0}, {0, 0, 0}};
+      const Screw *hs = sc[h].set ? &sc[h] : &zero;
+      double p1[3], a1[3], p2[3], a2[3], w[3], rel[3];
       scs_joint_line(s, gr->joint1, p1, a1);
       scs_joint_line(s, gr->joint2, p2, a2);
-      if (sc[b1].set && !sc[b2].set) {
-        double r2 = gr->ratio * dot3(sc[b1].w, a1);
-        sc[b2].set = true;
-        memcpy(sc[b2].p, p2, sizeof p2);
-        for (int k = 0; k < 3; ++k) sc[b2].w[k] = r2 * a2[k];
-        grew = true;
-      } else if (sc[b2].set && !sc[b1].set) {
-        double r1 = dot3(sc[b2].w, a2) / gr->ratio;
-        sc[b1].set = true;
-        memcpy(sc[b1].p, p1, sizeof p1);
-        for (int k = 0; k < 3; ++k) sc[b1].w[k] = r1 * a1[k];
-        grew = true;
-      }
+      bool fwd = sc[b1].set;
+      int to = fwd ? b2 : b1;
+      for (int k = 0; k < 3; ++k) rel[k] = sc[fwd ? b1 : b2].w[k] - hs->w[k];
+      double r = fwd ? gr->ratio * dot3(rel, a1) : dot3(rel, a2) / gr->ratio;
+      for (int k = 0; k < 3; ++k) w[k] = r * (fwd ? a2 : a1)[k];
+      sc[to] = *hs;
+      sc[to].set = true;
+      add_rotation(&sc[to], w, fwd ? p2 : p1);
+      grew = true;
     }
+    if (!grew && !lenient) lenient = grew = true;
   }
   for (int b = 0; b < m->nbody; ++b) {
     dBodyID id = s->body[b];
     if (!sc[b].set || !id || dBodyIsKinematic(id)) continue;
     const dReal *c = dBodyGetPosition(id);
-    double r[3] = {c[0] - sc[b].p[0], c[1] - sc[b].p[1], c[2] - sc[b].p[2]};
     const double *w = sc[b].w;
-    double v[3] = {w[1] * r[2] - w[2] * r[1], w[2] * r[0] - w[0] * r[2],
-                   w[0] * r[1] - w[1] * r[0]};
+    double v[3] = {sc[b].v0[0] + w[1] * c[2] - w[2] * c[1],
+                   sc[b].v0[1] + w[2] * c[0] - w[0] * c[2],
+                   sc[b].v0[2] + w[0] * c[1] - w[1] * c[0]};
     dBodySetAngularVel(id, w[0], w[1], w[2]);
     dBodySetLinearVel(id, v[0], v[1], v[2]);
     memcpy(s->vel_prev[b], v, sizeof v);
@@ -104,5 +117,7 @@ bool sc_sim_spin(scSim *s, int joint, double rate, scError *err) {
     if (s->crank[i].joint)
       s->crank[i].rpm = dJointGetHingeAngleRate(s->crank[i].joint) * 30.0 / M_PI;
   scs_clutches_refresh(s);
+  scs_shafts_restart(s); // the new rates did not turn anything yet
+  scs_brakes_refresh(s);
   return true;
 }

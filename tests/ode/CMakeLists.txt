@@ -17,6 +17,8 @@ sidcar_ode_test(ode_axis_sid_test)
 sidcar_ode_test(ode_tire_test)
 sidcar_ode_test(ode_clutch_test)
 sidcar_ode_test(ode_slider_rate_test)
+sidcar_ode_test(ode_damper_test)
+sidcar_ode_test(ode_shaft_test)
 
 # The plugin face from a user's side: an ordinary ODE program with a SID
 # engine mount added (examples/). It exits 0 when the mount carries the

@@ -57,10 +57,64 @@ static void test_free_bodies_lock(void) {
   dWorldDestroy(w);
 }
 
+// A brake: body 1 = 0 (the world), a wheel on a hinge to the world. Below
+// capacity it holds, above it slips at (T - C)/I, and at capacity 0 the
+// motor is disabled (no row: the rate is untouched).
+static void test_world_brake(void) {
+  dWorldID w = dWorldCreate();
+  dWorldSetGravity(w, 0, 0, 0);
+  const double i = 0.8, dt = 1e-4, cap = 300.0;
+  dBodyID wheel = disc(w, i);
+  dJointID hinge = dJointCreateHinge(w, 0);
+  dJointAttach(hinge, wheel, 0);
+  dJointSetHingeAxis(hinge, 0, 0, 1);
+  const double axis[3] = {0, 0, 1};
+  scOdeClutch c;
+  const char *why = "";
+  ENSURE(sc_ode_clutch_init(&c, w, 0, wheel, axis, 1e-6, &why));
+  ENSURE(!dJointIsEnabled(c.motor));
+  dBodySetAngularVel(wheel, 0, 0, 40.0);
+  for (int n = 0; n < 100; ++n) { // released: free
+    sc_ode_clutch_before_step(&c, 0.0);
+    ENSURE(!dJointIsEnabled(c.motor));
+    dBodyAddTorque(wheel, 0, 0, 0.0);
+    dWorldStep(w, dt);
+    sc_ode_clutch_after_step(&c, dt);
+  }
+  ENSURE(c.state.w2 == 40.0 && c.state.w1 == 0.0 && c.state.torque == 0.0);
+  double worst = 0.0;
+  for (int n = 0; n < 1000; ++n) { // 100 N m drive against C: slips
+    double w0 = c.state.w2;
+    sc_ode_clutch_before_step(&c, cap);
+    ENSURE(dJointIsEnabled(c.motor));
+    dBodyAddTorque(wheel, 0, 0, 100.0);
+    dWorldStep(w, dt);
+    sc_ode_clutch_after_step(&c, dt);
+    worst = fmax(worst, fabs((c.state.w2 - w0) / dt - (100.0 - cap) / i));
+  }
+  printf("  world brake: slips at (T - C)/I to %.2g rad/s^2, torque %.9f "
+         "N m, rate %.9f rad/s (15)\n", worst, c.state.torque, c.state.w2);
+  ENSURE(worst < 1e-8);
+  ENSURE_NEAR(c.state.torque, -cap, 1e-9);
+  ENSURE_NEAR(c.state.w2, 40.0 - 250.0 * 0.1, 1e-9);
+  for (int n = 0; n < 1000; ++n) { // stops, then holds 100 N m
+    sc_ode_clutch_before_step(&c, cap);
+    dBodyAddTorque(wheel, 0, 0, 100.0);
+    dWorldStep(w, dt);
+    sc_ode_clutch_after_step(&c, dt);
+  }
+  printf("  held: slip %.2g rad/s, torque %.9f N m\n", c.state.slip,
+         c.state.torque);
+  ENSURE(c.state.locked == 1.0);
+  ENSURE_NEAR(c.state.torque, -100.0, 1e-6);
+  dWorldDestroy(w);
+}
+
 int main(int argc, char **argv) {
   const char *filter = argc > 1 ? argv[1] : NULL;
   dInitODE2(0);
   RUN_TEST(test_free_bodies_lock, filter);
+  RUN_TEST(test_world_brake, filter);
   dCloseODE();
   TEST_MAIN_END();
 }

@@ -50,7 +50,7 @@ static void viscous_apply(void *element, double dt) {
   double x = dJointGetSliderPosition(e->joint);
   double v = dJointGetSliderPositionRate(e->joint);
   double f = e->k * x + e->c * v;
-  e->channel = (scChannel){x, v, e->k * x, e->c * v, f};
+  e->channel = (scChannel){x, v, e->k * x, e->c * v, f, 0.0};
   dJointAddSliderForce(e->joint, -f);
 }
 

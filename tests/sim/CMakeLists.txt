@@ -19,7 +19,8 @@ if(TARGET sidcar_sim)
     SIDCAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_test(NAME car_chassis_test COMMAND car_chassis_test)
 
-  foreach(t gear_test driveline_test tire_test clutch_test)
+  foreach(t gear_test gear_car_test driveline_test tire_test clutch_test shaft_brake_test damper_test
+          sid_offset_test vehicle_probe_test)
     add_executable(${t} ${t}.c)
     target_link_libraries(${t} PRIVATE sidcar_sim)
     target_compile_options(${t} PRIVATE ${SIDCAR_WARNINGS})
@@ -28,6 +29,9 @@ if(TARGET sidcar_sim)
     add_test(NAME ${t} COMMAND ${t})
   endforeach()
 
+  add_test(NAME offset_cli
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/offset_cli.sh $<TARGET_FILE:sidcar>
+            ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/offset_cli)
   add_test(NAME run_cli
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.sh $<TARGET_FILE:sidcar>
             ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/run_cli)

@@ -73,12 +73,21 @@ static void test_speed_and_torque_ratio(void) {
     if (fabs(aa) > 1e-3) worst = fmax(worst, fabs(ab / aa - kRatio));
   }
   const scChannel *spring = sc_force_registry_channel(sc_sim_forces(s), 0, 0);
+  const double *mesh = NULL; // the recorded mesh torque on b
+  for (int i = 0; i < sc_sim_probe_count(s); ++i)
+    if (strcmp(sc_sim_probe_name(s, i), "mesh.torque[N*m]") == 0)
+      mesh = sc_sim_probe_source(s, i);
+  ENSURE(mesh);
   printf("  angles a %.6f, b %.6f rad: b/a - ratio worst %.2g; spring "
-         "torque on b %.6f N m for -T1/ratio = %.6f\n", aa, ab, worst,
-         -spring->total, -t1 / kRatio);
+         "torque on b %.6f N m for -T1/ratio = %.6f; recorded mesh torque "
+         "on b %.6f N m for T1/ratio = %.6f\n", aa, ab, worst,
+         -spring->total, -t1 / kRatio, *mesh, t1 / kRatio);
   ENSURE(worst < 1e-6);
   // The spring holds gear b with -T1/ratio: its torque on b is -total.
   ENSURE_REL(-spring->total, -t1 / kRatio, 1e-4);
+  // The mesh holds b against the spring: T1 / ratio (virtual work), to
+  // the same settling as the spring.
+  ENSURE_REL(*mesh, t1 / kRatio, 1e-4);
   sc_sim_destroy(s);
   sc_model_free(m);
 }

@@ -123,6 +123,49 @@ PY
 then ok "clutch scenario: engages at 0.05 s, locks at 0.13 s, 200 J"
 else bad "clutch scenario (rc $rc): $(cat "$work/cl.err")"; fi
 
+# The gearbox rig: `gear` selects the sidcar:gear meshes (1, neutral, 2);
+# the engaged mesh carries the input torque to the output, accelerating
+# J_out: T = r J_out 1 N m / (J_in + r^2 J_out).
+"$exe" run "$src/tests/sim/gearbox_rig.urdf" --scenario "$src/tests/sim/gearbox_shift.yaml" \
+  --no-settle --record-every 100 --output "$work/gb" > /dev/null 2> "$work/gb.err"
+rc=$?
+if [[ $rc -eq 0 ]] && python3 - "$work/gb/channels.csv" <<'PY'
+import csv, sys
+rows = {round(float(r["t[s]"]), 4): r for r in csv.DictReader(open(sys.argv[1]))}
+def at(t, k): return float(rows[t][k])
+for t, e1, e2 in ((0.05, 1, 0), (0.15, 0, 0), (0.25, 0, 1)):
+    assert (at(t, "first.engaged[-]"), at(t, "second.engaged[-]")) == (e1, e2), t
+for t, k, r in ((0.05, "first.torque[N*m]", -0.3), (0.25, "second.torque[N*m]", -0.6)):
+    want = r * 1.0 * 1.0 / (0.01 + r * r * 1.0)
+    assert abs(at(t, k) - want) < 1e-6 * abs(want), (t, at(t, k), want)
+assert at(0.15, "first.torque[N*m]") == 0 and at(0.15, "second.torque[N*m]") == 0
+PY
+then ok "gear scenario: 1st, neutral, 2nd; mesh torques"
+else bad "gear scenario (rc $rc): $(cat "$work/gb.err")"; fi
+printf 'inputs:\n  gear: [[0, 1], [0.1, 2.5]]\n' > "$work/gear_half.yaml"
+expect2 gear-not-whole "input 'gear'" "$src/tests/sim/gearbox_rig.urdf" --scenario "$work/gear_half.yaml"
+
+# The half-shaft rig: the shaft winds up against the braked wheel (brake =
+# 1 for all, brake.brake_x = 0 overrides it): the wheel stays locked, the
+# side gear's brake carries nothing, T = k twist.
+"$exe" run "$src/tests/sim/halfshaft_rig.urdf" --scenario "$src/tests/sim/halfshaft_brake.yaml" \
+  --no-settle --record-every 1 --output "$work/hs" > /dev/null 2> "$work/hs.err"
+rc=$?
+if [[ $rc -eq 0 ]] && python3 - "$work/hs/channels.csv" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+peak = max(-float(r["halfshaft_l.twist[rad]"]) for r in rows)
+assert 0.02 < peak < 0.04, peak
+for r in rows[1:]:
+    assert r["brake_fl.locked[-]"] == "1", r
+    assert float(r["brake_x.torque[N*m]"]) == 0.0, r
+    x, t = float(r["halfshaft_l.twist[rad]"]), float(r["halfshaft_l.torque[N*m]"])
+    assert abs(t - float(r["halfshaft_l.twist_force[N*m]"])) < 1e-9, r
+    assert abs(float(r["halfshaft_l.twist_spring[N*m]"]) - 5000 * x) < 1e-6 * 5000 * peak, r
+PY
+then ok "half-shaft and brake scenario: wheel locked, brake.<name> overrides brake"
+else bad "half-shaft scenario (rc $rc): $(cat "$work/hs.err")"; fi
+
 # Frames (when sidcar has the renderer): 0.2 s at 30 fps is 7 frames,
 # t = 0 included; the same run gives the same bytes.
 if "$exe" --help | grep -q '^  render'; then

@@ -1,0 +1,128 @@
+// sidcar:brake at run time: the clutch's ODE face (sidcar/clutch.h) with
+// body 1 the hinge's parent (0 for the world) and body 2 its child, and
+// capacity = input x torque_max; the input (0..1, default 0: released) is
+// the run's `brake` or `brake.<name>`. A released brake's motor is
+// disabled, so it adds no constraint row. docs/urdf-extensions.md.
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sidcar/pose.h"
+#include "sim_internal.h"
+
+struct BrakeElement {
+  const scBrake *def;
+  scOdeClutch ode;
+  double input;  // [-], 0..1
+  // recorded, the child's view: its rate relative to the parent and the
+  // torque it receives, about the axis
+  double slip;   // [rad/s]
+  double torque; // [N m]
+  double locked; // 1 or 0
+};
+
+static void brake_before(void *element, double dt) {
+  (void)dt;
+  BrakeElement *b = element;
+  sc_ode_clutch_before_step(&b->ode, b->input * b->def->torque_max);
+}
+
+static void brake_record(BrakeElement *b) {
+  b->slip = -b->ode.state.slip;
+  b->torque = b->ode.state.torque;
+  b->locked = b->ode.state.locked;
+}
+
+bool scs_build_brakes(scSim *s, scError *err) {
+  const scModel *m = s->model;
+  if (m->nbrake == 0) return true;
+  s->brake = calloc((size_t)m->nbrake, sizeof *s->brake);
+  if (!s->brake) {
+    sc_error_set(err, "out of memory");
+    return false;
+  }
+  for (int i = 0; i < m->nbrake; ++i) {
+    const scBrake *d = &m->brake[i];
+    BrakeElement *b = &s->brake[i];
+    b->def = d;
+    const scJoint *j = &m->joint[d->joint];
+    if (!s->joint_id[d->joint]) {
+      sc_error_set(err, "%s:%d: brake '%s': joint '%s' is not simulated as "
+                   "a hinge (driven?)", m->path, d->line, d->name, j->name);
+      return false;
+    }
+    dBodyID b1 = scs_link_body(s, j->parent), b2 = scs_link_body(s, j->child);
+    scPose cw = scs_link_world(s, j->child);
+    double axis[3];
+    sc_quat_rotate(cw.q, j->axis, axis);
+    const char *why = "";
+    if (!sc_ode_clutch_init(&b->ode, s->world, b1, b2, axis, d->lock_speed,
+                            &why)) {
+      sc_error_set(err, "%s:%d: brake '%s': %s", m->path, d->line, d->name,
+                   why);
+      return false;
+    }
+    // A held wheel creeps at cfm x torque (ODE's 1e-10 gives 1.2e-7 rad/s
+    // at 1200 N m): the motor row alone gets no softness.
+    dJointSetAMotorParam(b->ode.motor, dParamCFM, 0.0);
+    brake_record(b);
+    sc_force_registry_add(s->forces, d->name, brake_before, b, NULL, 0, NULL,
+                          NULL);
+    static const char *const what[] = {"torque[N*m]", "slip[rad/s]",
+                                       "locked[-]"};
+    const double *src[] = {&b->torque, &b->slip, &b->locked};
+    for (int k = 0; k < 3; ++k) {
+      char name[128];
+      snprintf(name, sizeof name, "%.80s.%s", d->name, what[k]);
+      if (!scs_add_probe(s, name, src[k])) {
+        sc_error_set(err, "out of memory");
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+void scs_brakes_after_step(scSim *s) {
+  for (int i = 0; s->brake && i < s->model->nbrake; ++i) {
+    sc_ode_clutch_after_step(&s->brake[i].ode, s->opt.dt);
+    brake_record(&s->brake[i]);
+  }
+}
+
+void scs_brakes_refresh(scSim *s) {
+  for (int i = 0; s->brake && i < s->model->nbrake; ++i) {
+    scOdeClutch *c = &s->brake[i].ode;
+    c->state.dissipated = 0.0;
+    c->state.torque = 0.0;
+    sc_ode_clutch_rates(c, &c->state.w1, &c->state.w2);
+    c->state.slip = c->state.w1 - c->state.w2;
+    c->state.locked = fabs(c->state.slip) <= c->lock_speed ? 1.0 : 0.0;
+    brake_record(&s->brake[i]);
+  }
+}
+
+void scs_free_brakes(scSim *s) {
+  free(s->brake);
+  s->brake = NULL;
+}
+
+void sc_sim_set_brake(scSim *s, int i, double input) {
+  if (!s->brake || i < -1 || i >= s->model->nbrake) return;
+  if (!(input >= 0.0)) input = 0.0; // NaN too
+  if (input > 1.0) input = 1.0;
+  for (int k = 0; k < s->model->nbrake; ++k)
+    if (i < 0 || k == i) s->brake[k].input = input;
+}
+
+int sc_sim_brake_index(const scSim *s, const char *name) {
+  for (int i = 0; i < s->model->nbrake; ++i)
+    if (strcmp(s->model->brake[i].name, name) == 0) return i;
+  return -1;
+}
+
+const scClutchState *sc_sim_brake_state(const scSim *s, int i) {
+  if (!s->brake || i < 0 || i >= s->model->nbrake) return NULL;
+  return &s->brake[i].ode.state;
+}

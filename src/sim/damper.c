@@ -1,0 +1,70 @@
+// sidcar:damper at run time: the ODE damper (sidcar/damper.h) on the
+// joint's hinge or slider, its rate and force recorded.
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "sidcar/damper.h"
+#include "sim_internal.h"
+
+struct DamperElement {
+  scOdeDamper ode;
+};
+
+bool scs_build_dampers(scSim *s, scError *err) {
+  const scModel *m = s->model;
+  if (m->ndamper == 0) return true;
+  s->damper = calloc((size_t)m->ndamper, sizeof *s->damper);
+  if (!s->damper) {
+    sc_error_set(err, "out of memory");
+    return false;
+  }
+  for (int i = 0; i < m->ndamper; ++i) {
+    const scDamper *d = &m->damper[i];
+    scOdeDamper *e = &s->damper[i].ode;
+    const char *jn = m->joint[d->joint].name;
+    dJointID id = s->joint_id[d->joint];
+    if (!id) {
+      sc_error_set(err, "%s:%d: sidcar:damper '%s': joint '%s' is not "
+                   "simulated as a hinge or slider (a drive?)", m->path,
+                   d->line, d->name, jn);
+      return false;
+    }
+    if (!sc_ode_damper_init(e, id, &d->curve, err)) {
+      char where[512];
+      snprintf(where, sizeof where, "%s:%d: sidcar:damper '%s'", m->path,
+               d->line, d->name);
+      sc_error_prefix(err, where);
+      return false;
+    }
+    // Explicit damping: the rate flips and grows each step beyond this.
+    double limit = sc_ode_damper_dt_limit(e);
+    if (!(s->opt.dt < limit)) {
+      sc_error_set(err, "%s:%d: sidcar:damper '%s': the curve's steepest "
+                   "slope %g with dt = %g s on %g %s (joint '%s''s bodies) "
+                   "gives c dt / m = %.3g >= 2: the explicit damper is "
+                   "unstable; take dt < %.3g s", m->path, d->line, d->name,
+                   sc_damper_curve_max_slope(&d->curve), s->opt.dt,
+                   sc_ode_damper_mass(e), e->slider ? "kg" : "kg m^2", jn,
+                   2.0 * s->opt.dt / limit, limit);
+      return false;
+    }
+    sc_force_registry_add_damper(s->forces, d->name, e);
+    char rate[160], force[160];
+    snprintf(rate, sizeof rate, "%.100s.rate[%s]", d->name,
+             e->slider ? "m/s" : "rad/s");
+    snprintf(force, sizeof force, "%.100s.force[%s]", d->name,
+             e->slider ? "N" : "N*m");
+    if (!scs_add_probe(s, rate, &e->rate) ||
+        !scs_add_probe(s, force, &e->force)) {
+      sc_error_set(err, "out of memory");
+      return false;
+    }
+  }
+  return true;
+}
+
+void scs_free_dampers(scSim *s) {
+  free(s->damper);
+  s->damper = NULL;
+}

@@ -1,0 +1,63 @@
+// Vehicle probes: for a free root body (no `world` root) with tires, its
+// speed along its forward x axis, its acceleration in its own axes (from
+// the velocity change over the step, gravity not included) and its pitch.
+#include <math.h>
+#include <stdlib.h>
+
+#include "sim_internal.h"
+
+struct VehicleProbes {
+  dBodyID body;
+  int b;            // model body index
+  double speed;     // [m/s] COM velocity along the body's x axis
+  double accel[3];  // [m/s^2] in the body's axes
+  double pitch;     // [rad] about the body's y axis from level, + nose down
+};
+
+bool scs_build_vehicle(scSim *s, scError *err) {
+  const scModel *m = s->model;
+  if (sc_model_root_is_world(m) || m->ntire == 0 || m->nlink == 0)
+    return true;
+  int b = m->link[0].body;
+  if (!s->body[b]) return true;
+  s->vehicle = calloc(1, sizeof *s->vehicle);
+  if (!s->vehicle) {
+    sc_error_set(err, "out of memory");
+    return false;
+  }
+  s->vehicle->body = s->body[b];
+  s->vehicle->b = b;
+  struct VehicleProbes *v = s->vehicle;
+  if (!scs_add_probe(s, "vehicle.speed[m/s]", &v->speed) ||
+      !scs_add_probe(s, "vehicle.accel_x[m/s^2]", &v->accel[0]) ||
+      !scs_add_probe(s, "vehicle.accel_y[m/s^2]", &v->accel[1]) ||
+      !scs_add_probe(s, "vehicle.accel_z[m/s^2]", &v->accel[2]) ||
+      !scs_add_probe(s, "vehicle.pitch[rad]", &v->pitch)) {
+    sc_error_set(err, "out of memory");
+    return false;
+  }
+  scs_vehicle_update(s);
+  return true;
+}
+
+void scs_vehicle_update(scSim *s) {
+  struct VehicleProbes *v = s->vehicle;
+  if (!v) return;
+  const dReal *R = dBodyGetRotation(v->body); // row-major 3x4
+  const dReal *vel = dBodyGetLinearVel(v->body);
+  const double *a = s->acc[v->b]; // world, over the last step
+  v->speed = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    v->speed += (double)R[4 * i + 0] * (double)vel[i];
+    v->accel[i] = 0.0;
+    for (int k = 0; k < 3; ++k) v->accel[i] += (double)R[4 * k + i] * a[k];
+  }
+  // ZYX Euler pitch: the forward axis' world z is -sin(pitch).
+  double fx = R[0], fy = R[4], fz = R[8];
+  v->pitch = atan2(-fz, sqrt(fx * fx + fy * fy));
+}
+
+void scs_free_vehicle(scSim *s) {
+  free(s->vehicle);
+  s->vehicle = NULL;
+}
