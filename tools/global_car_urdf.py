@@ -24,7 +24,7 @@ HEADER = """
   Axes: x forward, y left, z up; the body frame lies on the road plane at
   the zero configuration, midway between the axles (front x = +1.275, rear
   x = -1.275). The root is the free body; the road is the run's ground
-  plane (--slope tilts it).
+  plane (the option slope of sidcar run tilts it).
 
   Numbers and where they come from (estimates of the class, not one car):
   - Chassis as car_chassis.urdf (wheelbase 2.55 m, track 1.48 m, body
@@ -33,8 +33,11 @@ HEADER = """
     corners the car is 1267 kg, 58 % on the front axle: a compact FWD car
     with a driver (1150-1350 kg, 58-62 % front).
   - Powertrain as powertrain.urdf (VW EA111 1.4 16V geometry, 150 kg,
-    mounts 150-250 N/mm vertical, roll restrictor and torque rod), its
-    crank centre 0.175 m ahead of the front axle and 0.50 m over the road.
+    mounts 150-250 N/mm vertical, roll restrictor and torque rod), but
+    with the top mounts half as stiff fore-aft (35-40 N/mm): the pendulum
+    layout, in which the two top mounts carry the weight and the roll
+    restrictor and torque rod below the crank take the torque. Its
+    crank centre is 0.175 m ahead of the front axle and 0.50 m over the road.
     The piston pins are spherical loops here (3 rows instead of 5: the
     revolute's two extra rows are redundant in the planar loop, and the
     engine issue measured the same piston accuracy, docs/engine.md). The
@@ -49,7 +52,11 @@ HEADER = """
   - Gearbox ratios 1st 3.455, 2nd 1.944, final drive 4.06 (VW 02T 5-speed
     of the 1.4 16V); backlash 0.3 deg at the output of each mesh. Input
     shaft 2.5 kg / 1.5e-3 kg m^2, output 3.5 kg / 4e-3, differential
-    carrier with ring gear 5 kg / 0.024 (ring gear 3 kg at 90 mm).
+    carrier with ring gear 5 kg / 0.024 (ring gear 3 kg at 90 mm). Drag of
+    the input side (oil churning, bearings) 0.01 N m s/rad: 0.8 N m at
+    800 rpm, the order of a manual gearbox's idle losses. The synchronizer
+    is the mesh's engagement itself: an instantaneous speed match of the
+    light input side (docs/global_car.md).
   - Half-shafts: solid steel, 25 mm, G J = 80e9 pi 0.0125^4 / 2 =
     3070 N m^2: 4500 N m/rad for the long left shaft (0.68 m) and 7000 for
     the short right one (0.44 m), loss factor 0.02 (the CV joints' grease
@@ -210,8 +217,11 @@ def powertrain():
     w("\n  <!-- Clutch, damper, gearbox, differential. -->\n")
     w(link("input_shaft", inertial(2.5, [0, -0.05, 0], 0.01, 1.5e-3, 0.01)
            + cyl([0, -0.05, 0], 0.02, 0.2, "steel")))
+    # Drag of the input side (oil churning, bearings): 0.8 N m at 800 rpm,
+    # so a disengaged disc spins down in about J / c = 0.55 s.
     w(joint("input_shaft", "continuous", "block", "input_shaft",
-            [0, -0.35, 0], [0, 1, 0]))
+            [0, -0.35, 0], [0, 1, 0],
+            extra='    <dynamics damping="0.01"/>\n'))
     w(link("disc", inertial(1.2, [0, 0, 0], 2e-3, 4e-3, 2e-3)
            + cyl([0, 0, 0], 0.105, 0.01, "rubber")))
     w(joint("disc_hub", "continuous", "input_shaft", "disc", [0, 0.08, 0],
@@ -257,9 +267,9 @@ def mounts():
         return add(CRANK, rel)
     w("\n  <!-- Mounts (powertrain.urdf's): engine and gearbox side on top, "
       "roll restrictor in front, torque rod at the rear. -->\n")
-    for name, rel, k in [("mount_engine", [0, 0.38, 0.31], (8e4, 1e5, 2e5)),
+    for name, rel, k in [("mount_engine", [0, 0.38, 0.31], (4e4, 1e5, 2e5)),
                          ("mount_gearbox", [0, -0.45, 0.29],
-                          (7e4, 9e4, 1.8e5))]:
+                          (3.5e4, 9e4, 1.8e5))]:
         w(f'  <sidcar:bushing name="{name}" link1="body" link2="block">\n'
           f'    <origin xyz="{v3(at(rel))}" rpy="3.14159265358979 0 0"/>\n'
           f'    <channel axis="x" k="{k[0]:g}" loss="0.15" omega1="2"/>\n'

@@ -7,7 +7,7 @@
   Axes: x forward, y left, z up. The body frame lies on the road plane at
   the zero configuration, midway between the axles; the front axle is at
   x = +1.275, the rear at x = -1.275. The root is a free body (6 DOF): no
-  world link. The road is the run's ground plane (`--ground`, `--slope`);
+  world link. The road is the run's ground plane (sidcar run options ground and slope);
   the tires find their contact from it (no wheel collision shapes).
 
   Numbers and where they come from (estimates of the class, not one car):

@@ -13,7 +13,7 @@
   Axes: x forward, y left, z up; the body frame lies on the road plane at
   the zero configuration, midway between the axles (front x = +1.275, rear
   x = -1.275). The root is the free body; the road is the run's ground
-  plane (--slope tilts it).
+  plane (the option slope of sidcar run tilts it).
 
   Numbers and where they come from (estimates of the class, not one car):
   - Chassis as car_chassis.urdf (wheelbase 2.55 m, track 1.48 m, body
@@ -22,8 +22,11 @@
     corners the car is 1267 kg, 58 % on the front axle: a compact FWD car
     with a driver (1150-1350 kg, 58-62 % front).
   - Powertrain as powertrain.urdf (VW EA111 1.4 16V geometry, 150 kg,
-    mounts 150-250 N/mm vertical, roll restrictor and torque rod), its
-    crank centre 0.175 m ahead of the front axle and 0.50 m over the road.
+    mounts 150-250 N/mm vertical, roll restrictor and torque rod), but
+    with the top mounts half as stiff fore-aft (35-40 N/mm): the pendulum
+    layout, in which the two top mounts carry the weight and the roll
+    restrictor and torque rod below the crank take the torque. Its
+    crank centre is 0.175 m ahead of the front axle and 0.50 m over the road.
     The piston pins are spherical loops here (3 rows instead of 5: the
     revolute's two extra rows are redundant in the planar loop, and the
     engine issue measured the same piston accuracy, docs/engine.md). The
@@ -38,7 +41,11 @@
   - Gearbox ratios 1st 3.455, 2nd 1.944, final drive 4.06 (VW 02T 5-speed
     of the 1.4 16V); backlash 0.3 deg at the output of each mesh. Input
     shaft 2.5 kg / 1.5e-3 kg m^2, output 3.5 kg / 4e-3, differential
-    carrier with ring gear 5 kg / 0.024 (ring gear 3 kg at 90 mm).
+    carrier with ring gear 5 kg / 0.024 (ring gear 3 kg at 90 mm). Drag of
+    the input side (oil churning, bearings) 0.01 N m s/rad: 0.8 N m at
+    800 rpm, the order of a manual gearbox's idle losses. The synchronizer
+    is the mesh's engagement itself: an instantaneous speed match of the
+    light input side (docs/global_car.md).
   - Half-shafts: solid steel, 25 mm, G J = 80e9 pi 0.0125^4 / 2 =
     3070 N m^2: 4500 N m/rad for the long left shaft (0.68 m) and 7000 for
     the short right one (0.44 m), loss factor 0.02 (the CV joints' grease
@@ -373,6 +380,7 @@
     <child link="input_shaft"/>
     <origin xyz="0 -0.35 0"/>
     <axis xyz="0 1 0"/>
+    <dynamics damping="0.01"/>
   </joint>
   <link name="disc">
     <inertial>
@@ -497,7 +505,7 @@
   <!-- Mounts (powertrain.urdf's): engine and gearbox side on top, roll restrictor in front, torque rod at the rear. -->
   <sidcar:bushing name="mount_engine" link1="body" link2="block">
     <origin xyz="1.45 0.38 0.81" rpy="3.14159265358979 0 0"/>
-    <channel axis="x" k="80000" loss="0.15" omega1="2"/>
+    <channel axis="x" k="40000" loss="0.15" omega1="2"/>
     <channel axis="y" k="100000" loss="0.15" omega1="2"/>
     <channel axis="z" k="200000" loss="0.15" omega1="2">
       <stop side="compression" gap="0.006" coef="5e8" exp="2"/>
@@ -507,7 +515,7 @@
   </sidcar:bushing>
   <sidcar:bushing name="mount_gearbox" link1="body" link2="block">
     <origin xyz="1.45 -0.45 0.79" rpy="3.14159265358979 0 0"/>
-    <channel axis="x" k="70000" loss="0.15" omega1="2"/>
+    <channel axis="x" k="35000" loss="0.15" omega1="2"/>
     <channel axis="y" k="90000" loss="0.15" omega1="2"/>
     <channel axis="z" k="180000" loss="0.15" omega1="2">
       <stop side="compression" gap="0.006" coef="5e8" exp="2"/>

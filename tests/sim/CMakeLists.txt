@@ -35,4 +35,11 @@ if(TARGET sidcar_sim)
   add_test(NAME run_cli
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.sh $<TARGET_FILE:sidcar>
             ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/run_cli)
+  # Issue 6 acceptance on vehicles/global_car.urdf: three startups, the
+  # physics checked in their channels.csv (docs/global_car.md).
+  add_test(NAME global_car_test
+    COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/global_car_test.py
+            $<TARGET_FILE:sidcar> ${CMAKE_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/global_car)
+  set_tests_properties(global_car_test PROPERTIES TIMEOUT 1800)
 endif()

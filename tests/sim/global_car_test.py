@@ -1,0 +1,508 @@
+#!/usr/bin/env python3
+"""Acceptance tests of issue 6 on vehicles/global_car.urdf (docs/global_car.md).
+
+Runs `sidcar run` on startup_flat, startup_uphill and startup_downhill (and
+startup_flat again), then checks the physics in their channels.csv:
+  1 static equilibrium: tire loads = weight, mounts = powertrain weight,
+    axle split = centre of mass;
+  2 pull-away: lock-up, speed = engine speed / ratios x rolling radius,
+    shuffle frequency = the estimate from the model's stiffnesses and
+    inertias;
+  3 mount forces peak at clutch engagement; quasi-static mount moment about
+    the crank axis = engine torque x the ratio chain;
+  4 slope preload = m g sin(pitch); SID y bounded;
+  5 golden mount forces (tests/sim/golden/startup_flat_mounts.csv), reruns
+    byte-identical;
+  6 every value finite.
+Usage: global_car_test.py SIDCAR SOURCE_DIR WORKDIR [--update-golden]
+"""
+import csv
+import math
+import os
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+
+G = 9.81
+RECORD_EVERY = 20           # rows every 2 ms at dt = 1e-4 s
+GOLDEN_EVERY = 25           # golden rows every 50 ms
+I_GEAR = {1: 3.455, 2: 1.944}
+I_FINAL = 4.06
+MOUNTS = ["mount_engine", "mount_gearbox", "mount_front", "mount_torque_rod"]
+POWERTRAIN = ["block", "crankshaft", "rod1", "rod2", "rod3", "rod4",
+              "piston1", "piston2", "piston3", "piston4", "input_shaft",
+              "disc", "output_shaft", "diff_carrier", "spider",
+              "side_gear_l", "side_gear_r"]
+
+failures = 0
+
+
+def check(ok, what):
+    global failures
+    print(("ok   " if ok else "FAIL ") + what)
+    if not ok:
+        failures += 1
+
+
+class Run:
+    """A run's channels.csv as columns of floats."""
+
+    def __init__(self, path):
+        with open(path) as f:
+            rows = list(csv.reader(f))
+        self.names = rows[0]
+        self.col = {n: [float(r[i]) for r in rows[1:]]
+                    for i, n in enumerate(self.names)}
+        self.t = self.col["t[s]"]
+
+    def __getitem__(self, name):
+        return self.col[name]
+
+    def index(self, t):
+        """Row at or after time t [s]."""
+        for i, ti in enumerate(self.t):
+            if ti >= t - 1e-9:
+                return i
+        return len(self.t) - 1
+
+    def window(self, name, t0, t1):
+        return self.col[name][self.index(t0):self.index(t1)]
+
+
+def mean(xs):
+    return sum(xs) / len(xs)
+
+
+def model_masses(urdf):
+    """Link masses [kg] of the URDF."""
+    root = ET.parse(urdf).getroot()
+    out = {}
+    for link in root.findall("link"):
+        m = link.find("inertial/mass")
+        out[link.get("name")] = float(m.get("value")) if m is not None else 0
+    return root, out
+
+
+def run(exe, src, scenario, out):
+    cmd = [exe, "run", os.path.join(src, "vehicles", "global_car.urdf"),
+           "--scenario", os.path.join(src, "vehicles", scenario + ".yaml"),
+           "--record-every", str(RECORD_EVERY), "--output", out]
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    check(p.returncode == 0, f"{scenario} runs (exit {p.returncode}) "
+          + p.stderr.strip()[-300:])
+    return p.returncode == 0
+
+
+# ------------------------------------------------------------ checks
+
+
+def all_finite(r, name):
+    bad = [n for n in r.names if not all(math.isfinite(v) for v in r[n])]
+    check(not bad, f"{name}: every value finite {bad[:3]}")
+
+
+def body_mass(masses, body):
+    # Fixed joints merge links: the crankshaft carries flywheel and ring.
+    if body == "crankshaft":
+        return masses["crankshaft"] + masses["flywheel"] + masses["ring_gear"]
+    return masses[body]
+
+
+def static_checks(r, masses, slope_pct, name):
+    a = math.atan(slope_pct / 100.0)
+    total = sum(masses.values())
+    loads = {c: r[f"tire_{c}.load[N]"][0] for c in ("fl", "fr", "rl", "rr")}
+    w_normal = total * G * math.cos(a)
+    err = sum(loads.values()) / w_normal - 1
+    check(abs(err) < 0.005, f"{name}: tire loads / (M g cos a) - 1 = "
+          f"{err:+.2e} (M = {total:.1f} kg, within 0.5%)")
+    m_pt = sum(body_mass(masses, b) for b in POWERTRAIN)
+    fz = sum(r[f"{m}.force_world_z[N]"][0] for m in MOUNTS)
+    err = fz / (m_pt * G) - 1
+    check(abs(err) < 0.005, f"{name}: mount vertical forces / (m_pt g) - 1 "
+          f"= {err:+.2e} (m_pt = {m_pt:.1f} kg, within 0.5%)")
+    return m_pt
+
+
+def axle_split(r, masses):
+    """Front axle share of the normal loads against the share the model's
+    centre of mass gives (flat road: the tires' forces are vertical)."""
+    xs, mt = 0.0, 0.0
+    for b in set(masses) - {"flywheel", "ring_gear"}:
+        key = f"{b}.com_x[m]"
+        if key in r.col:
+            xs += body_mass(masses, b) * r[key][0]
+            mt += body_mass(masses, b)
+    x_com = xs / mt
+    xf = 0.5 * (r["wheel_fl.com_x[m]"][0] + r["wheel_fr.com_x[m]"][0])
+    xr = 0.5 * (r["wheel_rl.com_x[m]"][0] + r["wheel_rr.com_x[m]"][0])
+    share_model = (x_com - xr) / (xf - xr)
+    nf = r["tire_fl.load[N]"][0] + r["tire_fr.load[N]"][0]
+    nr = r["tire_rl.load[N]"][0] + r["tire_rr.load[N]"][0]
+    share = nf / (nf + nr)
+    check(abs(share - share_model) < 0.002,
+          f"flat: front axle share {share:.5f} against {share_model:.5f} "
+          "from the centre of mass (within 0.002)")
+
+
+def mount_moment(r, i, axis_point, axis):
+    """Moment of the mounts on the powertrain about a world axis [N m]."""
+    m = 0.0
+    for name in MOUNTS:
+        f = [r[f"{name}.force_world_{c}[N]"][i] for c in "xyz"]
+        tq = [r[f"{name}.torque_world_{c}[N*m]"][i] for c in "xyz"]
+        p = [r[f"{name}.point_world_{c}[m]"][i] - axis_point[k]
+             for k, c in enumerate("xyz")]
+        cr = [p[1] * f[2] - p[2] * f[1], p[2] * f[0] - p[0] * f[2],
+              p[0] * f[1] - p[1] * f[0]]
+        m += sum((cr[k] + tq[k]) * axis[k] for k in range(3))
+    return m
+
+
+def crank_axis(r, i):
+    """The crank axis now: through the crankshaft's centre of mass (on the
+    axis: balanced), along the body's y (the pitch turns it little)."""
+    p = [r[f"crankshaft.com_{c}[m]"][i] for c in "xyz"]
+    return p, [0.0, 1.0, 0.0]
+
+
+def lock_time(r, t0, t1):
+    """First time in [t0, t1] after which the clutch stays locked 0.2 s."""
+    lk, t = r["clutch.locked[-]"], r.t
+    for i in range(r.index(t0), r.index(t1)):
+        j = r.index(t[i] + 0.2)
+        if all(v > 0.5 for v in lk[i:j + 1]):
+            return t[i]
+    return None
+
+
+def speed_check(r, t0, t1, gear, name, span):
+    """Means over windows of `span` s, two periods of the shuffle: the
+    crank's firing ripple and the shuffle's twist rates (the driveline
+    winding up and back: the two ends' speeds differ by its rate) average
+    out, the speeds' ratio remains."""
+    ratio = I_GEAR[gear] * I_FINAL
+    worst = 0.0
+    t = t0
+    while t + span <= t1 + 1e-9:
+        w_e = mean(r.window("engine.engine_speed[rpm]", t, t + span)) \
+            * math.pi / 30
+        # Rolling radius: the driven wheels' height over the (flat) road.
+        rho = mean(r.window("wheel_fl.com_z[m]", t, t + span)
+                   + r.window("wheel_fr.com_z[m]", t, t + span))
+        v = mean(r.window("vehicle.speed[m/s]", t, t + span))
+        worst = max(worst, abs(v / (w_e / ratio * rho) - 1))
+        t += span
+    check(worst < 0.03, f"{name}: vehicle speed / (w_engine rho / (i_g i_f))"
+          f" - 1 within 3% in gear {gear} ({t0:.2f}-{t1:.2f} s): worst "
+          f"{worst:.2%}")
+
+
+def zero_crossing_freq(t, x):
+    """Frequency [Hz] from the mean spacing of the zero crossings of x."""
+    cross = []
+    for i in range(1, len(x)):
+        if (x[i - 1] < 0) != (x[i] < 0):
+            cross.append(t[i - 1] + (t[i] - t[i - 1]) * x[i - 1]
+                         / (x[i - 1] - x[i]))
+    if len(cross) < 3:
+        return None, cross
+    return (len(cross) - 1) / (2 * (cross[-1] - cross[0])), cross
+
+
+def detrend(t, x, span):
+    """x less its centred moving average over `span` seconds."""
+    n = max(1, int(round(span / (t[1] - t[0]))))
+    out = []
+    for i in range(len(x)):
+        lo, hi = max(0, i - n // 2), min(len(x), i + n // 2 + 1)
+        out.append(x[i] - mean(x[lo:hi]))
+    return out
+
+
+def main():
+    exe, src, work = sys.argv[1:4]
+    update = "--update-golden" in sys.argv
+    urdf = os.path.join(src, "vehicles", "global_car.urdf")
+    root, masses = model_masses(urdf)
+    os.makedirs(work, exist_ok=True)
+    runs = {}
+    for sc in ("startup_flat", "startup_uphill", "startup_downhill"):
+        if not run(exe, src, sc, os.path.join(work, sc)):
+            return 1
+        runs[sc] = Run(os.path.join(work, sc, "channels.csv"))
+    flat, up, down = (runs["startup_flat"], runs["startup_uphill"],
+                      runs["startup_downhill"])
+
+    # 6: finite everywhere (the sim also stops on a non-finite state).
+    for n, r in runs.items():
+        all_finite(r, n)
+
+    # 1: static equilibrium.
+    m_pt = static_checks(flat, masses, 0, "flat")
+    static_checks(up, masses, 15, "uphill 15%")
+    static_checks(down, masses, -20, "downhill 20%")
+    axle_split(flat, masses)
+
+    # 2: pull-away in 1st, change to 2nd.
+    t_lock = lock_time(flat, 3.0, 5.0)
+    check(t_lock is not None, f"flat: the clutch locks up in 1st "
+          f"(at {t_lock} s)")
+    if t_lock is None:
+        return 1
+    span = 2 / shuffle_estimate(root, masses, flat)
+    speed_check(flat, t_lock + 0.3, 7.35, 1, "flat", span)
+    t_lock2 = lock_time(flat, 7.8, 10.2)
+    check(t_lock2 is not None, f"flat: the clutch locks up in 2nd "
+          f"(at {t_lock2} s)")
+    if t_lock2:
+        speed_check(flat, t_lock2 + 0.3, 10.5, 2, "flat", span)
+    shuffle(flat, root, masses, t_lock)
+
+    # 3: mount forces at engagement; quasi-static moment = T_e i.
+    engagement_peak(flat, t_lock)
+    quasi_static_moment(up)
+
+    # 4: slope preload and SID y.
+    slope_preload(flat, up, down, m_pt)
+    for n, r in runs.items():
+        sid_y_bounded(r, n, root)
+
+    # 5: golden run and rerun.
+    golden(exe, src, work, flat, update)
+    print(f"{failures} failure(s)")
+    return 1 if failures else 0
+
+
+def shuffle(r, root, masses, t_lock):
+    """Driveline shuffle after the tip-in at 5.0 s: frequency against the
+    two-inertia estimate (shuffle_estimate), and the decay."""
+    est = shuffle_estimate(root, masses, r)
+    t = r.window("t[s]", 5.0, 6.6)
+    a = r.window("vehicle.accel_x[m/s^2]", 5.0, 6.6)
+    # The firing ripple (30-45 Hz here) out with a 60 ms moving average,
+    # the run-up's trend out with one over a shuffle period.
+    x = detrend(t, smooth(t, a, 0.06), 1.0 / est)
+    # Crossings only while the ring is clear of the ripple left over: up to
+    # the last sample above 15% of the peak.
+    peak = max(abs(v) for v in x[20:-20])
+    end = max(i for i in range(20, len(x) - 20) if abs(x[i]) > 0.15 * peak)
+    f, cross = zero_crossing_freq(t[20:end], x[20:end])
+    check(f is not None and abs(f / est - 1) < 0.10,
+          f"flat: shuffle after the tip-in {f:.3f} Hz against the estimate "
+          f"{est:.3f} Hz (within 10%)")
+    # Decay: the oscillation's amplitude in the second half-window is
+    # smaller than in the first.
+    h = len(x) // 2
+    a1 = max(abs(v) for v in x[20:h])
+    a2 = max(abs(v) for v in x[h:-20])
+    check(a2 < 0.7 * a1, f"flat: the shuffle decays (peak {a1:.3f} then "
+          f"{a2:.3f} m/s^2)")
+
+
+def smooth(t, x, span):
+    n = max(1, int(round(span / (t[1] - t[0]))))
+    return [mean(x[max(0, i - n // 2):i + n // 2 + 1]) for i in range(len(x))]
+
+
+def find(root, tag, name):
+    for e in root.iter():
+        if e.tag.endswith(tag) and e.get("name") == name:
+            return e
+    raise KeyError(name)
+
+
+def channel_k(bushing, axis):
+    for ch in bushing.findall("channel"):
+        if axis in ch.get("axis").split():
+            return float(ch.get("k"))
+    return 0.0
+
+
+def mount_pitch_stiffness(root):
+    """Stiffness of the powertrain's rotation about the crank axis (y) on
+    its mounts [N m/rad]: sum of k_x dz^2 + k_z dx^2 + k_ry (the top mounts'
+    frames are turned about x only, so their x and z stay world x, z)."""
+    crank = [float(v) for v in
+             [j for j in root.findall("joint") if j.get("name") ==
+              "block_free"][0].find("origin").get("xyz").split()]
+    k = 0.0
+    for name in MOUNTS:
+        b = find(root, "bushing", name)
+        p = [float(v) for v in b.find("origin").get("xyz").split()]
+        dx, dz = p[0] - crank[0], p[2] - crank[2]
+        k += (channel_k(b, "x") * dz * dz + channel_k(b, "z") * dx * dx
+              + channel_k(b, "ry"))
+    return k
+
+
+def shuffle_estimate(root, masses, r):
+    """f = sqrt(k (1/J_e + 1/J_v)) / (2 pi), all at the wheels in 1st:
+    J_e the engine side (crank, flywheel, disc, shafts through their
+    ratios), J_v the car's mass at the rolling radius; k the springs in
+    series: the clutch damper (k_d i^2), the half-shafts through the open
+    differential (equal torques: 4 k_l k_r / (k_l + k_r)), the two driven
+    tires' longitudinal springs (C_kappa / sigma_x at rho^2, C_kappa =
+    cx Fz), and the powertrain's rotation on its mounts (its rotation phi
+    turns the side gears by phi (1 - 1/i): k_m / (1 - 1/i)^2)."""
+    k_damper = float(find(root, "sid", "clutch_damper").get("k"))
+    k_l = float(find(root, "shaft", "halfshaft_l").get("k"))
+    k_r = float(find(root, "shaft", "halfshaft_r").get("k"))
+    ratio = I_GEAR[1] * I_FINAL
+    k_shafts = 4 * k_l * k_r / (k_l + k_r)
+    tire = find(root, "tire", "tire_fl")
+    cx, sigma = float(tire.get("cx")), float(tire.get("sigma_x"))
+    fz = r["tire_fl.load[N]"][0] + r["tire_fr.load[N]"][0]
+    rho = r["wheel_fl.com_z[m]"][0]
+    k_tire = cx * fz / sigma * rho ** 2
+    k_mount = mount_pitch_stiffness(root) / (1 - 1 / ratio) ** 2
+    k = 1 / (1 / (k_damper * ratio ** 2) + 1 / k_shafts + 1 / k_tire
+             + 1 / k_mount)
+
+    def iyy(link):
+        for l in root.findall("link"):
+            if l.get("name") == link:
+                return float(l.find("inertial/inertia").get("iyy"))
+    j_engine = (iyy("crankshaft") + iyy("flywheel") + iyy("ring_gear")
+                + iyy("disc") + iyy("input_shaft")) * ratio ** 2
+    j_engine += iyy("output_shaft") * I_FINAL ** 2 + iyy("diff_carrier")
+    # Con-rods: the rotating share (big-end mass m_rod b / l) at the crank
+    # radius.
+    j_engine += 4 * 0.45 * (0.095 / 0.136) * 0.0378 ** 2 * ratio ** 2
+    total = sum(masses.values())
+    j_vehicle = total * rho ** 2 + 2 * iyy("wheel_rl")
+    print(f"     shuffle estimate: k = {k:.0f} N m/rad at the wheels "
+          f"(damper {k_damper * ratio ** 2:.0f}, shafts {k_shafts:.0f}, "
+          f"tires {k_tire:.0f}, mounts {k_mount:.0f}), J_e {j_engine:.2f}, "
+          f"J_v {j_vehicle:.1f} kg m^2")
+    return math.sqrt(k * (1 / j_engine + 1 / j_vehicle)) / (2 * math.pi)
+
+
+def engagement_peak(r, t_lock):
+    """The mounts' torque reaction about the crank axis: its excursion from
+    the idle mean is largest around the clutch engagement in 1st (2.6 s to
+    0.5 s after lock-up), well above the idle shake."""
+    m = []
+    for i in range(len(r.t)):
+        p, ax = crank_axis(r, i)
+        m.append(mount_moment(r, i, p, ax))
+    i0, i1 = r.index(1.0), r.index(1.8)
+    idle = mean(m[i0:i1])
+    idle_peak = max(abs(v - idle) for v in m[i0:i1])
+    j0, j1 = r.index(3.0), r.index(t_lock + 0.5)
+    eng_peak = max(abs(v - idle) for v in m[j0:j1])
+    check(eng_peak > 2 * idle_peak,
+          f"flat: mount moment about the crank axis at engagement "
+          f"{eng_peak:.1f} N m from idle, idle shake {idle_peak:.1f} N m")
+    # The roll restrictor and torque rod (x-stiff) carry most of it.
+    i = j0 + max(range(j1 - j0), key=lambda k: abs(m[j0 + k] - idle))
+    p, ax = crank_axis(r, i)
+    p0, _ = crank_axis(r, i0)
+    share = 0.0
+    for name in ("mount_front", "mount_torque_rod"):
+        save = MOUNTS[:]
+        MOUNTS[:] = [name]
+        share += (mount_moment(r, i, p, ax)
+                  - mean([mount_moment(r, k, p0, ax) for k in
+                          range(i0, i1)]))
+        MOUNTS[:] = save
+    frac = share / (m[i] - idle)
+    check(frac > 0.5, f"flat: roll restrictor and torque rod carry "
+          f"{frac:.0%} of the engagement peak")
+
+
+def quasi_static_moment(r):
+    """Uphill in 1st at idle speed (5.5-7.5 s): the change of the mounts'
+    moment about the crank axis from the static one equals the mean engine
+    torque (gas + friction) times i_1 i_f, within 5%."""
+    i0, i1 = r.index(5.5), r.index(7.5)
+    m = [mount_moment(r, i, *crank_axis(r, i)) for i in range(i0, i1)]
+    m_static = mount_moment(r, 0, *crank_axis(r, 0))
+    te = mean([g + f for g, f in zip(r.window("engine.gas_torque[N*m]",
+                                              5.5, 7.5),
+                                     r.window("engine.friction_torque[N*m]",
+                                              5.5, 7.5))])
+    want = te * I_GEAR[1] * I_FINAL
+    got = mean(m) - m_static
+    check(abs(abs(got) / abs(want) - 1) < 0.05,
+          f"uphill: mount moment about the crank axis {got:.1f} N m, engine "
+          f"torque {te:.2f} N m x {I_GEAR[1] * I_FINAL:.2f} = {want:.1f} "
+          "(within 5%)")
+
+
+def slope_preload(flat, up, down, m_pt):
+    """At rest the mounts carry the powertrain's weight, so along the body's
+    x axis they carry m_pt g sin(pitch): compare the three slopes."""
+    def fx_body(r):
+        th = r["vehicle.pitch[rad]"][0]
+        fx = sum(r[f"{m}.force_world_x[N]"][0] for m in MOUNTS)
+        fz = sum(r[f"{m}.force_world_z[N]"][0] for m in MOUNTS)
+        # body x axis = (cos th, 0, -sin th) for a pitch th nose-down
+        # positive (rotation about +y).
+        return fx * math.cos(th) - fz * math.sin(th), th
+    for r, name in ((up, "uphill"), (down, "downhill")):
+        got, th = fx_body(r)
+        base, th0 = fx_body(flat)
+        want = -m_pt * G * (math.sin(th) - math.sin(th0))
+        check(abs((got - base) - want) < 0.01 * abs(want),
+              f"{name}: mount preload along the body x moved by "
+              f"{got - base:.1f} N, m g (sin pitch - sin pitch_flat) = "
+              f"{want:.1f} N (within 1%)")
+
+
+def sid_y_bounded(r, name, root):
+    """SID y = strain integral, dy/dt = -omega_1 y + (x - zbar): with the
+    moving average zbar (omega_2 > 0) it answers only to x's excursions, so
+    |y| <= 2 max|x - x(0)| / omega_1; without omega_2, y would settle at
+    x / omega_1 under a static deflection."""
+    worst = 0.0
+    for mname in MOUNTS:
+        for ch in ("x", "y", "z", "rx", "ry", "rz"):
+            x = r[f"{mname}.{ch}[{'m' if len(ch) == 1 else 'rad'}]"]
+            y = r[f"{mname}.{ch}_y[{'m' if len(ch) == 1 else 'rad'}*s]"]
+            omega1 = 2.0
+            bound = 2 * max(abs(v - x[0]) for v in x) / omega1
+            worst = max(worst, max(abs(v) for v in y) / max(bound, 1e-12))
+    check(worst <= 1.0, f"{name}: mount SID y within 2 max|x - x0| / "
+          f"omega_1 (worst {worst:.2f} of the bound)")
+
+
+def golden(exe, src, work, flat, update):
+    again = os.path.join(work, "startup_flat_again")
+    if run(exe, src, "startup_flat", again):
+        with open(os.path.join(work, "startup_flat", "channels.csv"),
+                  "rb") as a, open(os.path.join(again, "channels.csv"),
+                                   "rb") as b:
+            check(a.read() == b.read(), "startup_flat: a rerun is "
+                  "byte-identical")
+    cols = ["t[s]"] + [f"{m}.force_world_{c}[N]" for m in MOUNTS
+                       for c in "xyz"]
+    rows = [[flat[c][i] for c in cols]
+            for i in range(0, len(flat.t), GOLDEN_EVERY)]
+    path = os.path.join(src, "tests", "sim", "golden",
+                        "startup_flat_mounts.csv")
+    if update:
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        with open(path, "w") as f:
+            f.write(",".join(cols) + "\n")
+            for row in rows:
+                f.write(",".join(f"{v:.9g}" for v in row) + "\n")
+        print(f"wrote {path}")
+    with open(path) as f:
+        g = list(csv.reader(f))
+    check(g[0] == cols and len(g) - 1 == len(rows),
+          "golden: same columns and rows")
+    # Tolerance: 1 N + 2% of each column's range (docs/global_car.md gives
+    # the perturbation runs that justify it).
+    worst = 0.0
+    for k in range(1, len(cols)):
+        gv = [float(row[k]) for row in g[1:]]
+        tol = 1.0 + 0.02 * (max(gv) - min(gv))
+        for i, row in enumerate(rows):
+            worst = max(worst, abs(row[k] - gv[i]) / tol)
+    check(worst <= 1.0, f"golden: mount forces within 1 N + 2% of range "
+          f"(worst {worst:.3f} of it)")
+
+
+if __name__ == "__main__":
+    sys.exit(main())
