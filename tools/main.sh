@@ -1,20 +1,24 @@
 #!/usr/bin/env bash
 # The README's first command: installs what is missing, builds, and runs
-# the main job into out/: the engine start of the powertrain on its SID
-# mounts (crank, first firings, run-up, idle) with animation frames and
-# plots; then the mount rig through a drive-torque step, and the virtual
+# the main job into out/: the whole-car startup of the global car model
+# (crank, fire, idle, pull away in 1st, change to 2nd) with animation
+# frames and plots; then the engine start of the powertrain alone on its
+# SID mounts, the mount rig through a drive-torque step, and the virtual
 # test rig on the paper's appendix example (20, 40 and 60 Hz).
-# (The whole-vehicle startup of the global car model replaces the engine
-# start here once it exists.)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 bash tools/setup.sh
 cmake -S . -B build
 cmake --build build -j"$(nproc)"
 mkdir -p out
-echo "== engine start on the mounts: out/engine_start/ (frames in out/engine_start/frames)"
+echo "== car startup on a flat road: out/startup_flat/ (frames in out/startup_flat/frames)"
+./build/sidcar run vehicles/global_car.urdf --scenario vehicles/startup_flat.yaml \
+  --record-every 20 --output out/startup_flat --frames out/startup_flat/frames \
+  --follow body --arrows
+bash tools/plot_car.sh out/startup_flat
+echo "== engine start on the mounts: out/engine_start/"
 ./build/sidcar run vehicles/powertrain.urdf --scenario vehicles/engine_start.yaml \
-  --output out/engine_start --frames out/engine_start/frames --arrows
+  --output out/engine_start
 bash tools/plot_engine.sh out/engine_start
 # The appendix's element: k1 = (2 pi 2 Hz)^2 * 400 kg, tg(phi) = 0.4,
 # omega_1 = 0.2 1/s, omega_2 = 1e-4 1/s, stop 2e6 (x - 0.03)^2 N.
