@@ -11,8 +11,8 @@ startup_flat again), then checks the physics in their channels.csv:
   3 mount forces peak at clutch engagement; quasi-static mount moment about
     the crank axis = engine torque x the ratio chain;
   4 slope preload = m g sin(pitch); SID y bounded;
-  5 golden mount forces (tests/sim/golden/startup_flat_mounts.csv), reruns
-    byte-identical;
+  5 golden mount forces (tests/sim/golden/startup_flat_mounts.csv: per
+    phase mean and deviation), reruns byte-identical;
   6 every value finite.
 Usage: global_car_test.py SIDCAR SOURCE_DIR WORKDIR [--update-golden]
 """
@@ -25,7 +25,6 @@ import xml.etree.ElementTree as ET
 
 G = 9.81
 RECORD_EVERY = 20           # rows every 2 ms at dt = 1e-4 s
-GOLDEN_EVERY = 25           # golden rows every 50 ms
 I_GEAR = {1: 3.455, 2: 1.944}
 I_FINAL = 4.06
 MOUNTS = ["mount_engine", "mount_gearbox", "mount_front", "mount_torque_rod"]
@@ -261,7 +260,7 @@ def main():
 
     # 3: mount forces at engagement; quasi-static moment = T_e i.
     engagement_peak(flat, t_lock)
-    quasi_static_moment(up)
+    quasi_static_moment(up, root)
 
     # 4: slope preload and SID y.
     slope_preload(flat, up, down, m_pt)
@@ -394,40 +393,64 @@ def engagement_peak(r, t_lock):
     check(eng_peak > 2 * idle_peak,
           f"flat: mount moment about the crank axis at engagement "
           f"{eng_peak:.1f} N m from idle, idle shake {idle_peak:.1f} N m")
-    # The roll restrictor and torque rod (x-stiff) carry most of it.
-    i = j0 + max(range(j1 - j0), key=lambda k: abs(m[j0 + k] - idle))
-    p, ax = crank_axis(r, i)
-    p0, _ = crank_axis(r, i0)
-    share = 0.0
-    for name in ("mount_front", "mount_torque_rod"):
+
+
+def quasi_static_moment(r, root):
+    """Uphill in 1st at idle speed (5.5-7.5 s, snapped to whole firing
+    intervals, half a crank turn for this four-cylinder four-stroke): the
+    change of the mounts' moment about the crank axis from the static one
+    equals the mean engine torque (gas + friction) less the gearbox's input
+    drag, times i_1 i_f, within 5%; the roll restrictor and torque rod
+    carry most of it."""
+    ang = r["engine.crank_angle[rad]"]
+    k = [math.floor(a / math.pi) for a in ang]
+    i0 = next(i for i in range(r.index(5.5), len(k)) if k[i] != k[i - 1])
+    i1 = next(i for i in range(r.index(7.5), i0, -1) if k[i] != k[i - 1])
+
+    def moment(i, names):
         save = MOUNTS[:]
-        MOUNTS[:] = [name]
-        share += (mount_moment(r, i, p, ax)
-                  - mean([mount_moment(r, k, p0, ax) for k in
-                          range(i0, i1)]))
-        MOUNTS[:] = save
-    frac = share / (m[i] - idle)
-    check(frac > 0.5, f"flat: roll restrictor and torque rod carry "
-          f"{frac:.0%} of the engagement peak")
-
-
-def quasi_static_moment(r):
-    """Uphill in 1st at idle speed (5.5-7.5 s): the change of the mounts'
-    moment about the crank axis from the static one equals the mean engine
-    torque (gas + friction) times i_1 i_f, within 5%."""
-    i0, i1 = r.index(5.5), r.index(7.5)
-    m = [mount_moment(r, i, *crank_axis(r, i)) for i in range(i0, i1)]
-    m_static = mount_moment(r, 0, *crank_axis(r, 0))
-    te = mean([g + f for g, f in zip(r.window("engine.gas_torque[N*m]",
-                                              5.5, 7.5),
-                                     r.window("engine.friction_torque[N*m]",
-                                              5.5, 7.5))])
-    want = te * I_GEAR[1] * I_FINAL
-    got = mean(m) - m_static
+        MOUNTS[:] = names
+        try:
+            return mount_moment(r, i, *crank_axis(r, i))
+        finally:
+            MOUNTS[:] = save
+    got = mean([moment(i, MOUNTS) for i in range(i0, i1)]) \
+        - moment(0, MOUNTS)
+    te = mean([r["engine.gas_torque[N*m]"][i]
+               + r["engine.friction_torque[N*m]"][i] for i in range(i0, i1)])
+    drag_c = float([j for j in root.findall("joint")
+                    if j.get("name") == "input_shaft"][0]
+                   .find("dynamics").get("damping"))
+    w_in = mean(r["engine.engine_speed[rpm]"][i0:i1]) * math.pi / 30
+    want = (te - drag_c * w_in) * I_GEAR[1] * I_FINAL
     check(abs(abs(got) / abs(want) - 1) < 0.05,
-          f"uphill: mount moment about the crank axis {got:.1f} N m, engine "
-          f"torque {te:.2f} N m x {I_GEAR[1] * I_FINAL:.2f} = {want:.1f} "
-          "(within 5%)")
+          f"uphill: mount moment about the crank axis {got:.1f} N m, "
+          f"(engine torque {te:.2f} - drag {drag_c * w_in:.2f} N m) x "
+          f"{I_GEAR[1] * I_FINAL:.2f} = {want:.1f} (within 5%)")
+    # Who carries it: about the axis through the two top mounts (the
+    # pendulum axis they hang the powertrain on), the top mounts' forces
+    # have no moment, and the lower pair's fore-aft forces must carry the
+    # torque; the top mounts give only their small rotational stiffness.
+    def top_axis(i):
+        p = [0.5 * (r[f"mount_engine.point_world_{c}[m]"][i]
+                    + r[f"mount_gearbox.point_world_{c}[m]"][i]) for c in "xyz"]
+        return p, [0.0, 1.0, 0.0]
+
+    def about_top(i, names):
+        save = MOUNTS[:]
+        MOUNTS[:] = names
+        try:
+            return mount_moment(r, i, *top_axis(i))
+        finally:
+            MOUNTS[:] = save
+    lower = ["mount_front", "mount_torque_rod"]
+    total = mean([about_top(i, MOUNTS) for i in range(i0, i1)]) \
+        - about_top(0, MOUNTS)
+    share = (mean([about_top(i, lower) for i in range(i0, i1)])
+             - about_top(0, lower)) / total
+    check(share > 0.9, f"uphill: about the top mounts' axis the roll "
+          f"restrictor and torque rod carry {share:.1%} of the torque "
+          "reaction")
 
 
 def slope_preload(flat, up, down, m_pt):
@@ -467,7 +490,36 @@ def sid_y_bounded(r, name, root):
           f"omega_1 (worst {worst:.2f} of the bound)")
 
 
+# Phases of startup_flat [s]: idle, 1st-gear engagement, run-up in 1st,
+# the shift, 2nd.
+PHASES = [(0.8, 1.8), (3.0, 4.7), (5.0, 7.4), (7.4, 8.3), (8.3, 10.5)]
+
+
+def phase_stats(r):
+    """Mean and standard deviation of each mount force component (world
+    axes) over each phase: the golden quantities."""
+    out = []
+    for a, b in PHASES:
+        for m in MOUNTS:
+            for c in "xyz":
+                x = r.window(f"{m}.force_world_{c}[N]", a, b)
+                mu = mean(x)
+                sd = math.sqrt(mean([(v - mu) ** 2 for v in x]))
+                out.append((f"{a:g}-{b:g}", f"{m}.force_world_{c}[N]", mu,
+                            sd))
+    return out
+
+
 def golden(exe, src, work, flat, update):
+    """Golden mount forces of startup_flat: per phase, the mean and the
+    standard deviation of every mount force component, each within 1 N + 2%
+    of its golden value. Not the samples themselves: the idle's firing
+    events fall on whole steps, so a perturbation of 1e-9 of the block mass
+    (far above round-off) shifts the engine's phase by the time the gear
+    engages, and sample-by-sample the forces then differ by up to 2.9
+    times such a tolerance; the phase statistics move by 0.11 of it, while
+    a 5% softer roll restrictor moves them by 1.43 of it
+    (docs/global_car.md)."""
     again = os.path.join(work, "startup_flat_again")
     if run(exe, src, "startup_flat", again):
         with open(os.path.join(work, "startup_flat", "channels.csv"),
@@ -475,33 +527,30 @@ def golden(exe, src, work, flat, update):
                                    "rb") as b:
             check(a.read() == b.read(), "startup_flat: a rerun is "
                   "byte-identical")
-    cols = ["t[s]"] + [f"{m}.force_world_{c}[N]" for m in MOUNTS
-                       for c in "xyz"]
-    rows = [[flat[c][i] for c in cols]
-            for i in range(0, len(flat.t), GOLDEN_EVERY)]
+    stats = phase_stats(flat)
     path = os.path.join(src, "tests", "sim", "golden",
                         "startup_flat_mounts.csv")
     if update:
         os.makedirs(os.path.dirname(path), exist_ok=True)
         with open(path, "w") as f:
-            f.write(",".join(cols) + "\n")
-            for row in rows:
-                f.write(",".join(f"{v:.9g}" for v in row) + "\n")
+            f.write("phase[s],column,mean,std\n")
+            for ph, c, mu, sd in stats:
+                f.write(f"{ph},{c},{mu:.9g},{sd:.9g}\n")
         print(f"wrote {path}")
     with open(path) as f:
-        g = list(csv.reader(f))
-    check(g[0] == cols and len(g) - 1 == len(rows),
-          "golden: same columns and rows")
-    # Tolerance: 1 N + 2% of each column's range (docs/global_car.md gives
-    # the perturbation runs that justify it).
-    worst = 0.0
-    for k in range(1, len(cols)):
-        gv = [float(row[k]) for row in g[1:]]
-        tol = 1.0 + 0.02 * (max(gv) - min(gv))
-        for i, row in enumerate(rows):
-            worst = max(worst, abs(row[k] - gv[i]) / tol)
-    check(worst <= 1.0, f"golden: mount forces within 1 N + 2% of range "
-          f"(worst {worst:.3f} of it)")
+        g = list(csv.reader(f))[1:]
+    check(len(g) == len(stats) and all(gr[0] == st[0] and gr[1] == st[1]
+                                       for gr, st in zip(g, stats)),
+          "golden: same phases and columns")
+    worst, where = 0.0, ""
+    for gr, (ph, c, mu, sd) in zip(g, stats):
+        for want, got, what in ((float(gr[2]), mu, "mean"),
+                                (float(gr[3]), sd, "std")):
+            e = abs(got - want) / (1.0 + 0.02 * abs(want))
+            if e > worst:
+                worst, where = e, f"{c} {what} over {ph} s"
+    check(worst <= 1.0, f"golden: mount force means and deviations per "
+          f"phase within 1 N + 2% (worst {worst:.3f} of it: {where})")
 
 
 if __name__ == "__main__":
