@@ -48,3 +48,15 @@ if(TARGET sidcar_sim)
   target_compile_definitions(driveline_bench PRIVATE
     SIDCAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
+
+# startup_flat on vehicles/global_car.urdf: real-time factor, the split of
+# time, SID against linear spring-dampers (needs sidcar_sim).
+if(TARGET sidcar_sim)
+  add_executable(global_car_bench global_car_bench.c)
+  target_link_libraries(global_car_bench PRIVATE sidcar_sim)
+  target_include_directories(global_car_bench PRIVATE
+    ${PROJECT_SOURCE_DIR}/src/sim)
+  target_compile_options(global_car_bench PRIVATE ${SIDCAR_WARNINGS})
+  target_compile_definitions(global_car_bench PRIVATE
+    SIDCAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endif()

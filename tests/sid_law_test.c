@@ -275,6 +275,34 @@ static void test_invalid_parameters_are_named(void) {
   ENSURE(sc_sid_validate(&p, &err));
 }
 
+// SC_SID_VISCOUS, the benchmarks' baseline: f = spl(x) + c v with c =
+// k_s(0) tg(phi) / (2 pi 10 Hz), no y or z; with a stop, spl(x) keeps it.
+static void test_viscous_baseline(void) {
+  scError err = {{0}};
+  scSidParams p = sc_sid_default(2e4, 0.2, 6.0);
+  p.scheme = SC_SID_VISCOUS;
+  p.curve.compression.enabled = true;
+  p.curve.compression.gap = 0.01;
+  p.curve.compression.coef = 1e6;
+  p.curve.compression.exponent = 2.0;
+  ENSURE(sc_sid_validate(&p, &err));
+  double c = 2e4 * 0.2 / (2.0 * M_PI * 10.0);
+  ENSURE_NEAR(SC_SID_VISCOUS_OMEGA, 2.0 * M_PI * 10.0, 1e-12);
+  scSidState s = sc_sid_state_zero();
+  scSidForce f = sc_sid_step(&p, &s, 0.005, 0.3, 1e-4);
+  ENSURE_NEAR(f.spring, 2e4 * 0.005, 1e-9);
+  ENSURE_NEAR(f.damping, c * 0.3, 1e-9);
+  ENSURE_NEAR(f.total, f.spring + f.damping, 1e-12);
+  f = sc_sid_step(&p, &s, 0.02, -0.1, 1e-4); // in the stop: c unchanged
+  ENSURE_NEAR(f.spring, 2e4 * 0.02 + 1e6 * 0.01 * 0.01, 1e-9);
+  ENSURE_NEAR(f.damping, -c * 0.1, 1e-9);
+  ENSURE(s.y == 0.0 && s.z == 0.0);
+  ENSURE_NEAR(s.t, 2e-4, 1e-15);
+  s = sc_sid_state_settled(&p, 0.003);
+  f = sc_sid_step(&p, &s, 0.003, 0.0, 1e-4); // at rest: the spring only
+  ENSURE(f.damping == 0.0);
+}
+
 int main(int argc, char **argv) {
   const char *filter = argc > 1 ? argv[1] : NULL;
   RUN_TEST(test_frequency_independence_of_nonlinear_loop, filter);
@@ -285,5 +313,6 @@ int main(int argc, char **argv) {
   RUN_TEST(test_schemes_stability_and_agreement, filter);
   RUN_TEST(test_settled_and_constant_preload, filter);
   RUN_TEST(test_invalid_parameters_are_named, filter);
+  RUN_TEST(test_viscous_baseline, filter);
   TEST_MAIN_END();
 }

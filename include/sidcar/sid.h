@@ -34,7 +34,19 @@ typedef enum scSidScheme {
   /// Explicit Euler in exactly the order of the paper's appendix script;
   /// reproduces it to round-off. Unstable for omega * dt > 2.
   SC_SID_PAPER = 1,
+  /// Not SID: a linear spring-damper baseline, f = spl(x) + c v with
+  /// c = k_s(0) tg(phi) / SC_SID_VISCOUS_OMEGA (k_s at x = 0 by the
+  /// stiffness choice), y and z not advanced (damping = 0 at v = 0, so
+  /// static equilibria are the same). For benchmarks (SID against a
+  /// spring-damper on the same model, bench/global_car_bench.c); not
+  /// offered in URDF files.
+  SC_SID_VISCOUS = 2,
 } scSidScheme;
+
+/// Reference frequency [rad/s] of SC_SID_VISCOUS: 2 pi 10 Hz. A viscous
+/// damper c = k tg(phi) / omega has the loss factor tg(phi) at this
+/// frequency (and less below, more above it).
+#define SC_SID_VISCOUS_OMEGA (2.0 * 3.14159265358979323846 * 10.0)
 
 /// Parameters of one SID channel (part of the model: never written by a run).
 typedef struct scSidParams {
@@ -59,6 +71,7 @@ typedef struct scSidState {
   // cache, keyed by (dt, omega1, omega2); private
   double c_dt, c_omega1, c_omega2;
   double c_e1, c_phi1, c_e2, c_phi2;
+  double c_visc;   ///< SC_SID_VISCOUS: c [N s/m]
   size_t c_table_hint; ///< last table interval (search start)
   bool started;    ///< false until the first step (decay2 then starts at 1)
 } scSidState;

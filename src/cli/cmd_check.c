@@ -66,11 +66,11 @@ static void print_params(FILE *out, const scSidParams *p, bool rotational) {
                 s[i]->exponent);
   }
   static const char *const stiff[] = {"secant", "tangent", "fixed"};
-  static const char *const scheme[] = {"exact", "paper"};
+  static const char *const scheme[] = {"exact", "paper", "viscous"};
   fprintf(out, ", loss %g, omega1 %g 1/s, omega2 %g 1/s, %s stiffness",
           p->loss, p->omega1, p->omega2, stiff[p->stiffness % 3]);
   if (p->stiffness == SC_SID_FIXED) fprintf(out, " %g %s", p->fixed_ks, unit);
-  fprintf(out, ", %s scheme\n", scheme[p->scheme % 2]);
+  fprintf(out, ", %s scheme\n", scheme[p->scheme % 3]);
 }
 
 static const char *link_name(const scModel *m, int link) {

@@ -40,8 +40,9 @@ bool sc_sid_validate(const scSidParams *p, scError *err) {
   }
   if (p->stiffness == SC_SID_FIXED && !nonneg(p->fixed_ks, "ks", err))
     return false;
-  if (p->scheme != SC_SID_EXACT && p->scheme != SC_SID_PAPER) {
-    sc_error_set(err, "scheme must be exact or paper");
+  if (p->scheme != SC_SID_EXACT && p->scheme != SC_SID_PAPER &&
+      p->scheme != SC_SID_VISCOUS) {
+    sc_error_set(err, "scheme must be exact, paper or viscous");
     return false;
   }
   return true;
@@ -87,6 +88,10 @@ static void refresh_cache(const scSidParams *p, scSidState *s, double dt) {
   s->c_omega2 = p->omega2;
   exp_coefficients(p->omega1, dt, &s->c_e1, &s->c_phi1);
   exp_coefficients(p->omega2, dt, &s->c_e2, &s->c_phi2);
+  s->c_visc = p->scheme == SC_SID_VISCOUS
+                  ? sc_sid_damping_stiffness(p, 0.0) * p->loss /
+                        SC_SID_VISCOUS_OMEGA
+                  : 0.0;
 }
 
 double sc_sid_damping_stiffness(const scSidParams *p, double x) {
@@ -118,6 +123,14 @@ scSidForce sc_sid_step(const scSidParams *p, scSidState *s, double x,
     s->decay2 = 1.0;
   }
   s->t += dt;
+  if (p->scheme == SC_SID_VISCOUS) { // the baseline: no y, no z
+    scSidForce out;
+    double df;
+    out.spring = sc_curve_eval_hint(&p->curve, x, &df, &s->c_table_hint);
+    out.damping = s->c_visc * v;
+    out.total = out.spring + out.damping;
+    return out;
+  }
   // exp(-omega_2 t), advanced by one factor a step; flushed to 0 before it
   // can reach denormals (1 - decay2 is then exactly 1).
   s->decay2 *= s->c_e2;

@@ -1,7 +1,7 @@
 # The simulation layer: ODE world from a model, step loop, recorder.
 add_library(sidcar_sim STATIC sim.c contact.c recorder.c excitation.c scenario.c
   gear.c crank_torque.c spin.c engine_element.c tire.c
-  clutch.c damper.c vehicle.c shaft.c brake.c)
+  clutch.c damper.c vehicle.c shaft.c brake.c inputs.c)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 target_link_libraries(sidcar_sim PUBLIC sidcar_ode sidcar_model sidcar_io
   sidcar_engine

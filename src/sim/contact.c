@@ -79,7 +79,10 @@ static dGeomID make_geom(scSim *s, dSpaceID space, const scGeom *g,
 
 bool scs_build_collision(scSim *s, scError *err) {
   const scModel *m = s->model;
-  if (m->ncollision == 0 && !s->opt.ground) return true;
+  // Tires find the road through collision (tire.c): a model with tires
+  // always has the ground plane.
+  bool ground = s->opt.ground || m->ntire > 0;
+  if (m->ncollision == 0 && !ground) return true;
   s->moving_space = dSimpleSpaceCreate(0);
   s->static_space = dSimpleSpaceCreate(0);
   s->contacts = dJointGroupCreate(0);
@@ -102,7 +105,7 @@ bool scs_build_collision(scSim *s, scError *err) {
       dGeomSetQuaternion(id, q);
     }
   }
-  if (s->opt.ground) {
+  if (ground) {
     // Normal of a road that rises towards +x by the slope angle.
     double a = s->opt.slope_rad;
     s->ground = dCreatePlane(s->static_space, -sin(a), 0.0, cos(a), 0.0);

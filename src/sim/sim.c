@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "sidcar/pose.h"
 #include "sim_internal.h"
@@ -352,6 +353,7 @@ scSim *sc_sim_create(const scModel *m, const scSimOptions *o, scError *err) {
 
 void sc_sim_destroy(scSim *s) {
   if (!s) return;
+  scs_free_tires(s); // their geoms sit on bodies: before the world goes
   scs_collision_destroy(s);
   if (s->forces) sc_force_registry_destroy(s->forces);
   if (s->joints) dJointGroupDestroy(s->joints);
@@ -373,7 +375,6 @@ void sc_sim_destroy(scSim *s) {
   free(s->gear);
   free(s->crank);
   scs_free_engines(s);
-  scs_free_tires(s);
   scs_free_clutches(s);
   scs_free_dampers(s);
   scs_free_shafts(s);
@@ -497,21 +498,43 @@ static bool check_state(scSim *s, scError *err) {
   return true;
 }
 
+// Wall clock [s] for SimProfile.
+static double prof_now(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+// Adds the time since *t0 to *sum and restarts *t0.
+static void prof_lap(double *sum, double *t0) {
+  double t = prof_now();
+  *sum += t - *t0;
+  *t0 = t;
+}
+
 static void world_step(scSim *s) {
+  SimProfile *p = s->prof;
+  double t0 = p ? prof_now() : 0.0;
   for (int i = 0; i < s->model->ndrive; ++i) apply_drive(s, &s->drive[i]);
+  if (p) prof_lap(&p->drives, &t0);
   scs_collide(s);
+  if (p) prof_lap(&p->collide, &t0);
   sc_force_registry_apply(s->forces, s->opt.dt);
   apply_external_torques(s);
+  if (p) prof_lap(&p->forces, &t0);
   if (s->opt.quickstep) {
     dWorldSetQuickStepNumIterations(s->world, s->opt.quickstep_iters);
     dWorldQuickStep(s->world, s->opt.dt);
   } else {
     dWorldStep(s->world, s->opt.dt);
   }
+  if (p) prof_lap(&p->step, &t0);
   scs_clutches_after_step(s);
   scs_brakes_after_step(s);
   scs_gears_after_step(s);
+  if (p) prof_lap(&p->after, &t0);
   if (s->contacts) dJointGroupEmpty(s->contacts);
+  if (p) prof_lap(&p->collide, &t0); // the contact joints' removal
 }
 
 bool sc_sim_step(scSim *s, scError *err) {

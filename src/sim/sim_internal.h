@@ -53,6 +53,16 @@ typedef struct GearElement {
   double engaged_rec; // 1 engaged, 0 not (recorded)
 } GearElement;
 
+// Wall time [s] of the parts of each world step, summed while scSim.prof
+// points here (bench/global_car_bench.c sets it; NULL: nothing measured).
+typedef struct SimProfile {
+  double drives;   // prescribed drive motions
+  double collide;  // ODE collision and contact joints
+  double forces;   // the force registry and external torques
+  double step;     // dWorldStep (or dWorldQuickStep)
+  double after;    // clutch, brake and gear reads after the step
+} SimProfile;
+
 struct scSim {
   const scModel *model;
   scSimOptions opt;
@@ -98,6 +108,7 @@ struct scSim {
   int nprobe, probe_cap;
   double time;
   long steps;
+  SimProfile *prof;         // NULL unless a benchmark times the steps
 };
 
 // The ODE body of a link (0 for the world and links fixed to it).

@@ -1,7 +1,10 @@
 // sidcar:tire at run time: the ODE face of the tire (sidcar/tire.h) on the
-// wheel hinge's child body, rolling on the run's ground plane (the plane of
-// --ground / --slope: through the origin, normal (-sin a, 0, cos a); no
-// collision geom is involved). Law and conventions: docs/tire.md.
+// wheel hinge's child body. The road is found through ODE's collision: a
+// thin disc of the tire's radius on the wheel is collided with the road
+// geoms (the run's ground plane, tilted by --slope, and the collision
+// shapes of the links fixed to the world: ODE's own colliders, libccd's
+// for the convex pairs); the deepest contact gives the local road plane
+// the tire law rolls on. Law and conventions: docs/tire.md.
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -12,10 +15,85 @@
 
 struct TireElement {
   scOdeTire ode;
+  dGeomID probe;        // the thin disc (in no space: no contact joints)
+  dSpaceID road;        // the road geoms
+  dBodyID carrier;      // the hub joint's parent (0: the world)
+  double wheel_speed;   // wheel rate about the axle relative to the
+                        // carrier, at the step's start [rad/s] (recorded)
 };
+
+// Thin, so that a cambered wheel's disc edge is not deeper than the point
+// of its mid-plane the law uses: (w / 2) sin(camber) stays below 1e-5 m.
+static const double kProbeWidth = 1e-3; // [m]
+
+typedef struct RoadHit {
+  dContactGeom deepest;
+  bool hit;
+} RoadHit;
+
+static void road_contact(void *data, dGeomID probe, dGeomID road) {
+  RoadHit *h = data;
+  dContactGeom cg[8];
+  int n = dCollide(probe, road, 8, cg, sizeof cg[0]);
+  for (int i = 0; i < n; ++i)
+    if (!h->hit || cg[i].depth > h->deepest.depth) {
+      h->deepest = cg[i];
+      h->hit = true;
+    }
+}
+
+// Sets the tire's road plane from the deepest contact of the disc: normal
+// from the road towards the wheel, and the offset that gives the law the
+// contact's depth as its penetration (r (n.e) - (n.c - offset) = depth).
+static void find_road(TireElement *t) {
+  scOdeTire *o = &t->ode;
+  const dReal *cp = dBodyGetPosition(o->wheel);
+  double c[3] = {cp[0], cp[1], cp[2]};
+  RoadHit h = {.hit = false};
+  dSpaceCollide2(t->probe, (dGeomID)t->road, &h, road_contact);
+  double *n = o->normal;
+  if (!h.hit) {
+    // Airborne: keep the last normal, the road a radius below the rim.
+    double nc = n[0] * c[0] + n[1] * c[1] + n[2] * c[2];
+    o->offset = nc - 2.0 * o->params->radius;
+    return;
+  }
+  double d[3], len = 0.0, side = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    d[i] = h.deepest.normal[i];
+    len += d[i] * d[i];
+    side += d[i] * (c[i] - h.deepest.pos[i]);
+  }
+  len = sqrt(len);
+  if (!(len > 0.0)) return;
+  for (int i = 0; i < 3; ++i) n[i] = (side < 0.0 ? -d[i] : d[i]) / len;
+  dVector3 aw;
+  dBodyVectorToWorld(o->wheel, o->axle_body[0], o->axle_body[1],
+                     o->axle_body[2], aw);
+  double na = n[0] * aw[0] + n[1] * aw[1] + n[2] * aw[2];
+  double e[3] = {n[0] - na * aw[0], n[1] - na * aw[1], n[2] - na * aw[2]};
+  double el = sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+  double ne = el > 0.0 ? (n[0] * e[0] + n[1] * e[1] + n[2] * e[2]) / el : 0.0;
+  double nc = n[0] * c[0] + n[1] * c[1] + n[2] * c[2];
+  o->offset = nc - o->params->radius * ne + h.deepest.depth;
+}
+
+// The wheel's rate about its axle relative to its carrier [rad/s].
+static double wheel_speed(const TireElement *t) {
+  dVector3 a;
+  dBodyVectorToWorld(t->ode.wheel, t->ode.axle_body[0], t->ode.axle_body[1],
+                     t->ode.axle_body[2], a);
+  const dReal *w = dBodyGetAngularVel(t->ode.wheel);
+  const dReal *wc = t->carrier ? dBodyGetAngularVel(t->carrier) : NULL;
+  double r = 0.0;
+  for (int i = 0; i < 3; ++i) r += (w[i] - (wc ? wc[i] : 0.0)) * a[i];
+  return r;
+}
 
 static void tire_apply(void *element, double dt) {
   TireElement *t = element;
+  t->wheel_speed = wheel_speed(t);
+  find_road(t);
   sc_ode_tire_apply(&t->ode, dt);
 }
 
@@ -48,6 +126,15 @@ bool scs_build_tires(scSim *s, scError *err) {
                    why);
       return false;
     }
+    // The disc along the axle (an ODE cylinder's axis is its local z).
+    TireElement *te = &s->tire[i];
+    te->road = s->static_space;
+    te->carrier = scs_link_body(s, jt->parent);
+    te->probe = dCreateCylinder(0, d->params.radius, kProbeWidth);
+    dGeomSetBody(te->probe, wheel);
+    dMatrix3 R;
+    dRFromZAxis(R, axle[0], axle[1], axle[2]);
+    dGeomSetOffsetRotation(te->probe, R);
     sc_force_registry_add(s->forces, d->name, tire_apply, &s->tire[i], NULL,
                           0, NULL, NULL);
     const scTireState *st = &s->tire[i].ode.state;
@@ -56,10 +143,11 @@ bool scs_build_tires(scSim *s, scError *err) {
                                        "fy[N]",       "speed[m/s]"};
     const double *src[] = {&st->load, &st->kappa, &st->alpha,
                            &st->fx,   &st->fy,    &st->vx};
-    for (int k = 0; k < 6; ++k) {
+    for (int k = 0; k < 7; ++k) {
       char name[128];
-      snprintf(name, sizeof name, "%.80s.%s", d->name, what[k]);
-      if (!scs_add_probe(s, name, src[k])) {
+      snprintf(name, sizeof name, "%.80s.%s", d->name,
+               k < 6 ? what[k] : "wheel_speed[rad/s]");
+      if (!scs_add_probe(s, name, k < 6 ? src[k] : &te->wheel_speed)) {
         sc_error_set(err, "out of memory");
         return false;
       }
@@ -69,6 +157,8 @@ bool scs_build_tires(scSim *s, scError *err) {
 }
 
 void scs_free_tires(scSim *s) {
+  for (int i = 0; s->tire && i < s->model->ntire; ++i)
+    if (s->tire[i].probe) dGeomDestroy(s->tire[i].probe);
   free(s->tire);
   s->tire = NULL;
 }

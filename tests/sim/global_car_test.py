@@ -197,6 +197,20 @@ def speed_check(r, t0, t1, gear, name, span):
           f"{worst:.2%}")
 
 
+def free_rolling(r):
+    """The rear wheels roll free: their wheel speed times their height over
+    the road is the car's speed, less the slip the rolling resistance
+    needs (f_r / cx = 0.05 %), in 2nd (8.5-10.5 s)."""
+    worst = 0.0
+    for c in ("rl", "rr"):
+        w = mean(r.window(f"tire_{c}.wheel_speed[rad/s]", 8.5, 10.5))
+        rho = mean(r.window(f"wheel_{c}.com_z[m]", 8.5, 10.5))
+        v = mean(r.window("vehicle.speed[m/s]", 8.5, 10.5))
+        worst = max(worst, abs(w * rho / v - 1))
+    check(worst < 0.002, f"flat: rear wheel speed x rho against the car's "
+          f"speed in 2nd: worst {worst:.3%} (within 0.2%)")
+
+
 def zero_crossing_freq(t, x):
     """Frequency [Hz] from the mean spacing of the zero crossings of x."""
     cross = []
@@ -257,6 +271,7 @@ def main():
     if t_lock2:
         speed_check(flat, t_lock2 + 0.3, 10.5, 2, "flat", span)
     shuffle(flat, root, masses, t_lock)
+    free_rolling(flat)
 
     # 3: mount forces at engagement; quasi-static moment = T_e i.
     engagement_peak(flat, t_lock)
@@ -273,30 +288,81 @@ def main():
     return 1 if failures else 0
 
 
+def fit_damped(t, x, f_guess):
+    """Least-squares fit of x = e^(-s t') (A sin(w t') + B cos(w t')) + C,
+    t' = t - t[0], over a grid of w (0.5 to 2 f_guess) and s (0 to 8 1/s),
+    A, B, C linear for each: the damped frequency w / 2 pi [Hz], the decay
+    rate s [1/s] and the fit's residual RMS over the signal's RMS."""
+    t0 = t[0]
+    tt = [ti - t0 for ti in t]
+    best = None
+    for iw in range(151):
+        w = 2 * math.pi * f_guess * (0.5 + 1.5 * iw / 150)
+        for isg in range(41):
+            sg = 8.0 * isg / 40
+            cols = [[math.exp(-sg * u) * math.sin(w * u) for u in tt],
+                    [math.exp(-sg * u) * math.cos(w * u) for u in tt],
+                    [1.0] * len(tt)]
+            # normal equations 3x3
+            m = [[sum(ci * cj for ci, cj in zip(cols[i], cols[j]))
+                  for j in range(3)] for i in range(3)]
+            v = [sum(ci * xi for ci, xi in zip(cols[i], x)) for i in range(3)]
+            sol = solve3(m, v)
+            if sol is None:
+                continue
+            res = sum((xi - sum(sol[k] * cols[k][n] for k in range(3))) ** 2
+                      for n, xi in enumerate(x))
+            if best is None or res < best[0]:
+                best = (res, w, sg)
+    rms = math.sqrt(mean([xi * xi for xi in x]))
+    return (best[1] / (2 * math.pi), best[2],
+            math.sqrt(best[0] / len(x)) / rms)
+
+
+def solve3(m, v):
+    def det(a):
+        return (a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1])
+                - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0])
+                + a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]))
+    d = det(m)
+    if abs(d) < 1e-300:
+        return None
+    out = []
+    for k in range(3):
+        mk = [row[:] for row in m]
+        for i in range(3):
+            mk[i][k] = v[i]
+        out.append(det(mk) / d)
+    return out
+
+
 def shuffle(r, root, masses, t_lock):
-    """Driveline shuffle after the tip-in at 5.0 s: frequency against the
-    two-inertia estimate (shuffle_estimate), and the decay."""
+    """Driveline shuffle after the tip-in at 5.0 s: a damped sinusoid fitted
+    to the car's acceleration (5.1-6.6 s); its natural frequency
+    sqrt(w_d^2 + s^2) / 2 pi against the two-inertia estimate
+    (shuffle_estimate), and it decays."""
     est = shuffle_estimate(root, masses, r)
-    t = r.window("t[s]", 5.0, 6.6)
-    a = r.window("vehicle.accel_x[m/s^2]", 5.0, 6.6)
-    # The firing ripple (30-45 Hz here) out with a 60 ms moving average,
-    # the run-up's trend out with one over a shuffle period.
-    x = detrend(t, smooth(t, a, 0.06), 1.0 / est)
-    # Crossings only while the ring is clear of the ripple left over: up to
-    # the last sample above 15% of the peak.
-    peak = max(abs(v) for v in x[20:-20])
-    end = max(i for i in range(20, len(x) - 20) if abs(x[i]) > 0.15 * peak)
-    f, cross = zero_crossing_freq(t[20:end], x[20:end])
-    check(f is not None and abs(f / est - 1) < 0.10,
-          f"flat: shuffle after the tip-in {f:.3f} Hz against the estimate "
-          f"{est:.3f} Hz (within 10%)")
-    # Decay: the oscillation's amplitude in the second half-window is
-    # smaller than in the first.
-    h = len(x) // 2
-    a1 = max(abs(v) for v in x[20:h])
-    a2 = max(abs(v) for v in x[h:-20])
-    check(a2 < 0.7 * a1, f"flat: the shuffle decays (peak {a1:.3f} then "
-          f"{a2:.3f} m/s^2)")
+    # The acceleration from the recorded speed (central differences over
+    # 4 ms): vehicle.accel_x is the velocity change of a single step, so a
+    # row every 20 steps samples the gear rattle's and the bushings'
+    # kilohertz content into it (aliased); the speed is smooth. Then the
+    # firing ripple (30-45 Hz) out with a 60 ms moving average, and every
+    # 4th sample kept (the fit needs no more).
+    i0, i1 = r.index(5.1), r.index(6.6)
+    v, tt = r["vehicle.speed[m/s]"], r.t
+    t = tt[i0:i1]
+    a = [(v[i + 1] - v[i - 1]) / (tt[i + 1] - tt[i - 1])
+         for i in range(i0, i1)]
+    a = smooth(t, a, 0.06)
+    t, a = t[::4], a[::4]
+    fd, sg, rel = fit_damped(t, a, est)
+    fn = math.sqrt(fd ** 2 + (sg / (2 * math.pi)) ** 2)
+    check(abs(fn / est - 1) < 0.10 and rel < 0.3,
+          f"flat: shuffle after the tip-in {fn:.3f} Hz (damped {fd:.3f} Hz, "
+          f"decay {sg:.2f} 1/s, fit residual {rel:.0%} of the signal) "
+          f"against the estimate {est:.3f} Hz (within 10%)")
+    check(sg > 0.5, f"flat: the shuffle decays (e^(-{sg:.2f} t): "
+          f"{math.exp(-sg * 1.5):.2f} of it left after 1.5 s)")
 
 
 def smooth(t, x, span):
@@ -342,8 +408,12 @@ def shuffle_estimate(root, masses, r):
     series: the clutch damper (k_d i^2), the half-shafts through the open
     differential (equal torques: 4 k_l k_r / (k_l + k_r)), the two driven
     tires' longitudinal springs (C_kappa / sigma_x at rho^2, C_kappa =
-    cx Fz), and the powertrain's rotation on its mounts (its rotation phi
-    turns the side gears by phi (1 - 1/i): k_m / (1 - 1/i)^2)."""
+    cx Fz; rolling at V the relaxation puts the damper C_kappa / V in
+    series with it, which at the shuffle's w leaves k_t (w tau)^2 /
+    (1 + (w tau)^2), tau = sigma_x / V: solved with w by fixed point, V the
+    mean speed after the tip-in), and the powertrain's rotation on its
+    mounts (its rotation phi turns the side gears by phi (1 - 1/i):
+    k_m / (1 - 1/i)^2)."""
     k_damper = float(find(root, "sid", "clutch_damper").get("k"))
     k_l = float(find(root, "shaft", "halfshaft_l").get("k"))
     k_r = float(find(root, "shaft", "halfshaft_r").get("k"))
@@ -355,8 +425,8 @@ def shuffle_estimate(root, masses, r):
     rho = r["wheel_fl.com_z[m]"][0]
     k_tire = cx * fz / sigma * rho ** 2
     k_mount = mount_pitch_stiffness(root) / (1 - 1 / ratio) ** 2
-    k = 1 / (1 / (k_damper * ratio ** 2) + 1 / k_shafts + 1 / k_tire
-             + 1 / k_mount)
+    speed = mean(r.window("vehicle.speed[m/s]", 5.1, 6.6))
+    tau = sigma / speed
 
     def iyy(link):
         for l in root.findall("link"):
@@ -370,11 +440,19 @@ def shuffle_estimate(root, masses, r):
     j_engine += 4 * 0.45 * (0.095 / 0.136) * 0.0378 ** 2 * ratio ** 2
     total = sum(masses.values())
     j_vehicle = total * rho ** 2 + 2 * iyy("wheel_rl")
+    w = 0.0
+    k_t = k_tire
+    for _ in range(50):
+        k = 1 / (1 / (k_damper * ratio ** 2) + 1 / k_shafts + 1 / k_t
+                 + 1 / k_mount)
+        w = math.sqrt(k * (1 / j_engine + 1 / j_vehicle))
+        k_t = k_tire * (w * tau) ** 2 / (1 + (w * tau) ** 2)
     print(f"     shuffle estimate: k = {k:.0f} N m/rad at the wheels "
           f"(damper {k_damper * ratio ** 2:.0f}, shafts {k_shafts:.0f}, "
-          f"tires {k_tire:.0f}, mounts {k_mount:.0f}), J_e {j_engine:.2f}, "
+          f"tires {k_tire:.0f} standing, {k_t:.0f} at {speed:.2f} m/s, "
+          f"mounts {k_mount:.0f}), J_e {j_engine:.2f}, "
           f"J_v {j_vehicle:.1f} kg m^2")
-    return math.sqrt(k * (1 / j_engine + 1 / j_vehicle)) / (2 * math.pi)
+    return w / (2 * math.pi)
 
 
 def engagement_peak(r, t_lock):

@@ -257,11 +257,63 @@ static void test_loader_errors(void) {
   }
 }
 
+// The road through ODE's collision: a world collision box (a 50 mm block
+// on the road) under the quarter car's wheel carries it, and the wheel
+// centre settles at the box top + r - W / kz; with the box 2 m away the
+// ground plane carries it at r - W / kz.
+static void stand_near_box(double box_x, double want_top) {
+  const double mc = 300.0, mw = 15.0, top = 0.05, kz = 2e5, r = 0.3;
+  static char xml[4096];
+  snprintf(xml, sizeof xml,
+    "<robot name=\"step\">\n"
+    "  <link name=\"world\"><collision><origin xyz=\"%g 0 %g\"/><geometry>"
+    "<box size=\"1 1 %g\"/></geometry></collision></link>\n"
+    "  <joint name=\"lift\" type=\"prismatic\"><parent link=\"world\"/>"
+    "<child link=\"chassis\"/><origin xyz=\"0 0 0.3\"/><axis xyz=\"0 0 1\"/>"
+    "<limit lower=\"-1\" upper=\"1\" effort=\"0\" velocity=\"0\"/></joint>\n"
+    "  <link name=\"chassis\"><inertial><mass value=\"%g\"/><inertia "
+    "ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/>"
+    "</inertial></link>\n"
+    "  <joint name=\"axle\" type=\"continuous\"><parent link=\"chassis\"/>"
+    "<child link=\"wheel\"/><axis xyz=\"0 1 0\"/></joint>\n"
+    "  <link name=\"wheel\"><inertial><mass value=\"%g\"/><inertia "
+    "ixx=\"0.3\" ixy=\"0\" ixz=\"0\" iyy=\"0.6\" iyz=\"0\" izz=\"0.3\"/>"
+    "</inertial></link>\n"
+    "  <sidcar:tire name=\"tire\" joint=\"axle\" radius=\"%g\" kz=\"%g\" "
+    "cz=\"3000\"/>\n"
+    "</robot>\n", box_x, top / 2, top, mc, mw, r, kz);
+  scError err = {{0}};
+  scModel *m = sc_model_load_urdf_string(xml, strlen(xml), "step.urdf", NULL,
+                                         NULL, &err);
+  if (!m) fprintf(stderr, "%s\n", err.message);
+  ENSURE(m);
+  scSimOptions o = sc_sim_default_options();
+  scSim *s = sc_sim_create(m, &o, &err);
+  if (!s) fprintf(stderr, "%s\n", err.message);
+  ENSURE(s);
+  ENSURE(sc_sim_settle(s, &err));
+  const scTireState *st = sc_sim_tire_state(s, 0);
+  scPose p = sc_sim_link_pose(s, sc_model_link_index(m, "wheel"));
+  double w = (mc + mw) * 9.81, want = want_top + r - w / kz;
+  printf("  box at x = %g m: load %.4f N (weight %.4f), wheel centre %.7f m "
+         "(road + r - W / kz = %.7f)\n", box_x, st->load, w, p.p[2], want);
+  ENSURE_REL(st->load, w, 1e-6);
+  ENSURE(p.p[2] - want < 1e-6 && want - p.p[2] < 1e-6);
+  sc_sim_destroy(s);
+  sc_model_free(m);
+}
+
+static void test_road_through_collision(void) {
+  stand_near_box(0.0, 0.05);
+  stand_near_box(2.0, 0.0);
+}
+
 int main(int argc, char **argv) {
   const char *filter = argc > 1 ? argv[1] : NULL;
   RUN_TEST(test_settles_with_load_equal_weight, filter);
   RUN_TEST(test_rolls_down_a_20_percent_slope, filter);
   RUN_TEST(test_braked_and_driven_wheel, filter);
+  RUN_TEST(test_road_through_collision, filter);
   RUN_TEST(test_loader_errors, filter);
   TEST_MAIN_END();
 }

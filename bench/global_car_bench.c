@@ -1,0 +1,352 @@
+// The real-time factor of vehicles/startup_flat.yaml on
+// vehicles/global_car.urdf at its dt (1e-4 s), on one core, as `sidcar run
+// --record-every 20` runs it (scenario inputs, sc_sim_step, a recorder row
+// every 20 steps into a temporary folder), and where the time goes:
+// collision, force elements, ODE's step, the reads after it, recording,
+// the rest (inputs, divergence check, probes). The static settle before
+// t = 0 is timed on its own. Baseline, from the same run: the same model
+// with every SID channel (joint sidcar:sid, bushing channels, half-shafts)
+// a linear spring-damper, SC_SID_VISCOUS (f = spl(x) + c v, c = k_s(0)
+// tg(phi) / (2 pi 10 Hz)). Best of `repeats` (each figure its own best:
+// a burst of load on this shared machine hits one column of one run), the
+// cases round robin; the force elements also timed alone at the end state.
+// Also counts the bodies, joints, constraint rows and islands that
+// dWorldStep solves. Recorded in docs/benchmarks.md.
+// Usage: global_car_bench [repeats [duration_s [sid|linear]]]
+//   (defaults 3, the scenario's duration, both cases; one case only is
+//   for profiling it, perf record ...)
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <ode/ode.h>
+
+#include "sidcar/recorder.h"
+#include "sidcar/scenario.h"
+#include "sidcar/sim.h"
+#include "sidcar/sim_inputs.h"
+#include "sim_internal.h"
+
+enum { kRecordEvery = 20 };
+
+static double now(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+typedef struct Result {
+  double settle;     // wall time of sc_sim_settle [s]
+  double total;      // wall time of the run after t = 0 [s]
+  SimProfile p;      // inside sc_sim_step
+  double record;     // sc_recorder_row
+  double sim_s;      // simulated time [s]
+  long steps;        // steps after t = 0
+  double frozen;     // one force registry apply at the end state [s]
+  double other;      // the rest of the run (set by keep_min) [s]
+  double end_rpm;    // engine speed at the end [rpm], a sanity check
+  double end_kmh;    // vehicle speed at the end [km/h]
+} Result;
+
+// Every SID channel of the model becomes a linear spring-damper.
+static void make_viscous(scModel *m) {
+  for (int i = 0; i < m->nsid; ++i) m->sid[i].params.scheme = SC_SID_VISCOUS;
+  for (int i = 0; i < m->nbushing; ++i)
+    for (int c = 0; c < 6; ++c)
+      m->bushing[i].channel[c].scheme = SC_SID_VISCOUS;
+  for (int i = 0; i < m->nshaft; ++i) m->shaft[i].params.scheme = SC_SID_VISCOUS;
+}
+
+// The first probe whose column name ends with `suffix`.
+static double probe(const scSim *s, const char *suffix) {
+  size_t ns = strlen(suffix);
+  for (int i = 0; i < sc_sim_probe_count(s); ++i) {
+    const char *n = sc_sim_probe_name(s, i);
+    size_t nn = strlen(n);
+    if (nn >= ns && strcmp(n + nn - ns, suffix) == 0)
+      return *sc_sim_probe_source(s, i);
+  }
+  return NAN;
+}
+
+// ---------------------------------------------------------------- islands
+// What dWorldStep solves now: the moving bodies joined by enabled joints
+// into islands, and each island's constraint rows (ODE's counts a joint
+// type: hinge and slider 5, ball 3, fixed 6, transmission 1, contact 3,
+// an angular motor one a powered axis, +1 a powered hinge or slider; the
+// limit rows, only at a stop, are left out).
+typedef struct Census {
+  int bodies, joints, rows, islands;
+  struct { int bodies, joints, rows; const char *link; } island[32];
+  int by_type[32];
+} Census;
+
+static int find(int *parent, int i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+static int joint_rows(dJointID j) {
+  switch (dJointGetType(j)) {
+  case dJointTypeHinge:
+    return 5 + (dJointGetHingeParam(j, dParamFMax) > 0.0);
+  case dJointTypeSlider:
+    return 5 + (dJointGetSliderParam(j, dParamFMax) > 0.0);
+  case dJointTypeBall: return 3;
+  case dJointTypeFixed: return 6;
+  case dJointTypeTransmission: return 1;
+  case dJointTypeContact: return 3;
+  case dJointTypeAMotor: {
+    int n = 0;
+    static const int fmax[3] = {dParamFMax1, dParamFMax2, dParamFMax3};
+    for (int a = 0; a < dJointGetAMotorNumAxes(j); ++a)
+      n += dJointGetAMotorParam(j, fmax[a]) > 0.0;
+    return n;
+  }
+  default: return 0;
+  }
+}
+
+static void census(const scSim *s, Census *c) {
+  memset(c, 0, sizeof *c);
+  int nb = s->model->nbody;
+  int *parent = malloc((size_t)nb * sizeof *parent);
+  int *rows = calloc((size_t)nb, sizeof *rows);
+  int *nbody = calloc((size_t)nb, sizeof *nbody);
+  int *njoint = calloc((size_t)nb, sizeof *njoint);
+  dJointID *seen = calloc(4096, sizeof *seen);
+  int nseen = 0;
+  for (int b = 0; b < nb; ++b) parent[b] = b;
+  for (int b = 0; b < nb; ++b) {
+    dBodyID id = s->body[b];
+    if (!id || dBodyIsKinematic(id)) continue;
+    c->bodies++;
+    for (int k = 0; k < dBodyGetNumJoints(id); ++k) {
+      dJointID j = dBodyGetJoint(id, k);
+      if (!dJointIsEnabled(j)) continue;
+      bool dup = false;
+      for (int q = 0; q < nseen && !dup; ++q) dup = seen[q] == j;
+      if (dup || nseen == 4096) continue;
+      seen[nseen++] = j;
+    }
+  }
+  for (int q = 0; q < nseen; ++q) {
+    dJointID j = seen[q];
+    int b1 = -1, b2 = -1;
+    for (int b = 0; b < nb; ++b) {
+      if (!s->body[b] || dBodyIsKinematic(s->body[b])) continue;
+      if (s->body[b] == dJointGetBody(j, 0)) b1 = b;
+      if (s->body[b] == dJointGetBody(j, 1)) b2 = b;
+    }
+    if (b1 >= 0 && b2 >= 0) parent[find(parent, b1)] = find(parent, b2);
+  }
+  for (int q = 0; q < nseen; ++q) {
+    dJointID j = seen[q];
+    int b = -1;
+    for (int k = 0; k < nb && b < 0; ++k)
+      if (s->body[k] && !dBodyIsKinematic(s->body[k]) &&
+          (s->body[k] == dJointGetBody(j, 0) ||
+           s->body[k] == dJointGetBody(j, 1)))
+        b = k;
+    int r = joint_rows(j);
+    c->joints++;
+    c->rows += r;
+    c->by_type[dJointGetType(j) & 31]++;
+    rows[find(parent, b)] += r;
+    njoint[find(parent, b)]++;
+  }
+  for (int b = 0; b < nb; ++b) {
+    if (!s->body[b] || dBodyIsKinematic(s->body[b])) continue;
+    nbody[find(parent, b)]++;
+  }
+  for (int b = 0; b < nb && c->islands < 32; ++b) {
+    if (nbody[b] == 0) continue;
+    int k = c->islands++;
+    c->island[k].rows = rows[b];
+    c->island[k].bodies = nbody[b];
+    c->island[k].joints = njoint[b];
+    c->island[k].link = s->model->link[s->model->body[b].root_link].name;
+  }
+  free(parent);
+  free(rows);
+  free(nbody);
+  free(njoint);
+  free(seen);
+}
+
+// ---------------------------------------------------------------- one run
+static int run(const scModel *m, const scScenario *sc, double duration,
+               Result *res, Census *cen) {
+  scError err = {{0}};
+  memset(res, 0, sizeof *res);
+  scSimOptions o = sc_sim_default_options();
+  if (sc->dt > 0.0) o.dt = sc->dt;
+  o.ground = sc->has_slope;
+  o.slope_rad = atan(sc->slope_pct / 100.0);
+  char dir[] = "/tmp/global_car_bench.XXXXXX";
+  if (!mkdtemp(dir)) {
+    perror("mkdtemp");
+    return 1;
+  }
+  int rc = 1;
+  scSimInputs *in = sc_sim_inputs_create(m, sc, &err);
+  scSim *s = in ? sc_sim_create(m, &o, &err) : NULL;
+  scRecorder *rec = NULL;
+  if (!s) goto done;
+  sc_sim_inputs_apply(in, s, 0.0);
+  double t0 = now();
+  if (!sc_sim_settle(s, &err)) goto done;
+  res->settle = now() - t0;
+  if (!sc_sim_inputs_spin(in, s, &err)) goto done;
+  rec = sc_recorder_create(s, dir, &err);
+  if (!rec || !sc_recorder_row(rec, &err)) goto done;
+  s->prof = &res->p;
+  long steps = (long)llround(duration / o.dt);
+  double t_start = now();
+  for (long i = 1; i <= steps; ++i) {
+    sc_sim_inputs_apply(in, s, sc_sim_time(s));
+    if (!sc_sim_step(s, &err)) goto done;
+    if (i % kRecordEvery == 0) {
+      double r0 = now();
+      if (!sc_recorder_row(rec, &err)) goto done;
+      res->record += now() - r0;
+    }
+  }
+  res->total = now() - t_start;
+  s->prof = NULL;
+  res->other = res->total - res->p.drives - res->p.collide - res->p.forces -
+               res->p.step - res->p.after - res->record;
+  // The force elements alone, at the end state held (the same state for
+  // every repeat, no dynamics in between): the best of 20 batches of 500.
+  res->frozen = INFINITY;
+  for (int b = 0; b < 20; ++b) {
+    double f0 = now();
+    for (int k = 0; k < 500; ++k) sc_force_registry_apply(s->forces, o.dt);
+    res->frozen = fmin(res->frozen, (now() - f0) / 500.0);
+  }
+  res->sim_s = sc_sim_time(s);
+  res->steps = sc_sim_steps(s);
+  res->end_rpm = probe(s, ".engine_speed[rpm]");
+  res->end_kmh = 3.6 * probe(s, "vehicle.speed[m/s]");
+  if (cen) census(s, cen);
+  rc = 0;
+done:
+  if (rc) fprintf(stderr, "global_car_bench: %s\n", err.message);
+  sc_recorder_destroy(rec); // not finished: the files are discarded
+  sc_sim_destroy(s);
+  sc_sim_inputs_free(in);
+  rmdir(dir);
+  return rc;
+}
+
+// Each figure of *lo becomes the smaller of it and r's: the best of the
+// repeats a column (the machine's load bursts hit single columns).
+static void keep_min(Result *lo, const Result *r) {
+  lo->settle = fmin(lo->settle, r->settle);
+  lo->total = fmin(lo->total, r->total);
+  lo->p.drives = fmin(lo->p.drives, r->p.drives);
+  lo->p.collide = fmin(lo->p.collide, r->p.collide);
+  lo->p.forces = fmin(lo->p.forces, r->p.forces);
+  lo->p.step = fmin(lo->p.step, r->p.step);
+  lo->p.after = fmin(lo->p.after, r->p.after);
+  lo->record = fmin(lo->record, r->record);
+  lo->frozen = fmin(lo->frozen, r->frozen);
+  lo->other = fmin(lo->other, r->other);
+}
+
+static void print_row(const char *name, const Result *r) {
+  const SimProfile *p = &r->p;
+  double other = r->other;
+  double us = 1e6 / (double)r->steps; // s of the run to us per step
+  printf("%-14s %6.2f %7.3f %7.3f %7.3f %7.3f %7.3f %7.3f %7.3f %7.2f %7.0f "
+         "%6.1f\n", name, r->sim_s / r->total, r->total,
+         p->collide + p->drives, p->forces, p->step, p->after, r->record,
+         other, r->settle, r->end_rpm, r->end_kmh);
+  printf("%-14s %6s %7.1f %7.2f %7.2f %7.2f %7.2f %7.2f %7.2f   (us/step)\n",
+         "", "", r->total * us, (p->collide + p->drives) * us, p->forces * us,
+         p->step * us, p->after * us, r->record * us, other * us);
+}
+
+int main(int argc, char **argv) {
+  int repeats = argc > 1 ? atoi(argv[1]) : 3;
+  double duration = argc > 2 ? atof(argv[2]) : 0.0;
+  const char *only = argc > 3 ? argv[3] : NULL;
+  if (repeats < 1) repeats = 1;
+  scError err = {{0}};
+  const char *urdf = SIDCAR_SOURCE_DIR "/vehicles/global_car.urdf";
+  scModel *m = sc_model_load_urdf(urdf, NULL, &err);
+  scModel *mv = m ? sc_model_load_urdf(urdf, NULL, &err) : NULL;
+  scScenario *sc = mv ? sc_scenario_load(
+      SIDCAR_SOURCE_DIR "/vehicles/startup_flat.yaml", &err) : NULL;
+  if (!sc) {
+    fprintf(stderr, "global_car_bench: %s\n", err.message);
+    return 1;
+  }
+  make_viscous(mv);
+  if (!(duration > 0.0)) duration = sc->duration > 0.0 ? sc->duration : 1.0;
+  int nchan = m->nsid + 6 * m->nbushing + m->nshaft;
+  printf("global_car startup_flat: %g s at dt = %g s, a row every %d steps, "
+         "best of %d; %d SID channels (%d sidcar:sid, %d bushings, %d "
+         "shafts); times in s\n", duration, sc->dt > 0 ? sc->dt : 1e-4,
+         kRecordEvery, repeats, nchan, m->nsid, m->nbushing, m->nshaft);
+  const struct { const char *name; const scModel *m; } cases[] = {
+      {"sid", m},
+      {"linear (base)", mv},
+  };
+  enum { kCases = 2 };
+  Result best[kCases];
+  memset(best, 0, sizeof best);
+  Census cen;
+  for (int k = 0; k < repeats; ++k) {
+    for (int c = 0; c < kCases; ++c) {
+      if (only && strncmp(cases[c].name, only, strlen(only)) != 0) continue;
+      Result r;
+      if (run(cases[c].m, sc, duration, &r,
+              k == 0 && (c == 0 || only) ? &cen : NULL))
+        return 1;
+      if (k == 0) best[c] = r;
+      else keep_min(&best[c], &r);
+    }
+  }
+  printf("%-14s %6s %7s %7s %7s %7s %7s %7s %7s %7s %7s %6s\n",
+         "SID channels", "RTF", "total", "collide", "forces", "dWStep",
+         "after", "record", "other", "settle", "end rpm", "km/h");
+  for (int c = 0; c < kCases; ++c)
+    if (best[c].total > 0.0) print_row(cases[c].name, &best[c]);
+  if (!only) {
+    // Each figure the best of its repeats; the force elements also at the
+    // end state held (no dynamics, no load bursts in between).
+    double df = best[0].p.forces - best[1].p.forces;
+    const double frozen[2] = {best[0].frozen, best[1].frozen};
+    printf("SID / linear: force elements %.2f in the run (best of each), "
+           "%.2f at the end state held (%.2f / %.2f us a call); whole run "
+           "%.3f\n", best[0].p.forces / best[1].p.forces, frozen[0] / frozen[1],
+           frozen[0] * 1e6, frozen[1] * 1e6, best[0].total / best[1].total);
+    printf("SID's own cost: %.2f us/step in the run, %.2f us/step held; "
+           "%.1f %% (%.1f %% held) of the SID run's %.1f us/step\n",
+           df * 1e6 / (double)best[0].steps, (frozen[0] - frozen[1]) * 1e6,
+           100.0 * df / best[0].total,
+           100.0 * (frozen[0] - frozen[1]) * (double)best[0].steps /
+               best[0].total,
+           best[0].total * 1e6 / (double)best[0].steps);
+  }
+  double sim_s = best[0].total > 0.0 ? best[0].sim_s : best[1].sim_s;
+  printf("ODE at t = %g s: %d moving bodies, %d joints (%d hinge, %d slider, "
+         "%d ball, %d transmission, %d amotor, %d contact), %d rows, %d "
+         "islands (rows/bodies/joints, a body's root link):",
+         sim_s, cen.bodies, cen.joints, cen.by_type[dJointTypeHinge],
+         cen.by_type[dJointTypeSlider], cen.by_type[dJointTypeBall],
+         cen.by_type[dJointTypeTransmission], cen.by_type[dJointTypeAMotor],
+         cen.by_type[dJointTypeContact], cen.rows, cen.islands);
+  for (int i = 0; i < cen.islands; ++i)
+    printf("%s %d/%d/%d %s", i ? "," : "", cen.island[i].rows,
+           cen.island[i].bodies, cen.island[i].joints, cen.island[i].link);
+  printf("\n");
+  sc_scenario_free(sc);
+  sc_model_free(m);
+  sc_model_free(mv);
+  return 0;
+}
