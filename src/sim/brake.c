@@ -72,14 +72,7 @@ bool scs_build_brakes(scSim *s, scError *err) {
     static const char *const what[] = {"torque[N*m]", "slip[rad/s]",
                                        "locked[-]"};
     const double *src[] = {&b->torque, &b->slip, &b->locked};
-    for (int k = 0; k < 3; ++k) {
-      char name[128];
-      snprintf(name, sizeof name, "%.80s.%s", d->name, what[k]);
-      if (!scs_add_probe(s, name, src[k])) {
-        sc_error_set(err, "out of memory");
-        return false;
-      }
-    }
+    if (!scs_add_probes(s, d->name, what, src, 3, err)) return false;
   }
   return true;
 }

@@ -62,14 +62,7 @@ bool scs_build_clutches(scSim *s, scError *err) {
         "dissipated[J]"};
     const double *src[] = {&st->slip, &st->torque, &st->locked,
                            &st->capacity, &st->dissipated};
-    for (int k = 0; k < 5; ++k) {
-      char name[128];
-      snprintf(name, sizeof name, "%.80s.%s", d->name, what[k]);
-      if (!scs_add_probe(s, name, src[k])) {
-        sc_error_set(err, "out of memory");
-        return false;
-      }
-    }
+    if (!scs_add_probes(s, d->name, what, src, 5, err)) return false;
   }
   return true;
 }

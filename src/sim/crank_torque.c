@@ -44,14 +44,7 @@ bool scs_build_crank_torques(scSim *s, scError *err) {
     static const char *const what[] = {"angle[rad]", "speed[rpm]",
                                        "mean[N*m]", "torque[N*m]"};
     const double *src[] = {&c->angle, &c->rpm, &c->mean, &c->torque};
-    for (int k = 0; k < 4; ++k) {
-      char name[128];
-      snprintf(name, sizeof name, "%.80s.%s", d->name, what[k]);
-      if (!scs_add_probe(s, name, src[k])) {
-        sc_error_set(err, "out of memory");
-        return false;
-      }
-    }
+    if (!scs_add_probes(s, d->name, what, src, 4, err)) return false;
   }
   return true;
 }

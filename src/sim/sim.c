@@ -636,6 +636,19 @@ bool sc_sim_settle(scSim *s, scError *err) {
   return true;
 }
 
+bool scs_add_probes(scSim *s, const char *element, const char *const what[],
+                    const double *const src[], int n, scError *err) {
+  for (int k = 0; k < n; ++k) {
+    char name[128];
+    snprintf(name, sizeof name, "%.80s.%s", element, what[k]);
+    if (!scs_add_probe(s, name, src[k])) {
+      sc_error_set(err, "out of memory");
+      return false;
+    }
+  }
+  return true;
+}
+
 bool scs_add_probe(scSim *s, const char *name, const double *src) {
   if (s->nprobe == s->probe_cap) {
     int nc = s->probe_cap ? 2 * s->probe_cap : 16;

@@ -120,6 +120,10 @@ void scs_pose_to_ode(const scPose *p, dBodyID b);
 // Adds a recorded column "name[unit]" read from *src after every step
 // (src must stay valid for the run). False when out of memory.
 bool scs_add_probe(scSim *s, const char *name, const double *src);
+// Probes "<element>.<what[k]>" reading src[k], k < n; false with "out of
+// memory" in err.
+bool scs_add_probes(scSim *s, const char *element, const char *const what[],
+                    const double *const src[], int n, scError *err);
 
 // Builders of the driveline elements, called from sc_sim_create.
 bool scs_build_gears(scSim *s, scError *err);        // gear.c

@@ -138,20 +138,12 @@ bool scs_build_tires(scSim *s, scError *err) {
     sc_force_registry_add(s->forces, d->name, tire_apply, &s->tire[i], NULL,
                           0, NULL, NULL);
     const scTireState *st = &s->tire[i].ode.state;
-    static const char *const what[] = {"load[N]",     "slip_ratio[-]",
-                                       "slip_angle[rad]", "fx[N]",
-                                       "fy[N]",       "speed[m/s]"};
-    const double *src[] = {&st->load, &st->kappa, &st->alpha,
-                           &st->fx,   &st->fy,    &st->vx};
-    for (int k = 0; k < 7; ++k) {
-      char name[128];
-      snprintf(name, sizeof name, "%.80s.%s", d->name,
-               k < 6 ? what[k] : "wheel_speed[rad/s]");
-      if (!scs_add_probe(s, name, k < 6 ? src[k] : &te->wheel_speed)) {
-        sc_error_set(err, "out of memory");
-        return false;
-      }
-    }
+    static const char *const what[] = {
+        "load[N]", "slip_ratio[-]", "slip_angle[rad]", "fx[N]", "fy[N]",
+        "speed[m/s]", "wheel_speed[rad/s]"};
+    const double *src[] = {&st->load, &st->kappa, &st->alpha, &st->fx,
+                           &st->fy,   &st->vx,    &te->wheel_speed};
+    if (!scs_add_probes(s, d->name, what, src, 7, err)) return false;
   }
   return true;
 }
