@@ -96,6 +96,11 @@ expect2 scenario-negative-duration "dur.yaml:1:" "$rig" --scenario "$work/dur.ya
 printf 'inputs:\n  torque.block.y: [[0, 0]]\n' > "$work/ok.yaml"
 expect2 scenario-with-shake-option "--shake-freq" "$rig" --scenario "$work/ok.yaml" --shake-freq 10 --shake-amp 1e-3
 expect2 scenario-missing-file "nosuch.yaml" "$rig" --scenario "$work/nosuch.yaml"
+printf 'slope: 150\n' > "$work/slope.yaml"
+expect2 scenario-slope-range "slope.yaml:1:" "$rig" --scenario "$work/slope.yaml"
+printf 'slope: steep\n' > "$work/slope2.yaml"
+expect2 scenario-slope-not-a-number "slope2.yaml:1:" "$rig" --scenario "$work/slope2.yaml"
+expect2 slope-option-range "--slope" "$rig" --slope 250
 
 # The driveline with its scenario: the crank_torque and spin inputs, the
 # engine columns.
