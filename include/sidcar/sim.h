@@ -38,6 +38,13 @@ typedef struct scSimOptions {
   double contact_mu;    ///< Coulomb friction of ground contacts [-]
   double contact_k;     ///< contact stiffness [N/m]
   double contact_c;     ///< contact damping [N s/m]
+  /// Accelerations (every body's, the vehicle's) are the mean over this
+  /// many steps, the velocity change over them: 1 (default) is the last
+  /// step's. `sidcar run` sets its --record-every (at most 10000), so that
+  /// a recorded row
+  /// holds the mean since the previous row, a boxcar filter: motion faster
+  /// than the rows (gear rattle, kHz bushing modes) does not alias into it.
+  int accel_steps;
 } scSimOptions;
 
 /// dt 1e-4 s, gravity -9.81 z, dWorldStep, settle up to 30 s to 1e-6 m/s,

@@ -372,6 +372,9 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen) 
     goto done;
   scSimOptions so = sc_sim_default_options();
   so.dt = a.dt;
+  // A row holds the mean acceleration since the previous row (no aliasing),
+  // over at most 10000 steps (the sim keeps that many velocities a body).
+  so.accel_steps = a.record_every > 10000 ? 10000 : (int)a.record_every;
   so.quickstep = (a.stepper == 1);
   if (sc_options_given(&spec, "erp")) {
     if (!(a.erp > 0.0 && a.erp <= 1.0)) {

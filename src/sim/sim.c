@@ -21,6 +21,7 @@ scSimOptions sc_sim_default_options(void) {
   o.quickstep_iters = 50;
   o.settle_max_s = 30.0;
   o.settle_speed = 1e-6;
+  o.accel_steps = 1;
   o.max_speed = 1e3;
   o.max_rate = 1e5;
   o.ground = false;
@@ -322,7 +323,9 @@ scSim *sc_sim_create(const scModel *m, const scSimOptions *o, scError *err) {
   s->bushing = calloc((size_t)m->nbushing + 1, sizeof *s->bushing);
   s->damping = calloc((size_t)m->njoint + 1, sizeof *s->damping);
   s->drive = calloc((size_t)m->ndrive + 1, sizeof *s->drive);
-  s->vel_prev = calloc((size_t)m->nbody, sizeof *s->vel_prev);
+  if (s->opt.accel_steps < 1) s->opt.accel_steps = 1;
+  s->vel_prev = calloc((size_t)m->nbody * (size_t)s->opt.accel_steps,
+                       sizeof *s->vel_prev);
   s->acc = calloc((size_t)m->nbody, sizeof *s->acc);
   s->ext_torque = calloc((size_t)m->nbody + 1, sizeof *s->ext_torque);
   s->gear = calloc((size_t)m->ngear + 1, sizeof *s->gear);
@@ -542,12 +545,16 @@ bool sc_sim_step(scSim *s, scError *err) {
   clear_external_torques(s);
   s->time += s->opt.dt;
   s->steps++;
+  // Mean acceleration over the last n steps: the slot of the step n ago
+  // is read, then takes this step's velocity.
+  int n = s->opt.accel_steps;
   for (int b = 0; b < s->model->nbody; ++b) {
     if (!s->body[b]) continue;
     const dReal *v = dBodyGetLinearVel(s->body[b]);
+    double *old = s->vel_prev[(size_t)b * n + (size_t)(s->steps % n)];
     for (int i = 0; i < 3; ++i) {
-      s->acc[b][i] = (v[i] - s->vel_prev[b][i]) / s->opt.dt;
-      s->vel_prev[b][i] = v[i];
+      s->acc[b][i] = (v[i] - old[i]) / (n * s->opt.dt);
+      old[i] = v[i];
     }
   }
   scs_vehicle_update(s);
@@ -609,7 +616,8 @@ bool sc_sim_settle(scSim *s, scError *err) {
     if (!s->body[b] || dBodyIsKinematic(s->body[b])) continue;
     dBodySetLinearVel(s->body[b], 0, 0, 0);
     dBodySetAngularVel(s->body[b], 0, 0, 0);
-    memset(s->vel_prev[b], 0, sizeof s->vel_prev[b]);
+    memset(s->vel_prev[(size_t)b * s->opt.accel_steps], 0,
+           sizeof *s->vel_prev * (size_t)s->opt.accel_steps);
     memset(s->acc[b], 0, sizeof s->acc[b]);
   }
   for (int i = 0; i < s->model->nsid; ++i) sc_axis_sid_settle(&s->axis_sid[i]);

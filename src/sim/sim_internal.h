@@ -89,7 +89,9 @@ struct scSim {
   struct VehicleProbes *vehicle; // free root with tires (vehicle.c)
   int nengine;
   scForceRegistry *forces;
-  double (*vel_prev)[3];    // nbody
+  double (*vel_prev)[3];    // nbody x opt.accel_steps: the velocities of
+                            // the last accel_steps steps, a ring indexed
+                            // by the step count
   double (*acc)[3];         // nbody
   double (*ext_torque)[3];  // nbody: external torque [N m] for the next
                             // step (or the whole of a settle)

@@ -109,7 +109,8 @@ bool sc_sim_spin(scSim *s, int joint, double rate, scError *err) {
                    sc[b].v0[2] + w[0] * c[1] - w[1] * c[0]};
     dBodySetAngularVel(id, w[0], w[1], w[2]);
     dBodySetLinearVel(id, v[0], v[1], v[2]);
-    memcpy(s->vel_prev[b], v, sizeof v);
+    for (int k = 0; k < s->opt.accel_steps; ++k)
+      memcpy(s->vel_prev[(size_t)b * s->opt.accel_steps + k], v, sizeof v);
   }
   free(sc);
   // The crank torques' recorded speed, for a row taken before the next step.

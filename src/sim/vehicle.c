@@ -1,6 +1,7 @@
 // Vehicle probes: for a free root body (no `world` root) with tires, its
-// speed along its forward x axis, its acceleration in its own axes (from
-// the velocity change over the step, gravity not included) and its pitch.
+// speed along its forward x axis, its acceleration in its own axes (the
+// velocity change over the last scSimOptions.accel_steps steps, gravity not
+// included) and its pitch.
 #include <math.h>
 #include <stdlib.h>
 
@@ -45,7 +46,7 @@ void scs_vehicle_update(scSim *s) {
   if (!v) return;
   const dReal *R = dBodyGetRotation(v->body); // row-major 3x4
   const dReal *vel = dBodyGetLinearVel(v->body);
-  const double *a = s->acc[v->b]; // world, over the last step
+  const double *a = s->acc[v->b]; // world, over the last accel_steps
   v->speed = 0.0;
   for (int i = 0; i < 3; ++i) {
     v->speed += (double)R[4 * i + 0] * (double)vel[i];
