@@ -17,7 +17,11 @@
 #   7.4 s change to 2nd: throttle closed and pedal down (7.4-7.5 s, fuel
 #     back to the governor, which cuts it above idle), neutral at 7.55 s,
 #     2nd at 7.75 s, pedal up 7.8-8.3 s, throttle 0.3 again from 8.3 s.
-duration: 10.5
+#   10.5-11.0 s a steer to the left: the rack 10 mm to the right (the
+#     steering spring's offset; the steering arms are 0.13 m behind the
+#     kingpins, so the wheels turn about 4.4 deg), throttle down to 0.12
+#     to hold the speed, held to 12.5 s: a steady turn of about 35 m.
+duration: 12.5
 dt: 1.0e-4
 inputs:
   starter: {interp: step, points: [[0, 0], [0.1, 1], [0.8, 0]]}
@@ -25,9 +29,11 @@ inputs:
   governor: {interp: step, points: [[0, 1], [5.0, 0], [7.4, 1], [8.3, 0]]}
   fuel_cmd: [[0, 1]]
   throttle: [[0, 0], [2.8, 0], [3.0, 0.15], [5.0, 0.15], [5.4, 0.3],
-             [7.4, 0.3], [7.45, 0], [8.3, 0], [8.6, 0.3]]
+             [7.4, 0.3], [7.45, 0], [8.3, 0], [8.6, 0.3], [10.5, 0.3],
+             [11.0, 0.12]]
   clutch.clutch: [[0, 1], [1.8, 1], [2.0, 0], [3.0, 0], [3.3, 0.12],
                   [4.2, 0.20], [4.7, 1], [7.4, 1], [7.5, 0], [7.8, 0],
                   [8.3, 1]]
   gear: {interp: step, points: [[0, 0], [2.6, 1], [7.55, 0], [7.75, 2]]}
   brake: [[0, 1], [2.9, 1], [3.1, 0]]
+  offset.steering: [[0, 0], [10.5, 0], [11.0, -0.010]]

@@ -13,6 +13,7 @@ struct VehicleProbes {
   double speed;     // [m/s] COM velocity along the body's x axis
   double accel[3];  // [m/s^2] in the body's axes
   double pitch;     // [rad] about the body's y axis from level, + nose down
+  double yaw_rate;  // [rad/s] about the body's z axis, + to the left
 };
 
 bool scs_build_vehicle(scSim *s, scError *err) {
@@ -33,7 +34,8 @@ bool scs_build_vehicle(scSim *s, scError *err) {
       !scs_add_probe(s, "vehicle.accel_x[m/s^2]", &v->accel[0]) ||
       !scs_add_probe(s, "vehicle.accel_y[m/s^2]", &v->accel[1]) ||
       !scs_add_probe(s, "vehicle.accel_z[m/s^2]", &v->accel[2]) ||
-      !scs_add_probe(s, "vehicle.pitch[rad]", &v->pitch)) {
+      !scs_add_probe(s, "vehicle.pitch[rad]", &v->pitch) ||
+      !scs_add_probe(s, "vehicle.yaw_rate[rad/s]", &v->yaw_rate)) {
     sc_error_set(err, "out of memory");
     return false;
   }
@@ -53,6 +55,8 @@ void scs_vehicle_update(scSim *s) {
     v->accel[i] = 0.0;
     for (int k = 0; k < 3; ++k) v->accel[i] += (double)R[4 * k + i] * a[k];
   }
+  const dReal *w = dBodyGetAngularVel(v->body);
+  v->yaw_rate = (double)R[2] * w[0] + (double)R[6] * w[1] + (double)R[10] * w[2];
   // ZYX Euler pitch: the forward axis' world z is -sin(pitch).
   double fx = R[0], fy = R[4], fz = R[8];
   v->pitch = atan2(-fz, sqrt(fx * fx + fy * fy));

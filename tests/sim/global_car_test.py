@@ -211,6 +211,56 @@ def free_rolling(r):
           f"speed in 2nd: worst {worst:.3%} (within 0.2%)")
 
 
+def joint_origin(root, name):
+    j = [j for j in root.findall("joint") if j.get("name") == name][0]
+    return [float(v) for v in j.find("origin").get("xyz").split()]
+
+
+def steady_turn(r, root):
+    """The rack steer of startup_flat (10 mm from 10.5 s): over 11.5-12.5 s
+    the yaw rate against the bicycle model's V delta / L. The tires'
+    cornering stiffness is cy Fz, proportional to the load, so the
+    understeer gradient W_f / C_f - W_r / C_r is 0 (neutral steer); delta
+    follows from the rack's travel through the front left strut's
+    geometry: a turn theta about the kingpin axis u (ball joint B to top
+    mount T) moves the tie rod's outer joint S by theta u x (S - B) along
+    the rack (y), and turns the wheel by theta u_z in the road plane.
+    Within 5%: what the model leaves out (compliance and roll steer,
+    combined slip at the driven front) is of the order of 1% each here."""
+    top = joint_origin(root, "top_mount_fl_free")
+    wheel = add3(top, joint_origin(root, "strut_fl"))
+    ball = add3(wheel, [float(v) for v in find(root, "loop", "ball_joint_fl")
+                        .find("origin").get("xyz").split()])
+    arm = add3(joint_origin(root, "rack"),
+               [float(v) for v in find(root, "bushing", "tie_rod_fl")
+                .find("origin").get("xyz").split()])
+    u = [top[k] - ball[k] for k in range(3)]
+    n = math.sqrt(sum(x * x for x in u))
+    u = [x / n for x in u]
+    d = [arm[k] - ball[k] for k in range(3)]
+    lever_y = u[2] * d[0] - u[0] * d[2]  # (u x d) . y
+    offset = mean(r.window("steering.x[m]", 11.5, 12.5))
+    rack = -0.010 + offset  # the scenario's offset plus the spring's give
+    delta = abs(rack / lever_y) * u[2]
+    ratios = []
+    for i in range(r.index(11.5), r.index(12.5)):
+        # The wheelbase now (the car has turned: its length in the plane).
+        wheelbase = math.hypot(
+            r["wheel_fl.com_x[m]"][i] - r["wheel_rl.com_x[m]"][i],
+            r["wheel_fl.com_y[m]"][i] - r["wheel_rl.com_y[m]"][i])
+        v = r["vehicle.speed[m/s]"][i]
+        ratios.append(r["vehicle.yaw_rate[rad/s]"][i] / (v * delta /
+                                                         wheelbase))
+    got = mean(ratios)
+    check(abs(got - 1) < 0.05, f"flat: steady turn: yaw rate / (V delta / "
+          f"L) = {got:.4f} (rack {rack * 1000:.2f} mm, delta {delta:.4f} "
+          f"rad, turning left; within 5%)")
+
+
+def add3(a, b):
+    return [a[k] + b[k] for k in range(3)]
+
+
 def zero_crossing_freq(t, x):
     """Frequency [Hz] from the mean spacing of the zero crossings of x."""
     cross = []
@@ -272,6 +322,7 @@ def main():
         speed_check(flat, t_lock2 + 0.3, 10.5, 2, "flat", span)
     shuffle(flat, root, masses, t_lock)
     free_rolling(flat)
+    steady_turn(flat, root)
 
     # 3: mount forces at engagement; quasi-static moment = T_e i.
     engagement_peak(flat, t_lock)
