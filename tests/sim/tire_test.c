@@ -10,14 +10,16 @@ static const char *const kTire =
     "  <sidcar:tire name=\"tire\" joint=\"axle\" radius=\"0.3\" kz=\"2e5\" "
     "cz=\"%g\" rolling=\"%g\" damping_x=\"%g\"/>\n";
 
-// Quarter car: a chassis on a vertical slider, the wheel hinged to it.
-static scModel *quarter_car(double mc, double mw, double iw) {
+// Quarter car: a chassis on a vertical slider, the wheel hinged to it;
+// `world` is what the world link holds (collision shapes: a road).
+static scModel *quarter_car_on(double mc, double mw, double iw,
+                               const char *world) {
   static char xml[4096];
   char tire[512];
   snprintf(tire, sizeof tire, kTire, 3000.0, 0.01, 1000.0);
   snprintf(xml, sizeof xml,
     "<robot name=\"quarter\">\n"
-    "  <link name=\"world\"/>\n"
+    "  <link name=\"world\">%s</link>\n"
     "  <joint name=\"lift\" type=\"prismatic\"><parent link=\"world\"/>"
     "<child link=\"chassis\"/><origin xyz=\"0 0 0.3\"/><axis xyz=\"0 0 1\"/>"
     "<limit lower=\"-1\" upper=\"1\" effort=\"0\" velocity=\"0\"/></joint>\n"
@@ -29,12 +31,16 @@ static scModel *quarter_car(double mc, double mw, double iw) {
     "  <link name=\"wheel\"><inertial><mass value=\"%g\"/><inertia "
     "ixx=\"%g\" ixy=\"0\" ixz=\"0\" iyy=\"%g\" iyz=\"0\" izz=\"%g\"/>"
     "</inertial></link>\n%s"
-    "</robot>\n", mc, mw, iw / 2, iw, iw / 2, tire);
+    "</robot>\n", world, mc, mw, iw / 2, iw, iw / 2, tire);
   scError err = {{0}};
   scModel *m = sc_model_load_urdf_string(xml, strlen(xml), "quarter.urdf",
                                          NULL, NULL, &err);
   if (!m) fprintf(stderr, "%s\n", err.message);
   return m;
+}
+
+static scModel *quarter_car(double mc, double mw, double iw) {
+  return quarter_car_on(mc, mw, iw, "");
 }
 
 static void test_settles_with_load_equal_weight(void) {
@@ -263,30 +269,13 @@ static void test_loader_errors(void) {
 // ground plane carries it at r - W / kz.
 static void stand_near_box(double box_x, double want_top) {
   const double mc = 300.0, mw = 15.0, top = 0.05, kz = 2e5, r = 0.3;
-  static char xml[4096];
-  snprintf(xml, sizeof xml,
-    "<robot name=\"step\">\n"
-    "  <link name=\"world\"><collision><origin xyz=\"%g 0 %g\"/><geometry>"
-    "<box size=\"1 1 %g\"/></geometry></collision></link>\n"
-    "  <joint name=\"lift\" type=\"prismatic\"><parent link=\"world\"/>"
-    "<child link=\"chassis\"/><origin xyz=\"0 0 0.3\"/><axis xyz=\"0 0 1\"/>"
-    "<limit lower=\"-1\" upper=\"1\" effort=\"0\" velocity=\"0\"/></joint>\n"
-    "  <link name=\"chassis\"><inertial><mass value=\"%g\"/><inertia "
-    "ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/>"
-    "</inertial></link>\n"
-    "  <joint name=\"axle\" type=\"continuous\"><parent link=\"chassis\"/>"
-    "<child link=\"wheel\"/><axis xyz=\"0 1 0\"/></joint>\n"
-    "  <link name=\"wheel\"><inertial><mass value=\"%g\"/><inertia "
-    "ixx=\"0.3\" ixy=\"0\" ixz=\"0\" iyy=\"0.6\" iyz=\"0\" izz=\"0.3\"/>"
-    "</inertial></link>\n"
-    "  <sidcar:tire name=\"tire\" joint=\"axle\" radius=\"%g\" kz=\"%g\" "
-    "cz=\"3000\"/>\n"
-    "</robot>\n", box_x, top / 2, top, mc, mw, r, kz);
-  scError err = {{0}};
-  scModel *m = sc_model_load_urdf_string(xml, strlen(xml), "step.urdf", NULL,
-                                         NULL, &err);
-  if (!m) fprintf(stderr, "%s\n", err.message);
+  char box[256];
+  snprintf(box, sizeof box, "<collision><origin xyz=\"%g 0 %g\"/><geometry>"
+           "<box size=\"1 1 %g\"/></geometry></collision>", box_x, top / 2,
+           top);
+  scModel *m = quarter_car_on(mc, mw, 0.6, box);
   ENSURE(m);
+  scError err = {{0}};
   scSimOptions o = sc_sim_default_options();
   scSim *s = sc_sim_create(m, &o, &err);
   if (!s) fprintf(stderr, "%s\n", err.message);
