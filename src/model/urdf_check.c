@@ -22,12 +22,16 @@ static bool check_version(scLoader *ld, const scXmlElem *robot) {
   const char *p = v;
   long major = 0, minor = 0;
   int nd = 0;
-  while (*p >= '0' && *p <= '9') major = major * 10 + (*p++ - '0'), ++nd;
+  // Digits beyond the sixth are counted, not accumulated (no overflow: the
+  // form check below rejects them anyway).
+  for (; *p >= '0' && *p <= '9'; ++p, ++nd)
+    if (nd < 6) major = major * 10 + (*p - '0');
   bool ok = nd > 0 && nd < 6 && *p == '.';
   if (ok) {
     ++p;
     nd = 0;
-    while (*p >= '0' && *p <= '9') minor = minor * 10 + (*p++ - '0'), ++nd;
+    for (; *p >= '0' && *p <= '9'; ++p, ++nd)
+      if (nd < 6) minor = minor * 10 + (*p - '0');
     ok = nd > 0 && nd < 6 && *p == 0;
   }
   if (!ok)

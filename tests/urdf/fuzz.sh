@@ -57,8 +57,11 @@ if [ $status -eq 0 ]; then
 fi
 if [ $status -ne 0 ]; then
   for log in "$work/seeds.log" "$work/fuzz.log"; do
-    [ -f "$log" ] && grep -A 30 -E '^==[0-9]+==|runtime error|SUMMARY' "$log" |
-      head -n 60 >&2
+    # (a log without a match must not end the script under set -e)
+    if [ -f "$log" ]; then
+      grep -A 30 -E '^==[0-9]+==|runtime error|SUMMARY' "$log" |
+        head -n 60 >&2 || true
+    fi
   done
   echo "fuzz.sh: FAILED (exit $status); inputs in $build/urdf-fuzz/:" >&2
   ls "$build/urdf-fuzz" >&2
