@@ -5,25 +5,10 @@
 #include <math.h>
 #include <string.h>
 
+#include "sidcar/vec3.h"
+
 // ---------------------------------------------------------------------------
 // ODE face
-
-static double dot3(const double *a, const double *b) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-static void cross3(const double *a, const double *b, double *o) {
-  o[0] = a[1] * b[2] - a[2] * b[1];
-  o[1] = a[2] * b[0] - a[0] * b[2];
-  o[2] = a[0] * b[1] - a[1] * b[0];
-}
-
-static bool unit3(double *a) {
-  double n = sqrt(dot3(a, a));
-  if (!(n > 1e-12)) return false;
-  for (int i = 0; i < 3; ++i) a[i] /= n;
-  return true;
-}
 
 bool sc_ode_tire_init(scOdeTire *t, dBodyID wheel, const double axle_body[3],
                       const double normal[3], double offset,
@@ -41,7 +26,7 @@ bool sc_ode_tire_init(scOdeTire *t, dBodyID wheel, const double axle_body[3],
   t->wheel = wheel;
   memcpy(t->axle_body, axle_body, sizeof t->axle_body);
   memcpy(t->normal, normal, sizeof t->normal);
-  if (!unit3(t->axle_body) || !unit3(t->normal)) {
+  if (!sc_vec3_unit(t->axle_body) || !sc_vec3_unit(t->normal)) {
     if (why) *why = "axle or road normal is zero";
     return false;
   }
@@ -62,29 +47,29 @@ void sc_ode_tire_apply(scOdeTire *t, double dt) {
   double c[3] = {cp[0], cp[1], cp[2]}, vc[3] = {cv[0], cv[1], cv[2]};
   // e: the direction in the wheel plane closest to the road normal; the
   // wheel's lowest point is c - r e.
-  double na = dot3(n, a);
+  double na = sc_vec3_dot(n, a);
   double e[3] = {n[0] - na * a[0], n[1] - na * a[1], n[2] - na * a[2]};
   scTireKinematics k = {0, 0, 0, 0, 0};
   double l[3] = {0, 0, 0}, lat[3] = {0, 0, 0};
   double rho = p->radius;
-  bool upright = unit3(e);
-  double ne = upright ? dot3(n, e) : 0.0;
+  bool upright = sc_vec3_unit(e);
+  double ne = upright ? sc_vec3_dot(n, e) : 0.0;
   if (upright && ne > 1e-6) {
-    double h = dot3(n, c) - t->offset;
+    double h = sc_vec3_dot(n, c) - t->offset;
     k.penetration = p->radius * ne - h;
-    k.pen_rate = -dot3(n, vc);
+    k.pen_rate = -sc_vec3_dot(n, vc);
     rho = h / ne;
     for (int i = 0; i < 3; ++i) t->contact[i] = c[i] - rho * e[i];
-    cross3(a, n, l);
-    unit3(l);
-    cross3(n, l, lat);
+    sc_vec3_cross(a, n, l);
+    sc_vec3_unit(l);
+    sc_vec3_cross(n, l, lat);
     dVector3 vp;
     dBodyGetPointVel(t->wheel, t->contact[0], t->contact[1], t->contact[2],
                      vp);
     double vpd[3] = {vp[0], vp[1], vp[2]};
-    k.vx = dot3(l, vc);
-    k.vsx = dot3(l, vpd);
-    k.vsy = dot3(lat, vpd);
+    k.vx = sc_vec3_dot(l, vc);
+    k.vsx = sc_vec3_dot(l, vpd);
+    k.vsy = sc_vec3_dot(lat, vpd);
   } else {
     k.penetration = -1.0; // the wheel lies flat or is upside down
   }
@@ -99,7 +84,7 @@ void sc_ode_tire_apply(scOdeTire *t, double dt) {
                      t->contact[2]);
   const dReal *w = dBodyGetAngularVel(t->wheel);
   double wd[3] = {w[0], w[1], w[2]};
-  double spin = dot3(wd, a);
+  double spin = sc_vec3_dot(wd, a);
   t->rolling_torque = -p->rolling * st->load * rho * tanh(spin * rho / p->v_roll);
   dBodyAddTorque(t->wheel, t->rolling_torque * a[0], t->rolling_torque * a[1],
                  t->rolling_torque * a[2]);

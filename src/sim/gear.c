@@ -13,21 +13,12 @@
 #include <string.h>
 
 #include "sidcar/pose.h"
+#include "sidcar/vec3.h"
 #include "sim_internal.h"
 
 static const double kLineTol = 1e-6;  // [m] two lines meet or coincide
 static const double kAxisTol = 1e-9;  // [-] |a1 x a2| of parallel axes
 static const double kCone = 0.1;      // [m] bevel cone distance (below)
-
-static double dot3(const double a[3], const double b[3]) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-static void cross3(const double a[3], const double b[3], double c[3]) {
-  c[0] = a[1] * b[2] - a[2] * b[1];
-  c[1] = a[2] * b[0] - a[0] * b[2];
-  c[2] = a[0] * b[1] - a[1] * b[0];
-}
 
 void scs_joint_line(const scSim *s, int joint, double p[3], double a[3]) {
   const scJoint *jt = &s->model->joint[joint];
@@ -49,9 +40,9 @@ void scs_joint_line(const scSim *s, int joint, double p[3], double a[3]) {
 static bool same_line(const double p[3], const double a[3], const double q[3],
                       const double b[3]) {
   double c[3], d[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]}, e[3];
-  cross3(a, b, c);
-  cross3(a, d, e); // distance of q from line (p, a)
-  return sqrt(dot3(c, c)) <= kAxisTol && sqrt(dot3(e, e)) <= kLineTol;
+  sc_vec3_cross(a, b, c);
+  sc_vec3_cross(a, d, e); // distance of q from line (p, a)
+  return sqrt(sc_vec3_dot(c, c)) <= kAxisTol && sqrt(sc_vec3_dot(e, e)) <= kLineTol;
 }
 
 static bool is_hinge(const scJoint *j) {
@@ -120,7 +111,7 @@ static bool place_parallel(const scSim *s, const scGear *g, dJointID id,
            "or intersecting (bevel gears)";
     return false;
   }
-  double rho = -g->ratio * (dot3(a1, a2) > 0 ? 1.0 : -1.0);
+  double rho = -g->ratio * (sc_vec3_dot(a1, a2) > 0 ? 1.0 : -1.0);
   if (!(rho > 0.0)) {
     *why = "are parallel: one mesh turns the shafts opposite ways, this "
            "ratio the same way (give a negative ratio, or two gears)";
@@ -156,16 +147,16 @@ static bool place_bevel(const scSim *s, const scGear *g, dJointID id,
   double p1[3], a1[3], p2[3], a2[3], n[3], w[3];
   scs_joint_line(s, g->joint1, p1, a1);
   scs_joint_line(s, g->joint2, p2, a2);
-  cross3(a1, a2, n);
-  double sn = sqrt(dot3(n, n)), c12 = dot3(a1, a2);
+  sc_vec3_cross(a1, a2, n);
+  double sn = sqrt(sc_vec3_dot(n, n)), c12 = sc_vec3_dot(a1, a2);
   for (int k = 0; k < 3; ++k) w[k] = p1[k] - p2[k];
-  if (fabs(dot3(w, n)) / sn > kLineTol) {
+  if (fabs(sc_vec3_dot(w, n)) / sn > kLineTol) {
     *why = "are neither parallel nor intersecting (skew axes: no "
            "sidcar:gear for them)";
     return false;
   }
   // X: the midpoint of the lines' nearest points.
-  double d = dot3(a1, w), e = dot3(a2, w), den = 1.0 - c12 * c12;
+  double d = sc_vec3_dot(a1, w), e = sc_vec3_dot(a2, w), den = 1.0 - c12 * c12;
   double t1 = (c12 * e - d) / den, t2 = (e - c12 * d) / den, X[3];
   for (int k = 0; k < 3; ++k)
     X[k] = 0.5 * (p1[k] + t1 * a1[k] + p2[k] + t2 * a2[k]);
@@ -178,7 +169,7 @@ static bool place_bevel(const scSim *s, const scGear *g, dJointID id,
   }
   double e1[3], e2[3];
   for (int k = 0; k < 3; ++k) e1[k] = s1 * a1[k], e2[k] = a2[k];
-  double sigma = acos(fmin(1.0, dot3(e1, e2))), q = fabs(g->ratio);
+  double sigma = acos(fmin(1.0, sc_vec3_dot(e1, e2))), q = fabs(g->ratio);
   double g1 = atan2(q * sin(sigma), 1.0 + q * cos(sigma)), g2 = sigma - g1;
   double n1[3], n2[3], A1[3], A2[3];
   for (int k = 0; k < 3; ++k) {
@@ -241,8 +232,8 @@ bool scs_build_gears(scSim *s, scError *err) {
     double p1[3], a1[3], p2[3], a2[3], c[3];
     scs_joint_line(s, g->joint1, p1, a1);
     scs_joint_line(s, g->joint2, p2, a2);
-    cross3(a1, a2, c);
-    ge->bevel = sqrt(dot3(c, c)) > kAxisTol;
+    sc_vec3_cross(a1, a2, c);
+    ge->bevel = sqrt(sc_vec3_dot(c, c)) > kAxisTol;
     ge->joint = dJointCreateTransmission(s->world, s->joints);
     dJointAttach(ge->joint, b1, b2);
     dJointSetFeedback(ge->joint, &ge->fb);
@@ -276,9 +267,9 @@ void scs_gears_after_step(scSim *s) {
     for (int k = 0; k < 3; ++k) r[k] = com[k] - p[k];
     double f[3] = {ge->fb.f2[0], ge->fb.f2[1], ge->fb.f2[2]};
     double t[3] = {ge->fb.t2[0], ge->fb.t2[1], ge->fb.t2[2]};
-    cross3(r, f, mf);
+    sc_vec3_cross(r, f, mf);
     for (int k = 0; k < 3; ++k) t[k] += mf[k];
-    ge->torque = dot3(t, a);
+    ge->torque = sc_vec3_dot(t, a);
   }
 }
 

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "sidcar/vec3.h"
 #include "sim_internal.h"
 
 typedef struct Screw {
@@ -14,10 +15,6 @@ typedef struct Screw {
   double w[3];  // angular velocity [rad/s]
   double v0[3]; // velocity of the point at the world origin [m/s]
 } Screw;
-
-static double dot3(const double a[3], const double b[3]) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
 
 // Adds a rotation w about the line through p.
 static void add_rotation(Screw *sc, const double w[3], const double p[3]) {
@@ -90,7 +87,7 @@ bool sc_sim_spin(scSim *s, int joint, double rate, scError *err) {
       bool fwd = sc[b1].set;
       int to = fwd ? b2 : b1;
       for (int k = 0; k < 3; ++k) rel[k] = sc[fwd ? b1 : b2].w[k] - hs->w[k];
-      double r = fwd ? gr->ratio * dot3(rel, a1) : dot3(rel, a2) / gr->ratio;
+      double r = fwd ? gr->ratio * sc_vec3_dot(rel, a1) : sc_vec3_dot(rel, a2) / gr->ratio;
       for (int k = 0; k < 3; ++k) w[k] = r * (fwd ? a2 : a1)[k];
       sc[to] = *hs;
       sc[to].set = true;

@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "sidcar/pose.h"
+#include "sidcar/vec3.h"
 #include "sim_internal.h"
 
 struct TireElement {
@@ -45,55 +46,51 @@ static void road_contact(void *data, dGeomID probe, dGeomID road) {
 // Sets the tire's road plane from the deepest contact of the disc: normal
 // from the road towards the wheel, and the offset that gives the law the
 // contact's depth as its penetration (r (n.e) - (n.c - offset) = depth).
-static void find_road(TireElement *t) {
+// c: the wheel centre, a: the axle (world).
+static void find_road(TireElement *t, const double c[3], const double a[3]) {
   scOdeTire *o = &t->ode;
-  const dReal *cp = dBodyGetPosition(o->wheel);
-  double c[3] = {cp[0], cp[1], cp[2]};
   RoadHit h = {.hit = false};
   dSpaceCollide2(t->probe, (dGeomID)t->road, &h, road_contact);
   double *n = o->normal;
   if (!h.hit) {
     // Airborne: keep the last normal, the road a radius below the rim.
-    double nc = n[0] * c[0] + n[1] * c[1] + n[2] * c[2];
-    o->offset = nc - 2.0 * o->params->radius;
+    o->offset = sc_vec3_dot(n, c) - 2.0 * o->params->radius;
     return;
   }
-  double d[3], len = 0.0, side = 0.0;
+  double d[3], cp[3];
   for (int i = 0; i < 3; ++i) {
     d[i] = h.deepest.normal[i];
-    len += d[i] * d[i];
-    side += d[i] * (c[i] - h.deepest.pos[i]);
+    cp[i] = c[i] - h.deepest.pos[i];
   }
-  len = sqrt(len);
+  double len = sqrt(sc_vec3_dot(d, d)), side = sc_vec3_dot(d, cp);
   if (!(len > 0.0)) return;
   for (int i = 0; i < 3; ++i) n[i] = (side < 0.0 ? -d[i] : d[i]) / len;
-  dVector3 aw;
-  dBodyVectorToWorld(o->wheel, o->axle_body[0], o->axle_body[1],
-                     o->axle_body[2], aw);
-  double na = n[0] * aw[0] + n[1] * aw[1] + n[2] * aw[2];
-  double e[3] = {n[0] - na * aw[0], n[1] - na * aw[1], n[2] - na * aw[2]};
-  double el = sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
-  double ne = el > 0.0 ? (n[0] * e[0] + n[1] * e[1] + n[2] * e[2]) / el : 0.0;
-  double nc = n[0] * c[0] + n[1] * c[1] + n[2] * c[2];
-  o->offset = nc - o->params->radius * ne + h.deepest.depth;
+  double na = sc_vec3_dot(n, a);
+  double e[3] = {n[0] - na * a[0], n[1] - na * a[1], n[2] - na * a[2]};
+  double el = sqrt(sc_vec3_dot(e, e));
+  double ne = el > 0.0 ? sc_vec3_dot(n, e) / el : 0.0;
+  o->offset = sc_vec3_dot(n, c) - o->params->radius * ne + h.deepest.depth;
 }
 
-// The wheel's rate about its axle relative to its carrier [rad/s].
-static double wheel_speed(const TireElement *t) {
-  dVector3 a;
-  dBodyVectorToWorld(t->ode.wheel, t->ode.axle_body[0], t->ode.axle_body[1],
-                     t->ode.axle_body[2], a);
+// The wheel's rate about its axle a (world) relative to its carrier
+// [rad/s].
+static double wheel_speed(const TireElement *t, const double a[3]) {
   const dReal *w = dBodyGetAngularVel(t->ode.wheel);
   const dReal *wc = t->carrier ? dBodyGetAngularVel(t->carrier) : NULL;
-  double r = 0.0;
-  for (int i = 0; i < 3; ++i) r += (w[i] - (wc ? wc[i] : 0.0)) * a[i];
-  return r;
+  double rel[3];
+  for (int i = 0; i < 3; ++i) rel[i] = w[i] - (wc ? wc[i] : 0.0);
+  return sc_vec3_dot(rel, a);
 }
 
 static void tire_apply(void *element, double dt) {
   TireElement *t = element;
-  t->wheel_speed = wheel_speed(t);
-  find_road(t);
+  dVector3 aw;
+  dBodyVectorToWorld(t->ode.wheel, t->ode.axle_body[0], t->ode.axle_body[1],
+                     t->ode.axle_body[2], aw);
+  const dReal *cp = dBodyGetPosition(t->ode.wheel);
+  double a[3] = {aw[0], aw[1], aw[2]}, c[3] = {cp[0], cp[1], cp[2]};
+  t->wheel_speed = wheel_speed(t, a);
+  find_road(t, c, a);
   sc_ode_tire_apply(&t->ode, dt);
 }
 
