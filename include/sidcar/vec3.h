@@ -1,7 +1,7 @@
 /// @file vec3.h
 /// Three-vector helpers (header-only) for the code that works on world
 /// vectors next to ODE: one definition instead of a copy in every file.
-/// (src/ode/rotation.h keeps its own sc_rot_ set for the rotation math.)
+/// (src/ode/rotation.h builds its rotation math on these.)
 #ifndef SIDCAR_VEC3_H
 #define SIDCAR_VEC3_H
 

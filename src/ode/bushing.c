@@ -61,7 +61,7 @@ static void point_velocity(const BodyState *s, const double p[3],
                            double out[3]) {
   double r[3] = {p[0] - s->pos[0], p[1] - s->pos[1], p[2] - s->pos[2]};
   double wr[3];
-  sc_rot_cross(s->avel, r, wr);
+  sc_vec3_cross(s->avel, r, wr);
   for (int i = 0; i < 3; ++i) out[i] = s->lvel[i] + wr[i];
 }
 

@@ -110,8 +110,8 @@ static double line_inertia(dBodyID b, const double p[3], const double a[3]) {
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) iaa += ab[i] * (double)m.I[4 * i + j] * ab[j];
   for (int i = 0; i < 3; ++i) arm[i] = (double)c[i] - p[i];
-  sc_rot_cross(arm, a, ra);
-  return iaa + (double)m.mass * sc_rot_dot(ra, ra);
+  sc_vec3_cross(arm, a, ra);
+  return iaa + (double)m.mass * sc_vec3_dot(ra, ra);
 }
 
 double sc_ode_damper_mass(const scOdeDamper *d) {

@@ -59,7 +59,7 @@ void sc_rot_q_from_matrix(const double R[9], double q[4]) {
 }
 
 void sc_rot_exp_quat(const double theta[3], double q[4]) {
-  double t = sqrt(sc_rot_dot(theta, theta));
+  double t = sqrt(sc_vec3_dot(theta, theta));
   double h = 0.5 * t;
   // sin(t/2)/t, series below 1e-4 rad (error < 1e-19)
   double k = t < 1e-4 ? 0.5 - t * t / 48.0 : sin(h) / t;
@@ -128,7 +128,7 @@ void sc_rot_log_matrix(const double R[9], double theta[3]) {
 }
 
 void sc_rot_jr(const double theta[3], const double v[3], double out[3]) {
-  double t2 = sc_rot_dot(theta, theta), t = sqrt(t2);
+  double t2 = sc_vec3_dot(theta, theta), t = sqrt(t2);
   double a, b;    // (1 - cos t)/t^2, (t - sin t)/t^3
   if (t < 1e-2) { // series: next terms below 1e-16 of a and b
     a = 0.5 - t2 / 24.0 + t2 * t2 / 720.0;
@@ -138,7 +138,7 @@ void sc_rot_jr(const double theta[3], const double v[3], double out[3]) {
     b = (t - sin(t)) / (t2 * t);
   }
   double c1[3], c2[3];
-  sc_rot_cross(theta, v, c1);
-  sc_rot_cross(theta, c1, c2);
+  sc_vec3_cross(theta, v, c1);
+  sc_vec3_cross(theta, c1, c2);
   for (int i = 0; i < 3; ++i) out[i] = v[i] - a * c1[i] + b * c2[i];
 }

@@ -17,21 +17,10 @@
 #ifndef SIDCAR_ODE_ROTATION_H
 #define SIDCAR_ODE_ROTATION_H
 
+#include "sidcar/vec3.h"
+
 // --- small vector helpers (header-only) -------------------------------------
-
-static inline double sc_rot_dot(const double a[3], const double b[3]) {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-static inline void sc_rot_cross(const double a[3], const double b[3],
-                                double out[3]) {
-  double c0 = a[1] * b[2] - a[2] * b[1];
-  double c1 = a[2] * b[0] - a[0] * b[2];
-  double c2 = a[0] * b[1] - a[1] * b[0];
-  out[0] = c0;
-  out[1] = c1;
-  out[2] = c2;
-}
+// dot and cross are sidcar/vec3.h's (sc_vec3_dot, sc_vec3_cross).
 
 /// out = R v
 static inline void sc_rot_mul_v(const double R[9], const double v[3],
@@ -135,8 +124,8 @@ void sc_rot_jr(const double theta[3], const double v[3], double out[3]);
 static inline void sc_rot_jr_inv(const double theta[3], double coef,
                                  const double v[3], double out[3]) {
   double c1[3], c2[3];
-  sc_rot_cross(theta, v, c1);
-  sc_rot_cross(theta, c1, c2);
+  sc_vec3_cross(theta, v, c1);
+  sc_vec3_cross(theta, c1, c2);
   for (int i = 0; i < 3; ++i) out[i] = v[i] + 0.5 * c1[i] + coef * c2[i];
 }
 
@@ -146,8 +135,8 @@ static inline void sc_rot_jr_inv_transpose(const double theta[3], double coef,
                                            const double m[3], double out[3]) {
   // [theta]x^T = -[theta]x and [theta]x^2 is symmetric.
   double c1[3], c2[3];
-  sc_rot_cross(theta, m, c1);
-  sc_rot_cross(theta, c1, c2);
+  sc_vec3_cross(theta, m, c1);
+  sc_vec3_cross(theta, c1, c2);
   for (int i = 0; i < 3; ++i) out[i] = m[i] - 0.5 * c1[i] + coef * c2[i];
 }
 

@@ -22,7 +22,7 @@ static double shaft_axis(const scShaftDef *d, double s[3]) {
   point_world(d->body1, d->point1, p1);
   point_world(d->body2, d->point2, p2);
   for (int i = 0; i < 3; ++i) s[i] = p2[i] - p1[i];
-  double n = sqrt(sc_rot_dot(s, s));
+  double n = sqrt(sc_vec3_dot(s, s));
   for (int i = 0; n > 0.0 && i < 3; ++i) s[i] /= n;
   return n;
 }

@@ -59,7 +59,7 @@ void sc_slider_frame_read(const scSliderFrame *f, double *x, double *v) {
       w2[i] = wb[i];
     }
     double wr[3];
-    sc_rot_cross(w2, rq, wr);
+    sc_vec3_cross(w2, rq, wr);
     for (int i = 0; i < 3; ++i) vq[i] = vb[i] + wr[i];
   } else {
     memcpy(a, f->axis2, sizeof a);
@@ -68,7 +68,7 @@ void sc_slider_frame_read(const scSliderFrame *f, double *x, double *v) {
   double r[3] = {p1[0] - q[0], p1[1] - q[1], p1[2] - q[2]};
   double dr[3] = {v1[0] - vq[0], v1[1] - vq[1], v1[2] - vq[2]};
   double wa[3];
-  sc_rot_cross(w2, a, wa);
-  *x = f->x0 + sc_rot_dot(a, r);
-  *v = sc_rot_dot(wa, r) + sc_rot_dot(a, dr);
+  sc_vec3_cross(w2, a, wa);
+  *x = f->x0 + sc_vec3_dot(a, r);
+  *v = sc_vec3_dot(wa, r) + sc_vec3_dot(a, dr);
 }

@@ -12,7 +12,7 @@
 #include "test.h"
 
 static void normalised(double v[3]) {
-  double l = sqrt(sc_rot_dot(v, v));
+  double l = sqrt(sc_vec3_dot(v, v));
   for (int i = 0; i < 3; ++i) v[i] /= l;
 }
 
@@ -48,7 +48,7 @@ static void place_body(dBodyID body, const double pos2[3],
     com[i] = p[i] - rp[i];
     arm[i] = com[i] - p[i];
   }
-  sc_rot_cross(omega, arm, wr);
+  sc_vec3_cross(omega, arm, wr);
   for (int i = 0; i < 3; ++i) vcom[i] = vp[i] + wr[i];
   dQuaternion dq = {qb[0], qb[1], qb[2], qb[3]};
   dBodySetQuaternion(body, dq);
@@ -301,7 +301,7 @@ static void test_power_and_balance(void) {
                   *W = dBodyGetAngularVel(bodies[k]);
       const dReal *X = dBodyGetPosition(bodies[k]);
       double f[3] = {F[0], F[1], F[2]}, x[3] = {X[0], X[1], X[2]}, xf[3];
-      sc_rot_cross(x, f, xf);
+      sc_vec3_cross(x, f, xf);
       for (int i = 0; i < 3; ++i) {
         power += F[i] * V[i] + T[i] * W[i];
         scale += fabs(F[i] * V[i]) + fabs(T[i] * W[i]);
@@ -354,11 +354,11 @@ static void test_twist_about_skewed_axis(void) {
     double RA[9], nw[3];
     sc_rot_q_to_matrix(b.def.quat1, RA);
     sc_rot_mul_v(RA, n, nw); // the axis in the world
-    double *tq = b.torque_world, mag = sqrt(sc_rot_dot(tq, tq));
-    double cosang = -sc_rot_dot(tq, nw) / mag;
+    double *tq = b.torque_world, mag = sqrt(sc_vec3_dot(tq, tq));
+    double cosang = -sc_vec3_dot(tq, nw) / mag;
     double cross[3];
-    sc_rot_cross(tq, nw, cross);
-    double ang = atan2(sqrt(sc_rot_dot(cross, cross)) / mag, cosang);
+    sc_vec3_cross(tq, nw, cross);
+    double ang = atan2(sqrt(sc_vec3_dot(cross, cross)) / mag, cosang);
     printf("  %.1f deg: torque %.6g N m (k angle %.6g), angle to -axis "
            "%.2e rad\n",
            degrees[d], mag, k_rot * angle, ang);
@@ -391,7 +391,7 @@ static void momentum(dBodyID *b, int n, double P[3], double L[3],
     sc_rot_mul_v(I, wb, Iwb);
     sc_rot_mul_v(R9, Iwb, Iw); // I_world omega = R I R^T omega
     for (int i = 0; i < 3; ++i) mv[i] = m.mass * v[i];
-    sc_rot_cross(x3, mv, xv);
+    sc_vec3_cross(x3, mv, xv);
     for (int i = 0; i < 3; ++i) {
       P[i] += mv[i];
       L[i] += xv[i] + Iw[i];

@@ -26,7 +26,7 @@ static void random_unit(double n[3]) {
     n[0] = rnd();
     n[1] = rnd();
     n[2] = rnd();
-    l = sqrt(sc_rot_dot(n, n));
+    l = sqrt(sc_vec3_dot(n, n));
   } while (l < 0.1 || l > 1.0);
   for (int i = 0; i < 3; ++i) n[i] /= l;
 }
@@ -64,13 +64,13 @@ static void test_log_map_at_pi_and_sign(void) {
   double n[3] = {1.0 / sqrt(14.0), 2.0 / sqrt(14.0), 3.0 / sqrt(14.0)};
   double q[4] = {0.0, n[0], n[1], n[2]}, th[3], R[9], R2[9];
   sc_rot_log_quat(q, th, NULL);
-  ENSURE_NEAR(sqrt(sc_rot_dot(th, th)), M_PI, 1e-15);
+  ENSURE_NEAR(sqrt(sc_vec3_dot(th, th)), M_PI, 1e-15);
   sc_rot_q_to_matrix(q, R);
   sc_rot_exp_matrix(th, R2);
   ENSURE(matrix_diff(R, R2) < 1e-15);
   sc_rot_log_matrix(R, th);
-  ENSURE_NEAR(sqrt(sc_rot_dot(th, th)), M_PI, 1e-15);
-  ENSURE_NEAR(fabs(sc_rot_dot(th, n)), M_PI, 1e-14);
+  ENSURE_NEAR(sqrt(sc_vec3_dot(th, th)), M_PI, 1e-15);
+  ENSURE_NEAR(fabs(sc_vec3_dot(th, n)), M_PI, 1e-14);
   // -q: same rotation; 300 deg about n is -60 deg about n.
   double a = 300.0 * M_PI / 180.0;
   double q3[4] = {cos(a / 2), sin(a / 2) * n[0], sin(a / 2) * n[1],
@@ -92,7 +92,7 @@ static void test_random_rotations(void) {
     double R[9], R2[9], th[3];
     sc_rot_q_to_matrix(q, R);
     sc_rot_log_matrix(R, th);
-    ENSURE(sqrt(sc_rot_dot(th, th)) <= M_PI + 1e-15);
+    ENSURE(sqrt(sc_vec3_dot(th, th)) <= M_PI + 1e-15);
     sc_rot_exp_matrix(th, R2);
     ENSURE(matrix_diff(R, R2) < 2e-15);
     double qb[4];
@@ -136,14 +136,14 @@ static void test_right_jacobian_by_finite_differences(void) {
       sc_rot_jr(th, u, w);
       // error: h^2 (third derivative ~1) + eps / h
       for (int i = 0; i < 3; ++i) ENSURE_NEAR(w[i], w_fd[i], 1e-9);
-      double t = sqrt(sc_rot_dot(th, th));
+      double t = sqrt(sc_vec3_dot(th, th));
       sc_rot_jr_inv(th, sc_rot_jr_inv_coef(t), w, back);
       for (int i = 0; i < 3; ++i) ENSURE_NEAR(back[i], u[i], 1e-12);
       // J_r^{-T}: (J_r^{-T} m) . (J_r u) = m . u for any m.
       double m[3], tm3[3];
       random_unit(m);
       sc_rot_jr_inv_transpose(th, sc_rot_jr_inv_coef(t), m, tm3);
-      ENSURE_NEAR(sc_rot_dot(tm3, w), sc_rot_dot(m, u), 1e-12);
+      ENSURE_NEAR(sc_vec3_dot(tm3, w), sc_vec3_dot(m, u), 1e-12);
       // the log map's coefficient equals the closed form
       double q[4], th2[3], coef;
       sc_rot_exp_quat(th, q);
