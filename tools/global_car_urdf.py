@@ -320,7 +320,7 @@ RACK = [FRONT_X - 0.135, 0.0, 0.30]
 SPRING_F = (24400.0, 3250.0)      # strut spring rate [N/m], static load [N]
 
 
-def stop_block(rate_gap_c, bump, rebound, k, load, coef):
+def stop_block(bump, rebound, k, load, coef):
     """SID spring with offset (free position) and stops from the design
     position: bump/rebound travel [m or rad] to the stops."""
     offset = -load / k
@@ -363,7 +363,7 @@ def front_corner(s, sgn):
     w(joint(f"strut_f{s}", "prismatic", f"strut_rod_f{s}", f"knuckle_f{s}",
             sub(wheel_p, top), u, (-0.2, 0.2)))
     k, load = SPRING_F
-    offset, stops = stop_block(None, 0.07, 0.09, k, load, 1.25e7)
+    offset, stops = stop_block(0.07, 0.09, k, load, 1.25e7)
     w(f'  <sidcar:sid joint="strut_f{s}" name="spring_f{s}" k="{k:g}" '
       f'offset="{offset:.6g}" loss="0.05" omega1="2">\n{stops}'
       '  </sidcar:sid>\n')
@@ -419,7 +419,7 @@ def rear_corner(s, sgn):
             (-0.30, 0.25)))
     k, load = SPRING_R
     kt, lt = k * ARM_L ** 2, load * ARM_L
-    offset, stops = stop_block(None, 0.07 / ARM_L, 0.09 / ARM_L, kt, lt,
+    offset, stops = stop_block(0.07 / ARM_L, 0.09 / ARM_L, kt, lt,
                                1.25e7 * ARM_L ** 3)
     w(f'  <sidcar:sid joint="susp_r{s}" name="spring_r{s}" k="{kt:g}" '
       f'offset="{offset:.6g}" loss="0.05" omega1="2">\n{stops}'

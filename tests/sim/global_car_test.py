@@ -144,10 +144,10 @@ def axle_split(r, masses):
           "from the centre of mass (within 0.002)")
 
 
-def mount_moment(r, i, axis_point, axis):
+def mount_moment(r, i, axis_point, axis, mounts=MOUNTS):
     """Moment of the mounts on the powertrain about a world axis [N m]."""
     m = 0.0
-    for name in MOUNTS:
+    for name in mounts:
         f = [r[f"{name}.force_world_{c}[N]"][i] for c in "xyz"]
         tq = [r[f"{name}.torque_world_{c}[N*m]"][i] for c in "xyz"]
         p = [r[f"{name}.point_world_{c}[m]"][i] - axis_point[k]
@@ -259,28 +259,6 @@ def steady_turn(r, root):
 
 def add3(a, b):
     return [a[k] + b[k] for k in range(3)]
-
-
-def zero_crossing_freq(t, x):
-    """Frequency [Hz] from the mean spacing of the zero crossings of x."""
-    cross = []
-    for i in range(1, len(x)):
-        if (x[i - 1] < 0) != (x[i] < 0):
-            cross.append(t[i - 1] + (t[i] - t[i - 1]) * x[i - 1]
-                         / (x[i - 1] - x[i]))
-    if len(cross) < 3:
-        return None, cross
-    return (len(cross) - 1) / (2 * (cross[-1] - cross[0])), cross
-
-
-def detrend(t, x, span):
-    """x less its centred moving average over `span` seconds."""
-    n = max(1, int(round(span / (t[1] - t[0]))))
-    out = []
-    for i in range(len(x)):
-        lo, hi = max(0, i - n // 2), min(len(x), i + n // 2 + 1)
-        out.append(x[i] - mean(x[lo:hi]))
-    return out
 
 
 def main():
@@ -537,12 +515,7 @@ def quasi_static_moment(r, root):
     i1 = next(i for i in range(r.index(7.5), i0, -1) if k[i] != k[i - 1])
 
     def moment(i, names):
-        save = MOUNTS[:]
-        MOUNTS[:] = names
-        try:
-            return mount_moment(r, i, *crank_axis(r, i))
-        finally:
-            MOUNTS[:] = save
+        return mount_moment(r, i, *crank_axis(r, i), names)
     got = mean([moment(i, MOUNTS) for i in range(i0, i1)]) \
         - moment(0, MOUNTS)
     te = mean([r["engine.gas_torque[N*m]"][i]
@@ -566,12 +539,7 @@ def quasi_static_moment(r, root):
         return p, [0.0, 1.0, 0.0]
 
     def about_top(i, names):
-        save = MOUNTS[:]
-        MOUNTS[:] = names
-        try:
-            return mount_moment(r, i, *top_axis(i))
-        finally:
-            MOUNTS[:] = save
+        return mount_moment(r, i, *top_axis(i), names)
     lower = ["mount_front", "mount_torque_rod"]
     total = mean([about_top(i, MOUNTS) for i in range(i0, i1)]) \
         - about_top(0, MOUNTS)
