@@ -201,7 +201,7 @@ bool sc_ld_origin(scLoader *ld, const scXmlElem *origin, const char *ctx,
 
 bool sc_ld_axis(scLoader *ld, const scXmlElem *e, const char *ctx,
                 const char *attr, bool required, double out[3]) {
-  double v[3];
+  double v[3] = {0.0, 0.0, 0.0};
   if (!sc_xml_attr(e, attr)) {
     if (!required) return true;
     return sc_ld_error(ld, e->line, "%s: missing attribute '%s'", ctx, attr);
