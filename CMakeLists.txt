@@ -31,7 +31,7 @@ if(SIDCAR_SANITIZE)
 endif()
 
 # Layer 0: error messages (libc only).
-add_library(sidcar_base STATIC src/base/error.c)
+add_library(sidcar_base STATIC src/base/error.c src/base/alloc.c)
 target_include_directories(sidcar_base PUBLIC include)
 target_compile_options(sidcar_base PRIVATE ${SIDCAR_WARNINGS})
 

@@ -1,8 +1,9 @@
 /// @file recorder.h
 /// Records a run: channels.csv (a header of element.channel[unit] names,
 /// first column time, then one row per recorded step) and summary.json
-/// (peak, RMS and static value of every column; steps, wall time and
-/// real-time factor). Both files appear whole or not at all.
+/// (peak, RMS and static value of every column; steps; and apart, in
+/// `measured`, wall times, real-time factor and host). Both files appear
+/// whole or not at all.
 #ifndef SIDCAR_RECORDER_H
 #define SIDCAR_RECORDER_H
 
@@ -27,11 +28,15 @@ scRecorder *sc_recorder_create(const scSim *sim, const char *dir,
 /// Appends one row at the simulation's current time.
 bool sc_recorder_row(scRecorder *r, scError *err);
 
-/// Run facts for the summary.
+/// Run facts for the summary. The wall times go into its `measured`
+/// object: everything outside it is byte-identical between runs (and
+/// machines) of one build.
 typedef struct scRunFacts {
   const char *status;   ///< "ok" or "diverged"
   const char *message;  ///< the divergence message, or NULL
   double wall_s;        ///< wall time of the stepping [s]
+  double settle_wall_s; ///< ... of the static equilibrium [s]
+  double load_wall_s;   ///< ... of loading and building the model [s]
 } scRunFacts;
 
 /// Writes summary.json and puts both files in place.

@@ -19,15 +19,11 @@
 #include <stddef.h>
 
 #include "sidcar/error.h"
+#include "sidcar/time_table.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
-
-typedef enum scInterp {
-  SC_INTERP_LINEAR = 0, ///< straight lines between points
-  SC_INTERP_STEP = 1,   ///< each value holds until the next point
-} scInterp;
 
 /// One input: a table of (t, value) points, t strictly increasing; held
 /// constant before the first and after the last point.

@@ -65,22 +65,8 @@ void sc_sim_destroy(scSim *s);
 /// does not settle within settle_max_s.
 bool sc_sim_settle(scSim *s, scError *err);
 
-/// Prescribes drive `i`'s joint position [m or rad] and rate for the next
-/// step (drives start at 0).
-void sc_sim_set_drive(scSim *s, int i, double position, double rate);
-
-/// Zero position [m or rad] of sidcar:sid `i` (scAxisSid.offset: the
-/// joint position where spl(x) has x = 0) from the next step on; starts
-/// at the model's `offset`. Moving it moves the spring's rest position
-/// (a steering column turned by the driver's hands). Not finite: ignored.
-void sc_sim_set_sid_offset(scSim *s, int i, double offset);
-
 /// Index of the sidcar:sid named `name`, or -1.
 int sc_sim_sid_index(const scSim *s, const char *name);
-
-/// Mean torque [N m] of sidcar:crank_torque `i` from the next step on
-/// (starts at 0).
-void sc_sim_set_crank_torque(scSim *s, int i, double mean);
 
 /// Index of the sidcar:crank_torque named `name`, or -1.
 int sc_sim_crank_torque_index(const scSim *s, const char *name);
@@ -92,31 +78,12 @@ const scTireState *sc_sim_tire_state(const scSim *s, int i);
 /// Index of the sidcar:tire named `name`, or -1.
 int sc_sim_tire_index(const scSim *s, const char *name);
 
-/// Engagement (0..1: the fraction of the torque capacity; 1, fully
-/// engaged, at the start) of sidcar:clutch `i` from the next step on.
-void sc_sim_set_clutch(scSim *s, int i, double engagement);
-
 /// Index of the sidcar:clutch named `name`, or -1.
 int sc_sim_clutch_index(const scSim *s, const char *name);
-
-/// Selects gear N (0: neutral; the start): from now on the sidcar:gear
-/// meshes with `select="N"` are engaged, the other selectable ones not
-/// (meshes without `select` always are). A mesh engages at zero phase
-/// error and matches the speeds in the next step: a synchronizer as an
-/// instantaneous, momentum-conserving speed match (docs/urdf-extensions.md).
-void sc_sim_set_gear(scSim *s, int gear);
-
-/// The gear selected now.
-int sc_sim_gear(const scSim *s);
 
 /// State of sidcar:clutch `i` after the last step (slip, torque, locked,
 /// friction work); NULL if out of range.
 const scClutchState *sc_sim_clutch_state(const scSim *s, int i);
-
-/// Brake input (0..1: the fraction of torque_max; 0, released, at the
-/// start) of sidcar:brake `i`, or of every brake for i = -1, from the next
-/// step on.
-void sc_sim_set_brake(scSim *s, int i, double input);
 
 /// Index of the sidcar:brake named `name`, or -1.
 int sc_sim_brake_index(const scSim *s, const char *name);
@@ -132,6 +99,48 @@ const scOdeShaft *sc_sim_shaft(const scSim *s, int i);
 
 /// Index of the sidcar:shaft named `name`, or -1.
 int sc_sim_shaft_index(const scSim *s, const char *name);
+
+/// The input vector (as MuJoCo's ctrl): every kind declares its named
+/// inputs when the sim is built; a name resolves to an id once, values are
+/// set by id and act from the next step on. The names (docs/scenarios.md):
+///   drive.<drive joint> [m or rad] (and drive.<joint>.rate, its rate)
+///   offset.<sidcar:sid> [m or rad]      zero position of the spring
+///   crank_torque.<name> [N m]           mean torque
+///   clutch.<name> [-]                   engagement 0..1 (1 at the start)
+///   gear [-]                            selected gear, 0 neutral
+///   brake.<name> [-]                    0..1 of torque_max (0 at the start)
+///   <engine>.starter|fuel|throttle|governor|fuel_cmd|dyno, and for the
+///   first engine also without "<engine>."      (sidcar/sim_engine.h)
+///   torque.<link>.x|y|z [N m]           external torque in the link frame
+typedef struct scSimInputDef {
+  const char *name;   ///< e.g. "clutch.main"
+  const char *alias;  ///< a second name, or NULL
+  const char *unit;   ///< e.g. "-", "m", "N*m"
+  double lo, hi;      ///< range: set values are clamped to it; a scenario
+                      ///< value outside it is an error
+  double start;       ///< the value at the start
+  bool whole;         ///< whole numbers: a set value rounds to the nearest
+  bool with_rate;     ///< also declares "<name>.rate" at id + 1: the time
+                      ///< derivative a table gives (drives)
+  /// Called by sc_sim_set_input with the new value when it acts at once
+  /// (a gear selection engages its mesh before the next sc_sim_spin), or
+  /// NULL: the kind reads the value in its step.
+  void (*changed)(void *element, double value);
+  void *element;      ///< handed to `changed`
+} scSimInputDef;
+
+/// Number of inputs; the id of the one named `name` (or its alias), -1 if
+/// none; its definition (NULL for a bad id).
+int sc_sim_input_count(const scSim *s);
+int sc_sim_input_id(const scSim *s, const char *name);
+const scSimInputDef *sc_sim_input_def(const scSim *s, int id);
+
+/// Sets input `id` for the next steps, clamped to its range (rounded for
+/// a whole one). False for a bad id or a value that is not finite (then
+/// nothing changes) and when the value had to be clamped.
+bool sc_sim_set_input(scSim *s, int id, double value);
+/// The value of input `id` now (0 for a bad id).
+double sc_sim_input_value(const scSim *s, int id);
 
 /// Turns the mechanism that hinge `joint` drives at `rate` [rad/s] as one
 /// rigid gear train: the joint's child (its parent must be fixed to the
@@ -153,6 +162,19 @@ void sc_sim_add_link_torque(scSim *s, int link, const double torque[3]);
 /// the divergence check. False (message naming the time and the element
 /// or body) if the state is no longer finite or runs away.
 bool sc_sim_step(scSim *s, scError *err);
+
+/// Wall time [s] of the parts of each step, summed while a profile is set
+/// (sc_sim_set_profile; bench/global_car_bench.c).
+typedef struct scSimProfile {
+  double before;  ///< the kinds' before-step work (drives, contacts)
+  double forces;  ///< the force callbacks and external torques
+  double step;    ///< dWorldStep (or dWorldQuickStep)
+  double after;   ///< the kinds' after-step reads (clutch, brake, gear, ...)
+  double record;  ///< rows recorded by sc_run's row callback
+} scSimProfile;
+
+/// Sums the time of each step's parts into *p from now on (NULL: stop).
+void sc_sim_set_profile(scSim *s, scSimProfile *p);
 
 double sc_sim_time(const scSim *s);
 long sc_sim_steps(const scSim *s);

@@ -18,18 +18,17 @@ extern "C" {
 int sc_sim_engine_count(const scSim *s);
 int sc_sim_engine_index(const scSim *s, const char *name);
 
-/// Inputs by name, for the next steps (held until changed):
+/// The input id (sidcar/sim.h, sc_sim_set_input) of engine i's input
+/// `input`, -1 if none. Its inputs, held until changed, are named
+/// "<engine>.<input>" (the first engine's also "<input>"):
 ///   starter   1 engaged / 0 off                    [-]
 ///   fuel      1 ignition and injection on / 0 cut  [-]
 ///   throttle  0..1                                 [-]
-///   governor  1 idle governor on (default) / 0 off [-]
+///   governor  1 idle governor on (the start) / 0 off [-]
 ///   fuel_cmd  fuel fraction 0..1 with the governor off [-]
-///   dyno      load torque on the crank against its rotation [N m], with
-///             its reaction on the ground (a dynamometer)
-/// False if `input` is none of these or `engine` is out of range.
-bool sc_sim_engine_set(scSim *s, int engine, const char *input, double v);
-/// True if `input` names an engine input (for scenario checking).
-bool sc_sim_engine_input_known(const char *input);
+///   dyno      load torque >= 0 on the crank against its rotation [N m],
+///             with its reaction on the ground (a dynamometer)
+int sc_sim_engine_input(const scSim *s, int i, const char *input);
 
 /// What an engine did, up to the last step.
 typedef struct scSimEngineInfo {

@@ -1,15 +1,16 @@
 /// @file sim_inputs.h
-/// A run's prescribed inputs, bound to a model and applied to its scSim at
-/// each step: a scenario's time tables (docs/scenarios.md) and the
-/// command line's shaker and external torque signals. What `sidcar run`
-/// uses; a benchmark, a test or an ODE program can run a scenario with it
-/// without the CLI:
+/// A run's prescribed inputs, bound to a sim's input vector (sidcar/sim.h)
+/// and set at each step: a scenario's time tables (docs/scenarios.md) and
+/// the command line's shaker and external torque signals. Names resolve
+/// once, when bound; values are checked against each input's range then.
+/// sc_run (sidcar/run.h) applies them; by hand:
 ///
-///     scSimInputs *in = sc_sim_inputs_create(model, scenario, &err);
-///     ... sc_sim_create, sc_sim_inputs_apply(in, sim, 0.0), sc_sim_settle,
-///     sc_sim_inputs_spin(in, sim, &err);
-///     for each step: sc_sim_inputs_apply(in, sim, sc_sim_time(sim));
-///                    sc_sim_step(sim, &err);
+///     scSim *s = sc_sim_create(model, &opt, &err);
+///     scSimInputs *in = sc_sim_inputs_create(s, scenario, &err);
+///     sc_sim_inputs_apply(in, s, 0.0); sc_sim_settle(s, &err);
+///     sc_sim_inputs_spin(in, s, &err);
+///     for each step: sc_sim_inputs_apply(in, s, sc_sim_time(s));
+///                    sc_sim_step(s, &err);
 ///     sc_sim_inputs_free(in);
 #ifndef SIDCAR_SIM_INPUTS_H
 #define SIDCAR_SIM_INPUTS_H
@@ -28,15 +29,14 @@ extern "C" {
 
 typedef struct scSimInputs scSimInputs;
 
-/// Binds the inputs of scenario `sc` (NULL: none) to model `m`:
-/// drive.<drive joint>, torque.<link>.x|y|z, crank_torque.<name>,
-/// clutch.<name>, gear (a model with selectable sidcar:gear meshes),
-/// brake, brake.<name>, spin.<joint>, offset.<sidcar:sid> and, with a
-/// sidcar:engine, starter, fuel, throttle, governor, fuel_cmd, dyno (16 of
-/// each kind at most). NULL with "FILE:LINE: input 'NAME' ..." in err for
-/// an input that matches nothing in the model or has bad values. The
-/// scenario and the model must outlive the result.
-scSimInputs *sc_sim_inputs_create(const scModel *m, const scScenario *sc,
+/// Binds scenario `sc` (NULL: none) to the inputs of `s`: every input
+/// name of sidcar/sim.h, and two that are not in the vector:
+///   brake        every brake.<name> the scenario does not give itself
+///   spin.<joint> [rad/s] the joint's start rate (sc_sim_inputs_spin)
+/// NULL with "FILE:LINE: input 'NAME' ..." in err for a name that matches
+/// nothing, or a value outside the input's range (or not whole for a whole
+/// one). The scenario must outlive the result.
+scSimInputs *sc_sim_inputs_create(scSim *s, const scScenario *sc,
                                   scError *err);
 void sc_sim_inputs_free(scSimInputs *in);
 
@@ -53,11 +53,9 @@ void sc_sim_inputs_set_link_torque(scSimInputs *in, int link,
                                    const double axis[3],
                                    const scSignal *torque);
 
-/// Sets every bound input to its value at time t [s] for the next step
-/// (SID offsets, clutches, gear, brakes, crank torques, engine inputs,
-/// drives, link torques, then the shaker and the external torque). Call
-/// it once before sc_sim_settle (t = 0: the settle holds those inputs)
-/// and before every sc_sim_step with t = sc_sim_time(s).
+/// Sets every bound input to its value at time t [s] for the next step.
+/// Call it once before sc_sim_settle (t = 0: the settle holds those
+/// inputs) and before every sc_sim_step with t = sc_sim_time(s).
 void sc_sim_inputs_apply(const scSimInputs *in, scSim *s, double t);
 
 /// Starts each spin.<joint> input's joint at its value at t = 0 [rad/s]

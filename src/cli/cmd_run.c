@@ -13,6 +13,7 @@
 #include "sidcar/excitation.h"
 #include "sidcar/pose.h"
 #include "sidcar/recorder.h"
+#include "sidcar/run.h"
 #include "sidcar/scenario.h"
 #include "sidcar/sim.h"
 #include "sidcar/sim_inputs.h"
@@ -162,8 +163,9 @@ typedef struct Excitation {
 } Excitation;
 
 static bool make_excitation(scCommandSpec *spec, const RunArgs *a,
-                            const scModel *m, const scScenario *sc,
-                            Excitation *x, scError *err) {
+                            scSim *sim, const scScenario *sc, Excitation *x,
+                            scError *err) {
+  const scModel *m = sc_sim_model(sim);
   memset(x, 0, sizeof *x);
   if (sc) {
     static const char *const excl[] = {"shake", "shake-freq", "shake-file",
@@ -175,10 +177,10 @@ static bool make_excitation(scCommandSpec *spec, const RunArgs *a,
         return false;
       }
     }
-    x->in = sc_sim_inputs_create(m, sc, err);
+    x->in = sc_sim_inputs_create(sim, sc, err);
     return x->in != NULL;
   }
-  x->in = sc_sim_inputs_create(m, NULL, err);
+  x->in = sc_sim_inputs_create(sim, NULL, err);
   if (!x->in) return false;
   int drive = -1;
   scSignal shake;
@@ -298,13 +300,47 @@ static void free_excitation(Excitation *x) {
   free(x->shake_v);
 }
 
-static int run_model(scCommandSpec *spec, RunArgs *a, const scScenario *scen);
+static double now_s(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+// What the run's callbacks write: the recorder and the frames, both made
+// at their first call (t = 0, after the settle: the still camera frames
+// the settled model).
+typedef struct RunOutput {
+  const char *dir;
+  scRecorder *rec;
+#ifdef SIDCAR_HAVE_RENDER
+  scRunFramesDef frames_def;
+  bool want_frames;
+  scRunFrames *frames;
+#endif
+} RunOutput;
+
+static bool on_row(void *user, const scSim *s, scError *err) {
+  RunOutput *o = user;
+  if (!o->rec && !(o->rec = sc_recorder_create(s, o->dir, err))) return false;
+  return sc_recorder_row(o->rec, err);
+}
+
+#ifdef SIDCAR_HAVE_RENDER
+static bool on_step(void *user, const scSim *s, scError *err) {
+  RunOutput *o = user;
+  if (!o->frames && !(o->frames = sc_run_frames_create(&o->frames_def, s, err)))
+    return false;
+  return sc_run_frames_step(o->frames, s, err);
+}
+#endif
+
+static int run_model(scCommandSpec *spec, RunArgs *a, const scScenario *scen,
+                     double t_start);
 
 int sc_cmd_run(int argc, char **argv) {
+  double t_start = now_s();
   RunArgs a;
   memset(&a, 0, sizeof a);
-  a.duration = 1.0;
-  a.dt = 1e-4;
   a.record_every = 10;
   a.fps = 30.0;
   scOption options[SC_MAX_OPTIONS];
@@ -321,19 +357,23 @@ int sc_cmd_run(int argc, char **argv) {
   if (a.scenario) {
     scen = sc_scenario_load(a.scenario, &err);
     if (!scen) return fail(SC_EXIT_USAGE, err.message);
-    if (!sc_options_given(&spec, "duration") && scen->duration > 0.0)
-      a.duration = scen->duration;
-    if (!sc_options_given(&spec, "dt") && scen->dt > 0.0) a.dt = scen->dt;
   }
-  int rc = run_model(&spec, &a, scen);
+  int rc = run_model(&spec, &a, scen, t_start);
   sc_scenario_free(scen);
   return rc;
 }
 
-static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen) {
+static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen,
+                     double t_start) {
   scCommandSpec spec = *specp;
   RunArgs a = *ap;
   scError err = {{0}};
+  // The scenario's values, then the options given (sidcar/run.h).
+  scSimOptions so = sc_sim_default_options();
+  scRunOptions ro;
+  sc_run_defaults(scen, &so, &ro);
+  if (!sc_options_given(&spec, "duration")) a.duration = ro.duration_s;
+  if (!sc_options_given(&spec, "dt")) a.dt = so.dt;
   if (!(a.duration > 0.0))
     return fail(SC_EXIT_USAGE, "option --duration must be > 0");
   if (!(a.dt > 0.0) || a.dt > a.duration)
@@ -352,6 +392,31 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen) 
   if (a.duration / a.dt > 1e9)
     return fail(SC_EXIT_USAGE, "options --duration / --dt give more than "
                                "1e9 steps");
+  ro.duration_s = a.duration;
+  ro.record_every = a.record_every;
+  ro.settle = !a.no_settle;
+  so.dt = a.dt;
+  so.quickstep = (a.stepper == 1);
+  if (sc_options_given(&spec, "erp")) {
+    if (!(a.erp > 0.0 && a.erp <= 1.0)) {
+      fprintf(stderr, "sidcar run: option --erp must be in (0, 1] (got %g)\n",
+              a.erp);
+      return SC_EXIT_USAGE;
+    }
+    so.erp = a.erp;
+  }
+  // The road: --slope, else the scenario's slope, else flat (if --ground).
+  if (sc_options_given(&spec, "slope")) {
+    if (!(fabs(a.slope) <= 100.0)) {
+      fprintf(stderr, "sidcar run: option --slope must be within -100..100 "
+                      "%% (got %g)\n", a.slope);
+      return SC_EXIT_USAGE;
+    }
+    so.ground = true;
+    so.slope_rad = atan(a.slope / 100.0);
+  }
+  if (a.ground) so.ground = true;
+  sc_run_couple(&so, &ro);
 
   scModel *m = sc_cli_load_model(&spec, a.package_path);
   if (!m) return SC_EXIT_USAGE;
@@ -361,82 +426,44 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen) 
   Excitation ex;
   memset(&ex, 0, sizeof ex);
   scSim *sim = NULL;
-  scRecorder *rec = NULL;
-#ifdef SIDCAR_HAVE_RENDER
-  scRunFrames *frames = NULL;
-#endif
+  RunOutput out;
+  memset(&out, 0, sizeof out);
   char dir[4096];
   if (a.output) snprintf(dir, sizeof dir, "%s", a.output);
   else snprintf(dir, sizeof dir, "out/%s", m->name ? m->name : "run");
-  if (sc_model_blocks_run(m, &err) || !make_excitation(&spec, &a, m, scen, &ex, &err))
-    goto done;
-  scSimOptions so = sc_sim_default_options();
-  so.dt = a.dt;
-  // A row holds the mean acceleration since the previous row (no aliasing),
-  // over at most 10000 steps (the sim keeps that many velocities a body).
-  so.accel_steps = a.record_every > 10000 ? 10000 : (int)a.record_every;
-  so.quickstep = (a.stepper == 1);
-  if (sc_options_given(&spec, "erp")) {
-    if (!(a.erp > 0.0 && a.erp <= 1.0)) {
-      sc_error_set(&err, "option --erp must be in (0, 1] (got %g)", a.erp);
-      goto done;
-    }
-    so.erp = a.erp;
-  }
-  // The road: --slope, else the scenario's slope, else flat (if --ground).
-  bool slope_given = sc_options_given(&spec, "slope");
-  if (slope_given && !(fabs(a.slope) <= 100.0)) {
-    sc_error_set(&err, "option --slope must be within -100..100 %% (got %g)",
-                 a.slope);
-    goto done;
-  }
-  if (!slope_given && scen && scen->has_slope) a.slope = scen->slope_pct;
-  so.ground = a.ground || slope_given || (scen && scen->has_slope);
-  so.slope_rad = atan(a.slope / 100.0);
+  out.dir = dir;
+  scRunResult res;
+  memset(&res, 0, sizeof res);
+  if (sc_model_blocks_run(m, &err)) goto done;
   sim = sc_sim_create(m, &so, &err);
-  if (!sim) goto done;
-  if (!a.output) make_dir("out", &err);
-  if (!make_dir(dir, &err)) goto done;
-  rc = SC_EXIT_FAILED;
-  sc_sim_inputs_apply(ex.in, sim, 0.0);
-  if (!a.no_settle && !sc_sim_settle(sim, &err)) goto done;
-  if (!sc_sim_inputs_spin(ex.in, sim, &err)) goto done;
-  rec = sc_recorder_create(sim, dir, &err);
-  if (!rec || !sc_recorder_row(rec, &err)) goto done;
+  if (!sim || !make_excitation(&spec, &a, sim, scen, &ex, &err)) goto done;
 #ifdef SIDCAR_HAVE_RENDER
   if (a.frames || a.video) {
     scRunFramesDef fd = {a.frames, a.video, a.fps, 1280, 720, a.follow,
                          a.arrows, so.ground, so.slope_rad};
-    if (a.size && !sc_parse_size(a.size, &fd.width, &fd.height, &err)) {
-      rc = SC_EXIT_USAGE;
+    if (a.size && !sc_parse_size(a.size, &fd.width, &fd.height, &err))
       goto done;
-    }
-    frames = sc_run_frames_create(&fd, sim, &err);
-    if (!frames || !sc_run_frames_step(frames, sim, &err)) goto done;
+    out.frames_def = fd;
+    ro.step = on_step;
   }
 #endif
-
-  long steps = (long)llround(a.duration / a.dt);
-  struct timespec t0, t1;
-  clock_gettime(CLOCK_MONOTONIC, &t0);
-  bool diverged = false;
-  scError run_err = {{0}};
-  for (long i = 1; i <= steps; ++i) {
-    sc_sim_inputs_apply(ex.in, sim, sc_sim_time(sim));
-    if (!sc_sim_step(sim, &run_err)) {
-      diverged = true;
-      break;
-    }
-    if (i % a.record_every == 0 && !sc_recorder_row(rec, &err)) goto done;
-#ifdef SIDCAR_HAVE_RENDER
-    if (frames && !sc_run_frames_step(frames, sim, &err)) goto done;
-#endif
+  if (!a.output) make_dir("out", &err);
+  if (!make_dir(dir, &err)) goto done;
+  double load_wall_s = now_s() - t_start;
+  rc = SC_EXIT_FAILED;
+  ro.inputs = ex.in;
+  ro.user = &out;
+  ro.row = on_row;
+  bool ran = sc_run(sim, &ro, &res);
+  if (!ran && res.status != SC_RUN_DIVERGED) {
+    err = res.error;
+    goto done;
   }
-  clock_gettime(CLOCK_MONOTONIC, &t1);
+  bool diverged = !ran;
 #ifdef SIDCAR_HAVE_RENDER
-  long nframes = sc_run_frames_count(frames);
-  bool frames_ok = sc_run_frames_close(frames, &err);
-  frames = NULL;
+  long nframes = sc_run_frames_count(out.frames);
+  bool frames_ok = sc_run_frames_close(out.frames, &err);
+  out.frames = NULL;
   if (!frames_ok) goto done;
   if (nframes > 0)
     printf("sidcar run: %ld frames in %s%s%s\n", nframes,
@@ -444,13 +471,12 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen) 
            a.video ? a.video : "");
 #endif
   scRunFacts facts = {diverged ? "diverged" : "ok",
-                      diverged ? run_err.message : NULL,
-                      (double)(t1.tv_sec - t0.tv_sec) +
-                          1e-9 * (double)(t1.tv_nsec - t0.tv_nsec)};
-  if (!sc_recorder_finish(rec, &facts, &err)) goto done;
+                      diverged ? res.error.message : NULL, res.run_wall_s,
+                      res.settle_wall_s, load_wall_s};
+  if (!sc_recorder_finish(out.rec, &facts, &err)) goto done;
   if (diverged) {
     sc_error_set(&err, "%s (rows up to then kept in %s/channels.csv)",
-                 run_err.message, dir);
+                 res.error.message, dir);
     goto done;
   }
   printf("sidcar run: %s: %ld steps of %g s, %.3g s simulated in %.3g s "
@@ -462,9 +488,9 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen) 
 done:
   if (rc != SC_EXIT_OK) fprintf(stderr, "sidcar run: %s\n", err.message);
 #ifdef SIDCAR_HAVE_RENDER
-  sc_run_frames_close(frames, NULL);
+  sc_run_frames_close(out.frames, NULL);
 #endif
-  sc_recorder_destroy(rec);
+  sc_recorder_destroy(out.rec);
   sc_sim_destroy(sim);
   free_excitation(&ex);
   sc_model_free(m);

@@ -9,23 +9,26 @@
 #include <string.h>
 
 #include "sidcar/pose.h"
+#include "sidcar/alloc.h"
 #include "sim_internal.h"
 
-struct BrakeElement {
+typedef struct BrakeElement {
+  const scSim *sim;
   const scBrake *def;
   scOdeClutch ode;
-  double input;  // [-], 0..1
+  int input;     // input id brake.<name> [-], 0..1
   // recorded, the child's view: its rate relative to the parent and the
   // torque it receives, about the axis
   double slip;   // [rad/s]
   double torque; // [N m]
   double locked; // 1 or 0
-};
+} BrakeElement;
 
 static void brake_before(void *element, double dt) {
   (void)dt;
   BrakeElement *b = element;
-  sc_ode_clutch_before_step(&b->ode, b->input * b->def->torque_max);
+  sc_ode_clutch_before_step(&b->ode,
+                            scs_input(b->sim, b->input) * b->def->torque_max);
 }
 
 static void brake_record(BrakeElement *b) {
@@ -34,17 +37,18 @@ static void brake_record(BrakeElement *b) {
   b->locked = b->ode.state.locked;
 }
 
-bool scs_build_brakes(scSim *s, scError *err) {
+static bool build(scSim *s, void **data, scError *err) {
   const scModel *m = s->model;
-  if (m->nbrake == 0) return true;
-  s->brake = calloc((size_t)m->nbrake, sizeof *s->brake);
-  if (!s->brake) {
+  BrakeElement *e = sc_calloc((size_t)m->nbrake, sizeof *e);
+  *data = e;
+  if (!e) {
     sc_error_set(err, "out of memory");
     return false;
   }
   for (int i = 0; i < m->nbrake; ++i) {
     const scBrake *d = &m->brake[i];
-    BrakeElement *b = &s->brake[i];
+    BrakeElement *b = &e[i];
+    b->sim = s;
     b->def = d;
     const scJoint *j = &m->joint[d->joint];
     if (!s->joint_id[d->joint]) {
@@ -52,7 +56,8 @@ bool scs_build_brakes(scSim *s, scError *err) {
                    "a hinge (driven?)", m->path, d->line, d->name, j->name);
       return false;
     }
-    dBodyID b1 = scs_link_body(s, j->parent), b2 = scs_link_body(s, j->child);
+    dBodyID b1 = sc_sim_link_body(s, j->parent);
+    dBodyID b2 = sc_sim_link_body(s, j->child);
     scPose cw = scs_link_world(s, j->child);
     double axis[3];
     sc_quat_rotate(cw.q, j->axis, axis);
@@ -67,47 +72,52 @@ bool scs_build_brakes(scSim *s, scError *err) {
     // at 1200 N m): the motor row alone gets no softness.
     dJointSetAMotorParam(b->ode.motor, dParamCFM, 0.0);
     brake_record(b);
-    sc_force_registry_add(s->forces, d->name, brake_before, b, NULL, 0, NULL,
-                          NULL);
+    char in[160];
+    snprintf(in, sizeof in, "brake.%.120s", d->name);
+    scSimInputDef def = {.name = in, .unit = "-", .lo = 0.0, .hi = 1.0};
+    if ((b->input = sc_sim_add_input(s, &def, err)) < 0 ||
+        !sc_sim_add_force(s, d->name, brake_before, b, NULL, 0, NULL, NULL,
+                          err))
+      return false;
     static const char *const what[] = {"torque[N*m]", "slip[rad/s]",
                                        "locked[-]"};
     const double *src[] = {&b->torque, &b->slip, &b->locked};
-    if (!scs_add_probes(s, d->name, what, src, 3, err)) return false;
+    if (!sc_sim_add_probes(s, d->name, what, src, 3, err)) return false;
   }
   return true;
 }
 
-void scs_brakes_after_step(scSim *s) {
-  for (int i = 0; s->brake && i < s->model->nbrake; ++i) {
-    sc_ode_clutch_after_step(&s->brake[i].ode, s->opt.dt);
-    brake_record(&s->brake[i]);
+static void after(scSim *s, void *data) {
+  BrakeElement *e = data;
+  for (int i = 0; i < s->model->nbrake; ++i) {
+    sc_ode_clutch_after_step(&e[i].ode, s->opt.dt);
+    brake_record(&e[i]);
   }
 }
 
-void scs_brakes_refresh(scSim *s) {
-  for (int i = 0; s->brake && i < s->model->nbrake; ++i) {
-    scOdeClutch *c = &s->brake[i].ode;
+// Work from zero, no torque yet, slip from the rates now (after the
+// settle, and after sc_sim_spin set the rates).
+static void refresh(scSim *s, void *data) {
+  BrakeElement *e = data;
+  for (int i = 0; i < s->model->nbrake; ++i) {
+    scOdeClutch *c = &e[i].ode;
     c->state.dissipated = 0.0;
     c->state.torque = 0.0;
     sc_ode_clutch_rates(c, &c->state.w1, &c->state.w2);
     c->state.slip = c->state.w1 - c->state.w2;
     c->state.locked = fabs(c->state.slip) <= c->lock_speed ? 1.0 : 0.0;
-    brake_record(&s->brake[i]);
+    brake_record(&e[i]);
   }
 }
 
-void scs_free_brakes(scSim *s) {
-  free(s->brake);
-  s->brake = NULL;
+static void destroy(scSim *s, void *data) {
+  (void)s;
+  free(data);
 }
 
-void sc_sim_set_brake(scSim *s, int i, double input) {
-  if (!s->brake || i < -1 || i >= s->model->nbrake) return;
-  if (!(input >= 0.0)) input = 0.0; // NaN too
-  if (input > 1.0) input = 1.0;
-  for (int k = 0; k < s->model->nbrake; ++k)
-    if (i < 0 || k == i) s->brake[k].input = input;
-}
+const scSimKind sc_kind_brake = {.name = "brake", .build = build,
+                                 .after = after, .settled = refresh,
+                                 .restart = refresh, .destroy = destroy};
 
 int sc_sim_brake_index(const scSim *s, const char *name) {
   for (int i = 0; i < s->model->nbrake; ++i)
@@ -116,6 +126,7 @@ int sc_sim_brake_index(const scSim *s, const char *name) {
 }
 
 const scClutchState *sc_sim_brake_state(const scSim *s, int i) {
-  if (!s->brake || i < 0 || i >= s->model->nbrake) return NULL;
-  return &s->brake[i].ode.state;
+  const BrakeElement *e = sc_sim_kind_data(s, &sc_kind_brake);
+  if (!e || i < 0 || i >= s->model->nbrake) return NULL;
+  return &e[i].ode.state;
 }

@@ -8,37 +8,44 @@
 #include <string.h>
 
 #include "sidcar/pose.h"
+#include "sidcar/alloc.h"
 #include "sim_internal.h"
 
-struct ClutchElement {
+typedef struct ClutchElement {
+  const scSim *sim;
   const scClutch *def;
   scOdeClutch ode;
-  double engagement; // [-], 0..1
+  int engagement_in; // input id: engagement [-], 0..1
   double max_capacity; // [N m], fully engaged
-};
+} ClutchElement;
+
+static double capacity(const ClutchElement *c) {
+  return scs_input(c->sim, c->engagement_in) * c->max_capacity;
+}
 
 static void clutch_before(void *element, double dt) {
   (void)dt;
   ClutchElement *c = element;
-  sc_ode_clutch_before_step(&c->ode, c->engagement * c->max_capacity);
+  sc_ode_clutch_before_step(&c->ode, capacity(c));
 }
 
-bool scs_build_clutches(scSim *s, scError *err) {
+static bool build(scSim *s, void **data, scError *err) {
   const scModel *m = s->model;
-  if (m->nclutch == 0) return true;
-  s->clutch = calloc((size_t)m->nclutch, sizeof *s->clutch);
-  if (!s->clutch) {
+  ClutchElement *e = sc_calloc((size_t)m->nclutch, sizeof *e);
+  *data = e;
+  if (!e) {
     sc_error_set(err, "out of memory");
     return false;
   }
   for (int i = 0; i < m->nclutch; ++i) {
     const scClutch *d = &m->clutch[i];
-    ClutchElement *c = &s->clutch[i];
+    ClutchElement *c = &e[i];
+    c->sim = s;
     c->def = d;
-    c->engagement = 1.0;
     c->max_capacity = d->surfaces * d->mu * d->clamp_force * d->radius;
     const scJoint *j1 = &m->joint[d->joint1], *j2 = &m->joint[d->joint2];
-    dBodyID b1 = scs_link_body(s, j1->child), b2 = scs_link_body(s, j2->child);
+    dBodyID b1 = sc_sim_link_body(s, j1->child);
+    dBodyID b2 = sc_sim_link_body(s, j2->child);
     const scPose *cw = &s->link_zero[j1->child];
     double axis[3];
     sc_quat_rotate(cw->q, j1->axis, axis);
@@ -54,27 +61,37 @@ bool scs_build_clutches(scSim *s, scError *err) {
                    why);
       return false;
     }
-    sc_force_registry_add(s->forces, d->name, clutch_before, c, NULL, 0, NULL,
-                          NULL);
+    char in[160];
+    snprintf(in, sizeof in, "clutch.%.120s", d->name);
+    scSimInputDef def = {.name = in, .unit = "-", .lo = 0.0, .hi = 1.0,
+                         .start = 1.0};
+    if ((c->engagement_in = sc_sim_add_input(s, &def, err)) < 0 ||
+        !sc_sim_add_force(s, d->name, clutch_before, c, NULL, 0, NULL, NULL,
+                          err))
+      return false;
     const scClutchState *st = &c->ode.state;
     static const char *const what[] = {
         "slip[rad/s]", "torque[N*m]", "locked[-]", "capacity[N*m]",
         "dissipated[J]"};
     const double *src[] = {&st->slip, &st->torque, &st->locked,
                            &st->capacity, &st->dissipated};
-    if (!scs_add_probes(s, d->name, what, src, 5, err)) return false;
+    if (!sc_sim_add_probes(s, d->name, what, src, 5, err)) return false;
   }
   return true;
 }
 
-void scs_clutches_after_step(scSim *s) {
-  for (int i = 0; s->clutch && i < s->model->nclutch; ++i)
-    sc_ode_clutch_after_step(&s->clutch[i].ode, s->opt.dt);
+static void after(scSim *s, void *data) {
+  ClutchElement *e = data;
+  for (int i = 0; i < s->model->nclutch; ++i)
+    sc_ode_clutch_after_step(&e[i].ode, s->opt.dt);
 }
 
-void scs_clutches_refresh(scSim *s) {
-  for (int i = 0; s->clutch && i < s->model->nclutch; ++i) {
-    scOdeClutch *c = &s->clutch[i].ode;
+// Friction work from zero, slip from the rates now (after the settle, and
+// after sc_sim_spin set the rates).
+static void refresh(scSim *s, void *data) {
+  ClutchElement *e = data;
+  for (int i = 0; i < s->model->nclutch; ++i) {
+    scOdeClutch *c = &e[i].ode;
     c->state.dissipated = 0.0;
     sc_ode_clutch_rates(c, &c->state.w1, &c->state.w2);
     c->state.slip = c->state.w1 - c->state.w2;
@@ -82,21 +99,19 @@ void scs_clutches_refresh(scSim *s) {
   }
 }
 
+static void destroy(scSim *s, void *data) {
+  (void)s;
+  free(data);
+}
+
+const scSimKind sc_kind_clutch = {.name = "clutch", .build = build,
+                                  .after = after, .settled = refresh,
+                                  .restart = refresh, .destroy = destroy};
+
 bool scs_clutch_engaged(const scSim *s, int i) {
-  if (!s->clutch || i < 0 || i >= s->model->nclutch) return false;
-  return s->clutch[i].engagement * s->clutch[i].max_capacity > 0.0;
-}
-
-void scs_free_clutches(scSim *s) {
-  free(s->clutch);
-  s->clutch = NULL;
-}
-
-void sc_sim_set_clutch(scSim *s, int i, double engagement) {
-  if (!s->clutch || i < 0 || i >= s->model->nclutch) return;
-  if (!(engagement >= 0.0)) engagement = 0.0; // NaN too
-  if (engagement > 1.0) engagement = 1.0;
-  s->clutch[i].engagement = engagement;
+  const ClutchElement *e = sc_sim_kind_data(s, &sc_kind_clutch);
+  if (!e || i < 0 || i >= s->model->nclutch) return false;
+  return capacity(&e[i]) > 0.0;
 }
 
 int sc_sim_clutch_index(const scSim *s, const char *name) {
@@ -106,6 +121,7 @@ int sc_sim_clutch_index(const scSim *s, const char *name) {
 }
 
 const scClutchState *sc_sim_clutch_state(const scSim *s, int i) {
-  if (!s->clutch || i < 0 || i >= s->model->nclutch) return NULL;
-  return &s->clutch[i].ode.state;
+  const ClutchElement *e = sc_sim_kind_data(s, &sc_kind_clutch);
+  if (!e || i < 0 || i >= s->model->nclutch) return NULL;
+  return &e[i].ode.state;
 }

@@ -12,14 +12,28 @@
 
 #include "sidcar/mesh_file.h"
 #include "sidcar/pose.h"
+#include "sidcar/alloc.h"
 #include "sim_internal.h"
+
+typedef struct Collision {
+  scSim *sim;
+  dSpaceID moving_space, static_space;
+  dJointGroupID contacts;
+  dGeomID ground;
+  // Collision meshes: ODE's trimesh data and the arrays it points into.
+  dTriMeshDataID *trimesh;
+  double **trimesh_vertices;
+  dTriIndex **trimesh_indices;
+  int ntrimesh;
+  int ncontact_last;
+} Collision;
 
 enum { kMaxContactsPerPair = 8 };
 
 // A collision mesh: the file's triangles, scaled, as an ODE trimesh. The
 // arrays stay with the simulation until it is destroyed (ODE keeps
 // pointers into them).
-static dGeomID make_trimesh(scSim *s, dSpaceID space, const scGeom *g,
+static dGeomID make_trimesh(Collision *c, dSpaceID space, const scGeom *g,
                             scError *err, const char *path) {
   scTriMesh tm;
   if (!g->mesh_path || !sc_mesh_load(g->mesh_path, &tm, err)) {
@@ -31,15 +45,15 @@ static dGeomID make_trimesh(scSim *s, dSpaceID space, const scGeom *g,
     return 0;
   }
   size_t nv = 3 * tm.ntri;
-  double *v = malloc(3 * nv * sizeof *v);
-  dTriIndex *idx = malloc(nv * sizeof *idx);
-  int k = s->ntrimesh;
-  dTriMeshDataID *d = realloc(s->trimesh, (size_t)(k + 1) * sizeof *d);
-  if (d) s->trimesh = d;
-  double **vv = d ? realloc(s->trimesh_vertices, (size_t)(k + 1) * sizeof *vv) : NULL;
-  if (vv) s->trimesh_vertices = vv;
-  dTriIndex **ii = vv ? realloc(s->trimesh_indices, (size_t)(k + 1) * sizeof *ii) : NULL;
-  if (ii) s->trimesh_indices = ii;
+  double *v = sc_calloc(3 * nv, sizeof *v);
+  dTriIndex *idx = sc_calloc(nv, sizeof *idx);
+  int k = c->ntrimesh;
+  dTriMeshDataID *d = sc_realloc(c->trimesh, (size_t)(k + 1), sizeof *d);
+  if (d) c->trimesh = d;
+  double **vv = d ? sc_realloc(c->trimesh_vertices, (size_t)(k + 1), sizeof *vv) : NULL;
+  if (vv) c->trimesh_vertices = vv;
+  dTriIndex **ii = vv ? sc_realloc(c->trimesh_indices, (size_t)(k + 1), sizeof *ii) : NULL;
+  if (ii) c->trimesh_indices = ii;
   if (!v || !idx || !d || !vv || !ii || tm.ntri == 0) {
     sc_error_set(err, "%s:%d: collision mesh '%s': %s", path, g->line,
                  g->mesh_uri, tm.ntri ? "out of memory" : "no triangles");
@@ -49,20 +63,20 @@ static dGeomID make_trimesh(scSim *s, dSpaceID space, const scGeom *g,
     return 0;
   }
   for (size_t i = 0; i < nv; ++i) {
-    for (int c = 0; c < 3; ++c) v[3 * i + c] = tm.vn[6 * i + c] * g->size[c];
+    for (int a = 0; a < 3; ++a) v[3 * i + a] = tm.vn[6 * i + a] * g->size[a];
     idx[i] = (dTriIndex)i;
   }
   sc_mesh_free(&tm);
-  s->trimesh[k] = dGeomTriMeshDataCreate();
-  s->trimesh_vertices[k] = v;
-  s->trimesh_indices[k] = idx;
-  s->ntrimesh = k + 1;
-  dGeomTriMeshDataBuildDouble(s->trimesh[k], v, 3 * sizeof(double), (int)nv,
+  c->trimesh[k] = dGeomTriMeshDataCreate();
+  c->trimesh_vertices[k] = v;
+  c->trimesh_indices[k] = idx;
+  c->ntrimesh = k + 1;
+  dGeomTriMeshDataBuildDouble(c->trimesh[k], v, 3 * sizeof(double), (int)nv,
                               idx, (int)nv, 3 * sizeof(dTriIndex));
-  return dCreateTriMesh(space, s->trimesh[k], NULL, NULL, NULL);
+  return dCreateTriMesh(space, c->trimesh[k], NULL, NULL, NULL);
 }
 
-static dGeomID make_geom(scSim *s, dSpaceID space, const scGeom *g,
+static dGeomID make_geom(Collision *c, dSpaceID space, const scGeom *g,
                          scError *err, const char *path) {
   switch (g->type) {
   case SC_GEOM_BOX:
@@ -72,24 +86,31 @@ static dGeomID make_geom(scSim *s, dSpaceID space, const scGeom *g,
   case SC_GEOM_SPHERE:
     return dCreateSphere(space, g->size[0]);
   case SC_GEOM_MESH:
-    return make_trimesh(s, space, g, err, path);
+    return make_trimesh(c, space, g, err, path);
   }
   return 0;
 }
 
-bool scs_build_collision(scSim *s, scError *err) {
+static bool build(scSim *s, void **data, scError *err) {
   const scModel *m = s->model;
+  Collision *c = sc_calloc(1, sizeof *c);
+  *data = c;
+  if (!c) {
+    sc_error_set(err, "out of memory");
+    return false;
+  }
+  c->sim = s;
   // Tires find the road through collision (tire.c): a model with tires
   // always has the ground plane.
   bool ground = s->opt.ground || m->ntire > 0;
   if (m->ncollision == 0 && !ground) return true;
-  s->moving_space = dSimpleSpaceCreate(0);
-  s->static_space = dSimpleSpaceCreate(0);
-  s->contacts = dJointGroupCreate(0);
+  c->moving_space = dSimpleSpaceCreate(0);
+  c->static_space = dSimpleSpaceCreate(0);
+  c->contacts = dJointGroupCreate(0);
   for (int i = 0; i < m->ncollision; ++i) {
     const scGeom *g = &m->collision[i];
-    dBodyID body = scs_link_body(s, g->link);
-    dGeomID id = make_geom(s, body ? s->moving_space : s->static_space, g,
+    dBodyID body = sc_sim_link_body(s, g->link);
+    dGeomID id = make_geom(c, body ? c->moving_space : c->static_space, g,
                            err, m->path);
     if (!id) return false;
     if (body) {
@@ -108,19 +129,20 @@ bool scs_build_collision(scSim *s, scError *err) {
   if (ground) {
     // Normal of a road that rises towards +x by the slope angle.
     double a = s->opt.slope_rad;
-    s->ground = dCreatePlane(s->static_space, -sin(a), 0.0, cos(a), 0.0);
+    c->ground = dCreatePlane(c->static_space, -sin(a), 0.0, cos(a), 0.0);
   }
   return true;
 }
 
 static void near_callback(void *data, dGeomID g1, dGeomID g2) {
-  scSim *s = data;
+  Collision *c = data;
+  scSim *s = c->sim;
   dBodyID b1 = dGeomGetBody(g1), b2 = dGeomGetBody(g2);
   if (b1 == b2) return;
   dContactGeom cg[kMaxContactsPerPair];
   int n = dCollide(g1, g2, kMaxContactsPerPair, cg, sizeof cg[0]);
   // Spring-damper contact: ERP and CFM from stiffness and damping.
-  double h = s->opt.dt, k = s->opt.contact_k, c = s->opt.contact_c;
+  double h = s->opt.dt, k = s->opt.contact_k, cd = s->opt.contact_c;
   for (int i = 0; i < n; ++i) {
     // A trimesh reports a corner once for every triangle that meets it:
     // duplicate contacts make the LCP degenerate, so keep one.
@@ -138,8 +160,8 @@ static void near_callback(void *data, dGeomID g1, dGeomID g2) {
     memset(&ct, 0, sizeof ct);
     ct.surface.mode = dContactSoftERP | dContactSoftCFM | dContactApprox1;
     ct.surface.mu = s->opt.contact_mu;
-    ct.surface.soft_erp = h * k / (h * k + c);
-    ct.surface.soft_cfm = 1.0 / (h * k + c);
+    ct.surface.soft_erp = h * k / (h * k + cd);
+    ct.surface.soft_cfm = 1.0 / (h * k + cd);
     ct.geom = cg[i];
     // Friction axes along the slope for ground contacts: ODE's friction
     // pyramid then limits the sliding force to mu N exactly down the slope.
@@ -151,33 +173,57 @@ static void near_callback(void *data, dGeomID g1, dGeomID g2) {
       ct.surface.mode |= dContactFDir1;
       for (int k2 = 0; k2 < 3; ++k2) ct.fdir1[k2] = d[k2] / dl;
     }
-    dJointID j = dJointCreateContact(s->world, s->contacts, &ct);
+    dJointID j = dJointCreateContact(s->world, c->contacts, &ct);
     dJointAttach(j, b1, b2);
-    s->ncontact_last++;
+    c->ncontact_last++;
   }
 }
 
-void scs_collide(scSim *s) {
-  s->ncontact_last = 0;
-  if (!s->moving_space) return;
-  dSpaceCollide2((dGeomID)s->moving_space, (dGeomID)s->static_space, s,
+// Contacts of this step: moving geoms against the static ones.
+static void before(scSim *s, void *data) {
+  (void)s;
+  Collision *c = data;
+  c->ncontact_last = 0;
+  if (!c->moving_space) return;
+  dSpaceCollide2((dGeomID)c->moving_space, (dGeomID)c->static_space, c,
                  near_callback);
 }
 
-void scs_collision_destroy(scSim *s) {
-  if (s->contacts) dJointGroupDestroy(s->contacts);
-  if (s->moving_space) dSpaceDestroy(s->moving_space);
-  if (s->static_space) dSpaceDestroy(s->static_space);
-  for (int i = 0; i < s->ntrimesh; ++i) {
-    dGeomTriMeshDataDestroy(s->trimesh[i]);
-    free(s->trimesh_vertices[i]);
-    free(s->trimesh_indices[i]);
+// The contact joints of the step go.
+static void after(scSim *s, void *data) {
+  (void)s;
+  Collision *c = data;
+  if (c->contacts) dJointGroupEmpty(c->contacts);
+}
+
+static void destroy(scSim *s, void *data) {
+  (void)s;
+  Collision *c = data;
+  if (!c) return;
+  if (c->contacts) dJointGroupDestroy(c->contacts);
+  if (c->moving_space) dSpaceDestroy(c->moving_space);
+  if (c->static_space) dSpaceDestroy(c->static_space);
+  for (int i = 0; i < c->ntrimesh; ++i) {
+    dGeomTriMeshDataDestroy(c->trimesh[i]);
+    free(c->trimesh_vertices[i]);
+    free(c->trimesh_indices[i]);
   }
-  free(s->trimesh);
-  free(s->trimesh_vertices);
-  free(s->trimesh_indices);
-  s->trimesh = NULL;
-  s->ntrimesh = 0;
-  s->contacts = 0;
-  s->moving_space = s->static_space = 0;
+  free(c->trimesh);
+  free(c->trimesh_vertices);
+  free(c->trimesh_indices);
+  free(c);
+}
+
+const scSimKind sc_kind_collision = {.name = "collision", .build = build,
+                                     .before = before, .after = after,
+                                     .destroy = destroy};
+
+dSpaceID scs_collision_road(const scSim *s) {
+  const Collision *c = sc_sim_kind_data(s, &sc_kind_collision);
+  return c ? c->static_space : 0;
+}
+
+int sc_sim_contact_count(const scSim *s) {
+  const Collision *c = sc_sim_kind_data(s, &sc_kind_collision);
+  return c ? c->ncontact_last : 0;
 }

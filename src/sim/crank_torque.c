@@ -1,16 +1,31 @@
-// sidcar:crank_torque at run time: the mean torque (the run's input) and
-// the 2nd order of an inline 4-cylinder engine on the crank hinge
-// (scCrankTorque in model.h; derivation in docs/driveline.md).
+// sidcar:crank_torque at run time: the mean torque (the run's input
+// crank_torque.<name>) and the 2nd order of an inline 4-cylinder engine on
+// the crank hinge (scCrankTorque in model.h; derivation in
+// docs/driveline.md).
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
+#include "sidcar/alloc.h"
 #include "sim_internal.h"
 
-static void crank_torque_apply(void *element, double dt) {
+typedef struct CrankTorque {
+  const scSim *sim;
+  const scCrankTorque *def;
+  dJointID joint;     // the crank hinge
+  int mean_in;        // input id of the mean torque [N m]
+  double mean;        // [N m], applied in the last step (recorded)
+  double raw_last;    // hinge angle at the last read [rad]
+  double angle;       // continuous crank angle [rad]
+  double rpm;         // crank rate [rpm]
+  double torque;      // applied in the last step [N m]
+} CrankTorque;
+
+static void apply(void *element, double dt) {
   (void)dt;
   CrankTorque *c = element;
   const scCrankTorque *d = c->def;
+  c->mean = scs_input(c->sim, c->mean_in);
   double raw = dJointGetHingeAngle(c->joint);
   double step = raw - c->raw_last;
   step -= 2.0 * M_PI * floor((step + M_PI) / (2.0 * M_PI));
@@ -24,11 +39,18 @@ static void crank_torque_apply(void *element, double dt) {
   dJointAddHingeTorque(c->joint, c->torque);
 }
 
-bool scs_build_crank_torques(scSim *s, scError *err) {
+static bool build(scSim *s, void **data, scError *err) {
   const scModel *m = s->model;
+  CrankTorque *e = sc_calloc((size_t)m->ncrank_torque, sizeof *e);
+  *data = e;
+  if (!e) {
+    sc_error_set(err, "out of memory");
+    return false;
+  }
   for (int i = 0; i < m->ncrank_torque; ++i) {
     const scCrankTorque *d = &m->crank_torque[i];
-    CrankTorque *c = &s->crank[i];
+    CrankTorque *c = &e[i];
+    c->sim = s;
     c->def = d;
     c->joint = s->joint_id[d->joint];
     if (!c->joint || dJointGetType(c->joint) != dJointTypeHinge) {
@@ -39,22 +61,33 @@ bool scs_build_crank_torques(scSim *s, scError *err) {
     }
     c->raw_last = dJointGetHingeAngle(c->joint);
     c->angle = c->raw_last;
-    sc_force_registry_add(s->forces, d->name, crank_torque_apply, c, NULL, 0,
-                          NULL, NULL);
+    char in[160];
+    snprintf(in, sizeof in, "crank_torque.%.120s", d->name);
+    scSimInputDef def = {.name = in, .unit = "N*m", .lo = -HUGE_VAL,
+                         .hi = HUGE_VAL};
+    if ((c->mean_in = sc_sim_add_input(s, &def, err)) < 0 ||
+        !sc_sim_add_force(s, d->name, apply, c, NULL, 0, NULL, NULL, err))
+      return false;
     static const char *const what[] = {"angle[rad]", "speed[rpm]",
                                        "mean[N*m]", "torque[N*m]"};
     const double *src[] = {&c->angle, &c->rpm, &c->mean, &c->torque};
-    if (!scs_add_probes(s, d->name, what, src, 4, err)) return false;
+    if (!sc_sim_add_probes(s, d->name, what, src, 4, err)) return false;
   }
   return true;
 }
 
-void sc_sim_set_crank_torque(scSim *s, int i, double mean) {
-  if (i >= 0 && i < s->model->ncrank_torque) s->crank[i].mean = mean;
+// The recorded speed, for a row taken before the next step.
+static void restart(scSim *s, void *data) {
+  CrankTorque *e = data;
+  for (int i = 0; i < s->model->ncrank_torque; ++i)
+    e[i].rpm = dJointGetHingeAngleRate(e[i].joint) * 30.0 / M_PI;
 }
 
-int sc_sim_crank_torque_index(const scSim *s, const char *name) {
-  for (int i = 0; i < s->model->ncrank_torque; ++i)
-    if (strcmp(s->model->crank_torque[i].name, name) == 0) return i;
-  return -1;
+static void destroy(scSim *s, void *data) {
+  (void)s;
+  free(data);
 }
+
+const scSimKind sc_kind_crank_torque = {.name = "crank_torque",
+                                        .build = build, .restart = restart,
+                                        .destroy = destroy};

@@ -5,23 +5,20 @@
 #include <stdlib.h>
 
 #include "sidcar/damper.h"
+#include "sidcar/alloc.h"
 #include "sim_internal.h"
 
-struct DamperElement {
-  scOdeDamper ode;
-};
-
-bool scs_build_dampers(scSim *s, scError *err) {
+static bool build(scSim *s, void **data, scError *err) {
   const scModel *m = s->model;
-  if (m->ndamper == 0) return true;
-  s->damper = calloc((size_t)m->ndamper, sizeof *s->damper);
-  if (!s->damper) {
+  scOdeDamper *all = sc_calloc((size_t)m->ndamper, sizeof *all);
+  *data = all;
+  if (!all) {
     sc_error_set(err, "out of memory");
     return false;
   }
   for (int i = 0; i < m->ndamper; ++i) {
     const scDamper *d = &m->damper[i];
-    scOdeDamper *e = &s->damper[i].ode;
+    scOdeDamper *e = &all[i];
     const char *jn = m->joint[d->joint].name;
     dJointID id = s->joint_id[d->joint];
     if (!id) {
@@ -49,22 +46,25 @@ bool scs_build_dampers(scSim *s, scError *err) {
                    2.0 * s->opt.dt / limit, limit);
       return false;
     }
-    sc_force_registry_add_damper(s->forces, d->name, e);
+    if (!scs_registered(sc_force_registry_add_damper(s->forces, d->name, e),
+                        err))
+      return false;
     char rate[160], force[160];
     snprintf(rate, sizeof rate, "%.100s.rate[%s]", d->name,
              e->slider ? "m/s" : "rad/s");
     snprintf(force, sizeof force, "%.100s.force[%s]", d->name,
              e->slider ? "N" : "N*m");
-    if (!scs_add_probe(s, rate, &e->rate) ||
-        !scs_add_probe(s, force, &e->force)) {
-      sc_error_set(err, "out of memory");
+    if (!sc_sim_add_probe(s, rate, &e->rate, err) ||
+        !sc_sim_add_probe(s, force, &e->force, err))
       return false;
-    }
   }
   return true;
 }
 
-void scs_free_dampers(scSim *s) {
-  free(s->damper);
-  s->damper = NULL;
+static void destroy(scSim *s, void *data) {
+  (void)s;
+  free(data);
 }
+
+const scSimKind sc_kind_damper = {.name = "damper", .build = build,
+                                  .destroy = destroy};

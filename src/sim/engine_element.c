@@ -10,15 +10,22 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "sidcar/alloc.h"
 #include "sidcar/sim_engine.h"
 #include "sim_internal.h"
 
-struct EngineElement {
+// The inputs of an engine, in the order of their ids (kInputs below).
+enum { kStarter, kFuel, kThrottle, kGovernor, kFuelCmd, kDyno, kNumInputs };
+static const char *const kInputs[kNumInputs] = {
+    "starter", "fuel", "throttle", "governor", "fuel_cmd", "dyno"};
+
+typedef struct EngineElement {
   scSim *sim;
   const scEngineDef *def;
   scEngine eng;
   scEngineState st;
   scEngineInputs in;
+  int input0;                // id of its first input (kInputs order)
   double dyno;               // load input [N m], >= 0 brakes the rotation
   dJointID crank;            // hinge: body1 crankshaft, body2 block
   dBodyID crank_body, block_body;
@@ -33,7 +40,7 @@ struct EngineElement {
   scSimEngineInfo info;
   // recorded values in the units of their columns
   double rpm, p_bar[SC_ENGINE_MAX_CYL];
-};
+} EngineElement;
 
 static void engine_read(EngineElement *e, double *theta, double *omega) {
   double raw = dJointGetHingeAngle(e->crank);
@@ -44,9 +51,21 @@ static void engine_read(EngineElement *e, double *theta, double *omega) {
   *omega = dJointGetHingeAngleRate(e->crank);
 }
 
+// The inputs' values for this step.
+static void read_inputs(EngineElement *e) {
+  const scSim *s = e->sim;
+  e->in.starter = scs_input(s, e->input0 + kStarter) > 0.5;
+  e->in.fuel = scs_input(s, e->input0 + kFuel) > 0.5;
+  e->in.throttle = scs_input(s, e->input0 + kThrottle);
+  e->in.governor = scs_input(s, e->input0 + kGovernor);
+  e->in.fuel_cmd = scs_input(s, e->input0 + kFuelCmd);
+  e->dyno = scs_input(s, e->input0 + kDyno);
+}
+
 static void engine_apply(void *element, double dt) {
   EngineElement *e = element;
   scSim *s = e->sim;
+  read_inputs(e);
   // While the model settles (sc_sim_settle runs with world damping) the
   // engine is at rest and applies nothing: the run starts from the
   // mechanism's static equilibrium on its mounts.
@@ -123,14 +142,14 @@ static void engine_apply(void *element, double dt) {
   e->rpm = omega * 30.0 / M_PI;
 }
 
-static bool add_probes(scSim *s, EngineElement *e) {
+static bool add_probes(scSim *s, EngineElement *e, scError *err) {
   const char *n = e->def->name;
   char col[128];
   bool ok = true;
 #define PROBE(fmt, arg, src)                             \
   do {                                                   \
     snprintf(col, sizeof col, fmt, n, arg);              \
-    ok = ok && scs_add_probe(s, col, src);               \
+    ok = ok && sc_sim_add_probe(s, col, src, err);       \
   } while (0)
   PROBE("%s.crank_angle[rad]%s", "", &e->info.theta);
   PROBE("%s.engine_speed[rpm]%s", "", &e->rpm);
@@ -145,18 +164,43 @@ static bool add_probes(scSim *s, EngineElement *e) {
   return ok;
 }
 
-bool scs_build_engines(scSim *s, scError *err) {
+// Inputs <engine>.starter ... (kInputs), the first engine's also without
+// the prefix; ranges as sidcar/sim_engine.h gives them.
+static bool add_inputs(scSim *s, EngineElement *e, bool first, scError *err) {
+  static const double kHi[kNumInputs] = {1, 1, 1, 1, 1, HUGE_VAL};
+  static const char *const kUnit[kNumInputs] = {"-", "-", "-", "-", "-",
+                                                "N*m"};
+  for (int k = 0; k < kNumInputs; ++k) {
+    char name[160];
+    snprintf(name, sizeof name, "%.100s.%s", e->def->name, kInputs[k]);
+    scSimInputDef def = {.name = name, .alias = first ? kInputs[k] : NULL,
+                         .unit = kUnit[k], .lo = 0.0, .hi = kHi[k],
+                         .start = k == kGovernor ? 1.0 : 0.0};
+    int id = sc_sim_add_input(s, &def, err);
+    if (id < 0) return false;
+    if (k == 0) e->input0 = id;
+  }
+  return true;
+}
+
+typedef struct Engines {
+  EngineElement *e;
+  int n;
+} Engines;
+
+static bool build(scSim *s, void **data, scError *err) {
   const scModel *m = s->model;
-  if (m->nengine == 0) return true;
-  s->engine = calloc((size_t)m->nengine, sizeof *s->engine);
-  if (!s->engine) {
+  Engines *k = sc_calloc(1, sizeof *k);
+  *data = k;
+  if (k) k->e = sc_calloc((size_t)m->nengine, sizeof *k->e);
+  if (!k || !k->e) {
     sc_error_set(err, "out of memory");
     return false;
   }
-  s->nengine = m->nengine;
+  k->n = m->nengine;
   for (int i = 0; i < m->nengine; ++i) {
     const scEngineDef *d = &m->engine[i];
-    EngineElement *e = &s->engine[i];
+    EngineElement *e = &k->e[i];
     e->sim = s;
     e->def = d;
     const char *why = "";
@@ -170,8 +214,8 @@ bool scs_build_engines(scSim *s, scError *err) {
     e->info.first_firing_t = -1.0;
     e->crank = s->joint_id[d->crank];
     const scJoint *cj = &m->joint[d->crank];
-    e->crank_body = scs_link_body(s, cj->child);
-    e->block_body = scs_link_body(s, cj->parent);
+    e->crank_body = sc_sim_link_body(s, cj->child);
+    e->block_body = sc_sim_link_body(s, cj->parent);
     if (!e->crank || !e->crank_body) {
       sc_error_set(err, "%s:%d: sidcar:engine '%s': the crank '%s' is not "
                         "a moving hinge", m->path, d->line, d->name,
@@ -180,7 +224,7 @@ bool scs_build_engines(scSim *s, scError *err) {
     }
     for (int c = 0; c < d->npiston; ++c) {
       e->bore[c] = s->joint_id[d->piston[c]];
-      e->piston[c] = scs_link_body(s, m->joint[d->piston[c]].child);
+      e->piston[c] = sc_sim_link_body(s, m->joint[d->piston[c]].child);
       if (!e->bore[c] || !e->piston[c]) {
         sc_error_set(err, "%s:%d: sidcar:engine '%s': piston joint '%s' is "
                           "not a moving slider", m->path, d->line, d->name,
@@ -189,58 +233,52 @@ bool scs_build_engines(scSim *s, scError *err) {
       }
     }
     e->raw_last = dJointGetHingeAngle(e->crank);
-    if (sc_force_registry_add(s->forces, d->name, engine_apply, e, NULL, 0,
-                              NULL, NULL) < 0 ||
-        !add_probes(s, e)) {
-      sc_error_set(err, "out of memory");
+    if (!add_inputs(s, e, i == 0, err) ||
+        !sc_sim_add_force(s, d->name, engine_apply, e, NULL, 0, NULL, NULL,
+                          err) ||
+        !add_probes(s, e, err))
       return false;
-    }
   }
   return true;
 }
 
-void scs_free_engines(scSim *s) {
-  free(s->engine);
-  s->engine = NULL;
-  s->nengine = 0;
+static void destroy(scSim *s, void *data) {
+  (void)s;
+  Engines *k = data;
+  if (!k) return;
+  free(k->e);
+  free(k);
 }
 
-int sc_sim_engine_count(const scSim *s) { return s->nengine; }
+const scSimKind sc_kind_engine = {.name = "engine", .build = build,
+                                  .destroy = destroy};
+
+static EngineElement *engine(const scSim *s, int i) {
+  Engines *k = sc_sim_kind_data(s, &sc_kind_engine);
+  return (k && i >= 0 && i < k->n) ? &k->e[i] : NULL;
+}
+
+int sc_sim_engine_count(const scSim *s) { return s->model->nengine; }
 
 int sc_sim_engine_index(const scSim *s, const char *name) {
-  for (int i = 0; i < s->nengine; ++i)
-    if (strcmp(s->engine[i].def->name, name) == 0) return i;
+  for (int i = 0; i < s->model->nengine; ++i)
+    if (strcmp(s->model->engine[i].name, name) == 0) return i;
   return -1;
 }
 
-static const char *const kInputs[] = {"starter", "fuel", "throttle",
-                                      "governor", "fuel_cmd", "dyno", NULL};
-
-bool sc_sim_engine_input_known(const char *input) {
-  for (int i = 0; kInputs[i]; ++i)
-    if (strcmp(input, kInputs[i]) == 0) return true;
-  return false;
+int sc_sim_engine_input(const scSim *s, int i, const char *input) {
+  const EngineElement *e = engine(s, i);
+  for (int k = 0; e && k < kNumInputs; ++k)
+    if (strcmp(input, kInputs[k]) == 0) return e->input0 + k;
+  return -1;
 }
 
-bool sc_sim_engine_set(scSim *s, int engine, const char *input, double v) {
-  if (engine < 0 || engine >= s->nengine) return false;
-  EngineElement *e = &s->engine[engine];
-  if (strcmp(input, "starter") == 0) e->in.starter = v > 0.5;
-  else if (strcmp(input, "fuel") == 0) e->in.fuel = v > 0.5;
-  else if (strcmp(input, "throttle") == 0) e->in.throttle = v;
-  else if (strcmp(input, "governor") == 0) e->in.governor = v;
-  else if (strcmp(input, "fuel_cmd") == 0) e->in.fuel_cmd = v;
-  else if (strcmp(input, "dyno") == 0) e->dyno = v;
-  else return false;
-  return true;
+const scSimEngineInfo *sc_sim_engine_info(const scSim *s, int i) {
+  const EngineElement *e = engine(s, i);
+  return e ? &e->info : NULL;
 }
 
-const scSimEngineInfo *sc_sim_engine_info(const scSim *s, int engine) {
-  if (engine < 0 || engine >= s->nengine) return NULL;
-  return &s->engine[engine].info;
-}
-
-const scEngine *sc_sim_engine_model(const scSim *s, int engine) {
-  if (engine < 0 || engine >= s->nengine) return NULL;
-  return &s->engine[engine].eng;
+const scEngine *sc_sim_engine_model(const scSim *s, int i) {
+  const EngineElement *e = engine(s, i);
+  return e ? &e->eng : NULL;
 }

@@ -3,20 +3,13 @@
 
 #include <math.h>
 
+#include "sidcar/time_table.h"
+
 static double table_value(const scSignal *s, double t, double *rate) {
   *rate = 0.0;
   if (s->n == 0) return s->mean;
-  if (t <= s->t[0]) return s->v[0];
-  if (t >= s->t[s->n - 1]) return s->v[s->n - 1];
-  size_t lo = 0, hi = s->n - 1;
-  while (hi - lo > 1) {
-    size_t mid = lo + (hi - lo) / 2;
-    if (s->t[mid] <= t) lo = mid;
-    else hi = mid;
-  }
-  double slope = (s->v[hi] - s->v[lo]) / (s->t[hi] - s->t[lo]);
-  *rate = slope;
-  return s->v[lo] + slope * (t - s->t[lo]);
+  scTimeTable tab = {SC_INTERP_LINEAR, s->n, s->t, s->v};
+  return sc_time_table_value(&tab, t, rate);
 }
 
 double sc_signal_value(const scSignal *s, double t, double *rate) {

@@ -14,28 +14,29 @@
 
 #include "sidcar/pose.h"
 #include "sidcar/vec3.h"
+#include "sidcar/alloc.h"
 #include "sim_internal.h"
+
+// One mesh at run time.
+typedef struct GearElement {
+  dJointID joint;     // ODE transmission joint
+  int housing;        // model body both axes are fixed in
+  bool bevel;         // intersecting axes (else parallel)
+  bool engaged;       // enabled in ODE now
+  dJointFeedback fb;  // ODE's constraint force of the last step
+  double torque;      // mesh torque on joint2's child about axis 2 [N m]
+  double engaged_rec; // 1 engaged, 0 not (recorded)
+} GearElement;
+
+typedef struct Gears {
+  scSim *sim;
+  GearElement *e;     // model ngear
+  int gear_in;        // input id of `gear`, -1 without selectable meshes
+} Gears;
 
 static const double kLineTol = 1e-6;  // [m] two lines meet or coincide
 static const double kAxisTol = 1e-9;  // [-] |a1 x a2| of parallel axes
 static const double kCone = 0.1;      // [m] bevel cone distance (below)
-
-void scs_joint_line(const scSim *s, int joint, double p[3], double a[3]) {
-  const scJoint *jt = &s->model->joint[joint];
-  dJointID id = s->joint_id[joint];
-  if (id && dJointGetType(id) == dJointTypeHinge) {
-    dVector3 pp, aa;
-    dJointGetHingeAnchor(id, pp);
-    dJointGetHingeAxis(id, aa);
-    for (int i = 0; i < 3; ++i) p[i] = pp[i], a[i] = aa[i];
-    return;
-  }
-  // A driven joint has no ODE joint: its line at the zero configuration
-  // (a drive's parent does not move).
-  const scPose *cw = &s->link_zero[jt->child];
-  sc_quat_rotate(cw->q, jt->axis, a);
-  for (int i = 0; i < 3; ++i) p[i] = cw->p[i];
-}
 
 static bool same_line(const double p[3], const double a[3], const double q[3],
                       const double b[3]) {
@@ -190,30 +191,43 @@ static bool place_bevel(const scSim *s, const scGear *g, dJointID id,
 
 // Sets the mesh's geometry from the joints' lines now; ODE takes a new
 // phase reference (zero error) at its next step.
-static bool place(const scSim *s, int i, const char **why) {
-  const GearElement *ge = &s->gear[i];
+static bool place(const scSim *s, const Gears *k, int i, const char **why) {
+  const GearElement *ge = &k->e[i];
   const scGear *g = &s->model->gear[i];
   return ge->bevel ? place_bevel(s, g, ge->joint, why)
                    : place_parallel(s, g, ge->joint, why);
 }
 
-static bool add_probes(scSim *s, int i) {
+static bool add_probes(scSim *s, Gears *k, int i, scError *err) {
   const scGear *g = &s->model->gear[i];
   char name[128];
   snprintf(name, sizeof name, "%.80s.torque[N*m]", g->name);
-  if (!scs_add_probe(s, name, &s->gear[i].torque)) return false;
+  if (!sc_sim_add_probe(s, name, &k->e[i].torque, err)) return false;
   if (!g->select) return true;
   snprintf(name, sizeof name, "%.80s.engaged[-]", g->name);
-  return scs_add_probe(s, name, &s->gear[i].engaged_rec);
+  return sc_sim_add_probe(s, name, &k->e[i].engaged_rec, err);
 }
 
-bool scs_build_gears(scSim *s, scError *err) {
+static void select_gear(void *element, double value);
+
+static bool build(scSim *s, void **data, scError *err) {
   const scModel *m = s->model;
+  Gears *k = sc_calloc(1, sizeof *k);
+  *data = k;
+  if (k) k->e = sc_calloc((size_t)m->ngear, sizeof *k->e);
+  if (!k || !k->e) {
+    sc_error_set(err, "out of memory");
+    return false;
+  }
+  k->sim = s;
+  k->gear_in = -1;
+  int top = 0; // the highest gear a mesh selects
   for (int i = 0; i < m->ngear; ++i) {
     const scGear *g = &m->gear[i];
     const scJoint *j1 = &m->joint[g->joint1], *j2 = &m->joint[g->joint2];
-    GearElement *ge = &s->gear[i];
-    dBodyID b1 = scs_link_body(s, j1->child), b2 = scs_link_body(s, j2->child);
+    GearElement *ge = &k->e[i];
+    dBodyID b1 = sc_sim_link_body(s, j1->child);
+    dBodyID b2 = sc_sim_link_body(s, j2->child);
     if (!b1 || !b2 || b1 == b2) {
       sc_error_set(err, "%s:%d: gear '%s': joints '%s' and '%s' must turn two "
                         "different moving bodies", m->path, g->line, g->name,
@@ -238,7 +252,7 @@ bool scs_build_gears(scSim *s, scError *err) {
     dJointAttach(ge->joint, b1, b2);
     dJointSetFeedback(ge->joint, &ge->fb);
     const char *why = "";
-    if (!place(s, i, &why)) {
+    if (!place(s, k, i, &why)) {
       sc_error_set(err, "%s:%d: gear '%s': the axes of '%s' and '%s' %s",
                    m->path, g->line, g->name, j1->name, j2->name, why);
       return false;
@@ -246,29 +260,34 @@ bool scs_build_gears(scSim *s, scError *err) {
     ge->engaged = g->select == 0; // selectable meshes start in neutral
     if (!ge->engaged) dJointDisable(ge->joint);
     ge->engaged_rec = ge->engaged ? 1.0 : 0.0;
-    if (!add_probes(s, i)) {
-      sc_error_set(err, "out of memory");
-      return false;
-    }
+    if (g->select > top) top = g->select;
+    if (!add_probes(s, k, i, err)) return false;
+  }
+  if (top > 0) { // a gearbox: the input `gear`, 0 neutral (the start)
+    scSimInputDef def = {.name = "gear", .unit = "-", .lo = 0.0,
+                         .hi = (double)top, .whole = true,
+                         .changed = select_gear, .element = k};
+    if ((k->gear_in = sc_sim_add_input(s, &def, err)) < 0) return false;
   }
   return true;
 }
 
 // The mesh torque on joint 2's child about its axis line: ODE's feedback
 // torque is about the body's centre of mass, so add the force's moment.
-void scs_gears_after_step(scSim *s) {
+static void after(scSim *s, void *data) {
+  Gears *k = data;
   for (int i = 0; i < s->model->ngear; ++i) {
-    GearElement *ge = &s->gear[i];
+    GearElement *ge = &k->e[i];
     ge->torque = 0.0;
     if (!ge->engaged) continue;
     double p[3], a[3], r[3], mf[3];
     scs_joint_line(s, s->model->gear[i].joint2, p, a);
     const dReal *com = dBodyGetPosition(dJointGetBody(ge->joint, 1));
-    for (int k = 0; k < 3; ++k) r[k] = com[k] - p[k];
+    for (int c = 0; c < 3; ++c) r[c] = com[c] - p[c];
     double f[3] = {ge->fb.f2[0], ge->fb.f2[1], ge->fb.f2[2]};
     double t[3] = {ge->fb.t2[0], ge->fb.t2[1], ge->fb.t2[2]};
     sc_vec3_cross(r, f, mf);
-    for (int k = 0; k < 3; ++k) t[k] += mf[k];
+    for (int c = 0; c < 3; ++c) t[c] += mf[c];
     ge->torque = sc_vec3_dot(t, a);
   }
 }
@@ -277,29 +296,40 @@ void scs_gears_after_step(scSim *s) {
 // backlash gap, held by nothing else (neutral), bounces between the flanks
 // instead of settling: the meshes settle without play, then take it back
 // with a fresh reference, so each run starts mid-gap.
-void scs_gears_settle(scSim *s, bool begin) {
+static void settle(scSim *s, void *data, bool begin) {
+  Gears *k = data;
   for (int i = 0; i < s->model->ngear; ++i) {
     const char *why = "";
-    if (begin) dJointSetTransmissionBacklash(s->gear[i].joint, 0.0);
-    else place(s, i, &why); // checked when built
+    if (begin) dJointSetTransmissionBacklash(k->e[i].joint, 0.0);
+    else place(s, k, i, &why); // checked when built
   }
 }
 
 bool scs_gear_engaged(const scSim *s, int g) {
-  return g >= 0 && g < s->model->ngear && s->gear[g].engaged;
+  const Gears *k = sc_sim_kind_data(s, &sc_kind_gear);
+  return k && g >= 0 && g < s->model->ngear && k->e[g].engaged;
 }
 
-void sc_sim_set_gear(scSim *s, int gear) {
-  s->gear_selected = gear;
+int scs_gear_housing(const scSim *s, int g) {
+  const Gears *k = sc_sim_kind_data(s, &sc_kind_gear);
+  return k->e[g].housing;
+}
+
+// The input `gear` changed: engage the meshes that select it (and those
+// without `select`), disengage the other selectable ones, at once.
+static void select_gear(void *element, double value) {
+  Gears *k = element;
+  const scSim *s = k->sim;
+  int gear = (int)value;
   for (int i = 0; i < s->model->ngear; ++i) {
-    GearElement *ge = &s->gear[i];
+    GearElement *ge = &k->e[i];
     int sel = s->model->gear[i].select;
     bool want = sel == 0 || sel == gear;
     if (want == ge->engaged) continue;
     const char *why = "";
     // A fresh reference from the lines now: the mesh engages at zero phase
     // error and ODE's velocity row matches the speeds in one step.
-    if (want && !place(s, i, &why)) continue; // checked when built
+    if (want && !place(s, k, i, &why)) continue; // checked when built
     if (want) dJointEnable(ge->joint);
     else dJointDisable(ge->joint);
     ge->engaged = want;
@@ -308,4 +338,14 @@ void sc_sim_set_gear(scSim *s, int gear) {
   }
 }
 
-int sc_sim_gear(const scSim *s) { return s->gear_selected; }
+static void destroy(scSim *s, void *data) {
+  (void)s;
+  Gears *k = data;
+  if (!k) return;
+  free(k->e);
+  free(k);
+}
+
+const scSimKind sc_kind_gear = {.name = "gear", .build = build,
+                                .after = after, .settle = settle,
+                                .destroy = destroy};

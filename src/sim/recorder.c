@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "sidcar/output_file.h"
 
@@ -191,10 +192,7 @@ bool sc_recorder_finish(scRecorder *r, const scRunFacts *f, scError *err) {
   }
   fprintf(fp, ",\n  \"steps\": %ld,\n  \"simulated_time_s\": ", sc_sim_steps(s));
   json_number(fp, sim_s);
-  fprintf(fp, ",\n  \"rows\": %ld,\n  \"wall_time_s\": ", r->rows);
-  json_number(fp, f->wall_s);
-  fprintf(fp, ",\n  \"real_time_factor\": ");
-  json_number(fp, f->wall_s > 0.0 ? sim_s / f->wall_s : INFINITY);
+  fprintf(fp, ",\n  \"rows\": %ld", r->rows);
   fprintf(fp, ",\n  \"channels\": {");
   for (int c = 1; c < r->ncol; ++c) {
     const Column *col = &r->col[c];
@@ -208,6 +206,20 @@ bool sc_recorder_finish(scRecorder *r, const scRunFacts *f, scError *err) {
     json_number(fp, r->rows ? sqrt(col->sumsq / (double)r->rows) : 0.0);
     fputc('}', fp);
   }
+  fprintf(fp, "\n  }");
+  // What depends on the machine and the moment: measured, apart.
+  char host[256] = "";
+  if (gethostname(host, sizeof host - 1) != 0) host[0] = 0;
+  fprintf(fp, ",\n  \"measured\": {\n    \"load_wall_s\": ");
+  json_number(fp, f->load_wall_s);
+  fprintf(fp, ",\n    \"settle_wall_s\": ");
+  json_number(fp, f->settle_wall_s);
+  fprintf(fp, ",\n    \"wall_time_s\": ");
+  json_number(fp, f->wall_s);
+  fprintf(fp, ",\n    \"real_time_factor\": ");
+  json_number(fp, f->wall_s > 0.0 ? sim_s / f->wall_s : INFINITY);
+  fprintf(fp, ",\n    \"host\": ");
+  json_string(fp, host);
   fprintf(fp, "\n  }\n}\n");
   // The CSV first, then the summary that describes it.
   if (!sc_output_commit(&r->csv, err)) {

@@ -219,19 +219,6 @@ const scScenarioInput *sc_scenario_find(const scScenario *s,
 }
 
 double sc_scenario_value(const scScenarioInput *in, double t, double *rate) {
-  double unused;
-  if (!rate) rate = &unused;
-  *rate = 0.0;
-  if (t <= in->t[0]) return in->v[0];
-  if (t >= in->t[in->n - 1]) return in->v[in->n - 1];
-  size_t lo = 0, hi = in->n - 1;
-  while (hi - lo > 1) {
-    size_t mid = lo + (hi - lo) / 2;
-    if (in->t[mid] <= t) lo = mid;
-    else hi = mid;
-  }
-  if (in->interp == SC_INTERP_STEP) return in->v[lo];
-  double slope = (in->v[hi] - in->v[lo]) / (in->t[hi] - in->t[lo]);
-  *rate = slope;
-  return in->v[lo] + slope * (t - in->t[lo]);
+  scTimeTable tab = {in->interp, in->n, in->t, in->v};
+  return sc_time_table_value(&tab, t, rate);
 }

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "sidcar/pose.h"
+#include "sidcar/alloc.h"
 #include "sim_internal.h"
 
 // A point given in link l's frame, in its body's frame (in the world's for
@@ -14,17 +15,17 @@ static void point_in_body(const scSim *s, int l, const double p[3],
   scPose f = sc_pose_identity();
   memcpy(f.p, p, sizeof f.p);
   if (l >= 0) {
-    scPose base = scs_link_body(s, l) ? s->link_in_body[l] : s->link_zero[l];
+    scPose base = sc_sim_link_body(s, l) ? s->link_in_body[l] : s->link_zero[l];
     f = sc_pose_mul(&base, &f);
   }
   memcpy(out, f.p, sizeof f.p);
 }
 
-bool scs_build_shafts(scSim *s, scError *err) {
+static bool build(scSim *s, void **data, scError *err) {
   const scModel *m = s->model;
-  if (m->nshaft == 0) return true;
-  s->shaft = calloc((size_t)m->nshaft, sizeof *s->shaft);
-  if (!s->shaft) {
+  scOdeShaft *e = sc_calloc((size_t)m->nshaft, sizeof *e);
+  *data = e;
+  if (!e) {
     sc_error_set(err, "out of memory");
     return false;
   }
@@ -32,8 +33,8 @@ bool scs_build_shafts(scSim *s, scError *err) {
     const scShaft *d = &m->shaft[i];
     scShaftDef def;
     memset(&def, 0, sizeof def);
-    def.body1 = scs_link_body(s, d->link1);
-    def.body2 = scs_link_body(s, d->link2);
+    def.body1 = sc_sim_link_body(s, d->link1);
+    def.body2 = sc_sim_link_body(s, d->link2);
     if (!def.body2 && def.body1) { // keep the moving body second
       sc_error_set(err, "%s:%d: shaft '%s': link2 '%s' is fixed to the "
                    "world; put the moving link second", m->path, d->line,
@@ -43,7 +44,7 @@ bool scs_build_shafts(scSim *s, scError *err) {
     point_in_body(s, d->link1, d->point1, def.point1);
     point_in_body(s, d->link2, d->point2, def.point2);
     def.params = &d->params;
-    if (!sc_ode_shaft_init(&s->shaft[i], &def, err)) {
+    if (!sc_ode_shaft_init(&e[i], &def, err)) {
       char where[512];
       snprintf(where, sizeof where, "%s:%d: sidcar:shaft '%s'", m->path,
                d->line, d->name);
@@ -52,35 +53,40 @@ bool scs_build_shafts(scSim *s, scError *err) {
     }
     char name[128];
     snprintf(name, sizeof name, "%.80s.torque[N*m]", d->name);
-    bool ok = sc_force_registry_add_shaft(s->forces, d->name,
-                                          &s->shaft[i]) >= 0 &&
-              scs_add_probe(s, name, &s->shaft[i].channel.total);
-    snprintf(name, sizeof name, "%.80s.dissipated[J]", d->name);
-    if (!ok || !scs_add_probe(s, name, &s->shaft[i].dissipated)) {
-      sc_error_set(err, "out of memory");
+    if (!scs_registered(sc_force_registry_add_shaft(s->forces, d->name,
+                                                    &e[i]), err) ||
+        !sc_sim_add_probe(s, name, &e[i].channel.total, err))
       return false;
-    }
+    snprintf(name, sizeof name, "%.80s.dissipated[J]", d->name);
+    if (!sc_sim_add_probe(s, name, &e[i].dissipated, err)) return false;
   }
   return true;
 }
 
-void scs_shafts_settle(scSim *s) {
-  for (int i = 0; s->shaft && i < s->model->nshaft; ++i)
-    sc_ode_shaft_settle(&s->shaft[i]);
+// SID states at the static twist (velocities were zeroed).
+static void settled(scSim *s, void *data) {
+  scOdeShaft *e = data;
+  for (int i = 0; i < s->model->nshaft; ++i) sc_ode_shaft_settle(&e[i]);
 }
 
-void scs_shafts_restart(scSim *s) {
-  for (int i = 0; s->shaft && i < s->model->nshaft; ++i)
-    sc_ode_shaft_restart(&s->shaft[i]);
+// Velocities were set: forget the last step.
+static void restart(scSim *s, void *data) {
+  scOdeShaft *e = data;
+  for (int i = 0; i < s->model->nshaft; ++i) sc_ode_shaft_restart(&e[i]);
 }
 
-void scs_free_shafts(scSim *s) {
-  free(s->shaft);
-  s->shaft = NULL;
+static void destroy(scSim *s, void *data) {
+  (void)s;
+  free(data);
 }
+
+const scSimKind sc_kind_shaft = {.name = "shaft", .build = build,
+                                 .settled = settled, .restart = restart,
+                                 .destroy = destroy};
 
 const scOdeShaft *sc_sim_shaft(const scSim *s, int i) {
-  return (s->shaft && i >= 0 && i < s->model->nshaft) ? &s->shaft[i] : NULL;
+  const scOdeShaft *e = sc_sim_kind_data(s, &sc_kind_shaft);
+  return (e && i >= 0 && i < s->model->nshaft) ? &e[i] : NULL;
 }
 
 int sc_sim_shaft_index(const scSim *s, const char *name) {

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "sidcar/alloc.h"
 #include "sidcar/vec3.h"
 #include "sim_internal.h"
 
@@ -28,13 +29,13 @@ bool sc_sim_spin(scSim *s, int joint, double rate, scError *err) {
   const scModel *m = s->model;
   if (joint < 0 || joint >= m->njoint || !s->joint_id[joint] ||
       dJointGetType(s->joint_id[joint]) != dJointTypeHinge ||
-      scs_link_body(s, m->joint[joint].parent)) {
+      sc_sim_link_body(s, m->joint[joint].parent)) {
     sc_error_set(err, "spin: joint '%s' is not a simulated hinge on the "
                       "world", (joint >= 0 && joint < m->njoint)
                                    ? m->joint[joint].name : "?");
     return false;
   }
-  Screw *sc = calloc((size_t)m->nbody, sizeof *sc);
+  Screw *sc = sc_calloc((size_t)m->nbody, sizeof *sc);
   if (!sc) {
     sc_error_set(err, "out of memory");
     return false;
@@ -75,7 +76,7 @@ bool sc_sim_spin(scSim *s, int joint, double rate, scError *err) {
       const scGear *gr = &m->gear[g];
       int b1 = m->link[m->joint[gr->joint1].child].body;
       int b2 = m->link[m->joint[gr->joint2].child].body;
-      int h = s->gear[g].housing;
+      int h = scs_gear_housing(s, g);
       if (!scs_gear_engaged(s, g) || sc[b1].set == sc[b2].set ||
           (s->body[h] && !sc[h].set && !lenient))
         continue;
@@ -110,12 +111,6 @@ bool sc_sim_spin(scSim *s, int joint, double rate, scError *err) {
       memcpy(s->vel_prev[(size_t)b * s->opt.accel_steps + k], v, sizeof v);
   }
   free(sc);
-  // The crank torques' recorded speed, for a row taken before the next step.
-  for (int i = 0; i < m->ncrank_torque; ++i)
-    if (s->crank[i].joint)
-      s->crank[i].rpm = dJointGetHingeAngleRate(s->crank[i].joint) * 30.0 / M_PI;
-  scs_clutches_refresh(s);
-  scs_shafts_restart(s); // the new rates did not turn anything yet
-  scs_brakes_refresh(s);
+  scs_restart_kinds(s); // the new rates did not turn anything yet
   return true;
 }

@@ -12,16 +12,17 @@
 
 #include "sidcar/pose.h"
 #include "sidcar/vec3.h"
+#include "sidcar/alloc.h"
 #include "sim_internal.h"
 
-struct TireElement {
+typedef struct TireElement {
   scOdeTire ode;
   dGeomID probe;        // the thin disc (in no space: no contact joints)
   dSpaceID road;        // the road geoms
   dBodyID carrier;      // the hub joint's parent (0: the world)
   double wheel_speed;   // wheel rate about the axle relative to the
                         // carrier, at the step's start [rad/s] (recorded)
-};
+} TireElement;
 
 // Thin, so that a cambered wheel's disc edge is not deeper than the point
 // of its mid-plane the law uses: (w / 2) sin(camber) stays below 1e-5 m.
@@ -94,11 +95,11 @@ static void tire_apply(void *element, double dt) {
   sc_ode_tire_apply(&t->ode, dt);
 }
 
-bool scs_build_tires(scSim *s, scError *err) {
+static bool build(scSim *s, void **data, scError *err) {
   const scModel *m = s->model;
-  if (m->ntire == 0) return true;
-  s->tire = calloc((size_t)m->ntire, sizeof *s->tire);
-  if (!s->tire) {
+  TireElement *e = sc_calloc((size_t)m->ntire, sizeof *e);
+  *data = e;
+  if (!e) {
     sc_error_set(err, "out of memory");
     return false;
   }
@@ -107,7 +108,7 @@ bool scs_build_tires(scSim *s, scError *err) {
   for (int i = 0; i < m->ntire; ++i) {
     const scTire *d = &m->tire[i];
     const scJoint *jt = &m->joint[d->joint];
-    dBodyID wheel = scs_link_body(s, jt->child);
+    dBodyID wheel = sc_sim_link_body(s, jt->child);
     if (!wheel) {
       sc_error_set(err, "%s:%d: tire '%s': the wheel of joint '%s' is not a "
                         "moving body", m->path, d->line, d->name, jt->name);
@@ -117,44 +118,50 @@ bool scs_build_tires(scSim *s, scError *err) {
     double axle[3];
     sc_quat_rotate(s->link_in_body[jt->child].q, jt->axis, axle);
     const char *why = "";
-    if (!sc_ode_tire_init(&s->tire[i].ode, wheel, axle, normal, 0.0,
+    if (!sc_ode_tire_init(&e[i].ode, wheel, axle, normal, 0.0,
                           &d->params, &why)) {
       sc_error_set(err, "%s:%d: tire '%s': %s", m->path, d->line, d->name,
                    why);
       return false;
     }
     // The disc along the axle (an ODE cylinder's axis is its local z).
-    TireElement *te = &s->tire[i];
-    te->road = s->static_space;
-    te->carrier = scs_link_body(s, jt->parent);
+    TireElement *te = &e[i];
+    te->road = scs_collision_road(s);
+    te->carrier = sc_sim_link_body(s, jt->parent);
     te->probe = dCreateCylinder(0, d->params.radius, kProbeWidth);
     dGeomSetBody(te->probe, wheel);
     dMatrix3 R;
     dRFromZAxis(R, axle[0], axle[1], axle[2]);
     dGeomSetOffsetRotation(te->probe, R);
-    sc_force_registry_add(s->forces, d->name, tire_apply, &s->tire[i], NULL,
-                          0, NULL, NULL);
-    const scTireState *st = &s->tire[i].ode.state;
+    if (!sc_sim_add_force(s, d->name, tire_apply, te, NULL, 0, NULL, NULL,
+                          err))
+      return false;
+    const scTireState *st = &te->ode.state;
     static const char *const what[] = {
         "load[N]", "slip_ratio[-]", "slip_angle[rad]", "fx[N]", "fy[N]",
         "speed[m/s]", "wheel_speed[rad/s]"};
     const double *src[] = {&st->load, &st->kappa, &st->alpha, &st->fx,
                            &st->fy,   &st->vx,    &te->wheel_speed};
-    if (!scs_add_probes(s, d->name, what, src, 7, err)) return false;
+    if (!sc_sim_add_probes(s, d->name, what, src, 7, err)) return false;
   }
   return true;
 }
 
-void scs_free_tires(scSim *s) {
-  for (int i = 0; s->tire && i < s->model->ntire; ++i)
-    if (s->tire[i].probe) dGeomDestroy(s->tire[i].probe);
-  free(s->tire);
-  s->tire = NULL;
+// The probes sit on bodies: before the world goes (reverse table order).
+static void destroy(scSim *s, void *data) {
+  TireElement *e = data;
+  for (int i = 0; e && i < s->model->ntire; ++i)
+    if (e[i].probe) dGeomDestroy(e[i].probe);
+  free(e);
 }
 
+const scSimKind sc_kind_tire = {.name = "tire", .build = build,
+                                .destroy = destroy};
+
 const scTireState *sc_sim_tire_state(const scSim *s, int i) {
-  if (!s->tire || i < 0 || i >= s->model->ntire) return NULL;
-  return &s->tire[i].ode.state;
+  const TireElement *e = sc_sim_kind_data(s, &sc_kind_tire);
+  if (!e || i < 0 || i >= s->model->ntire) return NULL;
+  return &e[i].ode.state;
 }
 
 int sc_sim_tire_index(const scSim *s, const char *name) {

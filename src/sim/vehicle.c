@@ -1,50 +1,24 @@
 // Vehicle probes: for a free root body (no `world` root) with tires, its
 // speed along its forward x axis, its acceleration in its own axes (the
 // velocity change over the last scSimOptions.accel_steps steps, gravity not
-// included) and its pitch.
+// included), its pitch and yaw rate.
 #include <math.h>
 #include <stdlib.h>
 
+#include "sidcar/alloc.h"
 #include "sim_internal.h"
 
-struct VehicleProbes {
+typedef struct VehicleProbes {
   dBodyID body;
   int b;            // model body index
   double speed;     // [m/s] COM velocity along the body's x axis
   double accel[3];  // [m/s^2] in the body's axes
   double pitch;     // [rad] about the body's y axis from level, + nose down
   double yaw_rate;  // [rad/s] about the body's z axis, + to the left
-};
+} VehicleProbes;
 
-bool scs_build_vehicle(scSim *s, scError *err) {
-  const scModel *m = s->model;
-  if (sc_model_root_is_world(m) || m->ntire == 0 || m->nlink == 0)
-    return true;
-  int b = m->link[0].body;
-  if (!s->body[b]) return true;
-  s->vehicle = calloc(1, sizeof *s->vehicle);
-  if (!s->vehicle) {
-    sc_error_set(err, "out of memory");
-    return false;
-  }
-  s->vehicle->body = s->body[b];
-  s->vehicle->b = b;
-  struct VehicleProbes *v = s->vehicle;
-  if (!scs_add_probe(s, "vehicle.speed[m/s]", &v->speed) ||
-      !scs_add_probe(s, "vehicle.accel_x[m/s^2]", &v->accel[0]) ||
-      !scs_add_probe(s, "vehicle.accel_y[m/s^2]", &v->accel[1]) ||
-      !scs_add_probe(s, "vehicle.accel_z[m/s^2]", &v->accel[2]) ||
-      !scs_add_probe(s, "vehicle.pitch[rad]", &v->pitch) ||
-      !scs_add_probe(s, "vehicle.yaw_rate[rad/s]", &v->yaw_rate)) {
-    sc_error_set(err, "out of memory");
-    return false;
-  }
-  scs_vehicle_update(s);
-  return true;
-}
-
-void scs_vehicle_update(scSim *s) {
-  struct VehicleProbes *v = s->vehicle;
+static void update(scSim *s, void *data) {
+  VehicleProbes *v = data;
   if (!v) return;
   const dReal *R = dBodyGetRotation(v->body); // row-major 3x4
   const dReal *vel = dBodyGetLinearVel(v->body);
@@ -62,7 +36,38 @@ void scs_vehicle_update(scSim *s) {
   v->pitch = atan2(-fz, sqrt(fx * fx + fy * fy));
 }
 
-void scs_free_vehicle(scSim *s) {
-  free(s->vehicle);
-  s->vehicle = NULL;
+static bool build(scSim *s, void **data, scError *err) {
+  const scModel *m = s->model;
+  if (sc_model_root_is_world(m) || m->ntire == 0 || m->nlink == 0)
+    return true;
+  int b = m->link[0].body;
+  if (!s->body[b]) return true;
+  VehicleProbes *v = sc_calloc(1, sizeof *v);
+  *data = v;
+  if (!v) {
+    sc_error_set(err, "out of memory");
+    return false;
+  }
+  v->body = s->body[b];
+  v->b = b;
+  if (!sc_sim_add_probe(s, "vehicle.speed[m/s]", &v->speed, err) ||
+      !sc_sim_add_probe(s, "vehicle.accel_x[m/s^2]", &v->accel[0], err) ||
+      !sc_sim_add_probe(s, "vehicle.accel_y[m/s^2]", &v->accel[1], err) ||
+      !sc_sim_add_probe(s, "vehicle.accel_z[m/s^2]", &v->accel[2], err) ||
+      !sc_sim_add_probe(s, "vehicle.pitch[rad]", &v->pitch, err) ||
+      !sc_sim_add_probe(s, "vehicle.yaw_rate[rad/s]", &v->yaw_rate, err))
+    return false;
+  update(s, v);
+  return true;
 }
+
+static void destroy(scSim *s, void *data) {
+  (void)s;
+  free(data);
+}
+
+// After each step (the accelerations are the core's, computed before the
+// kinds' after-step work) and once the model is at rest.
+const scSimKind sc_kind_vehicle = {.name = "vehicle", .build = build,
+                                   .after = update, .settled = update,
+                                   .destroy = destroy};

@@ -1,0 +1,81 @@
+/// @file run.h
+/// A whole run in the library: static equilibrium, the start spins, then
+/// the steps with the inputs applied before each, a recorded row at t = 0
+/// and every `record_every` steps, a callback after each step (frames),
+/// progress, and the divergence check. What `sidcar run`, the benchmarks
+/// and the tests call; the caller owns the model, the sim, the inputs and
+/// what the callbacks write.
+#ifndef SIDCAR_RUN_H
+#define SIDCAR_RUN_H
+
+#include <stdbool.h>
+
+#include "sidcar/error.h"
+#include "sidcar/scenario.h"
+#include "sidcar/sim.h"
+#include "sidcar/sim_inputs.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/// Where a run is, for a progress callback.
+typedef struct scRunProgress {
+  bool settling;     ///< in the static equilibrium search (no steps yet)
+  double sim_s;      ///< simulated time reached [s]
+  double total_s;    ///< simulated time of the whole run [s]
+  double wall_s;     ///< wall time of the stepping so far [s]
+} scRunProgress;
+
+typedef struct scRunOptions {
+  double duration_s;         ///< simulated time after t = 0 [s], > 0
+  long record_every;         ///< a row every N steps (and at t = 0), >= 1
+  bool settle;               ///< static equilibrium before t = 0
+  const scSimInputs *inputs; ///< set before the settle and each step, or NULL
+  void *user;                ///< handed to the callbacks
+  /// A row at t = 0 and every record_every steps (NULL: none). False
+  /// (message in err) ends the run with SC_RUN_FAILED.
+  bool (*row)(void *user, const scSim *s, scError *err);
+  /// After every step, and once at t = 0 (frames decide themselves).
+  bool (*step)(void *user, const scSim *s, scError *err);
+  /// About every progress_every_s of wall time, and at the end.
+  void (*progress)(void *user, const scRunProgress *p);
+  double progress_every_s;   ///< [s] of wall time; 0: 0.5
+} scRunOptions;
+
+typedef enum scRunStatus {
+  SC_RUN_OK = 0,
+  SC_RUN_DIVERGED,       ///< a step left the finite or plausible state
+  SC_RUN_SETTLE_FAILED,  ///< no static equilibrium
+  SC_RUN_FAILED,         ///< a spin or a callback failed
+} scRunStatus;
+
+typedef struct scRunResult {
+  scRunStatus status;
+  long steps;            ///< steps taken after t = 0
+  double settle_wall_s;  ///< wall time of the static equilibrium [s]
+  double run_wall_s;     ///< wall time of the steps and callbacks [s]
+  scError error;         ///< why, when not SC_RUN_OK
+} scRunResult;
+
+/// A run's defaults: record_every 10, settle on, duration the scenario's
+/// (else 1 s); dt the scenario's (else 1e-4 s) and its road slope (a
+/// ground plane) in *so. sc = NULL: no scenario.
+void sc_run_defaults(const scScenario *sc, scSimOptions *so,
+                     scRunOptions *ro);
+
+/// Couples the sim's options to the run's: accelerations are the mean
+/// over a row's steps (at most 10000), so a row holds the mean since the
+/// previous one (a boxcar: motion faster than the rows does not alias).
+void sc_run_couple(scSimOptions *so, const scRunOptions *ro);
+
+/// Runs `s` (made with the coupled options). True for SC_RUN_OK; else
+/// r->status and r->error say what ended it (a diverged run's rows up to
+/// then were recorded).
+bool sc_run(scSim *s, const scRunOptions *o, scRunResult *r);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,86 @@
+// External torques on links: the inputs torque.<link>.x|y|z [N m], in the
+// link's frame (they turn with it: an engine's reaction on its block), and
+// what sc_sim_add_link_torque added in world axes for the next step. They
+// act after every force element (the last force callback of the table).
+#include <math.h>
+#include <stdio.h>
+
+#include "sidcar/alloc.h"
+#include "sidcar/pose.h"
+#include "sim_internal.h"
+
+typedef struct LinkTorques {
+  scSim *sim;
+  int *input0;  // nlink: id of torque.<link>.x (y, z follow), -1 for a
+                // link of the world
+} LinkTorques;
+
+static void apply(void *element, double dt) {
+  (void)dt;
+  LinkTorques *k = element;
+  scSim *s = k->sim;
+  const scModel *m = s->model;
+  for (int b = 0; b < m->nbody; ++b) {
+    if (!s->body[b]) continue;
+    double t[3] = {s->ext_torque[b][0], s->ext_torque[b][1],
+                   s->ext_torque[b][2]};
+    for (int l = 0; l < m->nlink; ++l) {
+      if (m->link[l].body != b || k->input0[l] < 0) continue;
+      const double local[3] = {scs_input(s, k->input0[l]),
+                               scs_input(s, k->input0[l] + 1),
+                               scs_input(s, k->input0[l] + 2)};
+      if (local[0] == 0.0 && local[1] == 0.0 && local[2] == 0.0) continue;
+      scPose lp = scs_link_world(s, l);
+      double w[3];
+      sc_quat_rotate(lp.q, local, w);
+      for (int i = 0; i < 3; ++i) t[i] += w[i];
+    }
+    if (t[0] != 0.0 || t[1] != 0.0 || t[2] != 0.0)
+      dBodyAddTorque(s->body[b], t[0], t[1], t[2]);
+  }
+}
+
+static bool build(scSim *s, void **data, scError *err) {
+  const scModel *m = s->model;
+  LinkTorques *k = sc_calloc(1, sizeof *k);
+  *data = k;
+  if (k) k->input0 = sc_calloc((size_t)m->nlink, sizeof(int));
+  if (!k || !k->input0) {
+    sc_error_set(err, "out of memory");
+    return false;
+  }
+  k->sim = s;
+  for (int l = 0; l < m->nlink; ++l) {
+    k->input0[l] = -1;
+    if (!sc_sim_link_body(s, l)) continue;
+    for (int a = 0; a < 3; ++a) {
+      char name[160];
+      snprintf(name, sizeof name, "torque.%.120s.%c", m->link[l].name,
+               'x' + a);
+      scSimInputDef def = {.name = name, .unit = "N*m", .lo = -HUGE_VAL,
+                           .hi = HUGE_VAL};
+      int id = sc_sim_add_input(s, &def, err);
+      if (id < 0) return false;
+      if (a == 0) k->input0[l] = id;
+    }
+  }
+  return sc_sim_add_force(s, "link_torque", apply, k, NULL, 0, NULL, NULL,
+                          err);
+}
+
+static void destroy(scSim *s, void *data) {
+  (void)s;
+  LinkTorques *k = data;
+  if (!k) return;
+  free(k->input0);
+  free(k);
+}
+
+const scSimKind sc_kind_link_torque = {.name = "link torque", .build = build,
+                                       .destroy = destroy};
+
+void sc_sim_add_link_torque(scSim *s, int link, const double torque[3]) {
+  if (!sc_sim_link_body(s, link)) return;
+  double *t = s->ext_torque[s->model->link[link].body];
+  for (int i = 0; i < 3; ++i) t[i] += torque[i];
+}

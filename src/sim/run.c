@@ -1,0 +1,103 @@
+// sc_run: settle, spin, step, record, watch (sidcar/run.h).
+#include "sidcar/run.h"
+
+#include <math.h>
+#include <string.h>
+#include <time.h>
+
+#include "sim_internal.h"
+
+static double now_s(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+void sc_run_defaults(const scScenario *sc, scSimOptions *so,
+                     scRunOptions *ro) {
+  memset(ro, 0, sizeof *ro);
+  ro->duration_s = sc && sc->duration > 0.0 ? sc->duration : 1.0;
+  ro->record_every = 10;
+  ro->settle = true;
+  so->dt = sc && sc->dt > 0.0 ? sc->dt : 1e-4;
+  if (sc && sc->has_slope) {
+    so->ground = true;
+    so->slope_rad = atan(sc->slope_pct / 100.0);
+  }
+}
+
+void sc_run_couple(scSimOptions *so, const scRunOptions *ro) {
+  so->accel_steps = ro->record_every > 10000 ? 10000 : (int)ro->record_every;
+  if (so->accel_steps < 1) so->accel_steps = 1;
+}
+
+static void progress(const scRunOptions *o, bool settling, double sim_s,
+                     double wall_s) {
+  if (!o->progress) return;
+  scRunProgress p = {settling, sim_s, o->duration_s, wall_s};
+  o->progress(o->user, &p);
+}
+
+static bool row(const scRunOptions *o, scSim *s, scError *err) {
+  if (!o->row) return true;
+  double t0 = s->prof ? now_s() : 0.0;
+  bool ok = o->row(o->user, s, err);
+  if (s->prof) s->prof->record += now_s() - t0;
+  return ok;
+}
+
+bool sc_run(scSim *s, const scRunOptions *o, scRunResult *r) {
+  memset(r, 0, sizeof *r);
+  r->status = SC_RUN_FAILED;
+  if (!(o->duration_s > 0.0) || o->record_every < 1) {
+    sc_error_set(&r->error, "run: duration must be > 0 and record_every "
+                            ">= 1");
+    return false;
+  }
+  double t0 = now_s();
+  if (o->inputs) sc_sim_inputs_apply(o->inputs, s, 0.0);
+  if (o->settle) {
+    progress(o, true, 0.0, 0.0);
+    bool settled = sc_sim_settle(s, &r->error);
+    r->settle_wall_s = now_s() - t0;
+    if (!settled) {
+      r->status = SC_RUN_SETTLE_FAILED;
+      return false;
+    }
+  }
+  double t1 = now_s();
+  if (o->inputs && !sc_sim_inputs_spin(o->inputs, s, &r->error)) return false;
+  if (!row(o, s, &r->error)) return false;
+  if (o->step && !o->step(o->user, s, &r->error)) return false;
+  long steps = (long)llround(o->duration_s / s->opt.dt);
+  double every = o->progress_every_s > 0.0 ? o->progress_every_s : 0.5;
+  double next_progress = every;
+  for (long i = 1; i <= steps; ++i) {
+    if (o->inputs) sc_sim_inputs_apply(o->inputs, s, sc_sim_time(s));
+    if (!sc_sim_step(s, &r->error)) {
+      r->status = SC_RUN_DIVERGED;
+      break;
+    }
+    r->steps = i;
+    if (i % o->record_every == 0 && !row(o, s, &r->error)) {
+      r->run_wall_s = now_s() - t1;
+      return false;
+    }
+    if (o->step && !o->step(o->user, s, &r->error)) {
+      r->run_wall_s = now_s() - t1;
+      return false;
+    }
+    if (o->progress && (i & 255) == 0) {
+      double wall = now_s() - t1;
+      if (wall >= next_progress) {
+        progress(o, false, sc_sim_time(s), wall);
+        next_progress = wall + every;
+      }
+    }
+  }
+  r->run_wall_s = now_s() - t1;
+  progress(o, false, sc_sim_time(s), r->run_wall_s);
+  if (r->status == SC_RUN_DIVERGED) return false;
+  r->status = SC_RUN_OK;
+  return true;
+}
