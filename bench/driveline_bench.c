@@ -68,13 +68,14 @@ static double rtf(const char *text, const scScenario *sc, bool quick,
                 sc_scenario_value(sc_scenario_find(sc, "spin.crank_bearing"),
                                   0.0, NULL), &err);
     const scScenarioInput *tq = sc_scenario_find(sc, "crank_torque.engine");
+    int crank = sc_sim_input_id(s, "crank_torque.engine");
     const scScenarioInput *sl = sc_scenario_find(sc, "torque.vehicle_l.z");
     int vl = sc_model_link_index(m, "vehicle_l"), vr = sc_model_link_index(m, "vehicle_r");
     long steps = (long)(sc->duration / o.dt + 0.5);
     double t0 = now();
     for (long i = 0; i < steps; ++i) {
       double t = sc_sim_time(s), slope[3] = {0, 0, sc_scenario_value(sl, t, NULL)};
-      sc_sim_set_crank_torque(s, 0, sc_scenario_value(tq, t, NULL));
+      sc_sim_set_input(s, crank, sc_scenario_value(tq, t, NULL));
       sc_sim_add_link_torque(s, vl, slope);
       sc_sim_add_link_torque(s, vr, slope);
       if (!sc_sim_step(s, &err)) {

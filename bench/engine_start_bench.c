@@ -58,14 +58,15 @@ static int run(const scModel *m, int quick, int iters, Result *res) {
     bore[c] = s->joint_id[sc_model_joint_index(m, n)];
   }
   Result r = {0};
+  int starter = sc_sim_input_id(s, "starter"), fuel = sc_sim_input_id(s, "fuel");
   long n = (long)llround(2.5 / o.dt);
   double rpm_sum = 0;
   long rpm_n = 0;
   double t_start = now();
   for (long k = 1; k <= n; ++k) {
     double t = s->time;
-    sc_sim_engine_set(s, 0, "starter", t >= 0.1 && t < 0.8);
-    sc_sim_engine_set(s, 0, "fuel", t >= 0.3);
+    sc_sim_set_input(s, starter, t >= 0.1 && t < 0.8);
+    sc_sim_set_input(s, fuel, t >= 0.3);
     double t0 = now();
     sc_force_registry_apply(s->forces, o.dt);
     double t1 = now();

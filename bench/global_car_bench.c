@@ -28,7 +28,13 @@
 #include "sidcar/scenario.h"
 #include "sidcar/sim.h"
 #include "sidcar/sim_inputs.h"
-#include "sim_internal.h"
+#include "sidcar/run.h"
+#include "sidcar/sim_kind.h"
+
+// The ODE body of model body b (0 for the world's).
+static dBodyID ode_body(const scSim *s, int b) {
+  return sc_sim_link_body(s, sc_sim_model(s)->body[b].root_link);
+}
 
 enum { kRecordEvery = 20 };
 
@@ -41,7 +47,7 @@ static double now(void) {
 typedef struct Result {
   double settle;     // wall time of sc_sim_settle [s]
   double total;      // wall time of the run after t = 0 [s]
-  SimProfile p;      // inside sc_sim_step
+  scSimProfile p;    // inside the steps (and the rows)
   double record;     // sc_recorder_row
   double sim_s;      // simulated time [s]
   long steps;        // steps after t = 0
@@ -112,7 +118,7 @@ static int joint_rows(dJointID j) {
 
 static void census(const scSim *s, Census *c) {
   memset(c, 0, sizeof *c);
-  int nb = s->model->nbody;
+  int nb = sc_sim_model(s)->nbody;
   int *parent = malloc((size_t)nb * sizeof *parent);
   int *rows = calloc((size_t)nb, sizeof *rows);
   int *nbody = calloc((size_t)nb, sizeof *nbody);
@@ -121,7 +127,7 @@ static void census(const scSim *s, Census *c) {
   int nseen = 0;
   for (int b = 0; b < nb; ++b) parent[b] = b;
   for (int b = 0; b < nb; ++b) {
-    dBodyID id = s->body[b];
+    dBodyID id = ode_body(s, b);
     if (!id || dBodyIsKinematic(id)) continue;
     c->bodies++;
     for (int k = 0; k < dBodyGetNumJoints(id); ++k) {
@@ -137,9 +143,9 @@ static void census(const scSim *s, Census *c) {
     dJointID j = seen[q];
     int b1 = -1, b2 = -1;
     for (int b = 0; b < nb; ++b) {
-      if (!s->body[b] || dBodyIsKinematic(s->body[b])) continue;
-      if (s->body[b] == dJointGetBody(j, 0)) b1 = b;
-      if (s->body[b] == dJointGetBody(j, 1)) b2 = b;
+      if (!ode_body(s, b) || dBodyIsKinematic(ode_body(s, b))) continue;
+      if (ode_body(s, b) == dJointGetBody(j, 0)) b1 = b;
+      if (ode_body(s, b) == dJointGetBody(j, 1)) b2 = b;
     }
     if (b1 >= 0 && b2 >= 0) parent[find(parent, b1)] = find(parent, b2);
   }
@@ -147,9 +153,9 @@ static void census(const scSim *s, Census *c) {
     dJointID j = seen[q];
     int b = -1;
     for (int k = 0; k < nb && b < 0; ++k)
-      if (s->body[k] && !dBodyIsKinematic(s->body[k]) &&
-          (s->body[k] == dJointGetBody(j, 0) ||
-           s->body[k] == dJointGetBody(j, 1)))
+      if (ode_body(s, k) && !dBodyIsKinematic(ode_body(s, k)) &&
+          (ode_body(s, k) == dJointGetBody(j, 0) ||
+           ode_body(s, k) == dJointGetBody(j, 1)))
         b = k;
     int r = joint_rows(j);
     c->joints++;
@@ -159,7 +165,7 @@ static void census(const scSim *s, Census *c) {
     njoint[find(parent, b)]++;
   }
   for (int b = 0; b < nb; ++b) {
-    if (!s->body[b] || dBodyIsKinematic(s->body[b])) continue;
+    if (!ode_body(s, b) || dBodyIsKinematic(ode_body(s, b))) continue;
     nbody[find(parent, b)]++;
   }
   for (int b = 0; b < nb && c->islands < 32; ++b) {
@@ -168,7 +174,7 @@ static void census(const scSim *s, Census *c) {
     c->island[k].rows = rows[b];
     c->island[k].bodies = nbody[b];
     c->island[k].joints = njoint[b];
-    c->island[k].link = s->model->link[s->model->body[b].root_link].name;
+    c->island[k].link = sc_sim_model(s)->link[sc_sim_model(s)->body[b].root_link].name;
   }
   free(parent);
   free(rows);
@@ -178,53 +184,61 @@ static void census(const scSim *s, Census *c) {
 }
 
 // ---------------------------------------------------------------- one run
+typedef struct BenchRows {
+  const char *dir;
+  scRecorder *rec;
+} BenchRows;
+
+static bool bench_row(void *user, const scSim *s, scError *err) {
+  BenchRows *b = user;
+  if (!b->rec && !(b->rec = sc_recorder_create(s, b->dir, err))) return false;
+  return sc_recorder_row(b->rec, err);
+}
+
 static int run(const scModel *m, const scScenario *sc, double duration,
                Result *res, Census *cen) {
   scError err = {{0}};
   memset(res, 0, sizeof *res);
   scSimOptions o = sc_sim_default_options();
-  if (sc->dt > 0.0) o.dt = sc->dt;
-  o.ground = sc->has_slope;
-  o.slope_rad = atan(sc->slope_pct / 100.0);
   char dir[] = "/tmp/global_car_bench.XXXXXX";
   if (!mkdtemp(dir)) {
     perror("mkdtemp");
     return 1;
   }
   int rc = 1;
-  scSimInputs *in = sc_sim_inputs_create(m, sc, &err);
-  scSim *s = in ? sc_sim_create(m, &o, &err) : NULL;
-  scRecorder *rec = NULL;
-  if (!s) goto done;
-  sc_sim_inputs_apply(in, s, 0.0);
-  double t0 = now();
-  if (!sc_sim_settle(s, &err)) goto done;
-  res->settle = now() - t0;
-  if (!sc_sim_inputs_spin(in, s, &err)) goto done;
-  rec = sc_recorder_create(s, dir, &err);
-  if (!rec || !sc_recorder_row(rec, &err)) goto done;
-  s->prof = &res->p;
-  long steps = (long)llround(duration / o.dt);
-  double t_start = now();
-  for (long i = 1; i <= steps; ++i) {
-    sc_sim_inputs_apply(in, s, sc_sim_time(s));
-    if (!sc_sim_step(s, &err)) goto done;
-    if (i % kRecordEvery == 0) {
-      double r0 = now();
-      if (!sc_recorder_row(rec, &err)) goto done;
-      res->record += now() - r0;
-    }
+  scRunOptions ro;
+  sc_run_defaults(sc, &o, &ro);
+  ro.duration_s = duration;
+  ro.record_every = kRecordEvery;
+  sc_run_couple(&o, &ro); // as `sidcar run --record-every` does
+  scSim *s = sc_sim_create(m, &o, &err);
+  scSimInputs *in = s ? sc_sim_inputs_create(s, sc, &err) : NULL;
+  BenchRows rows = {dir, NULL};
+  if (!in) goto done;
+  ro.inputs = in;
+  ro.row = bench_row;
+  ro.user = &rows;
+  sc_sim_set_profile(s, &res->p);
+  scRunResult rr;
+  if (!sc_run(s, &ro, &rr)) {
+    err = rr.error;
+    goto done;
   }
-  res->total = now() - t_start;
-  s->prof = NULL;
-  res->other = res->total - res->p.drives - res->p.collide - res->p.forces -
-               res->p.step - res->p.after - res->record;
+  sc_sim_set_profile(s, NULL);
+  res->settle = rr.settle_wall_s;
+  res->total = rr.run_wall_s;
+  res->record = res->p.record;
+  res->other = res->total - res->p.before - res->p.forces - res->p.step -
+               res->p.after - res->record;
   // The force elements alone, at the end state held (the same state for
   // every repeat, no dynamics in between): the best of 20 batches of 500.
   res->frozen = INFINITY;
   for (int b = 0; b < 20; ++b) {
     double f0 = now();
-    for (int k = 0; k < 500; ++k) sc_force_registry_apply(s->forces, o.dt);
+    // The registry is the sim's: applying it only adds forces and moves
+    // SID states, which this measurement may.
+    scForceRegistry *reg = (scForceRegistry *)sc_sim_forces(s);
+    for (int k = 0; k < 500; ++k) sc_force_registry_apply(reg, o.dt);
     res->frozen = fmin(res->frozen, (now() - f0) / 500.0);
   }
   res->sim_s = sc_sim_time(s);
@@ -235,7 +249,7 @@ static int run(const scModel *m, const scScenario *sc, double duration,
   rc = 0;
 done:
   if (rc) fprintf(stderr, "global_car_bench: %s\n", err.message);
-  sc_recorder_destroy(rec); // not finished: the files are discarded
+  sc_recorder_destroy(rows.rec); // not finished: the files are discarded
   sc_sim_destroy(s);
   sc_sim_inputs_free(in);
   rmdir(dir);
@@ -247,8 +261,7 @@ done:
 static void keep_min(Result *lo, const Result *r) {
   lo->settle = fmin(lo->settle, r->settle);
   lo->total = fmin(lo->total, r->total);
-  lo->p.drives = fmin(lo->p.drives, r->p.drives);
-  lo->p.collide = fmin(lo->p.collide, r->p.collide);
+  lo->p.before = fmin(lo->p.before, r->p.before);
   lo->p.forces = fmin(lo->p.forces, r->p.forces);
   lo->p.step = fmin(lo->p.step, r->p.step);
   lo->p.after = fmin(lo->p.after, r->p.after);
@@ -258,15 +271,15 @@ static void keep_min(Result *lo, const Result *r) {
 }
 
 static void print_row(const char *name, const Result *r) {
-  const SimProfile *p = &r->p;
+  const scSimProfile *p = &r->p;
   double other = r->other;
   double us = 1e6 / (double)r->steps; // s of the run to us per step
   printf("%-14s %6.2f %7.3f %7.3f %7.3f %7.3f %7.3f %7.3f %7.3f %7.2f %7.0f "
          "%6.1f\n", name, r->sim_s / r->total, r->total,
-         p->collide + p->drives, p->forces, p->step, p->after, r->record,
+         p->before, p->forces, p->step, p->after, r->record,
          other, r->settle, r->end_rpm, r->end_kmh);
   printf("%-14s %6s %7.1f %7.2f %7.2f %7.2f %7.2f %7.2f %7.2f   (us/step)\n",
-         "", "", r->total * us, (p->collide + p->drives) * us, p->forces * us,
+         "", "", r->total * us, (p->before) * us, p->forces * us,
          p->step * us, p->after * us, r->record * us, other * us);
 }
 

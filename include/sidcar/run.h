@@ -69,7 +69,8 @@ void sc_run_defaults(const scScenario *sc, scSimOptions *so,
 /// previous one (a boxcar: motion faster than the rows does not alias).
 void sc_run_couple(scSimOptions *so, const scRunOptions *ro);
 
-/// Runs `s` (made with the coupled options). True for SC_RUN_OK; else
+/// Runs `s` (made with the coupled options). A profile set on the sim
+/// (sc_sim_set_profile) is zeroed after the settle: it times the run. True for SC_RUN_OK; else
 /// r->status and r->error say what ended it (a diverged run's rows up to
 /// then were recorded).
 bool sc_run(scSim *s, const scRunOptions *o, scRunResult *r);

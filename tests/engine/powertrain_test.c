@@ -228,7 +228,7 @@ static void test_motoring_energy_balance(void) {
       x_prev[i][c] = sc_sim_bushing(s, i)->channel[c].x;
       f_prev[i][c] = 0.0;
     }
-  sc_sim_engine_set(s, 0, "starter", 1);
+  sc_sim_set_input(s, sc_sim_input_id(s, "starter"), 1);
   long n = (long)(0.6 / s->opt.dt);
   double e_before = e0, u_before = u0;
   for (long k = 0; k < n; ++k) {
@@ -267,9 +267,9 @@ static bool run_start(scSim *s, double t_end, double dyno, StepFn each,
   long n = (long)llround(t_end / s->opt.dt);
   for (long k = 0; k < n; ++k) {
     double t = sc_sim_time(s);
-    sc_sim_engine_set(s, 0, "starter", t >= 0.1 && t < 0.8);
-    sc_sim_engine_set(s, 0, "fuel", t >= 0.3);
-    sc_sim_engine_set(s, 0, "dyno", t >= 1.2 ? dyno : 0.0);
+    sc_sim_set_input(s, sc_sim_input_id(s, "starter"), t >= 0.1 && t < 0.8);
+    sc_sim_set_input(s, sc_sim_input_id(s, "fuel"), t >= 0.3);
+    sc_sim_set_input(s, sc_sim_input_id(s, "dyno"), t >= 1.2 ? dyno : 0.0);
     if (!step(s)) return false;
     if (each) each(s, ctx);
   }

@@ -53,11 +53,11 @@ static void lockup(double engagement) {
   ENSURE(s);
   scError err = {{0}};
   const double w0 = 100.0;
-  int ci = sc_sim_clutch_index(s, "clutch");
+  int ci = sc_sim_input_id(s, "clutch.clutch");
   ENSURE(ci == 0);
-  sc_sim_set_clutch(s, ci, 0.0); // released: the spin stays on the flywheel
+  sc_sim_set_input(s, ci, 0.0); // released: the spin stays on the flywheel
   ENSURE(sc_sim_spin(s, sc_model_joint_index(m, "crank"), w0, &err));
-  sc_sim_set_clutch(s, ci, engagement);
+  sc_sim_set_input(s, ci, engagement);
   const scClutchState *st = sc_sim_clutch_state(s, ci);
   double cap = kCap * engagement;
   double t_lock = -1.0, worst_slip_torque = 0.0;
@@ -143,7 +143,7 @@ static void test_released_transmits_nothing(void) {
   scSim *s = make_sim(m);
   ENSURE(s);
   scError err = {{0}};
-  sc_sim_set_clutch(s, 0, 0.0);
+  sc_sim_set_input(s, sc_sim_input_id(s, "clutch.clutch"), 0.0);
   ENSURE(sc_sim_spin(s, sc_model_joint_index(m, "crank"), 50.0, &err));
   for (int i = 0; i < 1000; ++i) ENSURE(sc_sim_step(s, &err));
   const scClutchState *st = sc_sim_clutch_state(s, 0);
@@ -204,7 +204,7 @@ static void test_pull_away_with_tire(void) {
   scSim *s = sc_sim_create(m, &o, &err);
   if (!s) fprintf(stderr, "%s\n", err.message);
   ENSURE(s);
-  sc_sim_set_clutch(s, 0, 0.0);
+  sc_sim_set_input(s, sc_sim_input_id(s, "clutch.clutch"), 0.0);
   ENSURE(sc_sim_settle(s, &err));
   // Spin the flywheel (its hinge is on the chassis, which is at rest).
   const scClutchState *cs = sc_sim_clutch_state(s, 0);
@@ -216,7 +216,8 @@ static void test_pull_away_with_tire(void) {
       double tq[3] = {0, 2.0 * 150.0 / o.dt, 0}; // one step: I w / dt
       sc_sim_add_link_torque(s, sc_model_link_index(m, "flywheel"), tq);
     }
-    sc_sim_set_clutch(s, 0, t < 0.1 ? 0.0 : fmin(1.0, (t - 0.1) / 0.2));
+    sc_sim_set_input(s, sc_sim_input_id(s, "clutch.clutch"),
+                     t < 0.1 ? 0.0 : fmin(1.0, (t - 0.1) / 0.2));
     ENSURE(sc_sim_step(s, &err));
     if (t_lock < 0.0 && t > 0.1 && cs->locked > 0.5) t_lock = sc_sim_time(s);
   }

@@ -163,7 +163,7 @@ static bool run_step(Run *r) {
     const scScenarioInput *in = &r->sc->input[i];
     double v = sc_scenario_value(in, t, NULL);
     if (strncmp(in->name, "crank_torque.", 13) == 0) {
-      sc_sim_set_crank_torque(r->s, sc_sim_crank_torque_index(r->s, in->name + 13), v);
+      sc_sim_set_input(r->s, sc_sim_input_id(r->s, in->name), v);
     } else if (strncmp(in->name, "torque.", 7) == 0) {
       // torque.<link>.z: every shaft turns about the world's z
       char link[64];
@@ -391,6 +391,8 @@ static void test_absorber_follows_the_order(void) {
     if (!s) fprintf(stderr, "%s\n", err.message);
     ENSURE(s);
     int lf = sc_model_link_index(m, "flywheel"), lp = sc_model_link_index(m, "pendulum_1");
+    int drive = sc_sim_input_id(s, "drive.crank_bearing");
+    ENSURE(drive >= 0);
     // Run up over T, then hold for 1.5 s: the swing the pendulum caught at
     // low speed (where the centrifugal field is weak) decays at
     // c / (2 a) = 2 1/s, and the end of the ramp adds only about
@@ -403,7 +405,8 @@ static void test_absorber_follows_the_order(void) {
       double t = i * dt;
       double pos = t < T ? 0.5 * W * t * t / T : W * (t - 0.5 * T);
       double rate = t < T ? W * t / T : W;
-      sc_sim_set_drive(s, 0, pos, rate);
+      sc_sim_set_input(s, drive, pos);
+      sc_sim_set_input(s, drive + 1, rate);
       ENSURE(sc_sim_step(s, &err));
       double rel = rot_z(s, lp) - rot_z(s, lf);
       rel -= 2.0 * M_PI * floor((rel + M_PI) / (2.0 * M_PI));

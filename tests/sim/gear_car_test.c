@@ -508,21 +508,22 @@ static void test_gear_selection(void) {
   const double *e2 = probe(s, "second.engaged[-]");
   const double *t1 = probe(s, "first.torque[N*m]");
   ENSURE(e1 && e2 && t1 && *e1 == 0.0 && *e2 == 0.0); // starts in neutral
-  sc_sim_set_gear(s, 1);
-  ENSURE(sc_sim_gear(s) == 1 && *e1 == 1.0);
+  int gear = sc_sim_input_id(s, "gear");
+  sc_sim_set_input(s, gear, 1);
+  ENSURE(sc_sim_input_value(s, gear) == 1 && *e1 == 1.0);
   scError err = {{0}};
   ENSURE(sc_sim_spin(s, sc_model_joint_index(m, "input"), 100.0, &err));
   double worst1 = run_gear(s, 1000, 0, 0.0, kR1);
   double w_out = rate(s, lo, z);
   double tol1 = 1.1 * 30 * (pow(100 * dt, 2) - pow(30 * dt, 2)) / 12;
-  sc_sim_set_gear(s, 0);
+  sc_sim_set_input(s, gear, 0);
   ENSURE(*e1 == 0.0 && *e2 == 0.0);
   run_gear(s, 1000, 0, 0.05, 0.0); // 0.1 s: the input gains 0.5 rad/s
   ENSURE(*t1 == 0.0);
   double wi0 = rate(s, li, z), wo0 = rate(s, lo, z);
   double p0 = kJin * wi0 + kR2 * kJout * wo0;
   double pred = p0 / (kJin + kR2 * kR2 * kJout);
-  sc_sim_set_gear(s, 2);
+  sc_sim_set_input(s, gear, 2);
   ENSURE(*e1 == 0.0 && *e2 == 1.0);
   double snap = run_gear(s, 1, 0, 0.0, kR2);
   double wi1 = rate(s, li, z), wo1 = rate(s, lo, z);
@@ -564,7 +565,7 @@ static void test_recorded_mesh_torque(void) {
   const double *t1 = probe(s, "first.torque[N*m]");
   const double *t2 = probe(s, "second.torque[N*m]");
   ENSURE(t1 && t2);
-  sc_sim_set_gear(s, 1);
+  sc_sim_set_input(s, sc_sim_input_id(s, "gear"), 1);
   run_gear(s, 100000, 0, 0.5, kR1); // 10 s: the hinge damping settles it
   printf("  recorded first.torque %.6f N m for T_in / r1 = %.6f; "
          "second.torque %g\n", *t1, 0.5 / kR1, *t2);

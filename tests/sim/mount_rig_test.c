@@ -80,10 +80,13 @@ static void test_sid_states_bounded_over_60_s(void) {
       x_static = fmax(x_static, fabs(sc_sim_bushing(s, i)->channel[c].x));
   const double omega1 = m->bushing[0].channel[2].omega1;
   const double f = 12.0, amp = 5e-4, dt = 1e-4;
+  int drive = sc_sim_input_id(s, "drive.shaker");
+  ENSURE(drive >= 0);
   double y_mid = 0.0, y_end = 0.0;
   for (long i = 0; i < 600000; ++i) {
     double t = i * dt, w = 2.0 * M_PI * f;
-    sc_sim_set_drive(s, 0, amp * sin(w * t), amp * w * cos(w * t));
+    sc_sim_set_input(s, drive, amp * sin(w * t));
+    sc_sim_set_input(s, drive + 1, amp * w * cos(w * t));
     ENSURE(sc_sim_step(s, &err));
     double y = max_abs_y(s, m);
     if (t >= 20.0 && t < 40.0) y_mid = fmax(y_mid, y);

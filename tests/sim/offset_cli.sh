@@ -23,6 +23,6 @@ printf 'inputs:\n  offset.nope: [[0, 0]]\n' > "$work/bad.yaml"
 "$exe" run "$src/tests/sim/sid_offset.urdf" --scenario "$work/bad.yaml" \
   --output "$work/b" > /dev/null 2> "$work/err2"
 rc=$?
-[[ $rc -eq 2 ]] && grep -q "offset.<sidcar:sid>" "$work/err2" \
+[[ $rc -eq 2 ]] && grep -q "bad.yaml:2: input .offset.nope. does not match this model (it takes offset.column," "$work/err2" \
   || { echo "unknown offset input: exit $rc: $(cat "$work/err2")"; exit 1; }
 echo "ok"

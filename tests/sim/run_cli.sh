@@ -27,14 +27,24 @@ grep -q '"real_time_factor"' "$work/a/summary.json" && grep -q '"static"' "$work
 python3 -c "import json,sys; json.load(open(sys.argv[1]))" "$work/a/summary.json" 2>/dev/null \
   && ok "summary.json is valid JSON" || bad "summary.json does not parse"
 
-# Deterministic: the same inputs give the same bytes (the summary's wall
-# time and real-time factor are the only measured, not computed, values).
+# Deterministic: the same inputs give the same bytes (the summary's
+# `measured` object, wall times and host, is the only part that is
+# measured, not computed: it is the last member, and nothing else differs).
 "$exe" run "$rig" "${args[@]}" --output "$work/b" > /dev/null 2>&1
 cmp -s "$work/a/channels.csv" "$work/b/channels.csv" \
   && ok "channels.csv byte-identical on rerun" || bad "channels.csv differs"
-diff <(grep -v -e wall_time_s -e real_time_factor "$work/a/summary.json") \
-     <(grep -v -e wall_time_s -e real_time_factor "$work/b/summary.json") > /dev/null \
-  && ok "summary.json identical but for timing" || bad "summary.json differs"
+python3 - "$work/a/summary.json" "$work/b/summary.json" <<'PY' \
+  && ok "summary.json identical but for its measured object" || bad "summary.json differs"
+import json, sys
+def computed(path):
+    text = open(path).read()
+    cut = text.index(',\n  "measured": {')
+    m = json.loads(text)["measured"]
+    assert set(m) == {"load_wall_s", "settle_wall_s", "wall_time_s", "real_time_factor", "host"}, m
+    return text[:cut]
+a, b = computed(sys.argv[1]), computed(sys.argv[2])
+sys.exit(0 if a == b else 1)
+PY
 
 # A diverging run: exit 1, message with time and element, rows kept.
 "$exe" run "$src/tests/sim/diverge.urdf" --no-settle --dt 1e-3 --duration 1 \

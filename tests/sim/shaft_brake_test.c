@@ -35,6 +35,13 @@ static const char kShaftXml[] =
     "loss=\"0\" omega1=\"2\"/>\n"
     "</robot>\n";
 
+// Every brake.<name> input at `v` (the scenario's `brake`).
+static void set_all_brakes(scSim *s, double v) {
+  for (int i = 0; i < sc_sim_input_count(s); ++i)
+    if (strncmp(sc_sim_input_def(s, i)->name, "brake.", 6) == 0)
+      sc_sim_set_input(s, i, v);
+}
+
 static scSim *make_sim(const scModel *m) {
   scSimOptions o = sc_sim_default_options();
   o.gravity[2] = 0.0;
@@ -156,13 +163,14 @@ static void test_brake(void) {
   ENSURE(m && m->nbrake == 2);
   scSim *s = make_sim(m);
   ENSURE(s);
-  int fl = sc_sim_brake_index(s, "brake_fl"), rl = sc_sim_brake_index(s, "brake_rl");
+  int fl = sc_sim_input_id(s, "brake.brake_fl");
+  int rl = sc_sim_input_id(s, "brake.brake_rl");
   ENSURE(fl == 0 && rl == 1);
   int wheel = sc_model_link_index(m, "wheel_fl");
   const scClutchState *st = sc_sim_brake_state(s, fl);
   const double dt = 1e-4, I = 1.0;
   // 1. below capacity: 500 N m on the wheel, brake at 1 (C = 1200 N m)
-  sc_sim_set_brake(s, -1, 1.0);
+  set_all_brakes(s, 1.0);
   double worst_slip = 0.0;
   for (int i = 0; i < 100; ++i) {
     const double tq[3] = {0, 500.0, 0};
@@ -177,8 +185,8 @@ static void test_brake(void) {
   ENSURE(st->locked == 1.0);
   // 2. above capacity: 2000 N m, brake.brake_fl = 1 (the rear released by
   // `brake` = 0 first: the named input overrides)
-  sc_sim_set_brake(s, -1, 0.0);
-  sc_sim_set_brake(s, fl, 1.0);
+  set_all_brakes(s, 0.0);
+  sc_sim_set_input(s, fl, 1.0);
   double w_prev = 0.0, worst_acc = 0.0, w = 0.0;
   for (int i = 0; i < 1000; ++i) {
     const double tq[3] = {0, 2000.0, 0};
@@ -202,7 +210,7 @@ static void test_brake(void) {
          rs->torque);
   ENSURE(rs->w2 == 50.0 && rs->torque == 0.0 && rs->capacity == 0.0);
   // ... and braked at 0.5 (C = 400 N m) from the world: -C/I exactly
-  sc_sim_set_brake(s, rl, 0.5);
+  sc_sim_set_input(s, rl, 0.5);
   for (int i = 0; i < 1000; ++i) ENSURE(sc_sim_step(s, &err));
   printf("  rear at 0.5: %.12f rad/s after 0.1 s (%.12f)\n", rs->w2,
          50.0 - 400.0 * 0.1 / I);

@@ -31,6 +31,8 @@ static void test_mass_follows_the_offset(void) {
   ENSURE(s);
   int i = sc_sim_sid_index(s, "column");
   ENSURE(i == 0 && sc_sim_sid_index(s, "none") == -1);
+  int offset = sc_sim_input_id(s, "offset.column");
+  ENSURE(offset >= 0);
   ENSURE(sc_sim_settle(s, &err));
   const double k = 1e4, sag = 9.81 / k, x0 = 0.002, rise = 0.01, c = 20.0;
   double pos[3];
@@ -42,7 +44,7 @@ static void test_mass_follows_the_offset(void) {
   for (long step = 1; step <= n; ++step) {
     double t = sc_sim_time(s);
     double off = x0 + rise * fmin(t, 1.0); // ramp 10 mm/s for 1 s, hold
-    sc_sim_set_sid_offset(s, i, off);
+    sc_sim_set_input(s, offset, off);
     ENSURE(sc_sim_step(s, &err));
     sc_sim_body_motion(s, 1, pos, NULL, NULL);
     if (t > 0.1 && t < 1.0) worst = fmax(worst, fabs(pos[2] - (off - sag)));
@@ -55,7 +57,8 @@ static void test_mass_follows_the_offset(void) {
   ENSURE(worst < 5e-5);
   ENSURE_NEAR(pos[2], x0 + rise - sag, 2e-6);
   ENSURE_NEAR(sc_sim_axis_sid(s, i)->offset, x0 + rise, 1e-15);
-  sc_sim_set_sid_offset(s, i, NAN); // ignored
+  ENSURE(!sc_sim_set_input(s, offset, NAN)); // ignored
+  ENSURE(sc_sim_step(s, &err));
   ENSURE_NEAR(sc_sim_axis_sid(s, i)->offset, x0 + rise, 1e-15);
   sc_sim_destroy(s);
   sc_model_free(m);

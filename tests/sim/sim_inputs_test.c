@@ -20,12 +20,12 @@ static void test_scenario_without_the_cli(void) {
       SIDCAR_SOURCE_DIR "/tests/sim/sid_offset.yaml", &err);
   if (!m || !sc) fprintf(stderr, "%s\n", err.message);
   ENSURE(m && sc);
-  scSimInputs *in = sc_sim_inputs_create(m, sc, &err);
-  ENSURE(in);
   scSimOptions o = sc_sim_default_options();
   o.dt = sc->dt;
   scSim *s = sc_sim_create(m, &o, &err);
   ENSURE(s);
+  scSimInputs *in = sc_sim_inputs_create(s, sc, &err);
+  ENSURE(in);
   sc_sim_inputs_apply(in, s, 0.0);
   ENSURE(sc_sim_settle(s, &err));
   ENSURE(sc_sim_inputs_spin(in, s, &err)); // none: nothing to do
@@ -59,16 +59,20 @@ static void test_unknown_input_names_file_and_line(void) {
   fclose(f);
   scScenario *sc = sc_scenario_load(path, &err);
   ENSURE(sc);
-  ENSURE(sc_sim_inputs_create(m, sc, &err) == NULL);
+  scSimOptions o = sc_sim_default_options();
+  scSim *s = sc_sim_create(m, &o, &err);
+  ENSURE(s);
+  ENSURE(sc_sim_inputs_create(s, sc, &err) == NULL);
   char want[256];
   snprintf(want, sizeof want, "%s:3: input 'offset.nope' does not match "
            "this model", path);
   printf("  %s\n", err.message);
   ENSURE(strncmp(err.message, want, strlen(want)) == 0);
   // No scenario: nothing bound, applying does nothing.
-  scSimInputs *none = sc_sim_inputs_create(m, NULL, &err);
+  scSimInputs *none = sc_sim_inputs_create(s, NULL, &err);
   ENSURE(none);
   sc_sim_inputs_free(none);
+  sc_sim_destroy(s);
   sc_scenario_free(sc);
   unlink(path);
   sc_model_free(m);

@@ -195,13 +195,16 @@ static void driven_wheel(double torque, double *fx, double *law, double *kappa) 
   ENSURE(s);
   ENSURE(sc_sim_settle(s, &err));
   const double V = 10.0;
+  int drive = sc_sim_input_id(s, "drive.tow");
+  ENSURE(drive >= 0);
   int wl = sc_model_link_index(m, "wheel");
   // The wheel starts at rest and the tire spins it up in the first 0.5 s;
   // then the torque comes on.
   const scTireState *st = sc_sim_tire_state(s, 0);
   for (int i = 1; i <= 20000; ++i) { // 2 s; sigma / V = 0.03 s
     double t = i * o.dt;
-    sc_sim_set_drive(s, 0, V * t, V);
+    sc_sim_set_input(s, drive, V * t);
+    sc_sim_set_input(s, drive + 1, V);
     double tq[3] = {0, i > 5000 ? torque : 0.0, 0};
     sc_sim_add_link_torque(s, wl, tq);
     ENSURE(sc_sim_step(s, &err));
