@@ -295,6 +295,9 @@ typedef struct scModel {
   int nbrake;
   scBrake *brake;      ///< nbrake
   scDiagnostic *diag;  ///< ndiag warnings, in file order
+  int next;
+  struct scModelExt *ext; ///< next elements of registered kinds
+                          ///< (sidcar/model_ext.h), in file order
 } scModel;
 
 /// How to load.

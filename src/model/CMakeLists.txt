@@ -10,7 +10,7 @@ option(SIDCAR_FUZZ
 add_library(sidcar_model STATIC
   model.c model_load.c loader.c value.c pose.c xml_tree.c
   urdf_check.c urdf_tree.c geom.c body.c
-  ext.c ext_sid.c ext_bushing.c ext_joint.c ext_crank_torque.c
+  ext.c ext_registered.c ext_sid.c ext_bushing.c ext_joint.c ext_crank_torque.c
   ext_engine.c ext_tire.c ext_clutch.c ext_damper.c
   ext_shaft.c ext_brake.c
   urdf_loader.cpp)

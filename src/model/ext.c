@@ -34,19 +34,30 @@ bool sc_ext_load(scLoader *ld) {
     const scExtKind *kind = NULL;
     for (int k = 0; k < kExtCount; ++k)
       if (strcmp(e->name, kExt[k].name) == 0) kind = &kExt[k];
+    if (!kind && sc_ext_registered_known(e->name)) {
+      if (!sc_ext_registered_parse(ld, e)) return false;
+      continue;
+    }
     if (!kind) {
-      char known[300] = "";
+      char known[600] = "";
       for (int k = 0; k < kExtCount; ++k) {
         size_t used = strlen(known);
         snprintf(known + used, sizeof known - used, "%s%s", k ? ", " : "",
                  kExt[k].name);
       }
+      sc_ext_registered_names(known, sizeof known);
       return sc_ld_error(ld, e->line, "unknown element <%.60s> (known: %s)",
                          e->name, known);
     }
     if (!kind->parse(ld, e)) return false;
   }
   return true;
+}
+
+bool sc_ext_builtin(const char *element) {
+  for (int k = 0; k < kExtCount; ++k)
+    if (strcmp(element, kExt[k].name) == 0) return true;
+  return false;
 }
 
 bool sc_ext_link(scLoader *ld, const scXmlElem *e, const char *ctx,

@@ -23,6 +23,16 @@ bool sc_ext_damper(scLoader *ld, const scXmlElem *e);   // ext_damper.c
 bool sc_ext_shaft(scLoader *ld, const scXmlElem *e);    // ext_shaft.c
 bool sc_ext_brake(scLoader *ld, const scXmlElem *e);    // ext_brake.c
 
+/// True for a built-in element name ("sidcar:sid", ...).
+bool sc_ext_builtin(const char *element);
+// Registered kinds (ext_registered.c, sidcar/model_ext.h).
+bool sc_ext_registered_known(const char *element);
+bool sc_ext_registered_parse(scLoader *ld, const scXmlElem *e);
+/// Appends ", sidcar:x" for each registered kind to out.
+void sc_ext_registered_names(char *out, size_t cap);
+/// Frees the registered kinds' elements of m (sc_model_free).
+void sc_model_ext_free_all(scModel *m);
+
 /// The attributes of a SID parameter block (k, loss, omega1, ...).
 extern const char *const sc_ext_sid_attrs[];
 

@@ -6,6 +6,8 @@
 #include "pose.h"
 #include "sidcar/model.h"
 
+#include "ext.h"
+
 static void free_geoms(scGeom *g, int n) {
   for (int i = 0; g && i < n; ++i) {
     free(g[i].mesh_uri);
@@ -16,6 +18,7 @@ static void free_geoms(scGeom *g, int n) {
 
 void sc_model_free(scModel *m) {
   if (!m) return;
+  sc_model_ext_free_all(m);
   for (int i = 0; m->link && i < m->nlink; ++i) free(m->link[i].name);
   for (int i = 0; m->joint && i < m->njoint; ++i) free(m->joint[i].name);
   free_geoms(m->visual, m->nvisual);

@@ -29,6 +29,14 @@ if(TARGET sidcar_sim)
     add_test(NAME ${t} COMMAND ${t})
   endforeach()
 
+  # A kind added from outside the library: one model file, one sim file,
+  # one row (the register calls in its test).
+  add_executable(toy_kind_test toy_kind/toy_kind_test.c
+    toy_kind/toy_spring_model.c toy_kind/toy_spring_sim.c)
+  target_link_libraries(toy_kind_test PRIVATE sidcar_sim)
+  target_compile_options(toy_kind_test PRIVATE ${SIDCAR_WARNINGS})
+  add_test(NAME toy_kind_test COMMAND toy_kind_test)
+
   add_test(NAME offset_cli
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/offset_cli.sh $<TARGET_FILE:sidcar>
             ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/offset_cli)
