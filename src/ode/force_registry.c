@@ -3,6 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "sidcar/alloc.h"
 #include "sidcar/ode_sid.h"
 
 typedef struct Entry {
@@ -22,7 +23,7 @@ struct scForceRegistry {
 
 static char *copy_string(const char *s) {
   size_t n = strlen(s) + 1;
-  char *c = malloc(n);
+  char *c = sc_calloc(n, 1);
   if (c) memcpy(c, s, n);
   return c;
 }
@@ -36,7 +37,7 @@ static void free_entry(Entry *e) {
 }
 
 scForceRegistry *sc_force_registry_create(void) {
-  return calloc(1, sizeof(scForceRegistry));
+  return sc_calloc(1, sizeof(scForceRegistry));
 }
 
 void sc_force_registry_destroy(scForceRegistry *r) {
@@ -56,7 +57,7 @@ int sc_force_registry_add(scForceRegistry *r, const char *name, scForceFn fn,
     if (!channel_names[c]) return -1;
   if (r->count == r->capacity) {
     int cap = r->capacity ? 2 * r->capacity : 8;
-    Entry *grown = realloc(r->entries, (size_t)cap * sizeof(Entry));
+    Entry *grown = sc_realloc(r->entries, (size_t)cap, sizeof(Entry));
     if (!grown) return -1;
     r->entries = grown;
     r->capacity = cap;
@@ -70,8 +71,8 @@ int sc_force_registry_add(scForceRegistry *r, const char *name, scForceFn fn,
   e.name = copy_string(name);
   bool ok = e.name != NULL;
   if (ok && nchannel > 0) {
-    e.channel_names = calloc((size_t)nchannel, sizeof(char *));
-    e.kinds = malloc((size_t)nchannel * sizeof(scChannelKind));
+    e.channel_names = sc_calloc((size_t)nchannel, sizeof(char *));
+    e.kinds = sc_calloc((size_t)nchannel, sizeof(scChannelKind));
     ok = e.channel_names && e.kinds;
     for (int c = 0; ok && c < nchannel; ++c) {
       e.channel_names[c] = copy_string(channel_names[c]);

@@ -74,12 +74,12 @@ static void line_bodies(const scSim *s, int joint, bool *in) {
 }
 
 // The housing: a body both axes are fixed in, other than the two gears;
-// -1 if there is none.
+// -1 if there is none, -2 when out of memory.
 static int find_housing(const scSim *s, const scGear *g) {
   const scModel *m = s->model;
-  bool *in1 = calloc((size_t)m->nbody, sizeof *in1);
-  bool *in2 = calloc((size_t)m->nbody, sizeof *in2);
-  int h = -1;
+  bool *in1 = sc_calloc((size_t)m->nbody, sizeof *in1);
+  bool *in2 = sc_calloc((size_t)m->nbody, sizeof *in2);
+  int h = in1 && in2 ? -1 : -2;
   if (in1 && in2) {
     line_bodies(s, g->joint1, in1);
     line_bodies(s, g->joint2, in2);
@@ -235,6 +235,10 @@ static bool build(scSim *s, void **data, scError *err) {
       return false;
     }
     ge->housing = find_housing(s, g);
+    if (ge->housing == -2) {
+      sc_error_set(err, "out of memory");
+      return false;
+    }
     if (ge->housing < 0) {
       sc_error_set(err, "%s:%d: gear '%s': the axes of '%s' and '%s' are not "
                         "fixed in one body (a housing): hinge both on one "
