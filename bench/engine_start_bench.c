@@ -16,7 +16,7 @@
 #include "sidcar/recorder.h"
 #include "sidcar/sim.h"
 #include "sidcar/sim_engine.h"
-#include "sim_internal.h"
+#include "sidcar/sim_kind.h"
 
 static double now(void) {
   struct timespec t;
@@ -50,40 +50,32 @@ static int run(const scModel *m, int quick, int iters, Result *res) {
     return 1;
   }
   const scEngine *e = sc_sim_engine_model(s, 0);
-  dJointID crank = s->joint_id[sc_model_joint_index(m, "crank")];
+  dJointID crank = sc_sim_joint(s, sc_model_joint_index(m, "crank"));
   dJointID bore[4];
   for (int c = 0; c < 4; ++c) {
     char n[16];
     snprintf(n, sizeof n, "bore%d", c + 1);
-    bore[c] = s->joint_id[sc_model_joint_index(m, n)];
+    bore[c] = sc_sim_joint(s, sc_model_joint_index(m, n));
   }
   Result r = {0};
   int starter = sc_sim_input_id(s, "starter"), fuel = sc_sim_input_id(s, "fuel");
   long n = (long)llround(2.5 / o.dt);
   double rpm_sum = 0;
   long rpm_n = 0;
+  scSimProfile prof = {0};
+  sc_sim_set_profile(s, &prof);
   double t_start = now();
   for (long k = 1; k <= n; ++k) {
-    double t = s->time;
+    double t = sc_sim_time(s);
     sc_sim_set_input(s, starter, t >= 0.1 && t < 0.8);
     sc_sim_set_input(s, fuel, t >= 0.3);
-    double t0 = now();
-    sc_force_registry_apply(s->forces, o.dt);
-    double t1 = now();
-    if (quick) {
-      dWorldSetQuickStepNumIterations(s->world, iters);
-      dWorldQuickStep(s->world, o.dt);
-    } else {
-      dWorldStep(s->world, o.dt);
+    if (!sc_sim_step(s, &err)) {
+      fprintf(stderr, "%s\n", err.message);
+      return 1;
     }
     double t2 = now();
-    s->time += o.dt;
-    s->steps++;
     if (k % 10 == 0 && !sc_recorder_row(rec, &err)) return 1;
-    double t3 = now();
-    r.forces += t1 - t0;
-    r.step += t2 - t1;
-    r.record += t3 - t2;
+    r.record += now() - t2;
     double th = dJointGetHingeAngle(crank);
     for (int c = 0; c < 4; ++c) {
       double x = dJointGetSliderPosition(bore[c]);
@@ -97,7 +89,9 @@ static int run(const scModel *m, int quick, int iters, Result *res) {
     }
   }
   r.total = now() - t_start;
-  r.sim_s = s->time;
+  r.forces = prof.forces;
+  r.step = prof.step;
+  r.sim_s = sc_sim_time(s);
   r.idle_rpm = rpm_sum / (double)rpm_n;
   *res = r;
   sc_recorder_destroy(rec);

@@ -10,7 +10,7 @@
 
 #include "sidcar/sim.h"
 #include "sidcar/sim_engine.h"
-#include "sim_internal.h"
+#include "sidcar/sim_kind.h"
 #include "../test.h"
 
 static const char *kFile = SIDCAR_SOURCE_DIR "/vehicles/powertrain.urdf";
@@ -62,7 +62,7 @@ static scSim *make(scModel *m, bool settle) {
 }
 
 static dJointID joint(const scSim *s, const char *name) {
-  return s->joint_id[sc_model_joint_index(s->model, name)];
+  return sc_sim_joint(s, sc_model_joint_index(sc_sim_model(s), name));
 }
 
 // Acceptance 8 on every step: a finite state (sc_sim_step checks bodies
@@ -74,7 +74,7 @@ static bool step(scSim *s) {
     fprintf(stderr, "%s\n", err.message);
     return false;
   }
-  for (int i = 0; i < s->model->nbushing; ++i)
+  for (int i = 0; i < sc_sim_model(s)->nbushing; ++i)
     for (int c = 0; c < 6; ++c) {
       double y = fabs(sc_sim_bushing(s, i)->state[c].y);
       if (!(y <= max_y)) max_y = y; // NaN sticks
@@ -103,7 +103,7 @@ static double kinematics_error(double rpm, double dt, double erp,
   double w = rpm * M_PI / 30.0;
   dJointSetHingeParam(crank, dParamVel, w);
   dJointSetHingeParam(crank, dParamFMax, 1e5);
-  long per_rev = (long)ceil(2 * M_PI / w / s->opt.dt);
+  long per_rev = (long)ceil(2 * M_PI / w / sc_sim_options(s)->dt);
   double worst = 0.0;
   for (long i = 0; i < per_rev * 3 / 2; ++i) {
     if (!step(s)) return INFINITY;
@@ -144,7 +144,7 @@ static void mount_totals(const scSim *s, const double c[3], const double a[3],
                          double *fz, double *moment) {
   *fz = 0.0;
   *moment = 0.0;
-  for (int i = 0; i < s->model->nbushing; ++i) {
+  for (int i = 0; i < sc_sim_model(s)->nbushing; ++i) {
     const scOdeBushing *b = sc_sim_bushing(s, i);
     dVector3 p;
     dBodyGetRelPointPos(b->def.body2, b->def.pos2[0], b->def.pos2[1],
@@ -229,7 +229,7 @@ static void test_motoring_energy_balance(void) {
       f_prev[i][c] = 0.0;
     }
   sc_sim_set_input(s, sc_sim_input_id(s, "starter"), 1);
-  long n = (long)(0.6 / s->opt.dt);
+  long n = (long)(0.6 / sc_sim_options(s)->dt);
   double e_before = e0, u_before = u0;
   for (long k = 0; k < n; ++k) {
     // works are booked at the next step's start: compare them with the
@@ -264,7 +264,7 @@ static void test_motoring_energy_balance(void) {
 typedef void (*StepFn)(const scSim *s, void *ctx);
 static bool run_start(scSim *s, double t_end, double dyno, StepFn each,
                       void *ctx) {
-  long n = (long)llround(t_end / s->opt.dt);
+  long n = (long)llround(t_end / sc_sim_options(s)->dt);
   for (long k = 0; k < n; ++k) {
     double t = sc_sim_time(s);
     sc_sim_set_input(s, sc_sim_input_id(s, "starter"), t >= 0.1 && t < 0.8);
@@ -366,7 +366,7 @@ static void test_idle_mount_order2(void) {
   ENSURE(run_start(s, 3.0, 0.0, log_idle, &l));
   double mean = 0;
   for (int i = 0; i < l.n; ++i) mean += l.fz[i] / l.n;
-  double best = 0, f_best = 0, dt = s->opt.dt;
+  double best = 0, f_best = 0, dt = sc_sim_options(s)->dt;
   for (double f = 2.0; f < 200.0; f += 0.05) {
     double re = 0, im = 0;
     for (int i = 0; i < l.n; i += 2) {
@@ -434,7 +434,7 @@ static void test_shaking_force_order2(void) {
   double m_rod = m->link[rod].mass, a_com = m->link[rod].inertial.p[2];
   double m_rec = m->link[pis].mass + m_rod * a_com / e->p.conrod;
   double amp = 4 * m_rec * e->r * w * w * e->lambda;
-  long per_rev = (long)llround(2 * M_PI / w / s->opt.dt);
+  long per_rev = (long)llround(2 * M_PI / w / sc_sim_options(s)->dt);
   double c2 = 0, worst = 0;
   int count = 0;
   for (long k = 0; k < 3 * per_rev; ++k) {
@@ -448,7 +448,7 @@ static void test_shaking_force_order2(void) {
       f -= m->body[b].mass * acc[2];
     }
     // the acceleration is that of the step just taken: the mid-step angle
-    double th = dJointGetHingeAngle(crank) - 0.5 * w * s->opt.dt;
+    double th = dJointGetHingeAngle(crank) - 0.5 * w * sc_sim_options(s)->dt;
     c2 += f * cos(2 * th);
     count++;
     worst = fmax(worst, fabs(f - amp * cos(2 * th)));
