@@ -13,6 +13,7 @@
 #include "sidcar/pose.h"
 #include "sidcar/scenario.h"
 #include "sidcar/sim.h"
+#include "sidcar/sim_inputs.h"
 #include "../test.h"
 // After ODE's headers: its dMass has a member named I.
 #include <complex.h>
@@ -109,6 +110,7 @@ typedef struct Run {
   scModel *m;
   scSim *s;
   scScenario *sc;
+  scSimInputs *in;  // the scenario bound to the sim (sidcar/sim_inputs.h)
   const double *angle, *rpm; // engine probes
 } Run;
 
@@ -120,6 +122,7 @@ static const double *probe(const scSim *s, const char *name) {
 }
 
 static void run_free(Run *r) {
+  sc_sim_inputs_free(r->in);
   sc_sim_destroy(r->s);
   sc_model_free(r->m);
   sc_scenario_free(r->sc);
@@ -138,18 +141,12 @@ static bool run_start(Run *r, int variant, const char *scenario) {
   scSimOptions o = sc_sim_default_options();
   if (r->sc->dt > 0) o.dt = r->sc->dt;
   r->s = sc_sim_create(r->m, &o, &err);
-  if (!r->s || !sc_sim_settle(r->s, &err)) {
+  r->in = r->s ? sc_sim_inputs_create(r->s, r->sc, &err) : NULL;
+  if (r->in) sc_sim_inputs_apply(r->in, r->s, 0.0);
+  if (!r->in || !sc_sim_settle(r->s, &err) ||
+      !sc_sim_inputs_spin(r->in, r->s, &err)) {
     fprintf(stderr, "%s\n", err.message);
     return false;
-  }
-  for (size_t i = 0; i < r->sc->ninput; ++i) {
-    const scScenarioInput *in = &r->sc->input[i];
-    if (strncmp(in->name, "spin.", 5) == 0 &&
-        !sc_sim_spin(r->s, sc_model_joint_index(r->m, in->name + 5),
-                     sc_scenario_value(in, 0.0, NULL), &err)) {
-      fprintf(stderr, "%s\n", err.message);
-      return false;
-    }
   }
   r->angle = probe(r->s, "engine.angle[rad]");
   r->rpm = probe(r->s, "engine.speed[rpm]");
@@ -158,21 +155,7 @@ static bool run_start(Run *r, int variant, const char *scenario) {
 
 // The scenario's inputs at t, then one step.
 static bool run_step(Run *r) {
-  double t = sc_sim_time(r->s);
-  for (size_t i = 0; i < r->sc->ninput; ++i) {
-    const scScenarioInput *in = &r->sc->input[i];
-    double v = sc_scenario_value(in, t, NULL);
-    if (strncmp(in->name, "crank_torque.", 13) == 0) {
-      sc_sim_set_input(r->s, sc_sim_input_id(r->s, in->name), v);
-    } else if (strncmp(in->name, "torque.", 7) == 0) {
-      // torque.<link>.z: every shaft turns about the world's z
-      char link[64];
-      size_t len = strlen(in->name) - 9;
-      snprintf(link, sizeof link, "%.*s", (int)len, in->name + 7);
-      double tq[3] = {0, 0, v};
-      sc_sim_add_link_torque(r->s, sc_model_link_index(r->m, link), tq);
-    }
-  }
+  sc_sim_inputs_apply(r->in, r->s, sc_sim_time(r->s));
   scError err = {{0}};
   if (!sc_sim_step(r->s, &err)) {
     fprintf(stderr, "%s\n", err.message);
