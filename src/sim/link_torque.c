@@ -4,6 +4,7 @@
 // act after every force element (the last force callback of the table).
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "sidcar/alloc.h"
 #include "sidcar/pose.h"
@@ -11,8 +12,9 @@
 
 typedef struct LinkTorques {
   scSim *sim;
-  int *input0;  // nlink: id of torque.<link>.x (y, z follow), -1 for a
-                // link of the world
+  int *input0;      // nlink: id of torque.<link>.x (y, z follow), -1 for
+                    // a link of the world
+  double (*sum)[3]; // nbody: the step's torque on each body [N m]
 } LinkTorques;
 
 static void apply(void *element, double dt) {
@@ -20,22 +22,24 @@ static void apply(void *element, double dt) {
   LinkTorques *k = element;
   scSim *s = k->sim;
   const scModel *m = s->model;
+  // Per body: what sc_sim_add_link_torque added, then each link's input
+  // (links in model order).
+  memcpy(k->sum, s->ext_torque, (size_t)m->nbody * sizeof *k->sum);
+  for (int l = 0; l < m->nlink; ++l) {
+    if (k->input0[l] < 0) continue;
+    const double local[3] = {scs_input(s, k->input0[l]),
+                             scs_input(s, k->input0[l] + 1),
+                             scs_input(s, k->input0[l] + 2)};
+    if (local[0] == 0.0 && local[1] == 0.0 && local[2] == 0.0) continue;
+    scPose lp = scs_link_world(s, l);
+    double w[3];
+    sc_quat_rotate(lp.q, local, w);
+    double *t = k->sum[m->link[l].body];
+    for (int i = 0; i < 3; ++i) t[i] += w[i];
+  }
   for (int b = 0; b < m->nbody; ++b) {
-    if (!s->body[b]) continue;
-    double t[3] = {s->ext_torque[b][0], s->ext_torque[b][1],
-                   s->ext_torque[b][2]};
-    for (int l = 0; l < m->nlink; ++l) {
-      if (m->link[l].body != b || k->input0[l] < 0) continue;
-      const double local[3] = {scs_input(s, k->input0[l]),
-                               scs_input(s, k->input0[l] + 1),
-                               scs_input(s, k->input0[l] + 2)};
-      if (local[0] == 0.0 && local[1] == 0.0 && local[2] == 0.0) continue;
-      scPose lp = scs_link_world(s, l);
-      double w[3];
-      sc_quat_rotate(lp.q, local, w);
-      for (int i = 0; i < 3; ++i) t[i] += w[i];
-    }
-    if (t[0] != 0.0 || t[1] != 0.0 || t[2] != 0.0)
+    const double *t = k->sum[b];
+    if (s->body[b] && (t[0] != 0.0 || t[1] != 0.0 || t[2] != 0.0))
       dBodyAddTorque(s->body[b], t[0], t[1], t[2]);
   }
 }
@@ -45,7 +49,8 @@ static bool build(scSim *s, void **data, scError *err) {
   LinkTorques *k = sc_calloc(1, sizeof *k);
   *data = k;
   if (k) k->input0 = sc_calloc((size_t)m->nlink, sizeof(int));
-  if (!k || !k->input0) {
+  if (k && k->input0) k->sum = sc_calloc((size_t)m->nbody, sizeof *k->sum);
+  if (!k || !k->input0 || !k->sum) {
     sc_error_set(err, "out of memory");
     return false;
   }
@@ -73,6 +78,7 @@ static void destroy(scSim *s, void *data) {
   LinkTorques *k = data;
   if (!k) return;
   free(k->input0);
+  free(k->sum);
   free(k);
 }
 
