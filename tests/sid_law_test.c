@@ -1,6 +1,8 @@
 // The SID law against the paper: frequency independence, the linear
 // element's loop energy, preload and the moving average, tables, and the
 // properties the step must keep (sign(0) = 0, secant limit, stability).
+#include <string.h>
+
 #include "sidcar/rig.h"
 #include "sidcar/sid.h"
 #include "test.h"
@@ -270,9 +272,63 @@ static void test_invalid_parameters_are_named(void) {
   p.fixed_ks = -1.0;
   ENSURE(!sc_sid_validate(&p, &err) && strstr(err.message, "ks"));
   p = sc_sid_default(NAN, 0.1, 1.0);
-  ENSURE(!sc_sid_validate(&p, &err) && strstr(err.message, "stiffness k"));
+  ENSURE(!sc_sid_validate(&p, &err) && strstr(err.message, "k must be finite"));
   p = sc_sid_default(1e4, 0.1, 1.0);
   ENSURE(sc_sid_validate(&p, &err));
+}
+
+// The parameters' front door (sid.h): names both ways, omega2's default,
+// and the caller's way of naming a parameter in a message.
+static void test_names_defaults_and_naming(void) {
+  for (int i = 0; sc_sid_stiffness_names[i]; ++i) {
+    scSidStiffness s = SC_SID_FIXED;
+    ENSURE(sc_sid_stiffness_from_name(sc_sid_stiffness_names[i], &s));
+    ENSURE((int)s == i);
+    ENSURE(strcmp(sc_sid_stiffness_name(s), sc_sid_stiffness_names[i]) == 0);
+  }
+  ENSURE(strcmp(sc_sid_stiffness_names[SC_SID_TANGENT], "tangent") == 0);
+  ENSURE(sc_sid_stiffness_names[3] == NULL);
+  ENSURE(sc_sid_scheme_names[2] == NULL); // viscous is not offered
+  static const char *const all[] = {"exact", "paper", "viscous"};
+  for (int i = 0; i < 3; ++i) {
+    scSidScheme s = SC_SID_EXACT;
+    ENSURE(sc_sid_scheme_from_name(all[i], &s) && (int)s == i);
+    ENSURE(strcmp(sc_sid_scheme_name(s), all[i]) == 0);
+  }
+  scSidScheme keep = SC_SID_PAPER;
+  scSidStiffness keep2 = SC_SID_TANGENT;
+  ENSURE(!sc_sid_scheme_from_name("euler", &keep) && keep == SC_SID_PAPER);
+  ENSURE(!sc_sid_stiffness_from_name(NULL, &keep2) && keep2 == SC_SID_TANGENT);
+  ENSURE(sc_sid_scheme_name((scSidScheme)7) == NULL);
+  ENSURE(sc_sid_stiffness_name((scSidStiffness)-1) == NULL);
+
+  scSidParams p = sc_sid_default(1e4, 0.1, 3.0);
+  ENSURE(p.omega2 == 3.0);
+  p.omega2 = SC_SID_UNSET;
+  sc_sid_fill_defaults(&p);
+  ENSURE(p.omega2 == 3.0);
+  p.omega2 = 0.0; // given: 0 switches the moving average off, stays
+  sc_sid_fill_defaults(&p);
+  ENSURE(p.omega2 == 0.0);
+
+  scError err = {{0}};
+  p.omega2 = SC_SID_UNSET; // not filled: not valid
+  ENSURE(!sc_sid_validate(&p, &err) && strstr(err.message, "omega2"));
+  p.omega2 = -1.0;
+  ENSURE(!sc_sid_validate_as(&p, "'", "'", &err));
+  ENSURE(strcmp(err.message, "'omega2' must be >= 0 (got -1)") == 0);
+  ENSURE(!sc_sid_validate_as(&p, "option --", "", &err));
+  ENSURE(strcmp(err.message, "option --omega2 must be >= 0 (got -1)") == 0);
+  ENSURE(!sc_sid_validate(&p, &err));
+  ENSURE(strcmp(err.message, "omega2 must be >= 0 (got -1)") == 0);
+  p = sc_sid_default(-5.0, 0.1, 1.0);
+  ENSURE(!sc_sid_validate_as(&p, "option --", "", &err));
+  ENSURE(strcmp(err.message, "option --k must be >= 0 (got -5)") == 0);
+  p = sc_sid_default(5.0, 0.1, 1.0);
+  p.stiffness = SC_SID_FIXED;
+  p.fixed_ks = -2.0;
+  ENSURE(!sc_sid_validate_as(&p, "'", "'", &err));
+  ENSURE(strcmp(err.message, "'ks' must be >= 0 (got -2)") == 0);
 }
 
 // SC_SID_VISCOUS, the benchmarks' baseline: f = spl(x) + c v with c =
@@ -314,5 +370,6 @@ int main(int argc, char **argv) {
   RUN_TEST(test_settled_and_constant_preload, filter);
   RUN_TEST(test_invalid_parameters_are_named, filter);
   RUN_TEST(test_viscous_baseline, filter);
+  RUN_TEST(test_names_defaults_and_naming, filter);
   TEST_MAIN_END();
 }

@@ -10,6 +10,7 @@
 #ifndef SIDCAR_SID_H
 #define SIDCAR_SID_H
 
+#include <math.h>
 #include <stdbool.h>
 
 #include "sidcar/curve.h"
@@ -83,11 +84,60 @@ typedef struct scSidForce {
   double total;   ///< spring + damping [N]
 } scSidForce;
 
+/// The parameters' rules have one owner, this file: the URDF parser
+/// (sidcar:sid, a bushing's <channel>, sidcar:shaft) and `sidcar rig` read
+/// the values, and leave names, defaults and checks to the functions below.
+
+/// Names of the damping-stiffness choices, indexed by scSidStiffness,
+/// NULL-terminated: "secant", "tangent", "fixed". A choice parser's index
+/// is the enum value.
+extern const char *const sc_sid_stiffness_names[];
+
+/// Names of the schemes a model file or `sidcar rig --scheme` may choose,
+/// indexed by scSidScheme, NULL-terminated: "exact", "paper".
+/// SC_SID_VISCOUS (C API only) is not among them; sc_sid_scheme_name
+/// names it "viscous".
+extern const char *const sc_sid_scheme_names[];
+
+/// The name of a stiffness choice, or NULL for a value outside the enum.
+const char *sc_sid_stiffness_name(scSidStiffness s);
+
+/// The name of a scheme ("exact", "paper", "viscous"), or NULL for a value
+/// outside the enum.
+const char *sc_sid_scheme_name(scSidScheme s);
+
+/// The stiffness choice of that name; false (and *out untouched) for none.
+bool sc_sid_stiffness_from_name(const char *name, scSidStiffness *out);
+
+/// The scheme of that name, "viscous" included; false (and *out untouched)
+/// for none.
+bool sc_sid_scheme_from_name(const char *name, scSidScheme *out);
+
+/// omega2 "not given": a parser sets scSidParams.omega2 to this before it
+/// reads the value, and sc_sid_fill_defaults replaces it. NaN, which no
+/// model file or command line can give (their numbers are finite).
+#define SC_SID_UNSET NAN
+
+/// Fills the defaults that depend on other parameters: omega_2 = omega_1
+/// (eq. 26) where omega2 is SC_SID_UNSET (isnan). Call before validating.
+void sc_sid_fill_defaults(scSidParams *p);
+
 /// Defaults: a linear curve of stiffness k, loss tg(phi), omega_1 =
 /// omega_2 = omega, secant stiffness, exact scheme.
 scSidParams sc_sid_default(double k, double loss, double omega);
 
-/// Checks every parameter; the message names it ("loss", "omega1", ...).
+/// Checks every parameter: loss, omega1, omega2, stiffness, ks (with
+/// SC_SID_FIXED), scheme, then the curve (k of a linear curve, the stops,
+/// the table). The message names the bad one as `before NAME after`, NAME
+/// being its name in URDF and on the command line ("k", "loss", "omega1",
+/// "omega2", "stiffness", "ks", "scheme"): before = after = "'" gives
+/// "'omega2' must be >= 0 (got -1)", before = "option --", after = "" gives
+/// "option --omega2 must be >= 0 (got -1)". A stop or table fault is
+/// sc_curve_validate's message. NULLs count as "".
+bool sc_sid_validate_as(const scSidParams *p, const char *before,
+                        const char *after, scError *err);
+
+/// sc_sid_validate_as with plain names ("omega2 must be >= 0 (got -1)").
 bool sc_sid_validate(const scSidParams *p, scError *err);
 
 /// The paper's initial state (y = 0, z = 0, t = 0).

@@ -65,12 +65,10 @@ static void print_params(FILE *out, const scSidParams *p, bool rotational) {
                 i ? "rebound" : "compression", s[i]->gap, s[i]->coef,
                 s[i]->exponent);
   }
-  static const char *const stiff[] = {"secant", "tangent", "fixed"};
-  static const char *const scheme[] = {"exact", "paper", "viscous"};
   fprintf(out, ", loss %g, omega1 %g 1/s, omega2 %g 1/s, %s stiffness",
-          p->loss, p->omega1, p->omega2, stiff[p->stiffness % 3]);
+          p->loss, p->omega1, p->omega2, sc_sid_stiffness_name(p->stiffness));
   if (p->stiffness == SC_SID_FIXED) fprintf(out, " %g %s", p->fixed_ks, unit);
-  fprintf(out, ", %s scheme\n", scheme[p->scheme % 3]);
+  fprintf(out, ", %s scheme\n", sc_sid_scheme_name(p->scheme));
 }
 
 static const char *link_name(const scModel *m, int link) {

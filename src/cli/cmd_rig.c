@@ -26,9 +26,6 @@ typedef struct RigArgs {
   bool summary;
 } RigArgs;
 
-static const char *const kStiffness[] = {"secant", "tangent", "fixed", NULL};
-static const char *const kScheme[] = {"exact", "paper", NULL};
-
 #define NUM(name, field, unit, def, help) \
   SC_OPT_NUM(name, &a->field, unit, def, help)
 
@@ -68,11 +65,11 @@ static void make_spec(RigArgs *a, scOption *opt, size_t cap,
        "tabulated backbone, columns x [m], f [N] (monotone cubic)", NULL,
        false},
       {"stiffness", SC_OPT_CHOICE, &a->stiffness, "", "secant",
-       "stiffness that drives the damping", kStiffness, false},
+       "stiffness that drives the damping", sc_sid_stiffness_names, false},
       NUM("ks", ks, "N/m", "required with --stiffness fixed",
           "fixed damping stiffness"),
       {"scheme", SC_OPT_CHOICE, &a->scheme, "", "exact",
-       "integrator for y and z", kScheme, false},
+       "integrator for y and z", sc_sid_scheme_names, false},
       {"output", SC_OPT_STRING, &a->output, "", "standard output",
        "CSV t[s],x[m],v[m/s],f[N]", NULL, false},
       {"summary", SC_OPT_FLAG, &a->summary, "", "off",
@@ -213,13 +210,11 @@ static bool make_stop(scCommandSpec *spec, const char *side, double gap,
   return true;
 }
 
+// Reads the element's options into p: presence rules here (what is
+// required, what goes together), defaults and value checks in the SID
+// layer (sid.h), its messages naming the option.
 static bool make_params(scCommandSpec *spec, const RigArgs *a, scSidParams *p,
                         scError *err) {
-  *p = sc_sid_default(0.0, a->loss, a->omega1);
-  p->omega2 = sc_options_given(spec, "omega2") ? a->omega2 : a->omega1;
-  p->stiffness = (scSidStiffness)a->stiffness;
-  p->scheme = (scSidScheme)a->scheme;
-  p->fixed_ks = a->ks;
   static const char *const named[] = {"loss", "omega1"};
   for (size_t i = 0; i < 2; ++i) {
     if (!sc_options_given(spec, named[i])) {
@@ -227,24 +222,16 @@ static bool make_params(scCommandSpec *spec, const RigArgs *a, scSidParams *p,
       return false;
     }
   }
-  if (!(a->loss >= 0.0)) {
-    sc_error_set(err, "option --loss must be >= 0 (got %g)", a->loss);
-    return false;
-  }
-  if (!(p->omega1 >= 0.0) || !(p->omega2 >= 0.0)) {
-    sc_error_set(err, "option --%s must be >= 0 (got %g)",
-                 p->omega1 < 0.0 ? "omega1" : "omega2",
-                 p->omega1 < 0.0 ? p->omega1 : p->omega2);
-    return false;
-  }
+  p->loss = a->loss;
+  p->omega1 = a->omega1;
+  p->omega2 = a->omega2; // SC_SID_UNSET unless given
+  p->stiffness = (scSidStiffness)a->stiffness;
+  p->scheme = (scSidScheme)a->scheme;
+  p->fixed_ks = a->ks;
   bool fixed = (p->stiffness == SC_SID_FIXED);
   if (fixed != sc_options_given(spec, "ks")) {
     sc_error_set(err, fixed ? "option --stiffness fixed needs --ks"
                             : "option --ks needs --stiffness fixed");
-    return false;
-  }
-  if (fixed && !(a->ks >= 0.0)) {
-    sc_error_set(err, "option --ks must be >= 0 (got %g)", a->ks);
     return false;
   }
   static const char *const analytic[] = {
@@ -275,21 +262,21 @@ static bool make_params(scCommandSpec *spec, const RigArgs *a, scSidParams *p,
     free(xs);
     free(fs);
     sc_table_free(&tab);
-    return ok;
+    if (!ok) return false;
+  } else {
+    if (!sc_options_given(spec, "k")) {
+      sc_error_set(err, "option --k is required (or give --curve FILE)");
+      return false;
+    }
+    p->curve = sc_curve_linear(a->k);
+    if (!make_stop(spec, "stop", a->stop_gap, a->stop_coef, a->stop_exp,
+                   &p->curve.compression, err) ||
+        !make_stop(spec, "rebound", a->rebound_gap, a->rebound_coef,
+                   a->rebound_exp, &p->curve.rebound, err))
+      return false;
   }
-  if (!sc_options_given(spec, "k")) {
-    sc_error_set(err, "option --k is required (or give --curve FILE)");
-    return false;
-  }
-  if (!(a->k >= 0.0)) {
-    sc_error_set(err, "option --k must be >= 0 (got %g)", a->k);
-    return false;
-  }
-  p->curve = sc_curve_linear(a->k);
-  return make_stop(spec, "stop", a->stop_gap, a->stop_coef, a->stop_exp,
-                   &p->curve.compression, err) &&
-         make_stop(spec, "rebound", a->rebound_gap, a->rebound_coef,
-                   a->rebound_exp, &p->curve.rebound, err);
+  sc_sid_fill_defaults(p);
+  return sc_sid_validate_as(p, "option --", "", err);
 }
 
 static bool write_csv(FILE *out, const double *t, const double *x,
@@ -331,7 +318,7 @@ static bool plot(const RigArgs *a, const scSidParams *p, const char *png_tmp,
   snprintf(params, sizeof params,
            "tg(phi) = %g, omega1 = %g 1/s, omega2 = %g 1/s, %s stiffness, "
            "%s scheme", p->loss, p->omega1, p->omega2,
-           kStiffness[p->stiffness], kScheme[p->scheme]);
+           sc_sid_stiffness_name(p->stiffness), sc_sid_scheme_name(p->scheme));
   fputs("set terminal pngcairo size 1400,600 font 'sans,11'\nset output ", s);
   sc_gnuplot_quote(s, png_tmp);
   fputs("\nset datafile separator ','\nset grid\nset multiplot layout 1,2 "
@@ -377,6 +364,7 @@ int sc_cmd_rig(int argc, char **argv) {
   memset(&a, 0, sizeof a);
   a.stop_exp = 2.0;
   a.rebound_exp = 2.0;
+  a.omega2 = SC_SID_UNSET; // = omega1 (eq. 26) unless given
   scOption options[SC_MAX_OPTIONS];
   scCommandSpec spec;
   make_spec(&a, options, sizeof options, &spec);
@@ -392,7 +380,7 @@ int sc_cmd_rig(int argc, char **argv) {
   memset(&csv, 0, sizeof csv);
   memset(&png, 0, sizeof png);
   if (!make_input(&spec, &a, &t, &x, &n, &err) ||
-      !make_params(&spec, &a, &p, &err) || !sc_sid_validate(&p, &err))
+      !make_params(&spec, &a, &p, &err))
     goto done;
   if (a.output && !sc_output_open(&csv, a.output, "output", &err)) goto done;
   if (a.plot) {

@@ -106,48 +106,38 @@ bool sc_ext_sid_block(scLoader *ld, const scXmlElem *e, const char *ctx,
   if (!table && !has_k)
     return sc_ld_error(ld, e->line, "%s: missing attribute 'k' (or a "
                        "<table> child)", ctx);
-  double k = 0.0, loss = 0.0, w1 = 0.0, w2 = 0.0, ks = 0.0;
-  if (!sc_ld_number(ld, e, ctx, "loss", true, &loss) ||
-      !nonneg(ld, e, ctx, "loss", loss) ||
-      !sc_ld_number(ld, e, ctx, "omega1", true, &w1) ||
-      !nonneg(ld, e, ctx, "omega1", w1))
-    return false;
-  w2 = w1;
-  if (!sc_ld_number(ld, e, ctx, "omega2", false, &w2) ||
-      !nonneg(ld, e, ctx, "omega2", w2))
-    return false;
-  static const char *const stiff[] = {"secant", "tangent", "fixed", NULL};
-  static const char *const schemes[] = {"exact", "paper", NULL};
+  // Syntax here (numbers, names, which attributes go together); defaults
+  // and value checks are the SID layer's (sid.h).
+  p->omega2 = SC_SID_UNSET;
   int s = SC_SID_SECANT, sch = SC_SID_EXACT;
-  if (!sc_ld_choice(ld, e, ctx, "stiffness", stiff, false, &s) ||
-      !sc_ld_choice(ld, e, ctx, "scheme", schemes, false, &sch))
+  if (!sc_ld_number(ld, e, ctx, "loss", true, &p->loss) ||
+      !sc_ld_number(ld, e, ctx, "omega1", true, &p->omega1) ||
+      !sc_ld_number(ld, e, ctx, "omega2", false, &p->omega2) ||
+      !sc_ld_choice(ld, e, ctx, "stiffness", sc_sid_stiffness_names, false,
+                    &s) ||
+      !sc_ld_choice(ld, e, ctx, "scheme", sc_sid_scheme_names, false, &sch))
     return false;
+  p->stiffness = (scSidStiffness)s;
+  p->scheme = (scSidScheme)sch;
   bool has_ks = sc_xml_attr(e, "ks") != NULL;
-  if ((s == SC_SID_FIXED) != has_ks)
+  if ((p->stiffness == SC_SID_FIXED) != has_ks)
     return sc_ld_error(ld, e->line, has_ks ? "%s: 'ks' needs "
                        "stiffness=\"fixed\"" : "%s: stiffness=\"fixed\" needs "
                        "'ks'", ctx);
-  if (has_ks && (!sc_ld_number(ld, e, ctx, "ks", true, &ks) ||
-                 !nonneg(ld, e, ctx, "ks", ks)))
+  if (has_ks && !sc_ld_number(ld, e, ctx, "ks", true, &p->fixed_ks))
     return false;
-  p->loss = loss;
-  p->omega1 = w1;
-  p->omega2 = w2;
-  p->stiffness = (scSidStiffness)s;
-  p->fixed_ks = ks;
-  p->scheme = (scSidScheme)sch;
   if (table) {
     if (!parse_table(ld, table, ctx, &p->curve)) return false;
   } else {
-    if (!sc_ld_number(ld, e, ctx, "k", true, &k) ||
-        !nonneg(ld, e, ctx, "k", k))
-      return false;
+    double k = 0.0;
+    if (!sc_ld_number(ld, e, ctx, "k", true, &k)) return false;
     p->curve = sc_curve_linear(k);
     for (const scXmlElem *st = stop; st; st = sc_xml_next(e, st, "stop"))
       if (!parse_stop(ld, st, ctx, &p->curve)) return false;
   }
+  sc_sid_fill_defaults(p);
   scError e2 = {{0}};
-  if (!sc_sid_validate(p, &e2))
+  if (!sc_sid_validate_as(p, "'", "'", &e2))
     return sc_ld_error(ld, e->line, "%s: %s", ctx, e2.message);
   return true;
 }

@@ -9,43 +9,123 @@ static const double kNormFloor = 1e-4;
 // Below this |x| [m or rad] the secant is replaced by the tangent at 0.
 static const double kSecantTiny = 1e-12;
 
+const char *const sc_sid_stiffness_names[] = {
+    [SC_SID_SECANT] = "secant",
+    [SC_SID_TANGENT] = "tangent",
+    [SC_SID_FIXED] = "fixed",
+    NULL,
+};
+
+const char *const sc_sid_scheme_names[] = {
+    [SC_SID_EXACT] = "exact",
+    [SC_SID_PAPER] = "paper",
+    NULL,
+};
+
+// Not offered in files or on the command line (sid.h).
+static const char kViscousName[] = "viscous";
+
+const char *sc_sid_stiffness_name(scSidStiffness s) {
+  switch (s) {
+  case SC_SID_SECANT:
+  case SC_SID_TANGENT:
+  case SC_SID_FIXED:
+    return sc_sid_stiffness_names[s];
+  }
+  return NULL;
+}
+
+const char *sc_sid_scheme_name(scSidScheme s) {
+  switch (s) {
+  case SC_SID_EXACT:
+  case SC_SID_PAPER:
+    return sc_sid_scheme_names[s];
+  case SC_SID_VISCOUS:
+    return kViscousName;
+  }
+  return NULL;
+}
+
+bool sc_sid_stiffness_from_name(const char *name, scSidStiffness *out) {
+  for (int i = 0; name && sc_sid_stiffness_names[i]; ++i) {
+    if (strcmp(name, sc_sid_stiffness_names[i]) == 0) {
+      *out = (scSidStiffness)i;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool sc_sid_scheme_from_name(const char *name, scSidScheme *out) {
+  for (int i = 0; name && sc_sid_scheme_names[i]; ++i) {
+    if (strcmp(name, sc_sid_scheme_names[i]) == 0) {
+      *out = (scSidScheme)i;
+      return true;
+    }
+  }
+  if (name && strcmp(name, kViscousName) == 0) {
+    *out = SC_SID_VISCOUS;
+    return true;
+  }
+  return false;
+}
+
+void sc_sid_fill_defaults(scSidParams *p) {
+  if (isnan(p->omega2)) p->omega2 = p->omega1; // eq. (26)
+}
+
 scSidParams sc_sid_default(double k, double loss, double omega) {
   scSidParams p;
   memset(&p, 0, sizeof p);
   p.curve = sc_curve_linear(k);
   p.loss = loss;
   p.omega1 = omega;
-  p.omega2 = omega;
+  p.omega2 = SC_SID_UNSET;
   p.stiffness = SC_SID_SECANT;
   p.fixed_ks = 0.0;
   p.scheme = SC_SID_EXACT;
+  sc_sid_fill_defaults(&p);
   return p;
 }
 
-static bool nonneg(double v, const char *name, scError *err) {
+// A parameter's name in messages: before NAME after (sid.h).
+typedef struct Naming {
+  const char *before, *after;
+} Naming;
+
+static bool nonneg(double v, const char *name, Naming n, scError *err) {
   if (isfinite(v) && v >= 0.0) return true;
-  sc_error_set(err, "%s must be finite and >= 0 (got %g)", name, v);
+  sc_error_set(err, "%s%s%s must be %s (got %g)", n.before, name, n.after,
+               isfinite(v) ? ">= 0" : "finite", v);
   return false;
 }
 
+bool sc_sid_validate_as(const scSidParams *p, const char *before,
+                        const char *after, scError *err) {
+  Naming n = {before ? before : "", after ? after : ""};
+  if (!nonneg(p->loss, "loss", n, err) ||
+      !nonneg(p->omega1, "omega1", n, err) ||
+      !nonneg(p->omega2, "omega2", n, err))
+    return false;
+  if (!sc_sid_stiffness_name(p->stiffness)) {
+    sc_error_set(err, "%sstiffness%s must be secant, tangent or fixed",
+                 n.before, n.after);
+    return false;
+  }
+  if (p->stiffness == SC_SID_FIXED && !nonneg(p->fixed_ks, "ks", n, err))
+    return false;
+  if (!sc_sid_scheme_name(p->scheme)) {
+    sc_error_set(err, "%sscheme%s must be exact, paper or viscous", n.before,
+                 n.after);
+    return false;
+  }
+  if (p->curve.kind == SC_CURVE_LINEAR && !nonneg(p->curve.k, "k", n, err))
+    return false;
+  return sc_curve_validate(&p->curve, err);
+}
+
 bool sc_sid_validate(const scSidParams *p, scError *err) {
-  if (!sc_curve_validate(&p->curve, err)) return false;
-  if (!nonneg(p->loss, "loss tg(phi)", err)) return false;
-  if (!nonneg(p->omega1, "omega1", err)) return false;
-  if (!nonneg(p->omega2, "omega2", err)) return false;
-  if (p->stiffness != SC_SID_SECANT && p->stiffness != SC_SID_TANGENT &&
-      p->stiffness != SC_SID_FIXED) {
-    sc_error_set(err, "stiffness must be secant, tangent or fixed");
-    return false;
-  }
-  if (p->stiffness == SC_SID_FIXED && !nonneg(p->fixed_ks, "ks", err))
-    return false;
-  if (p->scheme != SC_SID_EXACT && p->scheme != SC_SID_PAPER &&
-      p->scheme != SC_SID_VISCOUS) {
-    sc_error_set(err, "scheme must be exact, paper or viscous");
-    return false;
-  }
-  return true;
+  return sc_sid_validate_as(p, NULL, NULL, err);
 }
 
 scSidState sc_sid_state_zero(void) {
