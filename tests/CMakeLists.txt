@@ -27,6 +27,13 @@ add_test(NAME rig_bad_input
 add_test(NAME cli_help
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/help.sh $<TARGET_FILE:sidcar>)
 
+# vehicles/global_car.urdf is generated: the committed file must be what
+# tools/global_car_urdf.py writes, byte for byte.
+add_test(NAME global_car_urdf_generated
+  COMMAND bash -c "python3 \"$1\"/tools/global_car_urdf.py \"$2\" && cmp -- \"$2\" \"$1\"/vehicles/global_car.urdf"
+          bash ${CMAKE_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/global_car_generated.urdf)
+
 # Areas with their own test folders (each has a CMakeLists.txt).
 foreach(area engine ode urdf sim render)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)

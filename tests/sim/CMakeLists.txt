@@ -36,10 +36,23 @@ if(TARGET sidcar_sim)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.sh $<TARGET_FILE:sidcar>
             ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/run_cli)
   # Issue 6 acceptance on vehicles/global_car.urdf: three startups, the
-  # physics checked in their channels.csv (docs/global_car.md).
-  add_test(NAME global_car_test
-    COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/global_car_test.py
+  # physics checked in their channels.csv (docs/global_car.md). Minutes
+  # (far more under the sanitizers, whose round turns it off).
+  option(SIDCAR_FULL_ACCEPTANCE
+    "CTest global_car_test: the global car's full acceptance (minutes)" ON)
+  if(SIDCAR_FULL_ACCEPTANCE)
+    add_test(NAME global_car_test
+      COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/global_car_test.py
+              $<TARGET_FILE:sidcar> ${CMAKE_SOURCE_DIR}
+              ${CMAKE_CURRENT_BINARY_DIR}/global_car)
+    set_tests_properties(global_car_test PROPERTIES TIMEOUT 1800)
+  endif()
+  # Its first second (settle, engine start): static loads, finite values,
+  # the engine idling; in every build, the sanitizers' stand-in for the
+  # full acceptance.
+  add_test(NAME global_car_smoke
+    COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/global_car_smoke.py
             $<TARGET_FILE:sidcar> ${CMAKE_SOURCE_DIR}
-            ${CMAKE_CURRENT_BINARY_DIR}/global_car)
-  set_tests_properties(global_car_test PROPERTIES TIMEOUT 1800)
+            ${CMAKE_CURRENT_BINARY_DIR}/global_car_smoke)
+  set_tests_properties(global_car_smoke PROPERTIES TIMEOUT 1200)
 endif()
