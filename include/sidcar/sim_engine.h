@@ -1,5 +1,6 @@
 /// @file sim_engine.h
-/// The sidcar:engine elements of a run (src/sim/engine_element.c): their
+/// The sidcar:engine elements of a run (src/sim/engine_element.c, built on
+/// the ODE element sidcar/ode_engine.h): their
 /// inputs (starter, fuel, throttle, governor, fuel fraction, dyno load) and
 /// what they did. docs/engine.md.
 #ifndef SIDCAR_SIM_ENGINE_H
@@ -8,6 +9,7 @@
 #include <stdbool.h>
 
 #include "sidcar/engine.h"
+#include "sidcar/ode_engine.h"
 #include "sidcar/sim.h"
 
 #ifdef __cplusplus
@@ -31,20 +33,10 @@ bool sc_sim_engine_set(scSim *s, int engine, const char *input, double v);
 /// True if `input` names an engine input (for scenario checking).
 bool sc_sim_engine_input_known(const char *input);
 
-/// What an engine did, up to the last step.
-typedef struct scSimEngineInfo {
-  double theta;            ///< crank angle, continuous [rad]
-  double omega;            ///< crank speed relative to the block [rad/s]
-  double first_firing_t;   ///< time of the first firing [s], -1 none yet
-  long firings;            ///< cycles fired
-  scEngineOutputs out;     ///< pressures, forces, torques of the last step
-  double dyno_torque;      ///< applied on the crank [N m] (signed)
-  double starter_work;     ///< work done on the crank [J], since t = 0
-  double gas_work;         ///< by the gas on the pistons relative to the
-                           ///< block [J]
-  double friction_work;    ///< by friction (<= 0) [J]
-  double dyno_work;        ///< by the dyno (<= 0) [J]
-} scSimEngineInfo;
+/// What an engine did, up to the last step: the ODE element's info
+/// (sidcar/ode_engine.h: crank angle and speed, first firing time,
+/// firings, outputs of the last step, dyno torque, works since t = 0).
+typedef scOdeEngineInfo scSimEngineInfo;
 
 const scSimEngineInfo *sc_sim_engine_info(const scSim *s, int engine);
 /// The engine model (parameters and derived values).

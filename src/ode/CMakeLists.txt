@@ -1,5 +1,6 @@
 # Layer 2: SID force elements on ODE (the plugin face): SID on a hinge or
-# slider axis, the 6-DOF bushing, the per-step force registry.
+# slider axis, the 6-DOF bushing, the per-step force registry, the engine
+# (gas forces, starter, friction, governor; the engine layer's laws).
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 
 add_library(sidcar_ode STATIC
@@ -11,6 +12,7 @@ add_library(sidcar_ode STATIC
   tire.c
   clutch.c
   damper.c
-  shaft.c)
-target_link_libraries(sidcar_ode PUBLIC sidcar_sid PkgConfig::ODE)
+  shaft.c
+  engine.c)
+target_link_libraries(sidcar_ode PUBLIC sidcar_sid sidcar_engine PkgConfig::ODE)
 target_compile_options(sidcar_ode PRIVATE ${SIDCAR_WARNINGS})

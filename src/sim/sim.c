@@ -590,6 +590,7 @@ bool sc_sim_settle(scSim *s, scError *err) {
   double speed = 0.0;
   int fastest = -1;
   scs_gears_settle(s, true);
+  scs_engines_hold(s, true);
   for (long i = 0; i < max_steps; ++i) {
     world_step(s);
     speed = max_body_speed(s, &fastest);
@@ -603,6 +604,7 @@ bool sc_sim_settle(scSim *s, scError *err) {
   dWorldSetDamping(s->world, 0.0, 0.0);
   clear_external_torques(s);
   scs_gears_settle(s, false);
+  scs_engines_hold(s, false);
   if (!settled) {
     const char *who = fastest >= 0
         ? s->model->link[s->model->body[fastest].root_link].name : "?";

@@ -139,6 +139,8 @@ bool scs_build_crank_torques(scSim *s, scError *err); // crank_torque.c
 // sidcar:engine elements (engine_element.c); scs_free_engines in destroy.
 typedef struct EngineElement EngineElement;
 bool scs_build_engines(scSim *s, scError *err);
+// Holds every crank while the model settles (true), lets go after (false).
+void scs_engines_hold(scSim *s, bool hold);
 void scs_free_engines(scSim *s);
 // sidcar:tire elements (tire.c); scs_free_tires in destroy.
 typedef struct TireElement TireElement;
