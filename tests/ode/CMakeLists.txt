@@ -1,5 +1,6 @@
 # The ODE force elements (src/ode): rotation math, the bushing, SID on a
-# joint axis, the registry, and the physics they must show on ODE.
+# joint axis, the registry, the engine, and the physics they must show on
+# ODE.
 function(sidcar_ode_test name)
   add_executable(${name} ${name}.c)
   target_link_libraries(${name} PRIVATE sidcar_ode)
@@ -19,6 +20,7 @@ sidcar_ode_test(ode_clutch_test)
 sidcar_ode_test(ode_slider_rate_test)
 sidcar_ode_test(ode_damper_test)
 sidcar_ode_test(ode_shaft_test)
+sidcar_ode_test(ode_engine_test)
 
 # The plugin face from a user's side: an ordinary ODE program with a SID
 # engine mount added (examples/). It exits 0 when the mount carries the
