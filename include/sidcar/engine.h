@@ -4,8 +4,9 @@
 /// crank angle (polytropic compression and expansion, Wiebe heat release,
 /// gas exchange at constant pressures), friction mean effective pressure,
 /// the starter's torque-speed line with its freewheel, and an idle-speed PI
-/// governor. The ODE element (src/sim/engine_element.c) applies what this
-/// computes; a driveline model may use it with a rigid crank. docs/engine.md.
+/// governor. The ODE element (sidcar/ode_engine.h, src/ode/engine.c)
+/// applies what this computes; a driveline model may use it with a rigid
+/// crank. docs/engine.md.
 ///
 /// Angles: the crank angle theta [rad] grows with the engine's rotation and
 /// is 0 when cylinder 1 is at its firing top dead centre (TDC). A
