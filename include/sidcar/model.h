@@ -14,6 +14,7 @@
 #define SIDCAR_MODEL_H
 
 #include <stdbool.h>
+#include <stdio.h>
 #include <stddef.h>
 
 #include "sidcar/engine.h"
@@ -342,6 +343,10 @@ int sc_model_dof(const scModel *m);
 
 /// True if the root link is the world (named "world").
 bool sc_model_root_is_world(const scModel *m);
+
+/// Writes a summary of the model's sidcar: elements, kind by kind, as
+/// `sidcar check` prints it (each kind's model file describes its own).
+void sc_model_describe_elements(const scModel *m, FILE *out);
 
 #ifdef __cplusplus
 }

@@ -10,18 +10,24 @@
 typedef struct scExtKind {
   const char *name;
   scExtParse parse;
+  scExtDescribe describe;
 } scExtKind;
 
-// Every sidcar: element; anything else with the prefix is an error.
+// Every sidcar: element; anything else with the prefix is an error (unless
+// a program registered it: ext_registered.c).
 static const scExtKind kExt[] = {
-    {"sidcar:sid", sc_ext_sid},     {"sidcar:bushing", sc_ext_bushing},
-    {"sidcar:loop", sc_ext_loop},   {"sidcar:gear", sc_ext_gear},
-    {"sidcar:drive", sc_ext_drive}, {"sidcar:crank_torque", sc_ext_crank_torque},
-    {"sidcar:engine", sc_ext_engine},   {"sidcar:tire", sc_ext_tire},
-    {"sidcar:clutch", sc_ext_clutch},
-    {"sidcar:damper", sc_ext_damper},
-    {"sidcar:shaft", sc_ext_shaft},
-    {"sidcar:brake", sc_ext_brake},
+    {"sidcar:sid", sc_ext_sid, sc_ext_sid_describe},
+    {"sidcar:bushing", sc_ext_bushing, sc_ext_bushing_describe},
+    {"sidcar:loop", sc_ext_loop, sc_ext_loop_describe},
+    {"sidcar:gear", sc_ext_gear, sc_ext_gear_describe},
+    {"sidcar:drive", sc_ext_drive, sc_ext_drive_describe},
+    {"sidcar:crank_torque", sc_ext_crank_torque, sc_ext_crank_torque_describe},
+    {"sidcar:engine", sc_ext_engine, sc_ext_engine_describe},
+    {"sidcar:tire", sc_ext_tire, sc_ext_tire_describe},
+    {"sidcar:clutch", sc_ext_clutch, sc_ext_clutch_describe},
+    {"sidcar:damper", sc_ext_damper, sc_ext_damper_describe},
+    {"sidcar:shaft", sc_ext_shaft, sc_ext_shaft_describe},
+    {"sidcar:brake", sc_ext_brake, sc_ext_brake_describe},
 };
 enum { kExtCount = sizeof kExt / sizeof kExt[0] };
 
@@ -52,6 +58,12 @@ bool sc_ext_load(scLoader *ld) {
     if (!kind->parse(ld, e)) return false;
   }
   return true;
+}
+
+void sc_model_describe_elements(const scModel *m, FILE *out) {
+  for (int k = 0; k < kExtCount; ++k)
+    if (kExt[k].describe) kExt[k].describe(m, out);
+  sc_ext_registered_describe(m, out);
 }
 
 bool sc_ext_builtin(const char *element) {

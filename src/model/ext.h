@@ -7,8 +7,12 @@
 
 #include "loader.h"
 
+#include <stdio.h>
+
 /// Parses one element; false with the message in ld->err.
 typedef bool (*scExtParse)(scLoader *ld, const scXmlElem *e);
+/// Writes the model's elements of one kind for `sidcar check` (NULL: none).
+typedef void (*scExtDescribe)(const scModel *m, FILE *out);
 
 bool sc_ext_sid(scLoader *ld, const scXmlElem *e);      // ext_sid.c
 bool sc_ext_bushing(scLoader *ld, const scXmlElem *e);  // ext_bushing.c
@@ -22,6 +26,21 @@ bool sc_ext_clutch(scLoader *ld, const scXmlElem *e);   // ext_clutch.c
 bool sc_ext_damper(scLoader *ld, const scXmlElem *e);   // ext_damper.c
 bool sc_ext_shaft(scLoader *ld, const scXmlElem *e);    // ext_shaft.c
 bool sc_ext_brake(scLoader *ld, const scXmlElem *e);    // ext_brake.c
+void sc_ext_sid_describe(const scModel *m, FILE *out);
+void sc_ext_bushing_describe(const scModel *m, FILE *out);
+void sc_ext_loop_describe(const scModel *m, FILE *out);
+void sc_ext_gear_describe(const scModel *m, FILE *out);
+void sc_ext_drive_describe(const scModel *m, FILE *out);
+void sc_ext_engine_describe(const scModel *m, FILE *out);
+void sc_ext_crank_torque_describe(const scModel *m, FILE *out);
+void sc_ext_tire_describe(const scModel *m, FILE *out);
+void sc_ext_clutch_describe(const scModel *m, FILE *out);
+void sc_ext_damper_describe(const scModel *m, FILE *out);
+void sc_ext_shaft_describe(const scModel *m, FILE *out);
+void sc_ext_brake_describe(const scModel *m, FILE *out);
+/// One SID parameter block on the rest of a line (sid, bushing channels).
+void sc_ext_sid_describe_params(FILE *out, const scSidParams *p,
+                                bool rotational);
 
 /// True for a built-in element name ("sidcar:sid", ...).
 bool sc_ext_builtin(const char *element);
@@ -30,6 +49,8 @@ bool sc_ext_registered_known(const char *element);
 bool sc_ext_registered_parse(scLoader *ld, const scXmlElem *e);
 /// Appends ", sidcar:x" for each registered kind to out.
 void sc_ext_registered_names(char *out, size_t cap);
+/// A count line for each registered kind m has (sidcar check).
+void sc_ext_registered_describe(const scModel *m, FILE *out);
 /// Frees the registered kinds' elements of m (sc_model_free).
 void sc_model_ext_free_all(scModel *m);
 

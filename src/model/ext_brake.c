@@ -52,3 +52,11 @@ bool sc_ext_brake(scLoader *ld, const scXmlElem *e) {
                        "the world (nothing to brake)", ctx, j->name);
   return true;
 }
+
+void sc_ext_brake_describe(const scModel *m, FILE *out) {
+  if (m->nbrake > 0) fprintf(out, "brakes          %d\n", m->nbrake);
+  for (int i = 0; i < m->nbrake; ++i)
+    fprintf(out, "  brake '%s' on joint '%s': up to %g N m\n",
+            m->brake[i].name, m->joint[m->brake[i].joint].name,
+            m->brake[i].torque_max);
+}

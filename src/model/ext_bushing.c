@@ -133,3 +133,17 @@ bool sc_ext_bushing(scLoader *ld, const scXmlElem *e) {
                       sc_ext_link_name(ld, b->link2));
   return true;
 }
+
+void sc_ext_bushing_describe(const scModel *m, FILE *out) {
+  static const char *const axes[6] = {"x", "y", "z", "rx", "ry", "rz"};
+  for (int i = 0; i < m->nbushing; ++i) {
+    const scBushing *b = &m->bushing[i];
+    fprintf(out, "  bushing '%s' between '%s' and '%s'\n", b->name,
+            b->link1 < 0 ? "world" : m->link[b->link1].name,
+            m->link[b->link2].name);
+    for (int c = 0; c < 6; ++c) {
+      fprintf(out, "    %-2s ", axes[c]);
+      sc_ext_sid_describe_params(out, &b->channel[c], c >= 3);
+    }
+  }
+}

@@ -85,3 +85,13 @@ bool sc_ext_clutch(scLoader *ld, const scXmlElem *e) {
                        "are not parallel (a clutch needs a common axis)", ctx);
   return true;
 }
+
+void sc_ext_clutch_describe(const scModel *m, FILE *out) {
+  if (m->nclutch > 0) fprintf(out, "clutches        %d\n", m->nclutch);
+  for (int i = 0; i < m->nclutch; ++i)
+    fprintf(out, "  clutch '%s' between joints '%s' and '%s': capacity %g "
+            "N m\n", m->clutch[i].name, m->joint[m->clutch[i].joint1].name,
+            m->joint[m->clutch[i].joint2].name,
+            m->clutch[i].surfaces * m->clutch[i].mu *
+                m->clutch[i].clamp_force * m->clutch[i].radius);
+}

@@ -61,3 +61,14 @@ bool sc_ext_crank_torque(scLoader *ld, const scXmlElem *e) {
                        "m)", ctx, c->crank_radius);
   return true;
 }
+
+void sc_ext_crank_torque_describe(const scModel *m, FILE *out) {
+  if (m->ncrank_torque > 0)
+    fprintf(out, "crank torques   %d\n", m->ncrank_torque);
+  for (int i = 0; i < m->ncrank_torque; ++i)
+    fprintf(out, "  crank_torque '%s' on joint '%s': inline 4, gas order 2 "
+            "%g x mean, reciprocating %g kg at %g m\n",
+            m->crank_torque[i].name, m->joint[m->crank_torque[i].joint].name,
+            m->crank_torque[i].gas_order2, m->crank_torque[i].osc_mass,
+            m->crank_torque[i].crank_radius);
+}

@@ -135,3 +135,18 @@ bool sc_ext_damper(scLoader *ld, const scXmlElem *e) {
   d->curve = sc_curve_linear(c);
   return true;
 }
+
+void sc_ext_damper_describe(const scModel *m, FILE *out) {
+  if (m->ndamper > 0) fprintf(out, "dampers         %d\n", m->ndamper);
+  for (int i = 0; i < m->ndamper; ++i) {
+    const scCurve *c = &m->damper[i].curve;
+    bool slide = m->joint[m->damper[i].joint].type == SC_JOINT_PRISMATIC;
+    if (c->kind == SC_CURVE_LINEAR)
+      fprintf(out, "  damper '%s' on joint '%s': linear, c %g %s\n",
+              m->damper[i].name, m->joint[m->damper[i].joint].name, c->k,
+              slide ? "N s/m" : "N m s/rad");
+    else
+      fprintf(out, "  damper '%s' on joint '%s': curve of %zu points\n",
+              m->damper[i].name, m->joint[m->damper[i].joint].name, c->count);
+  }
+}

@@ -147,3 +147,11 @@ bool sc_ext_engine(scLoader *ld, const scXmlElem *e) {
   }
   return true;
 }
+
+void sc_ext_engine_describe(const scModel *m, FILE *out) {
+  if (m->nengine > 0) fprintf(out, "engines         %d\n", m->nengine);
+  for (int i = 0; i < m->nengine; ++i)
+    fprintf(out, "  engine '%s': crank '%s', %d cylinders\n",
+            m->engine[i].name, m->joint[m->engine[i].crank].name,
+            m->engine[i].npiston);
+}

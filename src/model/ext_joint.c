@@ -166,3 +166,31 @@ bool sc_ext_drive(scLoader *ld, const scXmlElem *e) {
   d->joint = j;
   return true;
 }
+
+void sc_ext_loop_describe(const scModel *m, FILE *out) {
+  static const char *const loops[] = {"revolute", "spherical", "prismatic",
+                                      "fixed"};
+  fprintf(out, "loops           %d\n", m->nloop);
+  for (int i = 0; i < m->nloop; ++i) {
+    const scLoopJoint *l = &m->loop[i];
+    fprintf(out, "  loop '%s' (%s) between '%s' and '%s'\n", l->name,
+            loops[l->type % 4], l->link1 < 0 ? "world" : m->link[l->link1].name,
+            l->link2 < 0 ? "world" : m->link[l->link2].name);
+  }
+}
+
+void sc_ext_gear_describe(const scModel *m, FILE *out) {
+  fprintf(out, "gears           %d\n", m->ngear);
+  for (int i = 0; i < m->ngear; ++i)
+    fprintf(out, "  gear '%s': '%s' -> '%s', ratio %g, backlash %g rad\n",
+            m->gear[i].name, m->joint[m->gear[i].joint1].name,
+            m->joint[m->gear[i].joint2].name, m->gear[i].ratio,
+            m->gear[i].backlash);
+}
+
+void sc_ext_drive_describe(const scModel *m, FILE *out) {
+  fprintf(out, "drives          %d\n", m->ndrive);
+  for (int i = 0; i < m->ndrive; ++i)
+    fprintf(out, "  drive '%s' on joint '%s'\n", m->drive[i].name,
+            m->joint[m->drive[i].joint].name);
+}

@@ -72,6 +72,13 @@ bool sc_ext_registered_parse(scLoader *ld, const scXmlElem *e) {
   return true;
 }
 
+void sc_ext_registered_describe(const scModel *m, FILE *out) {
+  for (int i = 0; i < nregistered; ++i) {
+    int n = sc_model_ext_count(m, registered[i].element);
+    if (n > 0) fprintf(out, "%-15s %d\n", registered[i].element, n);
+  }
+}
+
 int sc_ext_line(const scExtElement *e) { return e->e->line; }
 
 const char *sc_ext_attr(const scExtElement *e, const char *attr) {

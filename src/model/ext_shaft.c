@@ -60,3 +60,12 @@ bool sc_ext_shaft(scLoader *ld, const scXmlElem *e) {
                        "has no axis", ctx, len);
   return sc_ext_sid_block(ld, e, ctx, &s->params);
 }
+
+void sc_ext_shaft_describe(const scModel *m, FILE *out) {
+  if (m->nshaft > 0) fprintf(out, "shafts          %d\n", m->nshaft);
+  for (int i = 0; i < m->nshaft; ++i)
+    fprintf(out, "  shaft '%s' from link '%s' to link '%s'\n",
+            m->shaft[i].name,
+            m->shaft[i].link1 < 0 ? "world" : m->link[m->shaft[i].link1].name,
+            m->link[m->shaft[i].link2].name);
+}

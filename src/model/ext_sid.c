@@ -200,3 +200,37 @@ bool sc_ext_sid(scLoader *ld, const scXmlElem *e) {
   m->joint[j].sid = m->nsid - 1;
   return true;
 }
+
+// "k 1e+05 N/m", "table of 5 points", with the stops, loss, rates.
+void sc_ext_sid_describe_params(FILE *out, const scSidParams *p,
+                                bool rotational) {
+  const char *unit = rotational ? "N m/rad" : "N/m";
+  if (p->curve.kind == SC_CURVE_TABLE)
+    fprintf(out, "table of %zu points", p->curve.count);
+  else
+    fprintf(out, "k %g %s", p->curve.k, unit);
+  if (p->curve.kind == SC_CURVE_LINEAR) {
+    const scStop *s[2] = {&p->curve.compression, &p->curve.rebound};
+    for (int i = 0; i < 2; ++i)
+      if (s[i]->enabled)
+        fprintf(out, ", %s stop gap %g coef %g exp %g",
+                i ? "rebound" : "compression", s[i]->gap, s[i]->coef,
+                s[i]->exponent);
+  }
+  fprintf(out, ", loss %g, omega1 %g 1/s, omega2 %g 1/s, %s stiffness",
+          p->loss, p->omega1, p->omega2, sc_sid_stiffness_name(p->stiffness));
+  if (p->stiffness == SC_SID_FIXED) fprintf(out, " %g %s", p->fixed_ks, unit);
+  fprintf(out, ", %s scheme\n", sc_sid_scheme_name(p->scheme));
+}
+
+void sc_ext_sid_describe(const scModel *m, FILE *out) {
+  fprintf(out, "sid elements    %d on joints, %d bushings (%d channels)\n",
+          m->nsid, m->nbushing, 6 * m->nbushing);
+  for (int i = 0; i < m->nsid; ++i) {
+    const scJointSid *s = &m->sid[i];
+    const scJoint *J = &m->joint[s->joint];
+    fprintf(out, "  sid '%s' on %s joint '%s': ", s->name,
+            sc_joint_type_names[J->type], J->name);
+    sc_ext_sid_describe_params(out, &s->params, J->type != SC_JOINT_PRISMATIC);
+  }
+}

@@ -65,3 +65,12 @@ bool sc_ext_tire(scLoader *ld, const scXmlElem *e) {
                        "fixed to the world", ctx, m->joint[joint].name);
   return true;
 }
+
+void sc_ext_tire_describe(const scModel *m, FILE *out) {
+  if (m->ntire > 0) fprintf(out, "tires           %d\n", m->ntire);
+  for (int i = 0; i < m->ntire; ++i)
+    fprintf(out, "  tire '%s' on joint '%s': radius %g m, kz %g N/m, mu %g\n",
+            m->tire[i].name, m->joint[m->tire[i].joint].name,
+            m->tire[i].params.radius, m->tire[i].params.kz,
+            m->tire[i].params.mu);
+}
