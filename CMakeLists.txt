@@ -35,6 +35,14 @@ add_library(sidcar_base STATIC src/base/error.c)
 target_include_directories(sidcar_base PUBLIC include)
 target_compile_options(sidcar_base PRIVATE ${SIDCAR_WARNINGS})
 
+# The math layer: scPose and quaternions (include/sidcar/pose.h), three-
+# vectors (include/sidcar/vec3.h), shared by the ODE elements, the model and
+# the renderer (libm only).
+add_library(sidcar_math STATIC src/math/pose.c)
+target_include_directories(sidcar_math PUBLIC include)
+target_link_libraries(sidcar_math PUBLIC m)
+target_compile_options(sidcar_math PRIVATE ${SIDCAR_WARNINGS})
+
 # Layer 1: the SID law and the rig analysis (libm only).
 add_library(sidcar_sid STATIC src/sid/curve.c src/sid/sid.c src/sid/rig.c
   src/sid/tire_law.c)

@@ -16,6 +16,6 @@ add_library(sidcar_render STATIC
   src/fxaa.c src/png_write.c src/frame_writer.c)
 target_include_directories(sidcar_render PUBLIC include PRIVATE src)
 target_link_libraries(sidcar_render
-  PUBLIC sidcar_base sidcar_io
+  PUBLIC sidcar_base sidcar_math sidcar_io
   PRIVATE PkgConfig::OSMESA PkgConfig::LIBPNG Threads::Threads m)
 target_compile_options(sidcar_render PRIVATE ${SIDCAR_WARNINGS})

@@ -18,20 +18,13 @@
 
 #include "sidcar/engine.h"
 #include "sidcar/error.h"
+#include "sidcar/pose.h"
 #include "sidcar/sid.h"
 #include "sidcar/tire_law.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
-
-/// A rigid transform: position [m] and unit quaternion (w, x, y, z).
-/// Maps child-frame coordinates to parent-frame coordinates:
-/// p_parent = p + R(q) p_child.
-typedef struct scPose {
-  double p[3]; ///< translation [m]
-  double q[4]; ///< rotation, unit quaternion w, x, y, z [-]
-} scPose;
 
 typedef enum scGeomType {
   SC_GEOM_BOX = 0,      ///< size = full edge lengths x, y, z [m]

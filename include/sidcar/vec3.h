@@ -1,7 +1,7 @@
 /// @file vec3.h
-/// Three-vector helpers (header-only) for the code that works on world
-/// vectors next to ODE: one definition instead of a copy in every file.
-/// (src/ode/rotation.h builds its rotation math on these.)
+/// Three-vector helpers (header-only, the math layer with sidcar/pose.h):
+/// one definition instead of a copy in every file. (src/ode/rotation.h
+/// builds its rotation math on these; the renderer's camera its axes.)
 #ifndef SIDCAR_VEC3_H
 #define SIDCAR_VEC3_H
 

@@ -5,27 +5,15 @@
 #include <math.h>
 
 #include "render_internal.h"
+#include "sidcar/pose.h"
+#include "sidcar/vec3.h"
 
 // Rotation matrix (row-major) of a quaternion w, x, y, z, normalised here
 // so that a slightly unnormalised input is harmless.
 static void quat_matrix(const double q[4], double r[9]) {
-  double n = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-  double w = 1.0, x = 0.0, y = 0.0, z = 0.0;
-  if (n > 0.0) {
-    w = q[0] / n;
-    x = q[1] / n;
-    y = q[2] / n;
-    z = q[3] / n;
-  }
-  r[0] = 1.0 - 2.0 * (y * y + z * z);
-  r[1] = 2.0 * (x * y - w * z);
-  r[2] = 2.0 * (x * z + w * y);
-  r[3] = 2.0 * (x * y + w * z);
-  r[4] = 1.0 - 2.0 * (x * x + z * z);
-  r[5] = 2.0 * (y * z - w * x);
-  r[6] = 2.0 * (x * z - w * y);
-  r[7] = 2.0 * (y * z + w * x);
-  r[8] = 1.0 - 2.0 * (x * x + y * y);
+  double u[4] = {q[0], q[1], q[2], q[3]};
+  sc_quat_normalize(u);
+  sc_quat_to_matrix(u, r);
 }
 
 void sc_render_pose_matrix(const scPose *p, double m[16]) {
@@ -60,25 +48,15 @@ scPose sc_render_pose_mul(const scPose *a, const scPose *b) {
   for (int i = 0; i < 3; ++i)
     out.p[i] = a->p[i] + r[i * 3] * b->p[0] + r[i * 3 + 1] * b->p[1] +
                r[i * 3 + 2] * b->p[2];
-  const double *p = a->q, *q = b->q;
-  out.q[0] = p[0] * q[0] - p[1] * q[1] - p[2] * q[2] - p[3] * q[3];
-  out.q[1] = p[0] * q[1] + p[1] * q[0] + p[2] * q[3] - p[3] * q[2];
-  out.q[2] = p[0] * q[2] - p[1] * q[3] + p[2] * q[0] + p[3] * q[1];
-  out.q[3] = p[0] * q[3] + p[1] * q[2] - p[2] * q[1] + p[3] * q[0];
+  sc_quat_mul(a->q, b->q, out.q);
   return out;
 }
 
 static void normalize3(double v[3]) {
-  double n = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  double n = sqrt(sc_vec3_dot(v, v));
   if (n > 0.0)
     for (int i = 0; i < 3; ++i)
       v[i] /= n;
-}
-
-static void cross3(const double a[3], const double b[3], double out[3]) {
-  out[0] = a[1] * b[2] - a[2] * b[1];
-  out[1] = a[2] * b[0] - a[0] * b[2];
-  out[2] = a[0] * b[1] - a[1] * b[0];
 }
 
 // Camera axes: s (image right), u (image up), f (forward).
@@ -87,9 +65,9 @@ static void view_axes(const scRenderView *v, double s[3], double u[3],
   for (int i = 0; i < 3; ++i)
     f[i] = v->target[i] - v->eye[i];
   normalize3(f);
-  cross3(f, v->up, s);
+  sc_vec3_cross(f, v->up, s);
   normalize3(s);
-  cross3(s, f, u);
+  sc_vec3_cross(s, f, u);
 }
 
 void sc_render_view_matrices(const scRenderView *v, double view[16],

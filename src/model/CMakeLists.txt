@@ -8,7 +8,7 @@ option(SIDCAR_FUZZ
   OFF)
 
 add_library(sidcar_model STATIC
-  model.c model_load.c loader.c value.c pose.c xml_tree.c
+  model.c model_load.c loader.c value.c inertia.c xml_tree.c
   urdf_check.c urdf_tree.c geom.c body.c
   ext.c ext_sid.c ext_bushing.c ext_joint.c ext_crank_torque.c
   ext_engine.c ext_tire.c ext_clutch.c ext_damper.c
@@ -16,7 +16,7 @@ add_library(sidcar_model STATIC
   urdf_loader.cpp)
 target_include_directories(sidcar_model PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(sidcar_model
-  PUBLIC sidcar_sid sidcar_engine
+  PUBLIC sidcar_math sidcar_sid sidcar_engine
   PRIVATE PkgConfig::URDFDOM PkgConfig::TINYXML)
 # urdfdom's and TinyXML's headers are not ours: no warnings from them.
 get_target_property(_urdf_inc PkgConfig::URDFDOM INTERFACE_INCLUDE_DIRECTORIES)

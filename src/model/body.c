@@ -11,7 +11,8 @@
 #include <string.h>
 
 #include "loader.h"
-#include "pose.h"
+#include "inertia.h"
+#include "sidcar/pose.h"
 
 static void finish_joints(scModel *m) {
   for (int j = 0; j < m->njoint; ++j) {
@@ -36,7 +37,7 @@ static void add_link_inertia(const scLink *L, const double com[3],
                              double I[3][3]) {
   double q[4];
   sc_quat_mul(L->in_body.q, L->inertial.q, q);
-  double R[3][3];
+  double R[9];
   sc_quat_to_matrix(q, R);
   const double *a = L->inertia;
   double Il[3][3] = {{a[0], a[1], a[2]}, {a[1], a[3], a[4]},
@@ -45,7 +46,7 @@ static void add_link_inertia(const scLink *L, const double com[3],
     for (int c = 0; c < 3; ++c) {
       double s = 0.0;
       for (int k = 0; k < 3; ++k)
-        for (int l = 0; l < 3; ++l) s += R[r][k] * Il[k][l] * R[c][l];
+        for (int l = 0; l < 3; ++l) s += R[3 * r + k] * Il[k][l] * R[3 * c + l];
       I[r][c] += s;
     }
   double c[3];

@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "pose.h"
+#include "sidcar/pose.h"
 
 typedef struct scExtKind {
   const char *name;

@@ -6,7 +6,7 @@
 #include <string.h>
 
 #include "ext.h"
-#include "pose.h"
+#include "sidcar/pose.h"
 
 // The joint's axis in the world at the zero configuration.
 static void world_axis(const scLoader *ld, int j, double out[3]) {

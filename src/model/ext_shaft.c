@@ -6,7 +6,7 @@
 #include <string.h>
 
 #include "ext.h"
-#include "pose.h"
+#include "sidcar/pose.h"
 
 bool sc_ext_shaft(scLoader *ld, const scXmlElem *e) {
   scModel *m = ld->m;

@@ -3,7 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "pose.h"
+#include "sidcar/pose.h"
 #include "sidcar/model.h"
 
 static void free_geoms(scGeom *g, int n) {

@@ -9,7 +9,8 @@
 #include <string.h>
 
 #include "loader.h"
-#include "pose.h"
+#include "inertia.h"
+#include "sidcar/pose.h"
 
 // Relative tolerance of the inertia checks, against the trace.
 static const double kInertiaTol = 1e-6;

@@ -7,7 +7,7 @@
 #include <string.h>
 
 #include "loader.h"
-#include "pose.h"
+#include "sidcar/pose.h"
 
 // A value for a message: at most 40 characters, control characters
 // escaped, "..." when cut.

@@ -53,7 +53,7 @@ static void frame_world(const BodyState *s, const double pos[3],
   double rp[3];
   sc_rot_mul_v(s->R, pos, rp);
   for (int i = 0; i < 3; ++i) p[i] = s->pos[i] + rp[i];
-  sc_rot_qmul(s->quat, quat, q);
+  sc_quat_mul(s->quat, quat, q);
 }
 
 // Velocity of the point p moving with the body.
@@ -72,8 +72,8 @@ static void kinematics(const scBushingDef *d, Kinematics *k) {
   double pA[3], qA[4], qB[4];
   frame_world(&s1, d->pos1, d->quat1, pA, qA);
   frame_world(&s2, d->pos2, d->quat2, k->pB, qB);
-  sc_rot_q_to_matrix(qA, k->RA);
-  sc_rot_q_to_matrix(qB, k->RB);
+  sc_quat_to_matrix(qA, k->RA);
+  sc_quat_to_matrix(qB, k->RB);
 
   // Translation: d = R_A^T (p_B - p_A), d' = R_A^T (v_B(p_B) - v_A(p_B)).
   double r[3], vA[3], vB[3], dv[3];
@@ -86,8 +86,8 @@ static void kinematics(const scBushingDef *d, Kinematics *k) {
 
   // Rotation: theta = log(q_A^* q_B), theta' = J_r^{-1} R_B^T (w_B - w_A).
   double qAc[4], qrel[4], dw[3], wrel[3];
-  sc_rot_qconj(qA, qAc);
-  sc_rot_qmul(qAc, qB, qrel);
+  sc_quat_conj(qA, qAc);
+  sc_quat_mul(qAc, qB, qrel);
   sc_rot_log_quat(qrel, k->x + 3, &k->jr_coef);
   for (int i = 0; i < 3; ++i) dw[i] = s2.avel[i] - s1.avel[i];
   sc_rot_tmul_v(k->RB, dw, wrel);
@@ -111,7 +111,7 @@ static bool normalise_quat(double q[4], const char *what, scError *err) {
       return false;
     }
   }
-  double n = sc_rot_qnorm(q);
+  double n = sc_quat_norm(q);
   if (!(fabs(n - 1.0) <= kUnitTolerance)) {
     sc_error_set(err,
                  "bushing: %s must be a unit quaternion w,x,y,z "
@@ -133,9 +133,9 @@ void sc_ode_bushing_frame2_from_frame1(scBushingDef *def) {
   double r[3], q2c[4];
   for (int i = 0; i < 3; ++i) r[i] = pA[i] - s2.pos[i];
   sc_rot_tmul_v(s2.R, r, def->pos2);
-  sc_rot_qconj(s2.quat, q2c);
-  sc_rot_qmul(q2c, qA, def->quat2);
-  double n = sc_rot_qnorm(def->quat2);
+  sc_quat_conj(s2.quat, q2c);
+  sc_quat_mul(q2c, qA, def->quat2);
+  double n = sc_quat_norm(def->quat2);
   for (int i = 0; i < 4; ++i) def->quat2[i] /= n;
 }
 

@@ -10,54 +10,6 @@
 // of it there; the closed form would lose ~1e-11 to cancellation).
 static const double kSeriesAngle = 1e-2;
 
-double sc_rot_qnorm(const double q[4]) {
-  return sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-}
-
-void sc_rot_q_from_matrix(const double R[9], double q[4]) {
-  double tr = R[0] + R[4] + R[8];
-  // 4 w^2 - 1 = tr, 4 x^2 - 1 = R00 - R11 - R22 + ..., pick the largest.
-  double cand[4] = {tr, R[0] - R[4] - R[8], R[4] - R[0] - R[8],
-                    R[8] - R[0] - R[4]};
-  int best = 0;
-  for (int i = 1; i < 4; ++i)
-    if (cand[i] > cand[best]) best = i;
-  double s = 2.0 * sqrt(1.0 + cand[best]); // 4 |component|
-  double w, x, y, z;
-  switch (best) {
-  case 0:
-    w = 0.25 * s;
-    x = (R[7] - R[5]) / s;
-    y = (R[2] - R[6]) / s;
-    z = (R[3] - R[1]) / s;
-    break;
-  case 1:
-    x = 0.25 * s;
-    w = (R[7] - R[5]) / s;
-    y = (R[1] + R[3]) / s;
-    z = (R[2] + R[6]) / s;
-    break;
-  case 2:
-    y = 0.25 * s;
-    w = (R[2] - R[6]) / s;
-    x = (R[1] + R[3]) / s;
-    z = (R[5] + R[7]) / s;
-    break;
-  default:
-    z = 0.25 * s;
-    w = (R[3] - R[1]) / s;
-    x = (R[2] + R[6]) / s;
-    y = (R[5] + R[7]) / s;
-    break;
-  }
-  double sign = w < 0.0 ? -1.0 : 1.0;
-  double n = sign / sqrt(w * w + x * x + y * y + z * z);
-  q[0] = w * n;
-  q[1] = x * n;
-  q[2] = y * n;
-  q[3] = z * n;
-}
-
 void sc_rot_exp_quat(const double theta[3], double q[4]) {
   double t = sqrt(sc_vec3_dot(theta, theta));
   double h = 0.5 * t;
@@ -72,7 +24,7 @@ void sc_rot_exp_quat(const double theta[3], double q[4]) {
 void sc_rot_exp_matrix(const double theta[3], double R[9]) {
   double q[4];
   sc_rot_exp_quat(theta, q);
-  sc_rot_q_to_matrix(q, R);
+  sc_quat_to_matrix(q, R);
 }
 
 double sc_rot_jr_inv_coef(double t) {
@@ -123,7 +75,7 @@ void sc_rot_log_quat(const double q[4], double theta[3], double *jr_coef) {
 
 void sc_rot_log_matrix(const double R[9], double theta[3]) {
   double q[4];
-  sc_rot_q_from_matrix(R, q);
+  sc_quat_from_matrix(R, q);
   sc_rot_log_quat(q, theta, NULL);
 }
 

@@ -1,7 +1,9 @@
 // Rotation math for the ODE force elements (private to src/ode and its
-// tests): unit quaternions (w, x, y, z, ODE's order), 3x3 rotation matrices
-// (row-major, R[3*i + j]), the rotation vector (exp and log maps) and the
-// right Jacobian of SO(3) and its inverse.
+// tests): 3x3 rotation matrices (row-major, R[3*i + j]) applied to vectors,
+// the rotation vector (exp and log maps) and the right Jacobian of SO(3)
+// and its inverse. Quaternions (w, x, y, z, ODE's order) and their
+// matrices are sidcar/pose.h's (sc_quat_mul, sc_quat_conj, sc_quat_norm,
+// sc_quat_to_matrix, sc_quat_from_matrix).
 //
 // Conventions. R(theta) = exp([theta]x) rotates by |theta| about
 // theta/|theta|. The right Jacobian J_r relates a rate of the rotation
@@ -11,12 +13,10 @@
 //   J_r      = I - (1 - cos t)/t^2 [theta]x + (t - sin t)/t^3 [theta]x^2
 //   J_r^{-1} = I + 1/2 [theta]x + (1/t^2 - (1 + cos t)/(2 t sin t)) [theta]x^2
 // (tests/ode/ode_rotation_test.c checks both against finite differences).
-//
-// Every name has the module prefix sc_rot_ so that it cannot meet the
-// model layer's quaternion helpers (include/sidcar/pose.h, src/model).
 #ifndef SIDCAR_ODE_ROTATION_H
 #define SIDCAR_ODE_ROTATION_H
 
+#include "sidcar/pose.h"
 #include "sidcar/vec3.h"
 
 // --- small vector helpers (header-only) -------------------------------------
@@ -44,54 +44,6 @@ static inline void sc_rot_tmul_v(const double R[9], const double v[3],
   out[2] = o2;
 }
 
-// --- quaternions
-// --------------------------------------------------------------
-
-/// out = a * b (Hamilton product; rotation b first, then a). out may alias.
-static inline void sc_rot_qmul(const double a[4], const double b[4],
-                               double out[4]) {
-  double w = a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3];
-  double x = a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2];
-  double y = a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1];
-  double z = a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0];
-  out[0] = w;
-  out[1] = x;
-  out[2] = y;
-  out[3] = z;
-}
-
-/// out = conjugate of q (the inverse rotation for a unit q). out may alias.
-static inline void sc_rot_qconj(const double q[4], double out[4]) {
-  out[0] = q[0];
-  out[1] = -q[1];
-  out[2] = -q[2];
-  out[3] = -q[3];
-}
-
-/// |q| (Euclidean norm of the four components).
-double sc_rot_qnorm(const double q[4]);
-
-/// The rotation matrix of a unit quaternion.
-static inline void sc_rot_q_to_matrix(const double q[4], double R[9]) {
-  double w = q[0], x = q[1], y = q[2], z = q[3];
-  double xx = x * x, yy = y * y, zz = z * z;
-  double xy = x * y, xz = x * z, yz = y * z;
-  double wx = w * x, wy = w * y, wz = w * z;
-  R[0] = 1.0 - 2.0 * (yy + zz);
-  R[1] = 2.0 * (xy - wz);
-  R[2] = 2.0 * (xz + wy);
-  R[3] = 2.0 * (xy + wz);
-  R[4] = 1.0 - 2.0 * (xx + zz);
-  R[5] = 2.0 * (yz - wx);
-  R[6] = 2.0 * (xz - wy);
-  R[7] = 2.0 * (yz + wx);
-  R[8] = 1.0 - 2.0 * (xx + yy);
-}
-
-/// A unit quaternion (w >= 0) of a rotation matrix (Shepperd's method: the
-/// largest of w, x, y, z is found first, so it is accurate at any angle).
-void sc_rot_q_from_matrix(const double R[9], double q[4]);
-
 // --- exp and log maps
 // ---------------------------------------------------------
 
@@ -107,7 +59,7 @@ void sc_rot_exp_matrix(const double theta[3], double R[9]);
 /// NULL it receives the [theta]x^2 coefficient of J_r^{-1}(theta).
 void sc_rot_log_quat(const double q[4], double theta[3], double *jr_coef);
 
-/// The rotation vector of a rotation matrix, through sc_rot_q_from_matrix.
+/// The rotation vector of a rotation matrix, through sc_quat_from_matrix.
 void sc_rot_log_matrix(const double R[9], double theta[3]);
 
 // --- right Jacobian

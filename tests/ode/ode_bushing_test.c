@@ -40,9 +40,9 @@ static void place_body(dBodyID body, const double pos2[3],
                        const double q[4], const double vp[3],
                        const double omega[3]) {
   double q2c[4], qb[4], Rb[9], rp[3], com[3], arm[3], wr[3], vcom[3];
-  sc_rot_qconj(quat2, q2c);
-  sc_rot_qmul(q, q2c, qb);
-  sc_rot_q_to_matrix(qb, Rb);
+  sc_quat_conj(quat2, q2c);
+  sc_quat_mul(q, q2c, qb);
+  sc_quat_to_matrix(qb, Rb);
   sc_rot_mul_v(Rb, pos2, rp);
   for (int i = 0; i < 3; ++i) {
     com[i] = p[i] - rp[i];
@@ -102,7 +102,7 @@ static void check_rig_equivalence(int channel, const scSidParams *params,
   dBodyID body = make_body(w, 3.0);
   scOdeBushing b = world_bushing(body, params);
   double RA[9];
-  sc_rot_q_to_matrix(b.def.quat1, RA);
+  sc_quat_to_matrix(b.def.quat1, RA);
   const double *pA = b.def.pos1, *qA = b.def.quat1;
   const double ex[3] = {1, 0, 0}, ez[3] = {0, 0, 1};
   double ax_x[3], ax_z[3];
@@ -121,7 +121,7 @@ static void check_rig_equivalence(int channel, const scSidParams *params,
       memcpy(q, qA, sizeof q);
     } else { // turn about frame 1's x
       double qr[4] = {cos(0.5 * x[i]), sin(0.5 * x[i]), 0.0, 0.0};
-      sc_rot_qmul(qA, qr, q);
+      sc_quat_mul(qA, qr, q);
       for (int k = 0; k < 3; ++k) {
         p[k] = pA[k];
         vp[k] = 0.0;
@@ -189,8 +189,8 @@ typedef struct Motion {
 static void set_motion(dBodyID b, const Motion *m, double t) {
   double th[3] = {m->w[0] * t, m->w[1] * t, m->w[2] * t}, dq[4], q[4], R[9];
   sc_rot_exp_quat(th, dq);
-  sc_rot_qmul(m->q0, dq, q);
-  sc_rot_q_to_matrix(q, R);
+  sc_quat_mul(m->q0, dq, q);
+  sc_quat_to_matrix(q, R);
   double ww[3];
   sc_rot_mul_v(R, m->w, ww); // world angular velocity
   dQuaternion oq = {q[0], q[1], q[2], q[3]};
@@ -214,7 +214,7 @@ static void test_rates_match_finite_differences(void) {
     axis_angle(0.2, 1.0, 0.3, 0.5, m1.q0);
     double qr[4];
     axis_angle(1.0, -0.5, 2.0, start_angle[a], qr);
-    sc_rot_qmul(m1.q0, qr, m2.q0);
+    sc_quat_mul(m1.q0, qr, m2.q0);
     scBushingDef def;
     memset(&def, 0, sizeof def);
     def.body1 = b1;
@@ -343,7 +343,7 @@ static void test_twist_about_skewed_axis(void) {
     double angle = degrees[d] * M_PI / 180.0, n[3] = {1, 2, 3}, qr[4], q[4];
     normalised(n);
     axis_angle(n[0], n[1], n[2], angle, qr);
-    sc_rot_qmul(b.def.quat1, qr, q);
+    sc_quat_mul(b.def.quat1, qr, q);
     const double zero[3] = {0, 0, 0};
     place_body(body, b.def.pos2, b.def.quat2, b.def.pos1, q, zero, zero);
     sc_ode_bushing_apply(&b, 1e-3);
@@ -352,7 +352,7 @@ static void test_twist_about_skewed_axis(void) {
       ENSURE_NEAR(b.channel[i].x, 0.0, 1e-14);
     }
     double RA[9], nw[3];
-    sc_rot_q_to_matrix(b.def.quat1, RA);
+    sc_quat_to_matrix(b.def.quat1, RA);
     sc_rot_mul_v(RA, n, nw); // the axis in the world
     double *tq = b.torque_world, mag = sqrt(sc_vec3_dot(tq, tq));
     double cosang = -sc_vec3_dot(tq, nw) / mag;

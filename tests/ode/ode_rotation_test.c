@@ -48,7 +48,7 @@ static void test_log_map_round_trip(void) {
       // Quaternion path: to round-off, at any angle.
       for (int i = 0; i < 3; ++i) ENSURE_NEAR(back[i], th[i], 2e-15);
       // Matrix path (Shepperd): as accurate, near pi too.
-      sc_rot_q_to_matrix(q, R);
+      sc_quat_to_matrix(q, R);
       sc_rot_log_matrix(R, backm);
       sc_rot_exp_matrix(backm, R2);
       ENSURE_NEAR(matrix_diff(R, R2), 0.0, 8.0 * 2.2e-16); // a few ulp of 1
@@ -65,7 +65,7 @@ static void test_log_map_at_pi_and_sign(void) {
   double q[4] = {0.0, n[0], n[1], n[2]}, th[3], R[9], R2[9];
   sc_rot_log_quat(q, th, NULL);
   ENSURE_NEAR(sqrt(sc_vec3_dot(th, th)), M_PI, 1e-15);
-  sc_rot_q_to_matrix(q, R);
+  sc_quat_to_matrix(q, R);
   sc_rot_exp_matrix(th, R2);
   ENSURE(matrix_diff(R, R2) < 1e-15);
   sc_rot_log_matrix(R, th);
@@ -86,17 +86,17 @@ static void test_log_map_at_pi_and_sign(void) {
 static void test_random_rotations(void) {
   for (int trial = 0; trial < 10000; ++trial) {
     double q[4] = {rnd(), rnd(), rnd(), rnd()};
-    double l = sc_rot_qnorm(q);
+    double l = sc_quat_norm(q);
     if (l < 0.1) continue;
     for (int i = 0; i < 4; ++i) q[i] /= l;
     double R[9], R2[9], th[3];
-    sc_rot_q_to_matrix(q, R);
+    sc_quat_to_matrix(q, R);
     sc_rot_log_matrix(R, th);
     ENSURE(sqrt(sc_vec3_dot(th, th)) <= M_PI + 1e-15);
     sc_rot_exp_matrix(th, R2);
     ENSURE(matrix_diff(R, R2) < 2e-15);
     double qb[4];
-    sc_rot_q_from_matrix(R, qb);
+    sc_quat_from_matrix(R, qb);
     double s = (qb[0] * q[0] < 0.0) ? -1.0 : 1.0; // q and -q
     for (int i = 0; i < 4; ++i) ENSURE_NEAR(s * qb[i], q[i], 1e-15);
   }

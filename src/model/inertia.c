@@ -1,41 +1,7 @@
-// Rotations and principal moments (see pose.h).
-#include "pose.h"
+// The principal moments of an inertia (see inertia.h).
+#include "inertia.h"
 
 #include <math.h>
-
-void sc_quat_normalize(double q[4]) {
-  double n = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-  if (!(n > 0.0) || !isfinite(n)) {
-    q[0] = 1.0;
-    q[1] = q[2] = q[3] = 0.0;
-    return;
-  }
-  for (int i = 0; i < 4; ++i) q[i] /= n;
-}
-
-void sc_quat_from_rpy(double roll, double pitch, double yaw, double q[4]) {
-  double phi = roll / 2.0, the = pitch / 2.0, psi = yaw / 2.0;
-  double cr = cos(phi), sr = sin(phi), cp = cos(the), sp = sin(the);
-  double cy = cos(psi), sy = sin(psi);
-  q[0] = cr * cp * cy + sr * sp * sy;
-  q[1] = sr * cp * cy - cr * sp * sy;
-  q[2] = cr * sp * cy + sr * cp * sy;
-  q[3] = cr * cp * sy - sr * sp * cy;
-  sc_quat_normalize(q);
-}
-
-void sc_quat_to_matrix(const double q[4], double r[3][3]) {
-  double w = q[0], x = q[1], y = q[2], z = q[3];
-  r[0][0] = 1.0 - 2.0 * (y * y + z * z);
-  r[0][1] = 2.0 * (x * y - w * z);
-  r[0][2] = 2.0 * (x * z + w * y);
-  r[1][0] = 2.0 * (x * y + w * z);
-  r[1][1] = 1.0 - 2.0 * (x * x + z * z);
-  r[1][2] = 2.0 * (y * z - w * x);
-  r[2][0] = 2.0 * (x * z - w * y);
-  r[2][1] = 2.0 * (y * z + w * x);
-  r[2][2] = 1.0 - 2.0 * (x * x + y * y);
-}
 
 void sc_sym3_eigenvalues(const double a[6], double ev[3]) {
   // the trigonometric solution of the characteristic cubic, on the matrix
