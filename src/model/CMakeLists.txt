@@ -16,7 +16,7 @@ add_library(sidcar_model STATIC
   urdf_loader.cpp)
 target_include_directories(sidcar_model PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(sidcar_model
-  PUBLIC sidcar_math sidcar_sid sidcar_engine
+  PUBLIC sidcar_math sidcar_sid sidcar_tire sidcar_engine
   PRIVATE PkgConfig::URDFDOM PkgConfig::TINYXML)
 # urdfdom's and TinyXML's headers are not ours: no warnings from them.
 get_target_property(_urdf_inc PkgConfig::URDFDOM INTERFACE_INCLUDE_DIRECTORIES)

@@ -12,5 +12,5 @@ add_library(sidcar_ode STATIC
   clutch.c
   damper.c
   shaft.c)
-target_link_libraries(sidcar_ode PUBLIC sidcar_math sidcar_sid PkgConfig::ODE)
+target_link_libraries(sidcar_ode PUBLIC sidcar_math sidcar_sid sidcar_tire PkgConfig::ODE)
 target_compile_options(sidcar_ode PRIVATE ${SIDCAR_WARNINGS})

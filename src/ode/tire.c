@@ -1,5 +1,5 @@
 // The slip-based tire on ODE (sidcar/tire.h): a wheel body on a road
-// plane; the law is src/sid/tire_law.c. docs/tire.md.
+// plane; the law is src/tire/tire_law.c. docs/tire.md.
 #include "sidcar/tire.h"
 
 #include <math.h>
