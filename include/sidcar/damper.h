@@ -15,7 +15,8 @@
 
 #include "sidcar/curve.h"
 #include "sidcar/error.h"
-#include "sidcar/ode_sid.h"
+#include "sidcar/force_registry.h"
+#include "sidcar/slider_frame.h"
 
 #ifdef __cplusplus
 extern "C" {

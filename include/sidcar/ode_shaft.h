@@ -15,7 +15,13 @@
 #ifndef SIDCAR_ODE_SHAFT_H
 #define SIDCAR_ODE_SHAFT_H
 
-#include "sidcar/ode_sid.h"
+#include <ode/ode.h>
+#include <stdbool.h>
+
+#include "sidcar/error.h"
+#include "sidcar/force_registry.h"
+#include "sidcar/ode_channel.h"
+#include "sidcar/sid.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -2,7 +2,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "sidcar/ode_sid.h"
+#include "sidcar/axis_sid.h"
 
 // (-pi, pi]
 static double wrap_pi(double a) {

@@ -7,7 +7,7 @@
 #include <string.h>
 
 #include "rotation.h"
-#include "sidcar/ode_sid.h"
+#include "sidcar/bushing.h"
 
 static const char *const kChannelNames[6] = {"x", "y", "z", "rx", "ry", "rz"};
 // A frame quaternion must be unit within this (then it is normalised).

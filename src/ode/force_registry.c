@@ -3,7 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "sidcar/ode_sid.h"
+#include "sidcar/force_registry.h"
 
 typedef struct Entry {
   char *name;

@@ -2,7 +2,7 @@
 #include <string.h>
 
 #include "rotation.h"
-#include "sidcar/ode_sid.h"
+#include "sidcar/slider_frame.h"
 
 // ODE's rotation (row-major 3x4) as rotation.h's 3x3.
 static void rot9(dBodyID b, double R[9]) {
