@@ -261,33 +261,43 @@ typedef struct scDiagnostic {
 typedef struct scModel {
   char *path;          ///< file it was loaded from
   char *name;          ///< <robot name>
-  int nlink, njoint, nbody, nvisual, ncollision;
-  int nsid, nbushing, nloop, ngear, ndrive, ndiag;
-  int ncrank_torque;
+  // Each array with its count: array[0 .. count - 1].
+  int nlink;           ///< links
   scLink *link;        ///< nlink; link[0] is the root
+  int njoint;          ///< joints (the edges of URDF's tree)
   scJoint *joint;      ///< njoint
+  int nbody;           ///< bodies (links merged through fixed joints)
   scBody *body;        ///< nbody; body[0] holds the root link
-  scGeom *visual;      ///< nvisual
-  scGeom *collision;   ///< ncollision
+  int nvisual;         ///< visual shapes of all links
+  scGeom *visual;      ///< nvisual (scLink.visual_first/count index it)
+  int ncollision;      ///< collision shapes of all links
+  scGeom *collision;   ///< ncollision (scLink.collision_first/count)
+  int nsid;            ///< sidcar:sid on joint axes
   scJointSid *sid;     ///< nsid
+  int nbushing;        ///< sidcar:bushing
   scBushing *bushing;  ///< nbushing
+  int nloop;           ///< sidcar:loop
   scLoopJoint *loop;   ///< nloop
+  int ngear;           ///< sidcar:gear
   scGear *gear;        ///< ngear
+  int ndrive;          ///< sidcar:drive
   scDrive *drive;      ///< ndrive
-  int nengine;
+  int nengine;         ///< sidcar:engine
   scEngineDef *engine; ///< nengine
+  int ncrank_torque;   ///< sidcar:crank_torque
   scCrankTorque *crank_torque; ///< ncrank_torque
-  int ntire;
+  int ntire;           ///< sidcar:tire
   scTire *tire;        ///< ntire
-  int nclutch;
+  int nclutch;         ///< sidcar:clutch
   scClutch *clutch;    ///< nclutch
-  int ndamper;
+  int ndamper;         ///< sidcar:damper
   scDamper *damper;    ///< ndamper
-  int nshaft;
+  int nshaft;          ///< sidcar:shaft
   scShaft *shaft;      ///< nshaft
-  int nbrake;
+  int nbrake;          ///< sidcar:brake
   scBrake *brake;      ///< nbrake
-  scDiagnostic *diag;  ///< ndiag warnings, in file order
+  int ndiag;           ///< diagnostics (warnings)
+  scDiagnostic *diag;  ///< ndiag, in file order
 } scModel;
 
 /// How to load.
