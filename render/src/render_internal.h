@@ -32,6 +32,24 @@ scPose sc_render_pose_mul(const scPose *a, const scPose *b);
 // R(q) v + p.
 void sc_render_pose_apply(const scPose *p, const double v[3], double out[3]);
 
+// The camera's part of a scene's checks: field of view, mode, eye and
+// target, angles and distance, the link followed or orbited. False with a
+// message "render: camera ..." in err.
+bool sc_render_camera_check(const scRenderScene *s, scError *err);
+
+// The view of a scene whose visuals span lo..hi (lo > hi: none) in an
+// image of width x height: the camera's eye and target from its mode
+// (fixed; framing the bounding box; following or orbiting a link), the
+// distance that fits the box when none is given, and the clipping planes.
+void sc_render_resolve_view(const scRenderScene *s, const double lo[3],
+                            const double hi[3], int width, int height,
+                            scRenderView *v);
+
+// The ground grid's spacing [m]: the scene's, else a power of ten that
+// suits a model spanning lo..hi.
+double sc_render_grid_spacing(const scRenderGround *g, const double lo[3],
+                              const double hi[3]);
+
 // View and projection matrices (column-major) of a resolved view.
 void sc_render_view_matrices(const scRenderView *v, double view[16],
                              double proj[16]);

@@ -47,9 +47,6 @@ static const GLfloat kAmbient[4] = {0.30f, 0.30f, 0.32f, 1.0f};
 static const GLfloat kSpecular[4] = {0.22f, 0.22f, 0.22f, 1.0f};
 static const GLfloat kShininess = 24.0f;
 static const GLfloat kShadowAlpha = 0.30f;
-// The model fills this fraction of the image's half-width or half-height
-// when the camera frames it.
-static const double kFrameFill = 0.85;
 
 typedef struct GpuMesh {
   GLuint vbo;
@@ -532,56 +529,8 @@ static bool check_scene(const scRenderScene *s, scError *err) {
       }
     }
   }
-  const scRenderCamera *c = &s->camera;
-  if (!(c->fov_deg > 1.0 && c->fov_deg < 170.0)) {
-    sc_error_set(err,
-                 "render: camera field of view %g deg is out of range "
-                 "(1 to 170)",
-                 c->fov_deg);
+  if (!sc_render_camera_check(s, err))
     return false;
-  }
-  if (c->mode < SC_CAMERA_FRAME || c->mode > SC_CAMERA_ORBIT) {
-    sc_error_set(err, "render: unknown camera mode %d", (int)c->mode);
-    return false;
-  }
-  if (c->mode == SC_CAMERA_FIXED) {
-    double d = 0.0;
-    for (int i = 0; i < 3; ++i) {
-      if (!isfinite(c->eye[i]) || !isfinite(c->target[i])) {
-        sc_error_set(err, "render: camera eye and target must be finite");
-        return false;
-      }
-      d += (c->eye[i] - c->target[i]) * (c->eye[i] - c->target[i]);
-    }
-    if (!(d > 0.0)) {
-      sc_error_set(err, "render: camera eye and target are the same point");
-      return false;
-    }
-  } else {
-    if (!isfinite(c->azimuth_deg) || !(c->elevation_deg > -90.0) ||
-        !(c->elevation_deg < 90.0) || !(c->distance_m >= 0.0) ||
-        !isfinite(c->distance_m) || !isfinite(c->orbit_rate_deg_s)) {
-      sc_error_set(err, "render: camera azimuth, elevation (-90..90 deg), "
-                        "distance (>= 0 m) or orbit rate out of range");
-      return false;
-    }
-    if (c->mode == SC_CAMERA_FOLLOW &&
-        (!s->model || c->link < 0 || c->link >= s->model->nlink)) {
-      sc_error_set(err,
-                   "render: camera follows link %d, which the model "
-                   "does not have",
-                   c->link);
-      return false;
-    }
-    if (c->mode == SC_CAMERA_ORBIT && c->link >= 0 &&
-        (!s->model || c->link >= s->model->nlink)) {
-      sc_error_set(err,
-                   "render: camera orbits link %d, which the model "
-                   "does not have",
-                   c->link);
-      return false;
-    }
-  }
   const scRenderGround *g = &s->ground;
   if (!isfinite(g->height_m) || !(fabs(g->slope_rad) < 1.4) ||
       !(g->grid_m >= 0.0) || !isfinite(g->grid_m)) {
@@ -655,128 +604,7 @@ bool sc_render_bounds(scRenderer *r, const scModel *m, const scPose *pose,
   return bounds_of(r, m, pose, nlink, lo, hi);
 }
 
-// --- the camera -------------------------------------------------------------
-
-static double ground_z(const scRenderGround *g, double x) {
-  return g->height_m + x * tan(g->slope_rad);
-}
-
-static double grid_of(const scRenderGround *g, const double lo[3],
-                      const double hi[3]) {
-  if (g->grid_m > 0.0)
-    return g->grid_m;
-  double size = fmax(hi[0] - lo[0], hi[1] - lo[1]);
-  if (!(size > 0.0))
-    size = 1.0;
-  return pow(10.0, floor(log10(0.5 * size)));
-}
-
-// The view for a scene whose visuals span lo..hi (lo > hi: none).
-static void resolve_view(const scRenderScene *s, const double lo_in[3],
-                         const double hi_in[3], int width, int height,
-                         scRenderView *v) {
-  const scRenderCamera *c = &s->camera;
-  double lo[3], hi[3];
-  for (int i = 0; i < 3; ++i) {
-    lo[i] = lo_in[i] <= hi_in[i] ? lo_in[i] : -0.5;
-    hi[i] = lo_in[i] <= hi_in[i] ? hi_in[i] : 0.5;
-  }
-  double centre[3], radius = 0.0;
-  for (int i = 0; i < 3; ++i) {
-    centre[i] = 0.5 * (lo[i] + hi[i]);
-    radius += 0.25 * (hi[i] - lo[i]) * (hi[i] - lo[i]);
-  }
-  radius = sqrt(radius);
-  if (!(radius > 1e-6))
-    radius = 1e-6;
-  memset(v, 0, sizeof *v);
-  v->fov_deg = c->fov_deg;
-  v->width = width;
-  v->height = height;
-  if (c->mode == SC_CAMERA_FIXED) {
-    memcpy(v->eye, c->eye, sizeof v->eye);
-    memcpy(v->target, c->target, sizeof v->target);
-  } else {
-    bool on_link = c->mode == SC_CAMERA_FOLLOW ||
-                   (c->mode == SC_CAMERA_ORBIT && c->link >= 0);
-    if (on_link) {
-      const double *p = s->link_pose[c->link].p;
-      for (int i = 0; i < 3; ++i)
-        v->target[i] = p[i] + c->target[i];
-    } else {
-      memcpy(v->target, centre, sizeof centre);
-    }
-    double az = c->azimuth_deg;
-    if (c->mode == SC_CAMERA_ORBIT)
-      az += c->orbit_rate_deg_s * s->overlay.time_s;
-    az *= M_PI / 180.0;
-    double el = c->elevation_deg * M_PI / 180.0;
-    double dir[3] = {cos(el) * cos(az), cos(el) * sin(az), sin(el)};
-    double dist = c->distance_m;
-    if (!(dist > 0.0)) {
-      // The distance at which every corner of the box is inside the
-      // frame: for a corner at lateral offsets x, y and depth z towards
-      // the camera, |x| <= (d - z) tan(half fov), and the same for y.
-      double f[3] = {-dir[0], -dir[1], -dir[2]};
-      double up[3] = {0, 0, 1};
-      if (fabs(dir[2]) > 0.999) { // looking straight down or up
-        up[1] = 1.0;
-        up[2] = 0.0;
-      }
-      double sx[3] = {f[1] * up[2] - f[2] * up[1], f[2] * up[0] - f[0] * up[2],
-                      f[0] * up[1] - f[1] * up[0]};
-      double n = sqrt(sx[0] * sx[0] + sx[1] * sx[1] + sx[2] * sx[2]);
-      for (int i = 0; i < 3; ++i)
-        sx[i] /= n;
-      double uy[3] = {sx[1] * f[2] - sx[2] * f[1], sx[2] * f[0] - sx[0] * f[2],
-                      sx[0] * f[1] - sx[1] * f[0]};
-      double ty = tan(0.5 * c->fov_deg * M_PI / 180.0) * kFrameFill;
-      double tx = ty * width / height;
-      dist = 0.0;
-      for (int k = 0; k < 8; ++k) {
-        double p[3] = {k & 1 ? hi[0] : lo[0], k & 2 ? hi[1] : lo[1],
-                       k & 4 ? hi[2] : lo[2]};
-        double rel[3] = {p[0] - v->target[0], p[1] - v->target[1],
-                         p[2] - v->target[2]};
-        double x = rel[0] * sx[0] + rel[1] * sx[1] + rel[2] * sx[2];
-        double y = rel[0] * uy[0] + rel[1] * uy[1] + rel[2] * uy[2];
-        double z = rel[0] * dir[0] + rel[1] * dir[1] + rel[2] * dir[2];
-        dist = fmax(dist, z + fabs(x) / tx);
-        dist = fmax(dist, z + fabs(y) / ty);
-        dist = fmax(dist, z + 0.05 * radius);
-      }
-    }
-    for (int i = 0; i < 3; ++i)
-      v->eye[i] = v->target[i] + dist * dir[i];
-  }
-  double f[3], len = 0.0;
-  for (int i = 0; i < 3; ++i) {
-    f[i] = v->target[i] - v->eye[i];
-    len += f[i] * f[i];
-  }
-  len = sqrt(len);
-  v->up[2] = 1.0;
-  if (fabs(f[2]) > 0.999 * len) { // looking straight down or up
-    v->up[1] = 1.0;
-    v->up[2] = 0.0;
-  }
-  // Clipping: far enough for the ground's fogged edge, near as far out as
-  // the model and the ground below the eye allow.
-  double d_centre = 0.0;
-  for (int i = 0; i < 3; ++i)
-    d_centre += (centre[i] - v->eye[i]) * (centre[i] - v->eye[i]);
-  d_centre = sqrt(d_centre);
-  double extent =
-      fmax(100.0 * grid_of(&s->ground, lo, hi), 20.0 * (d_centre + radius));
-  v->far_m = 1.5 * extent;
-  double near = 0.5 * (d_centre - radius);
-  if (s->ground.show) {
-    double above = fabs(v->eye[2] - ground_z(&s->ground, v->eye[0])) *
-                   cos(s->ground.slope_rad);
-    near = fmin(near, 0.5 * above);
-  }
-  v->near_m = fmax(near, 1e-4 * v->far_m);
-}
+// --- the view (framing: camera.c) --------------------------------------------
 
 bool sc_render_view(scRenderer *r, const scRenderScene *s, scRenderView *out,
                     scError *err) {
@@ -784,7 +612,7 @@ bool sc_render_view(scRenderer *r, const scRenderScene *s, scRenderView *out,
     return false;
   double lo[3], hi[3];
   bounds_of(r, s->model, s->link_pose, s->nlink, lo, hi);
-  resolve_view(s, lo, hi, r->def.width, r->def.height, out);
+  sc_render_resolve_view(s, lo, hi, r->def.width, r->def.height, out);
   return true;
 }
 
@@ -1151,7 +979,7 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
   if (count == 0)
     bounds_of(r, s->model, s->link_pose, s->nlink, lo, hi);
   scRenderView v;
-  resolve_view(s, lo, hi, r->def.width, r->def.height, &v);
+  sc_render_resolve_view(s, lo, hi, r->def.width, r->def.height, &v);
   choose_levels(r, items, count, &v);
   double radius = 0.0;
   for (int i = 0; i < 3; ++i)
@@ -1223,7 +1051,7 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
     glStencilFunc(GL_ALWAYS, 1, 0xff);
     glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
     glDepthMask(GL_FALSE);
-    draw_ground(r, g, &v, grid_of(g, lo, hi), fog_start, fog_end);
+    draw_ground(r, g, &v, sc_render_grid_spacing(g, lo, hi), fog_start, fog_end);
     if (g->shadow && count > 0 && light_above(g)) {
       double sm[16];
       shadow_matrix(g, sm);
