@@ -14,10 +14,10 @@ endif()
 function(sidcar_render_test name)
   add_executable(${name} ${name}.c)
   target_link_libraries(${name} PRIVATE sidcar_render ${ARGN})
-  # White-box parts (mesh loaders, font, fxaa) and the shared harness.
+  # White-box parts (font, fxaa), the shared harness and the mesh cube.
   target_include_directories(${name} PRIVATE
     ${PROJECT_SOURCE_DIR}/render/src ${PROJECT_SOURCE_DIR}/tests
-    ${CMAKE_CURRENT_SOURCE_DIR})
+    ${PROJECT_SOURCE_DIR}/tests/io ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${SIDCAR_WARNINGS})
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES
@@ -28,8 +28,8 @@ endfunction()
 # Acceptance 1-3 (silhouette of a box against the camera model,
 # byte-identical output, no DISPLAY), the camera modes, slope, overlay.
 sidcar_render_test(render_scene_test)
-# Mesh files (STL binary/ASCII, OBJ): contents, bad files, mesh visuals,
-# warnings for missing and unsupported meshes.
+# Mesh visuals (the reader: tests/io/mesh_file_test.c), warnings for
+# missing and unsupported meshes.
 sidcar_render_test(render_mesh_test)
 # PNG settings round trip; frames in order, byte-identical across runs; the
 # ffmpeg pipe (a stand-in script) and the message when ffmpeg is missing.

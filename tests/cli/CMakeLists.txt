@@ -1,0 +1,10 @@
+# The command-line program (src/cli).
+
+# Bad input to sidcar rig: exit 2, a message naming file:line or option,
+# and no output file left behind.
+add_test(NAME rig_bad_input
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rig_bad_input.sh
+          $<TARGET_FILE:sidcar> ${CMAKE_CURRENT_BINARY_DIR}/rig_bad_input)
+# --help of every command documents every option with a default.
+add_test(NAME cli_help
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/help.sh $<TARGET_FILE:sidcar>)
