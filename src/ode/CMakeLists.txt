@@ -14,5 +14,6 @@ add_library(sidcar_ode STATIC
   damper.c
   shaft.c
   engine.c)
-target_link_libraries(sidcar_ode PUBLIC sidcar_sid sidcar_engine PkgConfig::ODE)
+target_link_libraries(sidcar_ode PUBLIC sidcar_math sidcar_sid sidcar_tire
+  sidcar_engine PkgConfig::ODE)
 target_compile_options(sidcar_ode PRIVATE ${SIDCAR_WARNINGS})

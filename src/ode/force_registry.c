@@ -4,7 +4,7 @@
 #include <string.h>
 
 #include "sidcar/alloc.h"
-#include "sidcar/ode_sid.h"
+#include "sidcar/force_registry.h"
 
 typedef struct Entry {
   char *name;
