@@ -1,6 +1,6 @@
 /// @file axis_sid.h
 /// SID on a joint axis: hinge (torsion) or slider (axial force), on any
-/// ODE program's dJointID. Call sc_axis_sid_apply before every dWorldStep.
+/// ODE program's dJointID. Call sc_ode_axis_sid_apply before every dWorldStep.
 /// Units: SI. Translational channels m, m/s, N; rotational rad, rad/s, N m.
 /// Frames: a body's frame is ODE's body frame (at its centre of mass).
 /// Derivations: docs/ode-elements.md. Included by sidcar/ode_sid.h.
@@ -19,7 +19,7 @@
 extern "C" {
 #endif
 
-typedef struct scAxisSid {
+typedef struct scOdeAxisSid {
   dJointID joint;            ///< a hinge or a slider joint
   bool slider;               ///< true for a slider (set by init)
   double offset;             ///< joint position where x = 0 [rad or m]
@@ -34,7 +34,7 @@ typedef struct scAxisSid {
   double raw_last;           ///< joint position at the last read [rad or m]
   double position;           ///< continuous joint position [rad or m]
   scSliderFrame slider_frame; ///< slider only: position and exact rate
-} scAxisSid;
+} scOdeAxisSid;
 
 /// Attaches SID to a hinge or slider. x = joint position - offset (for a
 /// hinge the continuous angle, which starts at dJointGetHingeAngle at init,
@@ -44,14 +44,14 @@ typedef struct scAxisSid {
 /// second). The state starts at zero (sc_sid_state_zero). Fails, with a
 /// message starting "axis sid: ", for a joint that is 0 or not a hinge or
 /// slider, or bad params (p = NULL, or sc_sid_validate fails).
-bool sc_axis_sid_init(scAxisSid *e, dJointID joint, const scSidParams *p,
+bool sc_ode_axis_sid_init(scOdeAxisSid *e, dJointID joint, const scSidParams *p,
                       double offset, scError *err);
 
 /// Reads the joint, steps SID over dt [s], adds the torque or force.
-void sc_axis_sid_apply(scAxisSid *e, double dt);
+void sc_ode_axis_sid_apply(scOdeAxisSid *e, double dt);
 
 /// Initialises the state as settled at the joint's current deflection.
-void sc_axis_sid_settle(scAxisSid *e);
+void sc_ode_axis_sid_settle(scOdeAxisSid *e);
 
 #ifdef __cplusplus
 }

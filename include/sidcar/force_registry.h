@@ -40,7 +40,7 @@ int sc_force_registry_add(scForceRegistry *r, const char *name, scForceFn fn,
 /// (linear for a slider, angular for a hinge); a bushing has six, "x", "y",
 /// "z" (linear) and "rx", "ry", "rz" (angular).
 int sc_force_registry_add_axis_sid(scForceRegistry *r, const char *name,
-                                   scAxisSid *e);
+                                   scOdeAxisSid *e);
 int sc_force_registry_add_bushing(scForceRegistry *r, const char *name,
                                   scOdeBushing *b);
 

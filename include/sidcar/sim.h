@@ -194,7 +194,7 @@ const double *sc_sim_probe_source(const scSim *s, int i);
 const scOdeBushing *sc_sim_bushing(const scSim *s, int i);
 
 /// SID element `i` on a joint axis (model.sid[i]; NULL if out of range).
-const scAxisSid *sc_sim_axis_sid(const scSim *s, int i);
+const scOdeAxisSid *sc_sim_axis_sid(const scSim *s, int i);
 
 /// World pose of one link now.
 scPose sc_sim_link_pose(const scSim *s, int link);

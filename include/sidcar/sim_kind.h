@@ -19,7 +19,7 @@
 #include <stdbool.h>
 
 #include "sidcar/error.h"
-#include "sidcar/ode_sid.h"
+#include "sidcar/force_registry.h"
 #include "sidcar/model.h"
 #include "sidcar/sim.h"
 

@@ -13,7 +13,7 @@ static double wrap_pi(double a) {
   return a;
 }
 
-static double read_raw(const scAxisSid *e) {
+static double read_raw(const scOdeAxisSid *e) {
   if (e->slider) {
     double x, v;
     sc_slider_frame_read(&e->slider_frame, &x, &v);
@@ -23,7 +23,7 @@ static double read_raw(const scAxisSid *e) {
 }
 
 // Reads the joint: continuous position (updating the unwrap) and rate.
-static void read_axis(scAxisSid *e, double *x, double *v) {
+static void read_axis(scOdeAxisSid *e, double *x, double *v) {
   double raw = read_raw(e);
   if (e->slider) {
     // dJointGetSliderPositionRate leaves out the rotation terms.
@@ -36,7 +36,7 @@ static void read_axis(scAxisSid *e, double *x, double *v) {
   *x = e->position - e->offset;
 }
 
-bool sc_axis_sid_init(scAxisSid *e, dJointID joint, const scSidParams *p,
+bool sc_ode_axis_sid_init(scOdeAxisSid *e, dJointID joint, const scSidParams *p,
                       double offset, scError *err) {
   if (!joint) {
     sc_error_set(err, "axis sid: joint is 0");
@@ -75,7 +75,7 @@ bool sc_axis_sid_init(scAxisSid *e, dJointID joint, const scSidParams *p,
   return true;
 }
 
-void sc_axis_sid_apply(scAxisSid *e, double dt) {
+void sc_ode_axis_sid_apply(scOdeAxisSid *e, double dt) {
   double x, v;
   read_axis(e, &x, &v);
   scSidForce f = sc_sid_step(e->params, &e->state, x, v, dt);
@@ -86,7 +86,7 @@ void sc_axis_sid_apply(scAxisSid *e, double dt) {
     dJointAddHingeTorque(e->joint, (dReal)-f.total);
 }
 
-void sc_axis_sid_settle(scAxisSid *e) {
+void sc_ode_axis_sid_settle(scOdeAxisSid *e) {
   double x, v;
   read_axis(e, &x, &v);
   e->state = sc_sid_state_settled(e->params, x);

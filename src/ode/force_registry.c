@@ -89,7 +89,7 @@ int sc_force_registry_add(scForceRegistry *r, const char *name, scForceFn fn,
 }
 
 static void axis_sid_fn(void *element, double dt) {
-  sc_axis_sid_apply(element, dt);
+  sc_ode_axis_sid_apply(element, dt);
 }
 
 static void bushing_fn(void *element, double dt) {
@@ -97,7 +97,7 @@ static void bushing_fn(void *element, double dt) {
 }
 
 int sc_force_registry_add_axis_sid(scForceRegistry *r, const char *name,
-                                   scAxisSid *e) {
+                                   scOdeAxisSid *e) {
   if (!e) return -1;
   static const char *const names[1] = {"x"};
   scChannelKind kind = e->slider ? SC_CHANNEL_LINEAR : SC_CHANNEL_ANGULAR;

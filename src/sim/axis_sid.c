@@ -8,7 +8,7 @@
 #include "sim_internal.h"
 
 typedef struct AxisSids {
-  scAxisSid *e;     // model nsid
+  scOdeAxisSid *e;     // model nsid
   int *offset_in;   // input ids of offset.<name>
 } AxisSids;
 
@@ -31,7 +31,7 @@ static bool build(scSim *s, void **data, scError *err) {
                    js->name, m->joint[js->joint].name);
       return false;
     }
-    if (!sc_axis_sid_init(&k->e[i], id, &js->params, js->offset, err)) {
+    if (!sc_ode_axis_sid_init(&k->e[i], id, &js->params, js->offset, err)) {
       char where[512];
       snprintf(where, sizeof where, "%s:%d: sidcar:sid '%s'", m->path,
                js->line, js->name);
@@ -58,7 +58,7 @@ static void before(scSim *s, void *data) {
 
 static void settled(scSim *s, void *data) {
   AxisSids *k = data;
-  for (int i = 0; i < s->model->nsid; ++i) sc_axis_sid_settle(&k->e[i]);
+  for (int i = 0; i < s->model->nsid; ++i) sc_ode_axis_sid_settle(&k->e[i]);
 }
 
 static void destroy(scSim *s, void *data) {
@@ -80,7 +80,7 @@ int sc_sim_sid_index(const scSim *s, const char *name) {
   return -1;
 }
 
-const scAxisSid *sc_sim_axis_sid(const scSim *s, int i) {
+const scOdeAxisSid *sc_sim_axis_sid(const scSim *s, int i) {
   AxisSids *k = sc_sim_kind_data(s, &sc_kind_axis_sid);
   return (k && i >= 0 && i < s->model->nsid) ? &k->e[i] : NULL;
 }

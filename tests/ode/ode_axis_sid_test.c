@@ -29,9 +29,9 @@ static void test_hinge_winds_up_several_turns(void) {
   dJointSetHingeAxis(hinge, 0, 0, 1);
   const double wn = 2.0 * M_PI, amp = 20.0; // 1 Hz, 20 rad
   scSidParams p = sc_sid_default(inertia * wn * wn, 0.0, 1.0);
-  scAxisSid e;
+  scOdeAxisSid e;
   scError err = {{0}};
-  ENSURE(sc_axis_sid_init(&e, hinge, &p, 0.0, &err));
+  ENSURE(sc_ode_axis_sid_init(&e, hinge, &p, 0.0, &err));
   ENSURE(!e.slider);
   dBodySetAngularVel(body, 0, 0, amp * wn);
   const double dt = 1e-4;
@@ -43,7 +43,7 @@ static void test_hinge_winds_up_several_turns(void) {
   int wraps = 0;
   double raw_prev = dJointGetHingeAngle(hinge);
   for (int i = 0; i < 5000; ++i) { // half a period: out and back
-    sc_axis_sid_apply(&e, dt);
+    sc_ode_axis_sid_apply(&e, dt);
     x = e.channel.x;
     if (x > xmax) xmax = x;
     if (fabs(x - integral) > dev) dev = fabs(x - integral);
@@ -69,18 +69,18 @@ static void test_hinge_winds_up_several_turns(void) {
 static void test_slider_sign_and_settle(void) {
   Slider1 s = slider1_create(1.0);
   scSidParams p = sc_sid_default(1000.0, 0.2, 2.0);
-  scAxisSid e;
+  scOdeAxisSid e;
   scError err = {{0}};
-  ENSURE(sc_axis_sid_init(&e, s.joint, &p, 0.001, &err));
+  ENSURE(sc_ode_axis_sid_init(&e, s.joint, &p, 0.001, &err));
   ENSURE(e.slider);
   dBodySetPosition(s.body, 0, 0, 0.011);
-  sc_axis_sid_apply(&e, 1e-3);
+  sc_ode_axis_sid_apply(&e, 1e-3);
   ENSURE_NEAR(e.channel.x, 0.010, 1e-15);
   ENSURE_NEAR(e.channel.spring, 10.0, 1e-12);
   const dReal *f = dBodyGetForce(s.body);
   ENSURE_NEAR(f[2], -10.0, 1e-12);
   ENSURE(f[0] == 0.0 && f[1] == 0.0);
-  sc_axis_sid_settle(&e);
+  sc_ode_axis_sid_settle(&e);
   ENSURE(e.state.y == 0.0);
   ENSURE_NEAR(e.state.z * p.omega2, 0.010, 1e-15);
   slider1_destroy(&s);
@@ -92,22 +92,22 @@ static void test_invalid_joint_and_params_are_named(void) {
   dJointID ball = dJointCreateBall(w, 0);
   dJointAttach(ball, body, 0);
   scSidParams p = sc_sid_default(1000.0, 0.2, 2.0);
-  scAxisSid e;
+  scOdeAxisSid e;
   scError err = {{0}};
-  ENSURE(!sc_axis_sid_init(&e, ball, &p, 0.0, &err));
+  ENSURE(!sc_ode_axis_sid_init(&e, ball, &p, 0.0, &err));
   ENSURE(strstr(err.message, "hinge or a slider") != NULL);
-  ENSURE(!sc_axis_sid_init(&e, 0, &p, 0.0, &err));
+  ENSURE(!sc_ode_axis_sid_init(&e, 0, &p, 0.0, &err));
   ENSURE(strstr(err.message, "joint is 0") != NULL);
   dJointID hinge = dJointCreateHinge(w, 0);
   dJointAttach(hinge, body, 0);
   scSidParams bad = p;
   bad.omega1 = -1.0;
-  ENSURE(!sc_axis_sid_init(&e, hinge, &bad, 0.0, &err));
+  ENSURE(!sc_ode_axis_sid_init(&e, hinge, &bad, 0.0, &err));
   ENSURE(strstr(err.message, "axis sid (hinge): omega1") != NULL);
-  ENSURE(!sc_axis_sid_init(&e, hinge, NULL, 0.0, &err));
-  ENSURE(!sc_axis_sid_init(&e, hinge, &p, NAN, &err));
+  ENSURE(!sc_ode_axis_sid_init(&e, hinge, NULL, 0.0, &err));
+  ENSURE(!sc_ode_axis_sid_init(&e, hinge, &p, NAN, &err));
   ENSURE(strstr(err.message, "offset") != NULL);
-  ENSURE(sc_axis_sid_init(&e, hinge, &p, 0.0, &err));
+  ENSURE(sc_ode_axis_sid_init(&e, hinge, &p, 0.0, &err));
   dWorldDestroy(w);
 }
 
@@ -132,9 +132,9 @@ static void test_registry(void) {
   Slider1 s = slider1_create(1.0);
   dBodyID other = dBodyCreate(w);
   scSidParams p = sc_sid_default(1000.0, 0.2, 2.0);
-  scAxisSid axis;
+  scOdeAxisSid axis;
   scError err = {{0}};
-  ENSURE(sc_axis_sid_init(&axis, s.joint, &p, 0.0, &err));
+  ENSURE(sc_ode_axis_sid_init(&axis, s.joint, &p, 0.0, &err));
   scBushingDef def;
   memset(&def, 0, sizeof def);
   def.body2 = other;

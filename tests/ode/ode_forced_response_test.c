@@ -55,9 +55,9 @@ static int run_forced(double fraction, int cycles, Window *win) {
   const double dt = 1.0 / (kStepsPerCycle * kFreq);
   Slider1 s = slider1_create(kMass);
   scSidParams p = sc_sid_default(k, kLoss, fraction * w);
-  scAxisSid e;
+  scOdeAxisSid e;
   scError err = {{0}};
-  if (!sc_axis_sid_init(&e, s.joint, &p, 0.0, &err)) {
+  if (!sc_ode_axis_sid_init(&e, s.joint, &p, 0.0, &err)) {
     fprintf(stderr, "%s\n", err.message);
     abort();
   }

@@ -68,7 +68,7 @@ static Decay run_decay(double f_hz, DampKind kind, Start start, double loss,
 
   scForceRegistry *reg = sc_force_registry_create();
   scSidParams p = sc_sid_default(k, loss, kOmega12);
-  scAxisSid sid;
+  scOdeAxisSid sid;
   Viscous visc;
   memset(&visc, 0, sizeof visc);
   visc.joint = s.joint;
@@ -76,13 +76,13 @@ static Decay run_decay(double f_hz, DampKind kind, Start start, double loss,
   visc.c = kMass * w5 * loss; // = k_5 tg(phi) / omega_5
   scError err = {{0}};
   if (kind == DAMP_SID) {
-    if (!sc_axis_sid_init(&sid, s.joint, &p, 0.0, &err)) {
+    if (!sc_ode_axis_sid_init(&sid, s.joint, &p, 0.0, &err)) {
       fprintf(stderr, "%s\n", err.message);
       abort();
     }
     sc_force_registry_add_axis_sid(reg, "mount", &sid);
     if (start == START_RESTED) {
-      sc_axis_sid_settle(&sid); // at 0
+      sc_ode_axis_sid_settle(&sid); // at 0
       dBodySetPosition(s.body, 0, 0, kRelease);
     }
   } else {
@@ -227,14 +227,14 @@ static void test_lossless_energy_is_conserved(void) {
   Slider1 s = slider1_create(kMass);
   dBodySetPosition(s.body, 0, 0, kRelease);
   scSidParams p = sc_sid_default(k, 0.0, kOmega12);
-  scAxisSid e;
+  scOdeAxisSid e;
   scError err = {{0}};
-  ENSURE(sc_axis_sid_init(&e, s.joint, &p, 0.0, &err));
+  ENSURE(sc_ode_axis_sid_init(&e, s.joint, &p, 0.0, &err));
   double x = kRelease, v = 0.0;
   const double e0 = 0.5 * k * x * x;
   double max_mod = 0.0, max_plain = 0.0;
   for (long i = 0; i < (long)(100 * kStepsPerCycle); ++i) {
-    sc_axis_sid_apply(&e, dt);
+    sc_ode_axis_sid_apply(&e, dt);
     dWorldStep(s.world, dt);
     x = dJointGetSliderPosition(s.joint);
     v = dJointGetSliderPositionRate(s.joint);

@@ -629,7 +629,7 @@ static void startup_y(int variant, double *ymax, double *ymid, double *yend,
   for (long k = 0; k < steps && *ok; ++k) {
     *ok = run_step(&r);
     for (int i = 0; i < ns && i < 16; ++i) {
-      const scAxisSid *e = sc_sim_axis_sid(r.s, i);
+      const scOdeAxisSid *e = sc_sim_axis_sid(r.s, i);
       ymax[i] = fmax(ymax[i], fabs(e->state.y));
       dxmax[i] = fmax(dxmax[i], fabs(e->channel.x - x0[i]));
       if (k == steps / 2) ymid[i] = fabs(e->state.y);
