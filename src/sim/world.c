@@ -139,6 +139,14 @@ const double *sc_sim_probe_source(const scSim *s, int i) {
 
 // --- the input vector -------------------------------------------------------
 
+// A slot's definition names its own copies of the strings.
+static void point_names(InputSlot *sl) {
+  bool alias = sl->def.alias != NULL;
+  sl->def.name = sl->name;
+  sl->def.alias = alias ? sl->alias : NULL;
+  sl->def.unit = sl->unit;
+}
+
 static bool grow_inputs(scSim *s) {
   if (s->ninput < s->input_cap) return true;
   int nc = s->input_cap ? 2 * s->input_cap : 32;
@@ -149,6 +157,8 @@ static bool grow_inputs(scSim *s) {
   if (!sl) return false;
   s->input_slot = sl;
   s->input_cap = nc;
+  // The definitions' names point into their slots, which moved.
+  for (int i = 0; i < s->ninput; ++i) point_names(&sl[i]);
   return true;
 }
 
@@ -170,9 +180,7 @@ static int push_input(scSim *s, const scSimInputDef *def, const char *name,
   snprintf(sl->name, sizeof sl->name, "%s", name);
   snprintf(sl->alias, sizeof sl->alias, "%s", def->alias ? def->alias : "");
   snprintf(sl->unit, sizeof sl->unit, "%s", def->unit ? def->unit : "-");
-  sl->def.name = sl->name;
-  sl->def.alias = def->alias ? sl->alias : NULL;
-  sl->def.unit = sl->unit;
+  point_names(sl);
   s->input[s->ninput] = def->start;
   return s->ninput++;
 }

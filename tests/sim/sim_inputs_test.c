@@ -78,9 +78,43 @@ static void test_unknown_input_names_file_and_line(void) {
   sc_model_free(m);
 }
 
+// The global car's input vector (more inputs than the first allocation
+// holds): every input's name resolves to its own id, with its unit and a
+// range that holds its start value; the engine's aliases resolve too.
+static void test_input_vector_of_the_car(void) {
+  scError err = {{0}};
+  scModel *m = sc_model_load_urdf(SIDCAR_SOURCE_DIR "/vehicles/global_car.urdf",
+                                  NULL, &err);
+  ENSURE(m);
+  scSimOptions o = sc_sim_default_options();
+  scSim *s = sc_sim_create(m, &o, &err);
+  ENSURE(s);
+  int n = sc_sim_input_count(s);
+  printf("  %d inputs\n", n);
+  ENSURE(n > 64);
+  for (int i = 0; i < n; ++i) {
+    const scSimInputDef *d = sc_sim_input_def(s, i);
+    ENSURE(sc_sim_input_id(s, d->name) == i);
+    ENSURE(d->unit && d->unit[0]);
+    ENSURE(d->lo <= sc_sim_input_value(s, i) && sc_sim_input_value(s, i) <= d->hi);
+  }
+  ENSURE(sc_sim_input_id(s, "starter") == sc_sim_input_id(s, "engine.starter"));
+  int clutch = sc_sim_input_id(s, "clutch.clutch");
+  ENSURE(clutch >= 0 && sc_sim_input_value(s, clutch) == 1.0);
+  ENSURE(!sc_sim_set_input(s, clutch, 1.5)); // clamped, and said so
+  ENSURE(sc_sim_input_value(s, clutch) == 1.0);
+  int gear = sc_sim_input_id(s, "gear");
+  ENSURE(gear >= 0 && sc_sim_input_def(s, gear)->hi == 2.0);
+  ENSURE(sc_sim_set_input(s, gear, 1.4) && sc_sim_input_value(s, gear) == 1.0);
+  ENSURE(sc_sim_input_id(s, "nope") == -1 && !sc_sim_set_input(s, -1, 0));
+  sc_sim_destroy(s);
+  sc_model_free(m);
+}
+
 int main(int argc, char **argv) {
   const char *filter = argc > 1 ? argv[1] : NULL;
   RUN_TEST(test_scenario_without_the_cli, filter);
   RUN_TEST(test_unknown_input_names_file_and_line, filter);
+  RUN_TEST(test_input_vector_of_the_car, filter);
   TEST_MAIN_END();
 }
