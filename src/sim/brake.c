@@ -39,12 +39,8 @@ static void brake_record(BrakeElement *b) {
 
 static bool build(scSim *s, void **data, scError *err) {
   const scModel *m = s->model;
-  BrakeElement *e = sc_calloc((size_t)m->nbrake, sizeof *e);
-  *data = e;
-  if (!e) {
-    sc_error_set(err, "out of memory");
-    return false;
-  }
+  BrakeElement *e = scs_kind_array(data, m->nbrake, sizeof *e, err);
+  if (!e) return false;
   for (int i = 0; i < m->nbrake; ++i) {
     const scBrake *d = &m->brake[i];
     BrakeElement *b = &e[i];
@@ -110,14 +106,9 @@ static void refresh(scSim *s, void *data) {
   }
 }
 
-static void destroy(scSim *s, void *data) {
-  (void)s;
-  free(data);
-}
-
 const scSimKind sc_kind_brake = {.name = "brake", .build = build,
                                  .after = after, .settled = refresh,
-                                 .restart = refresh, .destroy = destroy};
+                                 .restart = refresh, .destroy = scs_kind_free};
 
 int sc_sim_brake_index(const scSim *s, const char *name) {
   for (int i = 0; i < s->model->nbrake; ++i)

@@ -9,12 +9,8 @@
 
 static bool build(scSim *s, void **data, scError *err) {
   const scModel *m = s->model;
-  scOdeBushing *e = sc_calloc((size_t)m->nbushing, sizeof *e);
-  *data = e;
-  if (!e) {
-    sc_error_set(err, "out of memory");
-    return false;
-  }
+  scOdeBushing *e = scs_kind_array(data, m->nbushing, sizeof *e, err);
+  if (!e) return false;
   for (int i = 0; i < m->nbushing; ++i) {
     const scBushing *bu = &m->bushing[i];
     scBushingDef def;
@@ -78,13 +74,8 @@ static void settled(scSim *s, void *data) {
   }
 }
 
-static void destroy(scSim *s, void *data) {
-  (void)s;
-  free(data);
-}
-
 const scSimKind sc_kind_bushing = {.name = "bushing", .build = build,
-                                   .settled = settled, .destroy = destroy};
+                                   .settled = settled, .destroy = scs_kind_free};
 
 const scOdeBushing *sc_sim_bushing(const scSim *s, int i) {
   const scOdeBushing *e = sc_sim_kind_data(s, &sc_kind_bushing);

@@ -31,12 +31,8 @@ static void clutch_before(void *element, double dt) {
 
 static bool build(scSim *s, void **data, scError *err) {
   const scModel *m = s->model;
-  ClutchElement *e = sc_calloc((size_t)m->nclutch, sizeof *e);
-  *data = e;
-  if (!e) {
-    sc_error_set(err, "out of memory");
-    return false;
-  }
+  ClutchElement *e = scs_kind_array(data, m->nclutch, sizeof *e, err);
+  if (!e) return false;
   for (int i = 0; i < m->nclutch; ++i) {
     const scClutch *d = &m->clutch[i];
     ClutchElement *c = &e[i];
@@ -99,14 +95,9 @@ static void refresh(scSim *s, void *data) {
   }
 }
 
-static void destroy(scSim *s, void *data) {
-  (void)s;
-  free(data);
-}
-
 const scSimKind sc_kind_clutch = {.name = "clutch", .build = build,
                                   .after = after, .settled = refresh,
-                                  .restart = refresh, .destroy = destroy};
+                                  .restart = refresh, .destroy = scs_kind_free};
 
 bool scs_clutch_engaged(const scSim *s, int i) {
   const ClutchElement *e = sc_sim_kind_data(s, &sc_kind_clutch);

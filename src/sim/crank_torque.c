@@ -41,12 +41,8 @@ static void apply(void *element, double dt) {
 
 static bool build(scSim *s, void **data, scError *err) {
   const scModel *m = s->model;
-  CrankTorque *e = sc_calloc((size_t)m->ncrank_torque, sizeof *e);
-  *data = e;
-  if (!e) {
-    sc_error_set(err, "out of memory");
-    return false;
-  }
+  CrankTorque *e = scs_kind_array(data, m->ncrank_torque, sizeof *e, err);
+  if (!e) return false;
   for (int i = 0; i < m->ncrank_torque; ++i) {
     const scCrankTorque *d = &m->crank_torque[i];
     CrankTorque *c = &e[i];
@@ -83,11 +79,6 @@ static void restart(scSim *s, void *data) {
     e[i].rpm = dJointGetHingeAngleRate(e[i].joint) * 30.0 / M_PI;
 }
 
-static void destroy(scSim *s, void *data) {
-  (void)s;
-  free(data);
-}
-
 const scSimKind sc_kind_crank_torque = {.name = "crank_torque",
                                         .build = build, .restart = restart,
-                                        .destroy = destroy};
+                                        .destroy = scs_kind_free};

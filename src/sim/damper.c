@@ -10,12 +10,8 @@
 
 static bool build(scSim *s, void **data, scError *err) {
   const scModel *m = s->model;
-  scOdeDamper *all = sc_calloc((size_t)m->ndamper, sizeof *all);
-  *data = all;
-  if (!all) {
-    sc_error_set(err, "out of memory");
-    return false;
-  }
+  scOdeDamper *all = scs_kind_array(data, m->ndamper, sizeof *all, err);
+  if (!all) return false;
   for (int i = 0; i < m->ndamper; ++i) {
     const scDamper *d = &m->damper[i];
     scOdeDamper *e = &all[i];
@@ -61,10 +57,5 @@ static bool build(scSim *s, void **data, scError *err) {
   return true;
 }
 
-static void destroy(scSim *s, void *data) {
-  (void)s;
-  free(data);
-}
-
 const scSimKind sc_kind_damper = {.name = "damper", .build = build,
-                                  .destroy = destroy};
+                                  .destroy = scs_kind_free};

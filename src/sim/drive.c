@@ -18,12 +18,8 @@ typedef struct Drive {
 
 static bool build(scSim *s, void **data, scError *err) {
   const scModel *m = s->model;
-  Drive *e = sc_calloc((size_t)m->ndrive, sizeof *e);
-  *data = e;
-  if (!e) {
-    sc_error_set(err, "out of memory");
-    return false;
-  }
+  Drive *e = scs_kind_array(data, m->ndrive, sizeof *e, err);
+  if (!e) return false;
   for (int i = 0; i < m->ndrive; ++i) {
     const scJoint *jt = &m->joint[m->drive[i].joint];
     e[i].joint = m->drive[i].joint;
@@ -83,10 +79,5 @@ static void before(scSim *s, void *data) {
   for (int i = 0; i < s->model->ndrive; ++i) apply_drive(s, &e[i]);
 }
 
-static void destroy(scSim *s, void *data) {
-  (void)s;
-  free(data);
-}
-
 const scSimKind sc_kind_drive = {.name = "drive", .build = build,
-                                 .before = before, .destroy = destroy};
+                                 .before = before, .destroy = scs_kind_free};

@@ -25,12 +25,8 @@ static void apply(void *element, double dt) {
 
 static bool build(scSim *s, void **data, scError *err) {
   const scModel *m = s->model;
-  JointDamping *e = sc_calloc((size_t)m->njoint, sizeof *e);
-  *data = e;
-  if (!e) {
-    sc_error_set(err, "out of memory");
-    return false;
-  }
+  JointDamping *e = scs_kind_array(data, m->njoint, sizeof *e, err);
+  if (!e) return false;
   for (int j = 0, n = 0; j < m->njoint; ++j) {
     const scJoint *jt = &m->joint[j];
     if (!(jt->damping > 0.0) || !s->joint_id[j]) continue;
@@ -46,10 +42,5 @@ static bool build(scSim *s, void **data, scError *err) {
   return true;
 }
 
-static void destroy(scSim *s, void *data) {
-  (void)s;
-  free(data);
-}
-
 const scSimKind sc_kind_joint_damping = {.name = "joint damping",
-                                         .build = build, .destroy = destroy};
+                                         .build = build, .destroy = scs_kind_free};

@@ -23,12 +23,8 @@ static void point_in_body(const scSim *s, int l, const double p[3],
 
 static bool build(scSim *s, void **data, scError *err) {
   const scModel *m = s->model;
-  scOdeShaft *e = sc_calloc((size_t)m->nshaft, sizeof *e);
-  *data = e;
-  if (!e) {
-    sc_error_set(err, "out of memory");
-    return false;
-  }
+  scOdeShaft *e = scs_kind_array(data, m->nshaft, sizeof *e, err);
+  if (!e) return false;
   for (int i = 0; i < m->nshaft; ++i) {
     const scShaft *d = &m->shaft[i];
     scShaftDef def;
@@ -75,14 +71,9 @@ static void restart(scSim *s, void *data) {
   for (int i = 0; i < s->model->nshaft; ++i) sc_ode_shaft_restart(&e[i]);
 }
 
-static void destroy(scSim *s, void *data) {
-  (void)s;
-  free(data);
-}
-
 const scSimKind sc_kind_shaft = {.name = "shaft", .build = build,
                                  .settled = settled, .restart = restart,
-                                 .destroy = destroy};
+                                 .destroy = scs_kind_free};
 
 const scOdeShaft *sc_sim_shaft(const scSim *s, int i) {
   const scOdeShaft *e = sc_sim_kind_data(s, &sc_kind_shaft);

@@ -63,6 +63,12 @@ struct scSim {
 // Value of input `id` now (ids come from sc_sim_add_input).
 static inline double scs_input(const scSim *s, int id) { return s->input[id]; }
 
+// A kind's array of n zeroed elements of `size` bytes, also put in *data
+// (its hooks' data); NULL with "out of memory" in err.
+void *scs_kind_array(void **data, int n, size_t size, scError *err);
+// A kind's destroy hook when its data is one allocation.
+void scs_kind_free(scSim *s, void *data);
+
 // True for a registry index >= 0; else "out of memory" in err.
 bool scs_registered(int registry_index, scError *err);
 

@@ -97,12 +97,8 @@ static void tire_apply(void *element, double dt) {
 
 static bool build(scSim *s, void **data, scError *err) {
   const scModel *m = s->model;
-  TireElement *e = sc_calloc((size_t)m->ntire, sizeof *e);
-  *data = e;
-  if (!e) {
-    sc_error_set(err, "out of memory");
-    return false;
-  }
+  TireElement *e = scs_kind_array(data, m->ntire, sizeof *e, err);
+  if (!e) return false;
   double a = s->opt.slope_rad;
   const double normal[3] = {-sin(a), 0.0, cos(a)};
   for (int i = 0; i < m->ntire; ++i) {

@@ -61,13 +61,8 @@ static bool build(scSim *s, void **data, scError *err) {
   return true;
 }
 
-static void destroy(scSim *s, void *data) {
-  (void)s;
-  free(data);
-}
-
 // After each step (the accelerations are the core's, computed before the
 // kinds' after-step work) and once the model is at rest.
 const scSimKind sc_kind_vehicle = {.name = "vehicle", .build = build,
                                    .after = update, .settled = update,
-                                   .destroy = destroy};
+                                   .destroy = scs_kind_free};

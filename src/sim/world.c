@@ -3,6 +3,7 @@
 // input vector. No kind's details: those live in the kinds' files.
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "sidcar/alloc.h"
@@ -93,6 +94,18 @@ bool sc_sim_add_force(scSim *s, const char *name, scForceFn fn, void *element,
     return true;
   sc_error_set(err, "out of memory");
   return false;
+}
+
+void *scs_kind_array(void **data, int n, size_t size, scError *err) {
+  void *a = sc_calloc((size_t)n, size);
+  *data = a;
+  if (!a) sc_error_set(err, "out of memory");
+  return a;
+}
+
+void scs_kind_free(scSim *s, void *data) {
+  (void)s;
+  free(data);
 }
 
 bool scs_registered(int registry_index, scError *err) {
