@@ -288,10 +288,6 @@ bool sc_sim_settle(scSim *s, scError *err) {
   return true;
 }
 
-void scs_restart_kinds(scSim *s) {
-  for (int k = 0; k < s->nkind; ++k)
-    if (s->kind[k].kind->restart) s->kind[k].kind->restart(s, s->kind[k].data);
-}
 
 double sc_sim_time(const scSim *s) { return s->time; }
 long sc_sim_steps(const scSim *s) { return s->steps; }

@@ -79,6 +79,11 @@ scPose sc_sim_link_zero(const scSim *s, int link) {
   return s->link_zero[link];
 }
 
+void scs_restart_kinds(scSim *s) {
+  for (int k = 0; k < s->nkind; ++k)
+    if (s->kind[k].kind->restart) s->kind[k].kind->restart(s, s->kind[k].data);
+}
+
 void *sc_sim_kind_data(const scSim *s, const scSimKind *kind) {
   for (int k = 0; k < s->nkind; ++k)
     if (s->kind[k].kind == kind) return s->kind[k].data;
