@@ -35,14 +35,29 @@ typedef enum scSidScheme {
   /// Explicit Euler in exactly the order of the paper's appendix script;
   /// reproduces it to round-off. Unstable for omega * dt > 2.
   SC_SID_PAPER = 1,
+  /// SID with the strain integral restarted at each major reversal of the
+  /// motion (docs/sid.md, "SID in free motion"): dy/dt = x - x_m, x_m
+  /// the motion's mean from its last three major reversal points (the
+  /// rest position until there are three), and y restarts (y minus its
+  /// value at the extreme) when x has come back from its extreme by
+  /// SC_SID_REVERSAL_RHO of the half-cycle's excursion. No omega_1, no
+  /// omega_2 (they are ignored): y keeps no constant part, so a mean
+  /// offset cannot feed the damping, and the loop is the same at every
+  /// frequency from the first cycles on, in free motion too.
+  SC_SID_REVERSAL = 2,
   /// Not SID: a linear spring-damper baseline, f = spl(x) + c v with
   /// c = k_s(0) tg(phi) / SC_SID_VISCOUS_OMEGA (k_s at x = 0 by the
   /// stiffness choice), y and z not advanced (damping = 0 at v = 0, so
   /// static equilibria are the same). For benchmarks (SID against a
   /// spring-damper on the same model, bench/global_car_bench.c); not
   /// offered in URDF files.
-  SC_SID_VISCOUS = 2,
+  SC_SID_VISCOUS = 3,
 } scSidScheme;
+
+/// SC_SID_REVERSAL's major-reversal threshold [-]: a retreat from the
+/// half-cycle's extreme by more than this share of the half-cycle's
+/// excursion is a reversal; ripple on a large motion below it is not.
+#define SC_SID_REVERSAL_RHO 0.2
 
 /// Reference frequency [rad/s] of SC_SID_VISCOUS: 2 pi 10 Hz. A viscous
 /// damper c = k tg(phi) / omega has the loss factor tg(phi) at this
@@ -75,6 +90,16 @@ typedef struct scSidState {
   double c_visc;   ///< SC_SID_VISCOUS: c [N s/m]
   size_t c_table_hint; ///< last table interval (search start)
   bool started;    ///< false until the first step (decay2 then starts at 1)
+  // SC_SID_REVERSAL: the last three major reversal points (rev[0] the
+  // newest), the rest position, the current half-cycle's extreme and y
+  // there, its direction (+1, -1; 0 before the motion starts) and how many
+  // reversals are known (at most 3)
+  double rev[3];   ///< [m or rad]
+  double rest;     ///< [m or rad]
+  double ext;      ///< [m or rad]
+  double y_ext;    ///< [m s or rad s]
+  int dir;
+  int nrev;
 } scSidState;
 
 /// The force of one step, split into its parts.
@@ -94,7 +119,7 @@ typedef struct scSidForce {
 extern const char *const sc_sid_stiffness_names[];
 
 /// Names of the schemes a model file or `sidcar rig --scheme` may choose,
-/// indexed by scSidScheme, NULL-terminated: "exact", "paper".
+/// indexed by scSidScheme, NULL-terminated: "exact", "paper", "reversal".
 /// SC_SID_VISCOUS (C API only) is not among them; sc_sid_scheme_name
 /// names it "viscous".
 extern const char *const sc_sid_scheme_names[];

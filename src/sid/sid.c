@@ -19,6 +19,7 @@ const char *const sc_sid_stiffness_names[] = {
 const char *const sc_sid_scheme_names[] = {
     [SC_SID_EXACT] = "exact",
     [SC_SID_PAPER] = "paper",
+    [SC_SID_REVERSAL] = "reversal",
     NULL,
 };
 
@@ -39,6 +40,7 @@ const char *sc_sid_scheme_name(scSidScheme s) {
   switch (s) {
   case SC_SID_EXACT:
   case SC_SID_PAPER:
+  case SC_SID_REVERSAL:
     return sc_sid_scheme_names[s];
   case SC_SID_VISCOUS:
     return kViscousName;
@@ -115,8 +117,8 @@ bool sc_sid_validate_as(const scSidParams *p, const char *before,
   if (p->stiffness == SC_SID_FIXED && !nonneg(p->fixed_ks, "ks", n, err))
     return false;
   if (!sc_sid_scheme_name(p->scheme)) {
-    sc_error_set(err, "%sscheme%s must be exact, paper or viscous", n.before,
-                 n.after);
+    sc_error_set(err, "%sscheme%s must be exact, paper, reversal or viscous",
+                 n.before, n.after);
     return false;
   }
   if (p->curve.kind == SC_CURVE_LINEAR && !nonneg(p->curve.k, "k", n, err))
@@ -140,6 +142,9 @@ scSidState sc_sid_state_settled(const scSidParams *p, double x0) {
   s.started = true;
   s.decay2 = 0.0; // "for ever": the normalisation is exactly omega_2
   s.t = INFINITY;
+  for (int i = 0; i < 3; ++i) s.rev[i] = x0; // at rest there for ever
+  s.rest = s.ext = x0;
+  if (p->scheme == SC_SID_REVERSAL) return s; // y = 0
   if (p->omega2 > 0.0) {
     s.z = x0 / p->omega2;
   } else if (p->omega1 > 0.0) {
@@ -195,6 +200,48 @@ double sc_sid_damping_stiffness(const scSidParams *p, double x) {
 
 static double sign0(double v) { return (v > 0.0) - (v < 0.0); }
 
+// SC_SID_REVERSAL's mean of the motion: from the last three major reversal
+// points r0 (newest), r1, r2 the mean m with r0 - m = -q (r1 - m), q the
+// ratio of the last two half-cycles (exact for a steady motion, q = 1,
+// and for a geometric decay or growth about a constant mean); the rest
+// position until three are known.
+static double reversal_mean(const scSidState *s) {
+  if (s->nrev < 3) return s->rest;
+  double d1 = s->rev[0] - s->rev[1], d2 = s->rev[1] - s->rev[2];
+  if (!(d1 * d2 < 0.0)) return 0.5 * (s->rev[0] + s->rev[1]);
+  double q = -d1 / d2;
+  return (s->rev[0] + q * s->rev[1]) / (1.0 + q);
+}
+
+// SC_SID_REVERSAL's y over one step (x held over it): the integral of x
+// minus the mean, restarted at a major reversal.
+static void reversal_step(scSidState *s, double x, double dt) {
+  s->y += (x - reversal_mean(s)) * dt;
+  if (s->dir >= 0 && x >= s->ext) { // the extreme moves on (or starts up)
+    s->ext = x;
+    s->y_ext = s->y;
+    if (s->dir == 0 && x > s->rev[0]) s->dir = 1;
+  }
+  if (s->dir <= 0 && x <= s->ext) {
+    s->ext = x;
+    s->y_ext = s->y;
+    if (s->dir == 0 && x < s->rev[0]) s->dir = -1;
+  }
+  double back = fabs(x - s->ext), excursion = fabs(s->ext - s->rev[0]);
+  if (s->dir == 0 || !(back > SC_SID_REVERSAL_RHO * excursion) || !(back > 0.0))
+    return;
+  // A major reversal at the extreme: it becomes the newest reversal point
+  // and y restarts there (the integral since the extreme).
+  s->rev[2] = s->rev[1];
+  s->rev[1] = s->rev[0];
+  s->rev[0] = s->ext;
+  if (s->nrev < 3) s->nrev++;
+  s->y -= s->y_ext;
+  s->dir = -s->dir;
+  s->ext = x;
+  s->y_ext = s->y;
+}
+
 scSidForce sc_sid_step(const scSidParams *p, scSidState *s, double x,
                        double v, double dt) {
   refresh_cache(p, s, dt);
@@ -211,20 +258,23 @@ scSidForce sc_sid_step(const scSidParams *p, scSidState *s, double x,
     out.total = out.spring + out.damping;
     return out;
   }
-  // exp(-omega_2 t), advanced by one factor a step; flushed to 0 before it
-  // can reach denormals (1 - decay2 is then exactly 1).
-  s->decay2 *= s->c_e2;
-  if (s->decay2 < 1e-20) s->decay2 = 0.0;
-
-  double zbar = 0.0;
-  if (p->omega2 > 0.0) {
-    if (p->scheme == SC_SID_PAPER) s->z += (-s->z * p->omega2 + x) * dt;
-    else s->z = s->c_e2 * s->z + s->c_phi2 * x;
-    double norm = 1.0 - s->decay2;
-    zbar = s->z * p->omega2 / (norm > kNormFloor ? norm : kNormFloor);
+  if (p->scheme == SC_SID_REVERSAL) {
+    reversal_step(s, x, dt);
+  } else {
+    // exp(-omega_2 t), advanced by one factor a step; flushed to 0 before
+    // it can reach denormals (1 - decay2 is then exactly 1).
+    s->decay2 *= s->c_e2;
+    if (s->decay2 < 1e-20) s->decay2 = 0.0;
+    double zbar = 0.0;
+    if (p->omega2 > 0.0) {
+      if (p->scheme == SC_SID_PAPER) s->z += (-s->z * p->omega2 + x) * dt;
+      else s->z = s->c_e2 * s->z + s->c_phi2 * x;
+      double norm = 1.0 - s->decay2;
+      zbar = s->z * p->omega2 / (norm > kNormFloor ? norm : kNormFloor);
+    }
+    if (p->scheme == SC_SID_PAPER) s->y += (-s->y * p->omega1 + x - zbar) * dt;
+    else s->y = s->c_e1 * s->y + s->c_phi1 * (x - zbar);
   }
-  if (p->scheme == SC_SID_PAPER) s->y += (-s->y * p->omega1 + x - zbar) * dt;
-  else s->y = s->c_e1 * s->y + s->c_phi1 * (x - zbar);
 
   scSidForce out;
   double tangent;

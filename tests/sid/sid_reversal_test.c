@@ -1,0 +1,127 @@
+// SC_SID_REVERSAL, the strain integral restarted at major reversals
+// (docs/sid.md, "SID in free motion"), on the law alone (imposed motion):
+// - from rest, the loop energy of every cycle from the 10th to the 100th
+//   is pi k tg X^2 within 1 % at 1, 10, 100 and 1000 Hz with one
+//   parameter set (the paper's law, omega_1 = omega_2 = 1 % of 1 Hz,
+//   printed beside: it needs about 5 / omega_1 to get there);
+// - on the appendix case it dissipates what the paper's law does, within
+//   1 %;
+// - the linearised argument: a mean offset of the motion does not change
+//   the damping force once three reversals are known (the mean is taken
+//   from them), so no mean can feed the damping (the paper's instability).
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "sidcar/rig.h"
+#include "sidcar/sid.h"
+#include "../test.h"
+
+static const double kK = 1e5;    // [N/m]
+static const double kLoss = 0.2; // tg(phi)
+static const double kX = 1e-3;   // amplitude [m]
+
+// Loop energy of each cycle c (closed polygon of f dx) of an imposed sine
+// from rest, over the reference pi k tg X^2, into ratio[c], c < cycles.
+static void imposed_cycles(const scSidParams *p, double f_hz, int cycles,
+                           double offset, double *ratio) {
+  const int per = 400;
+  const double w = 2 * M_PI * f_hz, dt = 1.0 / (f_hz * per);
+  scSidState s = sc_sid_state_zero();
+  double x_prev = offset, f_prev = sc_curve_force(&p->curve, offset);
+  for (int c = 0; c < cycles; ++c) {
+    double e = 0.0;
+    for (int i = 0; i < per; ++i) {
+      double t = (c * per + i + 1) * dt;
+      double x = offset + kX * sin(w * t), v = kX * w * cos(w * t);
+      double f = sc_sid_step(p, &s, x, v, dt).total;
+      e += 0.5 * (f + f_prev) * (x - x_prev);
+      x_prev = x;
+      f_prev = f;
+    }
+    ratio[c] = e / (M_PI * kK * kLoss * kX * kX);
+  }
+}
+
+static void test_loop_energy_at_every_frequency_from_rest(void) {
+  scSidParams rev = sc_sid_default(kK, kLoss, 2 * M_PI * 0.01);
+  rev.scheme = SC_SID_REVERSAL;
+  scSidParams paper = rev;
+  paper.scheme = SC_SID_EXACT;
+  for (double f = 1; f <= 1000; f *= 10) {
+    double r[100], q[100], lo = 1e9, hi = -1e9, plo = 1e9, phi = -1e9;
+    imposed_cycles(&rev, f, 100, 0.0, r);
+    imposed_cycles(&paper, f, 100, 0.0, q);
+    for (int c = 9; c < 100; ++c) {
+      lo = fmin(lo, r[c]), hi = fmax(hi, r[c]);
+      plo = fmin(plo, q[c]), phi = fmax(phi, q[c]);
+    }
+    printf("  %6g Hz: cycles 10..100 reversal %.4f..%.4f, paper (omega 1 %% "
+           "of 1 Hz) %.3f..%.3f of pi k tg X^2\n", f, lo, hi, plo, phi);
+    // Sampled at 400 a cycle: the polygon and the forward-held x bias the
+    // area by well under 0.5 %; the law's own error is the rest.
+    ENSURE(lo >= 0.99 && hi <= 1.01);
+  }
+}
+
+static void test_appendix_case_against_the_paper(void) {
+  scRigSine g = {20.0, 0.1, 0.0, 0.5, 1.0, 4096.0};
+  size_t n = sc_rig_sine_count(&g);
+  static double t[8192], x[8192], v[8192], f[8192];
+  ENSURE(n <= 8192);
+  sc_rig_sine_fill(&g, t, x);
+  double e[2];
+  for (int k = 0; k < 2; ++k) {
+    scSidParams p = sc_sid_default(63165.468, 0.4, 0.2);
+    p.omega2 = 1e-4;
+    p.curve.compression = (scStop){true, 0.03, 2e6, 2.0};
+    p.curve.rebound = p.curve.compression;
+    p.scheme = k ? SC_SID_REVERSAL : SC_SID_PAPER;
+    scError err = {{0}};
+    ENSURE(sc_sid_validate(&p, &err));
+    ENSURE(sc_rig_drive(&p, t, x, n, v, f, NULL, &err));
+    scRigSummary sum;
+    ENSURE(sc_rig_analyze(&p, t, x, f, n, 0.5, g.freq_hz, &sum, &err));
+    e[k] = sum.loop_energy;
+  }
+  printf("  appendix case: loop energy paper %.2f J, reversal %.2f J (%.2f %%)\n",
+         e[0], e[1], 100 * (e[1] / e[0] - 1));
+  ENSURE_REL(e[1], e[0], 0.01);
+}
+
+// A mean offset of the motion (x = d + X sin) gives the same damping force
+// once three reversals are known: the mean is measured, not integrated.
+static double offset_effect(scSidScheme scheme) {
+  scSidParams p = sc_sid_default(kK, kLoss, 2 * M_PI * 0.1);
+  p.scheme = scheme;
+  const double f_hz = 10, w = 2 * M_PI * f_hz, dt = 1.0 / (f_hz * 400);
+  scSidState a = sc_sid_state_zero(), b = sc_sid_state_settled(&p, 0.3 * kX);
+  double worst = 0.0;
+  for (int i = 1; i <= 4000; ++i) { // 10 cycles
+    double t = i * dt, x = kX * sin(w * t), v = kX * w * cos(w * t);
+    double fa = sc_sid_step(&p, &a, x, v, dt).damping;
+    double fb = sc_sid_step(&p, &b, x + 0.3 * kX, v, dt).damping;
+    if (t > 2.0 / f_hz) worst = fmax(worst, fabs(fa - fb));
+  }
+  return worst / (kK * kLoss * kX);
+}
+
+static void test_mean_offset_does_not_feed_the_damping(void) {
+  double rev = offset_effect(SC_SID_REVERSAL), paper = offset_effect(SC_SID_EXACT);
+  printf("  mean offset 0.3 X (settled there): largest damping difference "
+         "after 2 cycles, over k tg X: reversal %.2g, paper %.2g\n", rev,
+         paper);
+  // Reversal: the same motion about another mean is the same loop, but for
+  // the bookkeeping's round-off (measured 5e-10). The paper's law, settled
+  // at the offset, differs by its start transient's constant part of y.
+  ENSURE(rev <= 1e-6);
+  ENSURE(paper > 1e-2);
+}
+
+int main(int argc, char **argv) {
+  const char *filter = argc > 1 ? argv[1] : NULL;
+  RUN_TEST(test_loop_energy_at_every_frequency_from_rest, filter);
+  RUN_TEST(test_appendix_case_against_the_paper, filter);
+  RUN_TEST(test_mean_offset_does_not_feed_the_damping, filter);
+  TEST_MAIN_END();
+}
