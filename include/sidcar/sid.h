@@ -40,10 +40,11 @@ typedef enum scSidScheme {
   /// the motion's mean from its last three major reversal points (the
   /// rest position until there are three), and y restarts (y minus its
   /// value at the extreme) when x has come back from its extreme by
-  /// SC_SID_REVERSAL_RHO of the half-cycle's excursion. No omega_1, no
-  /// omega_2 (they are ignored): y keeps no constant part, so a mean
-  /// offset cannot feed the damping, and the loop is the same at every
-  /// frequency from the first cycles on, in free motion too.
+  /// SC_SID_REVERSAL_RHO of the half-cycle's excursion. omega_2 is
+  /// ignored, omega_1 acts only while the motion does not reverse (a sag,
+  /// a creep): y keeps no constant part, so a mean offset cannot feed the
+  /// damping, and the loop is the same at every frequency from the first
+  /// cycles on, in free motion too.
   SC_SID_REVERSAL = 2,
   /// Not SID: a linear spring-damper baseline, f = spl(x) + c v with
   /// c = k_s(0) tg(phi) / SC_SID_VISCOUS_OMEGA (k_s at x = 0 by the
@@ -100,6 +101,8 @@ typedef struct scSidState {
   double y_ext;    ///< [m s or rad s]
   int dir;
   int nrev;
+  double t_rev;    ///< time since the last major reversal [s]
+  double half;     ///< the last half-cycle's duration [s]
 } scSidState;
 
 /// The force of one step, split into its parts.
@@ -172,6 +175,12 @@ scSidState sc_sid_state_zero(void);
 /// moving average equals x0 and y is at its equilibrium (0 with the moving
 /// average, x0 / omega_1 without). Used after static equilibrium.
 scSidState sc_sid_state_settled(const scSidParams *p, double x0);
+
+/// The state of an element that starts (is built) at deflection x0 with no
+/// history: the paper's zero state for its schemes (sc_sid_state_zero);
+/// for SC_SID_REVERSAL at rest at x0 (its mean until reversals tell one:
+/// a preloaded spring, sidcar:sid with an offset, starts deflected).
+scSidState sc_sid_state_start(const scSidParams *p, double x0);
 
 /// Advances the state over one step of dt [s] (> 0) from deflection x and
 /// deflection rate v [m/s] (held over the step), and returns the force at

@@ -69,7 +69,9 @@ static void make_spec(RigArgs *a, scOption *opt, size_t cap,
       NUM("ks", ks, "N/m", "required with --stiffness fixed",
           "fixed damping stiffness"),
       {"scheme", SC_OPT_CHOICE, &a->scheme, "", "exact",
-       "integrator for y and z", sc_sid_scheme_names, false},
+       "the law: exact or paper (the appendix's Euler) integrate the "
+       "paper's y and z; reversal restarts y at major reversals (free "
+       "motion, docs/sid.md)", sc_sid_scheme_names, false},
       {"output", SC_OPT_STRING, &a->output, "", "standard output",
        "CSV t[s],x[m],v[m/s],f[N]", NULL, false},
       {"summary", SC_OPT_FLAG, &a->summary, "", "off",

@@ -68,10 +68,10 @@ bool sc_ode_axis_sid_init(scOdeAxisSid *e, dJointID joint, const scSidParams *p,
   e->slider = type == dJointTypeSlider;
   e->offset = offset;
   e->params = p;
-  e->state = sc_sid_state_zero();
   if (e->slider) sc_slider_frame_init(&e->slider_frame, joint);
   e->raw_last = read_raw(e);
   e->position = e->raw_last;
+  e->state = sc_sid_state_start(p, e->position - offset);
   return true;
 }
 

@@ -153,6 +153,11 @@ scSidState sc_sid_state_settled(const scSidParams *p, double x0) {
   return s;
 }
 
+scSidState sc_sid_state_start(const scSidParams *p, double x0) {
+  if (p->scheme == SC_SID_REVERSAL) return sc_sid_state_settled(p, x0);
+  return sc_sid_state_zero();
+}
+
 // (1 - exp(-w h)) / w, the step's integral of exp(-w tau), and exp(-w h).
 static void exp_coefficients(double w, double h, double *e, double *phi) {
   if (w == 0.0) {
@@ -214,9 +219,17 @@ static double reversal_mean(const scSidState *s) {
 }
 
 // SC_SID_REVERSAL's y over one step (x held over it): the integral of x
-// minus the mean, restarted at a major reversal.
+// minus the mean, restarted at a major reversal. While the motion does not
+// reverse (before the first reversal, or for longer than 1.5 of the last
+// half-cycle: it has become quasi-static, a sag under a load) y also leaks
+// at omega_1, as the paper's y does always: a monotone motion cannot ramp
+// y up, and the element relaxes to rest (its damping sqrt(|y v|) would
+// else act as a friction, k tg times the sag, on the slow motion).
 static void reversal_step(scSidState *s, double x, double dt) {
-  s->y += (x - reversal_mean(s)) * dt;
+  s->t_rev += dt;
+  bool quasi_static = s->nrev == 0 || s->t_rev > 1.5 * s->half;
+  if (quasi_static) s->y = s->c_e1 * s->y + s->c_phi1 * (x - reversal_mean(s));
+  else s->y += (x - reversal_mean(s)) * dt;
   if (s->dir >= 0 && x >= s->ext) { // the extreme moves on (or starts up)
     s->ext = x;
     s->y_ext = s->y;
@@ -237,6 +250,8 @@ static void reversal_step(scSidState *s, double x, double dt) {
   s->rev[0] = s->ext;
   if (s->nrev < 3) s->nrev++;
   s->y -= s->y_ext;
+  s->half = s->t_rev;
+  s->t_rev = 0.0;
   s->dir = -s->dir;
   s->ext = x;
   s->y_ext = s->y;
