@@ -4,7 +4,10 @@
 // the acceptance list (imposed sine from rest at 1..1000 Hz, a
 // free 1 kg mass at resonance, free decay released from a deflection, two
 // tones imposed). Build and run:
-//   cc -O2 -o /tmp/p tools/research/sid_reversal_proto.c -lm && /tmp/p [rho [mid_first [use_last]]]
+//   cc -O2 -o /tmp/p tools/research/sid_reversal_proto.c -lm
+//   SZ=1 REST=1 /tmp/p 0.2     # the variant src/sid/sid.c implements
+//   /tmp/p [rho [mid_first [use_last]]]   (env SZ: a decay starts from rest
+//   at 0; REST: the rest position is the mean until 3 reversals)
 // The candidate: y integrates x minus the motion's mean estimated from the
 // last three major reversal points (exact for a geometric decay about a
 // constant mean, the midpoint for a steady motion), and restarts (y minus
@@ -33,7 +36,7 @@
 #include <stdlib.h>
 typedef struct { double y, z, t, decay2; // paper
   // reversal
-  double xr1, xr2, xr3, xext, yext; int dir; int nrev; int init; } St;
+  double xr1, xr2, xr3, xext, yext, xrest; int dir; int nrev; int init; } St;
 static double tg = 0.2, k = 1.0, w1 = 0.0, w2 = 0.0, rho = 0.5;
 static int law = 0; // 0 paper, 1 reversal
 static int start_zero = 1, mid_first = 0, use_last = 0;
@@ -48,13 +51,14 @@ static double damp(St *s, double x, double v, double dt) {
     s->y = e1*s->y + p1*(x - zbar);
   } else {
     // major reversal: retreat from the extreme by rho x the excursion from the last reversal point
-    if (!s->init) { s->init = 1; s->xr1 = s->xr2 = s->xr3 = s->xext = (start_zero ? 0 : x); }
+    if (!s->init) { s->init = 1; s->xr1 = s->xr2 = s->xr3 = s->xext = s->xrest = (start_zero ? 0 : x); }
     // the mean of the motion from the last three reversal points: exact for a
     // geometric decay or growth about a constant mean, the midpoint for a steady one
     double xmid;
     double d1 = s->xr1 - s->xr2, d2 = s->xr2 - s->xr3;
     if (s->nrev >= 3 && d1*d2 < 0 && fabs(d2) > 0) { double q = -d1/d2; q = q > 0 ? q : 0; xmid = (s->xr1 + q*s->xr2)/(1+q); }
-    else if (s->nrev >= 2) xmid = 0.5*(s->xr1 + s->xr2);
+    else if (s->nrev >= 2 && !getenv("REST")) xmid = 0.5*(s->xr1 + s->xr2);
+    else if (getenv("REST")) xmid = s->xrest;
     else xmid = mid_first ? 0.5*(s->xr1 + x) : s->xr1;
     s->y += (x - xmid) * dt;
     if (s->dir >= 0 && x >= s->xext) { s->xext = x; s->yext = s->y; if (s->dir==0 && x > s->xr1) s->dir = 1; }
@@ -94,7 +98,7 @@ static void resonance(double fn, double w1f) {
 }
 // (c) free decay: ratio of successive peaks
 static void decay(double fn) {
-  St s; memset(&s,0,sizeof s); start_zero = 0;
+  St s; memset(&s,0,sizeof s); start_zero = getenv("SZ") ? 1 : 0;
   double m = 1, wn = 2*M_PI*fn; k = m*wn*wn; double dt = 1e-5; double x = 1e-3, v = 0, xp = x, xpp = x; double peaks[40]; int np = 0;
   for (long i = 0; i < (long)(20/(fn*dt)) && np < 40; ++i) { double fd = damp(&s, x, v, dt); double a = (-k*x - fd)/m; v += a*dt; xpp = xp; xp = x; x += v*dt; if (xp > xpp && xp >= x && xp > 0) peaks[np++] = xp; }
   start_zero = 1;
