@@ -1,7 +1,9 @@
 /// @file recorder.h
 /// Records a run: channels.csv (a header of element.channel[unit] names,
 /// first column time, then one row per recorded step) and summary.json
-/// (peak, RMS and static value of every column; steps; and apart, in
+/// (what the run was: tool version, model and scenario with content
+/// hashes, options, dt, the settle; static value, peak, RMS, maximum and
+/// minimum with their times of every column; steps; and apart, in
 /// `measured`, wall times, real-time factor and host). Both files appear
 /// whole or not at all.
 #ifndef SIDCAR_RECORDER_H
@@ -37,6 +39,17 @@ typedef struct scRunFacts {
   double wall_s;        ///< wall time of the stepping [s]
   double settle_wall_s; ///< ... of the static equilibrium [s]
   double load_wall_s;   ///< ... of loading and building the model [s]
+  // What the run was (computed: byte-identical between runs of one build).
+  const char *tool_version;  ///< e.g. "0.1.0", or NULL
+  const char *scenario_path; ///< the scenario file, or NULL
+  int argc;                  ///< the command line (options as given)
+  char *const *argv;
+  double dt_s;               ///< time step [s]
+  double duration_s;         ///< simulated time asked for [s]
+  long record_every;         ///< a row every N steps
+  bool settled;              ///< a static equilibrium was found first
+  double settle_s;           ///< its simulated time [s]
+  double settle_speed;       ///< the fastest body's speed at its end
 } scRunFacts;
 
 /// Writes summary.json and puts both files in place.

@@ -22,9 +22,12 @@ extern "C" {
 /// Where a run is, for a progress callback.
 typedef struct scRunProgress {
   bool settling;     ///< in the static equilibrium search (no steps yet)
-  double sim_s;      ///< simulated time reached [s]
+  double sim_s;      ///< simulated time reached [s] (of the settle while
+                     ///< settling)
   double total_s;    ///< simulated time of the whole run [s]
-  double wall_s;     ///< wall time of the stepping so far [s]
+  double wall_s;     ///< wall time of the phase so far [s]
+  double speed;      ///< settling: the fastest body's speed [m/s, rad/s]
+  bool done;         ///< the phase's last report
 } scRunProgress;
 
 typedef struct scRunOptions {
@@ -54,6 +57,8 @@ typedef struct scRunResult {
   scRunStatus status;
   long steps;            ///< steps taken after t = 0
   double settle_wall_s;  ///< wall time of the static equilibrium [s]
+  double settle_s;       ///< its simulated time [s]
+  double settle_speed;   ///< the fastest body's speed at its end [m/s]
   double run_wall_s;     ///< wall time of the steps and callbacks [s]
   scError error;         ///< why, when not SC_RUN_OK
 } scRunResult;

@@ -65,6 +65,16 @@ void sc_sim_destroy(scSim *s);
 /// does not settle within settle_max_s.
 bool sc_sim_settle(scSim *s, scError *err);
 
+/// Called while sc_sim_settle relaxes the model, every 0.01 s of its
+/// simulated time: the time so far [s] and the fastest body's speed [m/s
+/// or rad/s] (progress for long settles). NULL: none.
+typedef void (*scSettleMonitor)(void *user, double settle_s, double speed);
+void sc_sim_set_settle_monitor(scSim *s, scSettleMonitor fn, void *user);
+
+/// What the last sc_sim_settle took: simulated time [s] and the fastest
+/// body's speed at its end [m/s or rad/s] (0 and 0 before any settle).
+void sc_sim_settle_result(const scSim *s, double *settle_s, double *speed);
+
 /// Index of the sidcar:sid named `name`, or -1.
 int sc_sim_sid_index(const scSim *s, const char *name);
 

@@ -6,6 +6,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "cli_model.h"
 #include "commands.h"
@@ -30,7 +31,7 @@ typedef struct RunArgs {
   double erp;
   long record_every;
   int stepper;
-  bool no_settle, ground, arrows;
+  bool no_settle, ground, arrows, quiet;
   double slope, fps;
   const char *frames, *video, *size, *follow;
 } RunArgs;
@@ -61,6 +62,9 @@ static void make_spec(RunArgs *a, scOption *opt, size_t cap,
        "record one row every N steps", NULL, false},
       {"stepper", SC_OPT_CHOICE, &a->stepper, "", "step",
        "ODE stepper: dWorldStep (exact) or dWorldQuickStep", kStepper, false},
+      {"quiet", SC_OPT_FLAG, &a->quiet, "", "off",
+       "no progress lines on stderr (settle, then the run: simulated time, "
+       "real-time factor, time left)", NULL, false},
       {"no-settle", SC_OPT_FLAG, &a->no_settle, "", "off",
        "start from the assembled pose instead of the static equilibrium",
        NULL, false},
@@ -312,12 +316,20 @@ static double now_s(void) {
 typedef struct RunOutput {
   const char *dir;
   scRecorder *rec;
+  const struct Progress *progress; // NULL: --quiet
 #ifdef SIDCAR_HAVE_RENDER
   scRunFramesDef frames_def;
   bool want_frames;
   scRunFrames *frames;
 #endif
 } RunOutput;
+
+static void on_progress(void *user, const struct scRunProgress *p);
+
+static void on_run_progress(void *user, const scRunProgress *p) {
+  const RunOutput *o = user;
+  on_progress((void *)o->progress, p);
+}
 
 static bool on_row(void *user, const scSim *s, scError *err) {
   RunOutput *o = user;
@@ -334,8 +346,34 @@ static bool on_step(void *user, const scSim *s, scError *err) {
 }
 #endif
 
+// Progress on stderr: on a terminal one line rewritten in place (4 a
+// second), else a line every 2 s (CI logs), and each phase's last.
+typedef struct Progress {
+  bool tty;
+} Progress;
+
+static void on_progress(void *user, const scRunProgress *p) {
+  const Progress *pr = user;
+  char line[200];
+  if (p->settling) {
+    snprintf(line, sizeof line, "settle: %.2f s simulated, fastest body "
+             "%.2g m/s%s", p->sim_s, p->speed, p->done ? ", done" : "");
+  } else {
+    double rtf = p->wall_s > 0.0 ? p->sim_s / p->wall_s : 0.0;
+    double left = rtf > 0.0 ? fmax(0.0, p->total_s - p->sim_s) / rtf : 0.0;
+    snprintf(line, sizeof line, "run: %.3g / %.3g s (%.0f %%), real-time "
+             "factor %.3g, %.0f s left", p->sim_s, p->total_s,
+             p->total_s > 0 ? 100.0 * p->sim_s / p->total_s : 0.0, rtf, left);
+  }
+  if (pr->tty)
+    fprintf(stderr, "\r\033[Ksidcar run: %s%s", line, p->done ? "\n" : "");
+  else
+    fprintf(stderr, "sidcar run: %s\n", line);
+  fflush(stderr);
+}
+
 static int run_model(scCommandSpec *spec, RunArgs *a, const scScenario *scen,
-                     double t_start);
+                     double t_start, int argc, char **argv);
 
 int sc_cmd_run(int argc, char **argv) {
   double t_start = now_s();
@@ -358,13 +396,13 @@ int sc_cmd_run(int argc, char **argv) {
     scen = sc_scenario_load(a.scenario, &err);
     if (!scen) return fail(SC_EXIT_USAGE, err.message);
   }
-  int rc = run_model(&spec, &a, scen, t_start);
+  int rc = run_model(&spec, &a, scen, t_start, argc, argv);
   sc_scenario_free(scen);
   return rc;
 }
 
 static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen,
-                     double t_start) {
+                     double t_start, int argc, char **argv) {
   scCommandSpec spec = *specp;
   RunArgs a = *ap;
   scError err = {{0}};
@@ -454,6 +492,12 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen,
   ro.inputs = ex.in;
   ro.user = &out;
   ro.row = on_row;
+  Progress progress = {isatty(STDERR_FILENO) == 1};
+  if (!a.quiet) {
+    out.progress = &progress;
+    ro.progress = on_run_progress;
+    ro.progress_every_s = progress.tty ? 0.25 : 2.0;
+  }
   bool ran = sc_run(sim, &ro, &res);
   if (!ran && res.status != SC_RUN_DIVERGED) {
     err = res.error;
@@ -472,7 +516,10 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen,
 #endif
   scRunFacts facts = {diverged ? "diverged" : "ok",
                       diverged ? res.error.message : NULL, res.run_wall_s,
-                      res.settle_wall_s, load_wall_s};
+                      res.settle_wall_s, load_wall_s, SIDCAR_TOOL_VERSION,
+                      a.scenario, argc, argv, a.dt, a.duration,
+                      a.record_every, ro.settle, res.settle_s,
+                      res.settle_speed};
   if (!sc_recorder_finish(out.rec, &facts, &err)) goto done;
   if (diverged) {
     sc_error_set(&err, "%s (rows up to then kept in %s/channels.csv)",

@@ -14,6 +14,7 @@ typedef struct Column {
   char name[160];     // element.channel[unit]
   const double *src;  // where the value lives (stable during the run)
   double first, peak, sumsq;
+  double max, max_t, min, min_t; // signed extremes and when [s]
 } Column;
 
 struct scRecorder {
@@ -143,8 +144,13 @@ bool sc_recorder_row(scRecorder *r, scError *err) {
   for (int c = 0; c < r->ncol; ++c) {
     Column *col = &r->col[c];
     double v = c == 0 ? t : *col->src;
-    if (r->rows == 0) col->first = v;
+    if (r->rows == 0) {
+      col->first = col->max = col->min = v;
+      col->max_t = col->min_t = t;
+    }
     if (fabs(v) > col->peak || !isfinite(v)) col->peak = fabs(v);
+    if (v > col->max) col->max = v, col->max_t = t;
+    if (v < col->min) col->min = v, col->min_t = t;
     col->sumsq += v * v;
     fprintf(fp, c ? ",%.9g" : "%.9g", v);
   }
@@ -174,6 +180,32 @@ static void json_number(FILE *fp, double v) {
   else fputs("null", fp);
 }
 
+// FNV-1a 64 of a file's bytes as 16 hex digits ("" if unreadable): a
+// content hash that says which model or scenario a result came from.
+static void file_hash(const char *path, char out[17]) {
+  out[0] = 0;
+  FILE *fp = path ? fopen(path, "rb") : NULL;
+  if (!fp) return;
+  unsigned long long h = 1469598103934665603ULL;
+  int ch;
+  while ((ch = fgetc(fp)) != EOF) {
+    h ^= (unsigned char)ch;
+    h *= 1099511628211ULL;
+  }
+  fclose(fp);
+  snprintf(out, 17, "%016llx", h);
+}
+
+static void json_file(FILE *fp, const char *key, const char *path) {
+  char hash[17];
+  file_hash(path, hash);
+  fprintf(fp, ",\n  \"%s\": {\"path\": ", key);
+  json_string(fp, path);
+  fprintf(fp, ", \"fnv1a64\": ");
+  json_string(fp, hash);
+  fputc('}', fp);
+}
+
 bool sc_recorder_finish(scRecorder *r, const scRunFacts *f, scError *err) {
   char path[4200];
   snprintf(path, sizeof path, "%s/summary.json", r->dir);
@@ -190,6 +222,27 @@ bool sc_recorder_finish(scRecorder *r, const scRunFacts *f, scError *err) {
     fprintf(fp, ",\n  \"message\": ");
     json_string(fp, f->message);
   }
+  fprintf(fp, ",\n  \"tool\": {\"name\": \"sidcar\", \"version\": ");
+  json_string(fp, f->tool_version ? f->tool_version : "");
+  fputc('}', fp);
+  json_file(fp, "model_file", sc_sim_model(s)->path);
+  if (f->scenario_path) json_file(fp, "scenario_file", f->scenario_path);
+  fprintf(fp, ",\n  \"options\": [");
+  for (int i = 0; i < f->argc; ++i) {
+    fprintf(fp, "%s", i ? ", " : "");
+    json_string(fp, f->argv[i]);
+  }
+  fprintf(fp, "],\n  \"dt_s\": ");
+  json_number(fp, f->dt_s);
+  fprintf(fp, ",\n  \"duration_s\": ");
+  json_number(fp, f->duration_s);
+  fprintf(fp, ",\n  \"record_every\": %ld", f->record_every);
+  fprintf(fp, ",\n  \"settle\": {\"done\": %s, \"simulated_s\": ",
+          f->settled ? "true" : "false");
+  json_number(fp, f->settle_s);
+  fprintf(fp, ", \"residual_speed\": ");
+  json_number(fp, f->settle_speed);
+  fputc('}', fp);
   fprintf(fp, ",\n  \"steps\": %ld,\n  \"simulated_time_s\": ", sc_sim_steps(s));
   json_number(fp, sim_s);
   fprintf(fp, ",\n  \"rows\": %ld", r->rows);
@@ -204,6 +257,14 @@ bool sc_recorder_finish(scRecorder *r, const scRunFacts *f, scError *err) {
     json_number(fp, col->peak);
     fprintf(fp, ", \"rms\": ");
     json_number(fp, r->rows ? sqrt(col->sumsq / (double)r->rows) : 0.0);
+    fprintf(fp, ", \"max\": ");
+    json_number(fp, col->max);
+    fprintf(fp, ", \"max_t\": ");
+    json_number(fp, col->max_t);
+    fprintf(fp, ", \"min\": ");
+    json_number(fp, col->min);
+    fprintf(fp, ", \"min_t\": ");
+    json_number(fp, col->min_t);
     fputc('}', fp);
   }
   fprintf(fp, "\n  }");

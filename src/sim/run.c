@@ -32,10 +32,24 @@ void sc_run_couple(scSimOptions *so, const scRunOptions *ro) {
 }
 
 static void progress(const scRunOptions *o, bool settling, double sim_s,
-                     double wall_s) {
+                     double wall_s, double speed, bool done) {
   if (!o->progress) return;
-  scRunProgress p = {settling, sim_s, o->duration_s, wall_s};
+  scRunProgress p = {settling, sim_s, o->duration_s, wall_s, speed, done};
   o->progress(o->user, &p);
+}
+
+// The settle's reports, at most one every progress_every_s of wall time.
+typedef struct SettleWatch {
+  const scRunOptions *o;
+  double t0, next, every;
+} SettleWatch;
+
+static void settle_report(void *user, double settle_s, double speed) {
+  SettleWatch *w = user;
+  double wall = now_s() - w->t0;
+  if (wall < w->next) return;
+  w->next = wall + w->every;
+  progress(w->o, true, settle_s, wall, speed, false);
 }
 
 static bool row(const scRunOptions *o, scSim *s, scError *err) {
@@ -55,11 +69,16 @@ bool sc_run(scSim *s, const scRunOptions *o, scRunResult *r) {
     return false;
   }
   double t0 = now_s();
+  double every = o->progress_every_s > 0.0 ? o->progress_every_s : 0.5;
   if (o->inputs) sc_sim_inputs_apply(o->inputs, s, 0.0);
   if (o->settle) {
-    progress(o, true, 0.0, 0.0);
+    SettleWatch watch = {o, t0, every, every};
+    if (o->progress) sc_sim_set_settle_monitor(s, settle_report, &watch);
     bool settled = sc_sim_settle(s, &r->error);
+    sc_sim_set_settle_monitor(s, NULL, NULL);
     r->settle_wall_s = now_s() - t0;
+    sc_sim_settle_result(s, &r->settle_s, &r->settle_speed);
+    progress(o, true, r->settle_s, r->settle_wall_s, r->settle_speed, true);
     if (!settled) {
       r->status = SC_RUN_SETTLE_FAILED;
       return false;
@@ -71,7 +90,6 @@ bool sc_run(scSim *s, const scRunOptions *o, scRunResult *r) {
   if (!row(o, s, &r->error)) return false;
   if (o->step && !o->step(o->user, s, &r->error)) return false;
   long steps = (long)llround(o->duration_s / s->opt.dt);
-  double every = o->progress_every_s > 0.0 ? o->progress_every_s : 0.5;
   double next_progress = every;
   for (long i = 1; i <= steps; ++i) {
     if (o->inputs) sc_sim_inputs_apply(o->inputs, s, sc_sim_time(s));
@@ -91,13 +109,13 @@ bool sc_run(scSim *s, const scRunOptions *o, scRunResult *r) {
     if (o->progress && (i & 255) == 0) {
       double wall = now_s() - t1;
       if (wall >= next_progress) {
-        progress(o, false, sc_sim_time(s), wall);
+        progress(o, false, sc_sim_time(s), wall, 0.0, false);
         next_progress = wall + every;
       }
     }
   }
   r->run_wall_s = now_s() - t1;
-  progress(o, false, sc_sim_time(s), r->run_wall_s);
+  progress(o, false, sc_sim_time(s), r->run_wall_s, 0.0, true);
   if (r->status == SC_RUN_DIVERGED) return false;
   r->status = SC_RUN_OK;
   return true;

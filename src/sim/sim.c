@@ -172,6 +172,16 @@ static void prof_lap(double *sum, double *t0) {
 
 void sc_sim_set_profile(scSim *s, scSimProfile *p) { s->prof = p; }
 
+void sc_sim_set_settle_monitor(scSim *s, scSettleMonitor fn, void *user) {
+  s->settle_monitor = fn;
+  s->settle_user = user;
+}
+
+void sc_sim_settle_result(const scSim *s, double *settle_s, double *speed) {
+  if (settle_s) *settle_s = s->settle_s;
+  if (speed) *speed = s->settle_residual;
+}
+
 // The mean acceleration over the last n steps of step number `step`: the
 // slot of the step n ago is read, then takes this step's velocity.
 static void update_accelerations(scSim *s, long step) {
@@ -250,9 +260,12 @@ bool sc_sim_settle(scSim *s, scError *err) {
   int fastest = -1;
   s->settling = true;
   settle_hooks(s, true);
-  for (long i = 0; i < max_steps; ++i) {
+  long report_every = (long)ceil(0.01 / s->opt.dt), i = 0;
+  for (; i < max_steps; ++i) {
     world_step(s);
     speed = max_body_speed(s, &fastest);
+    if (s->settle_monitor && (i + 1) % report_every == 0)
+      s->settle_monitor(s->settle_user, (double)(i + 1) * s->opt.dt, speed);
     if (!isfinite(speed)) break;
     still = speed < s->opt.settle_speed ? still + 1 : 0;
     if (still >= still_needed) {
@@ -263,6 +276,8 @@ bool sc_sim_settle(scSim *s, scError *err) {
   dWorldSetDamping(s->world, 0.0, 0.0);
   memset(s->ext_torque, 0, (size_t)s->model->nbody * sizeof *s->ext_torque);
   s->settling = false;
+  s->settle_s = (double)(i < max_steps ? i + 1 : max_steps) * s->opt.dt;
+  s->settle_residual = speed;
   settle_hooks(s, false);
   if (!settled) {
     const char *who = fastest >= 0

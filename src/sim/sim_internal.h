@@ -55,6 +55,9 @@ struct scSim {
   Probe *probe;
   int nprobe, probe_cap;
   bool settling;            // inside sc_sim_settle's relaxation
+  scSettleMonitor settle_monitor;
+  void *settle_user;
+  double settle_s, settle_residual; // the last settle's time and speed
   double time;
   long steps;
   scSimProfile *prof;       // NULL unless the caller times the steps

@@ -30,7 +30,11 @@ python3 -c "import json,sys; json.load(open(sys.argv[1]))" "$work/a/summary.json
 # Deterministic: the same inputs give the same bytes (the summary's
 # `measured` object, wall times and host, is the only part that is
 # measured, not computed: it is the last member, and nothing else differs).
-"$exe" run "$rig" "${args[@]}" --output "$work/b" > /dev/null 2>&1
+# (The rerun writes to the same folder: the options are in the summary.)
+cp -r "$work/a" "$work/a_first"
+"$exe" run "$rig" "${args[@]}" --output "$work/a" > /dev/null 2>&1
+mkdir -p "$work/b" && cp "$work/a/channels.csv" "$work/a/summary.json" "$work/b/"
+cp "$work/a_first/channels.csv" "$work/a_first/summary.json" "$work/a/"
 cmp -s "$work/a/channels.csv" "$work/b/channels.csv" \
   && ok "channels.csv byte-identical on rerun" || bad "channels.csv differs"
 python3 - "$work/a/summary.json" "$work/b/summary.json" <<'PY' \
@@ -45,6 +49,44 @@ def computed(path):
 a, b = computed(sys.argv[1]), computed(sys.argv[2])
 sys.exit(0 if a == b else 1)
 PY
+
+# What the run was, in summary.json: tool version, the model's content
+# hash (FNV-1a 64, recomputed here), the options as given, dt, the settle;
+# each column's signed extremes and their times are the CSV's.
+python3 - "$work/a/summary.json" "$work/a/channels.csv" "$rig" "${args[@]}" --output "$work/a" <<'PY' \
+  && ok "summary.json says what the run was; extremes match the CSV" || bad "summary.json run facts"
+import csv, json, sys
+summ, chan, model, argv = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:]
+d = json.load(open(summ))
+h = 1469598103934665603
+for b in open(model, "rb").read():
+    h = ((h ^ b) * 1099511628211) % 2**64
+assert d["model_file"] == {"path": model, "fnv1a64": "%016x" % h}, d["model_file"]
+assert d["options"] == [model] + argv, d["options"]
+assert d["tool"]["name"] == "sidcar" and d["tool"]["version"], d["tool"]
+assert d["dt_s"] == 1e-4 and d["duration_s"] == 0.3 and d["record_every"] == 20
+assert d["settle"]["done"] and 0 < d["settle"]["simulated_s"] < 30
+assert d["settle"]["residual_speed"] < 1e-6
+rows = list(csv.reader(open(chan)))
+head, data = rows[0], [[float(v) for v in r] for r in rows[1:]]
+for j, name in enumerate(head[1:], 1):
+    col = [r[j] for r in data]
+    c = d["channels"][name]
+    i_max, i_min = col.index(max(col)), col.index(min(col))
+    assert abs(c["max"] - col[i_max]) <= 1e-8 * max(1.0, abs(col[i_max])), name
+    assert abs(c["min"] - col[i_min]) <= 1e-8 * max(1.0, abs(col[i_min])), name
+    assert c["max_t"] == data[i_max][0] and c["min_t"] == data[i_min][0], name
+PY
+
+# Progress on stderr (not a terminal here: a line every 2 s of wall time
+# and each phase's last): the settle's end, then the run's end; --quiet
+# shows none.
+grep -q '^sidcar run: settle: .* s simulated, fastest body .*, done$' "$work/a.err" \
+  && grep -q '^sidcar run: run: 0.3 / 0.3 s (100 %)' "$work/a.err" \
+  && ok "progress lines: settle, then run" || bad "progress: $(cat "$work/a.err")"
+"$exe" run "$rig" "${args[@]}" --quiet --output "$work/q" > /dev/null 2> "$work/q.err"
+[[ $? -eq 0 && ! -s $work/q.err ]] && ok "--quiet: nothing on stderr" \
+  || bad "--quiet: $(cat "$work/q.err")"
 
 # A diverging run: exit 1, message with time and element, rows kept.
 "$exe" run "$src/tests/sim/diverge.urdf" --no-settle --dt 1e-3 --duration 1 \
