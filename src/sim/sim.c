@@ -284,8 +284,11 @@ bool sc_sim_settle(scSim *s, scError *err) {
         ? s->model->link[s->model->body[fastest].root_link].name : "?";
     sc_error_set(err, "static equilibrium not found within %g s (link '%s' "
                       "still moves at %.3g m/s or rad/s): the model may have "
-                      "a free mechanism or no support", s->opt.settle_max_s,
-                 who, speed);
+                      "a free mechanism or no support. Try: hold what is "
+                      "free at t = 0 (brakes, a gear, a clutch in the "
+                      "scenario), give link '%s' a joint or a bushing to "
+                      "rest on, or start from the assembled pose "
+                      "(--no-settle)", s->opt.settle_max_s, who, speed, who);
     return false;
   }
   for (int b = 0; b < s->model->nbody; ++b) {

@@ -88,6 +88,17 @@ grep -q '^sidcar run: settle: .* s simulated, fastest body .*, done$' "$work/a.e
 [[ $? -eq 0 && ! -s $work/q.err ]] && ok "--quiet: nothing on stderr" \
   || bad "--quiet: $(cat "$work/q.err")"
 
+# A model that does not settle: exit 1, the moving link named, and what
+# to try.
+"$exe" run "$src/tests/sim/free_pendulum.urdf" --duration 0.1 --quiet \
+  --output "$work/free" > /dev/null 2> "$work/free.err"
+rc=$?
+[[ $rc -eq 1 ]] && grep -q "link 'bob' still moves" "$work/free.err" \
+  && grep -q "Try: hold what is free at t = 0 (brakes, a gear, a clutch" "$work/free.err" \
+  && grep -q -- "--no-settle" "$work/free.err" \
+  && ok "no static equilibrium: the link and what to try" \
+  || bad "no equilibrium (rc $rc): $(cat "$work/free.err")"
+
 # A diverging run: exit 1, message with time and element, rows kept.
 "$exe" run "$src/tests/sim/diverge.urdf" --no-settle --dt 1e-3 --duration 1 \
   --output "$work/d" > /dev/null 2> "$work/d.err"
