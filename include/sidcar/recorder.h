@@ -27,6 +27,13 @@ typedef struct scRecorder scRecorder;
 scRecorder *sc_recorder_create(const scSim *sim, const char *dir,
                                scError *err);
 
+/// The columns a recorder of `sim` would write, in order (t[s] first):
+/// fn(user, name) for each (fn NULL: count only); their number, or -1
+/// ("out of memory" in err).
+int sc_recorder_columns(const scSim *sim,
+                        void (*fn)(void *user, const char *name), void *user,
+                        scError *err);
+
 /// Appends one row at the simulation's current time.
 bool sc_recorder_row(scRecorder *r, scError *err);
 

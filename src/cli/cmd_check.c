@@ -8,9 +8,14 @@
 #include "commands.h"
 #include "options.h"
 #include "sidcar/model.h"
+#ifdef SIDCAR_HAVE_SIM
+#include "sidcar/recorder.h"
+#include "sidcar/sim.h"
+#endif
 
 typedef struct CheckArgs {
   const char *package_path;
+  bool channels;
 } CheckArgs;
 
 static void make_spec(CheckArgs *a, scOption *opt, size_t cap,
@@ -20,6 +25,9 @@ static void make_spec(CheckArgs *a, scOption *opt, size_t cap,
        "$ROS_PACKAGE_PATH",
        "colon-separated directories for package://NAME/PATH meshes "
        "(DIR/NAME/PATH)", NULL, false},
+      {"channels", SC_OPT_FLAG, &a->channels, "", "off",
+       "also list every column a run records (channels.csv's header)", NULL,
+       false},
       {NULL, 0, NULL, NULL, NULL, NULL, NULL, false},
   };
   _Static_assert(sizeof table <= SC_MAX_OPTIONS * sizeof(scOption),
@@ -33,7 +41,8 @@ static void make_spec(CheckArgs *a, scOption *opt, size_t cap,
       "docs/urdf-extensions.md), checks everything, and prints a summary:\n"
       "links, bodies after merging fixed joints, joints by type, degrees of\n"
       "freedom, SID elements, loops, gears, drives, and the mass of every\n"
-      "body. Problems that do not make the file invalid (a missing mesh, a\n"
+      "body; the inputs a scenario can set (name, unit, range, start). "
+      "Problems that do not make the file invalid (a missing mesh, a\n"
       "massless moving body) are warnings on stderr; those marked\n"
       "'blocks a run' keep `sidcar run` from simulating the file.\n"
       "Mesh paths: relative to the file's folder, file://PATH, or\n"
@@ -84,8 +93,54 @@ static void print_summary(FILE *out, const scModel *m) {
   fprintf(out, "warnings        %d (%d block a run)\n", m->ndiag, blocking);
 }
 
+#ifdef SIDCAR_HAVE_SIM
+static void print_column(void *user, const char *name) {
+  fprintf(user, "  %s\n", name);
+}
+
+// The inputs of the model's run (sidcar/sim.h) and, asked, the columns it
+// records: both exist once the sim is built.
+static void print_run_facts(FILE *out, const scModel *m, bool channels) {
+  scError err = {{0}};
+  if (sc_model_blocks_run(m, &err)) return;
+  scSimOptions o = sc_sim_default_options();
+  scSim *s = sc_sim_create(m, &o, &err);
+  if (!s) {
+    fprintf(out, "inputs          not listed: %s\n", err.message);
+    return;
+  }
+  int n = 0, torques = 0;
+  for (int i = 0; i < sc_sim_input_count(s); ++i) {
+    const char *name = sc_sim_input_def(s, i)->name;
+    size_t len = strlen(name);
+    if (strncmp(name, "torque.", 7) == 0) torques++;
+    else if (!(len > 5 && strcmp(name + len - 5, ".rate") == 0)) n++;
+  }
+  fprintf(out, "inputs          %d, and torque.<link>.x|y|z on %d links\n", n,
+          torques / 3);
+  for (int i = 0; i < sc_sim_input_count(s); ++i) {
+    const scSimInputDef *d = sc_sim_input_def(s, i);
+    size_t len = strlen(d->name);
+    if (strncmp(d->name, "torque.", 7) == 0 ||
+        (len > 5 && strcmp(d->name + len - 5, ".rate") == 0))
+      continue;
+    fprintf(out, "  %-28s [%s] %g .. %g%s, start %g", d->name, d->unit,
+            d->lo, d->hi, d->whole ? " whole" : "",
+            sc_sim_input_value(s, i));
+    if (d->alias) fprintf(out, " (also '%s')", d->alias);
+    fputc('\n', out);
+  }
+  if (channels) {
+    fprintf(out, "channels        %d (the columns of channels.csv)\n",
+            sc_recorder_columns(s, NULL, NULL, &err));
+    sc_recorder_columns(s, print_column, out, &err);
+  }
+  sc_sim_destroy(s);
+}
+#endif
+
 int sc_cmd_check(int argc, char **argv) {
-  CheckArgs a = {NULL};
+  CheckArgs a = {NULL, false};
   scOption options[SC_MAX_OPTIONS];
   const char *positional[1] = {NULL};
   scCommandSpec spec;
@@ -98,6 +153,9 @@ int sc_cmd_check(int argc, char **argv) {
     fprintf(stderr, "warning: %s%s\n", m->diag[i].message,
             m->diag[i].blocks_run ? " [blocks a run]" : "");
   print_summary(stdout, m);
+#ifdef SIDCAR_HAVE_SIM
+  print_run_facts(stdout, m, a.channels);
+#endif
   sc_model_free(m);
   return SC_EXIT_OK;
 }

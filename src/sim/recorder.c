@@ -132,6 +132,21 @@ scRecorder *sc_recorder_create(const scSim *sim, const char *dir,
   return r;
 }
 
+int sc_recorder_columns(const scSim *sim, void (*fn)(void *user,
+                                                     const char *name),
+                        void *user, scError *err) {
+  scRecorder r;
+  memset(&r, 0, sizeof r);
+  r.sim = sim;
+  bool ok = make_columns(&r);
+  if (!ok) sc_error_set(err, "out of memory");
+  for (int c = 0; ok && fn && c < r.ncol; ++c) fn(user, r.col[c].name);
+  int n = ok ? r.ncol : -1;
+  free(r.col);
+  free(r.body_values);
+  return n;
+}
+
 bool sc_recorder_row(scRecorder *r, scError *err) {
   const scModel *m = sc_sim_model(r->sim);
   for (int b = 0; b < m->nbody; ++b) {

@@ -78,6 +78,22 @@ for j, name in enumerate(head[1:], 1):
     assert c["max_t"] == data[i_max][0] and c["min_t"] == data[i_min][0], name
 PY
 
+# sidcar check lists what a run takes and records: its inputs (the
+# shaker's drive, with unit and range) and, with --channels, exactly the
+# columns of channels.csv.
+"$exe" check "$rig" --channels > "$work/check.out" 2>&1
+python3 - "$work/check.out" "$work/a/channels.csv" <<'PY' \
+  && ok "check lists the inputs and the recorded channels" || bad "check's lists: $(tail -3 "$work/check.out")"
+import sys
+lines = open(sys.argv[1]).read().split("\n")
+header = open(sys.argv[2]).readline().strip().split(",")
+i = next(k for k, l in enumerate(lines) if l.startswith("channels "))
+assert lines[i].split()[1] == str(len(header)), lines[i]
+assert [l.strip() for l in lines[i + 1:i + 1 + len(header)]] == header
+assert any(l.split()[:3] == ["drive.shaker", "[m]", "-inf"] for l in lines), "drive.shaker"
+assert any(l.startswith("inputs ") for l in lines)
+PY
+
 # Progress on stderr (not a terminal here: a line every 2 s of wall time
 # and each phase's last): the settle's end, then the run's end; --quiet
 # shows none.
