@@ -85,6 +85,12 @@ endif()
 # The command-line program.
 add_subdirectory(src/cli)
 
+# cmake --install: headers, libsidcar.a, the program, sidcar.pc and the
+# CMake package (cmake/install.cmake; README "Installing").
+if(TARGET sidcar_sim)
+  include(cmake/install.cmake)
+endif()
+
 add_subdirectory(bench)
 
 include(CTest)

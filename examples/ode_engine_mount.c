@@ -5,8 +5,10 @@
 // prints the mount's static force and exits 0 if it carries the weight
 // within 1%.
 //
-// Build: cc ode_engine_mount.c -lsidcar_ode -lsidcar_sid -lsidcar_base
-//        -lode -lm   (or the CMake target ode_engine_mount)
+// Build against an installed sidcar (README "Installing"):
+//   cc ode_engine_mount.c $(pkg-config --cflags --libs sidcar)
+// or a CMake project with find_package(sidcar) and sidcar::sidcar (in this
+// tree: the target ode_engine_mount, tests/ode).
 #include <math.h>
 #include <ode/ode.h>
 #include <stdio.h>

@@ -4,6 +4,8 @@ add_executable(sidcar
   cmd_rig.c)
 target_link_libraries(sidcar PRIVATE sidcar_sid sidcar_io)
 target_compile_options(sidcar PRIVATE ${SIDCAR_WARNINGS})
+# sidcar --version: the project's version (CMakeLists.txt project()).
+target_compile_definitions(sidcar PRIVATE SIDCAR_VERSION="${PROJECT_VERSION}")
 # build/sidcar, where the README and tools/ expect it.
 set_target_properties(sidcar PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # sidcar check: the URDF loader's validation and summary.

@@ -31,9 +31,17 @@ static void print_help(FILE *out) {
           "commands:\n");
   for (size_t i = 0; i < sizeof kCommands / sizeof kCommands[0]; ++i)
     fprintf(out, "  %-8s %s\n", kCommands[i].name, kCommands[i].summary);
-  fprintf(out, "\n'sidcar <command> --help' lists a command's options with "
+  fprintf(out, "\n'sidcar <command> --help' (or 'sidcar help <command>') lists a command's options with "
                "units and defaults.\nexit codes: 0 success, 1 the run failed, "
-               "2 bad input or usage.\n");
+               "2 bad input or usage.\n"
+               "'sidcar --version' prints the version.\n");
+}
+
+static const Command *find_command(const char *name) {
+  for (size_t i = 0; i < sizeof kCommands / sizeof kCommands[0]; ++i)
+    if (strcmp(name, kCommands[i].name) == 0)
+      return &kCommands[i];
+  return NULL;
 }
 
 int main(int argc, char **argv) {
@@ -42,14 +50,34 @@ int main(int argc, char **argv) {
     return SC_EXIT_USAGE;
   }
   const char *name = argv[1];
+  if (strcmp(name, "--version") == 0) {
+    printf("sidcar %s\n", SIDCAR_VERSION);
+    return SC_EXIT_OK;
+  }
+  if (strcmp(name, "help") == 0 && argc >= 3) {
+    // sidcar help CMD: the same as sidcar CMD --help.
+    if (argc > 3) {
+      fprintf(stderr, "sidcar help: one command expected (see sidcar --help)\n");
+      return SC_EXIT_USAGE;
+    }
+    const Command *cmd = find_command(argv[2]);
+    if (cmd == NULL) {
+      fprintf(stderr, "sidcar help: unknown command '%s' (see sidcar --help)\n",
+              argv[2]);
+      return SC_EXIT_USAGE;
+    }
+    char help_arg[] = "--help";
+    char *args[] = {help_arg, NULL};
+    return cmd->run(1, args);
+  }
   if (strcmp(name, "--help") == 0 || strcmp(name, "-h") == 0 ||
       strcmp(name, "help") == 0) {
     print_help(stdout);
     return SC_EXIT_OK;
   }
-  for (size_t i = 0; i < sizeof kCommands / sizeof kCommands[0]; ++i)
-    if (strcmp(name, kCommands[i].name) == 0)
-      return kCommands[i].run(argc - 2, argv + 2);
+  const Command *cmd = find_command(name);
+  if (cmd != NULL)
+    return cmd->run(argc - 2, argv + 2);
   fprintf(stderr, "sidcar: unknown command '%s' (see sidcar --help)\n", name);
   return SC_EXIT_USAGE;
 }

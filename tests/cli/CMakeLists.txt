@@ -7,4 +7,5 @@ add_test(NAME rig_bad_input
           $<TARGET_FILE:sidcar> ${CMAKE_CURRENT_BINARY_DIR}/rig_bad_input)
 # --help of every command documents every option with a default.
 add_test(NAME cli_help
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/help.sh $<TARGET_FILE:sidcar>)
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/help.sh $<TARGET_FILE:sidcar>
+          ${PROJECT_VERSION})

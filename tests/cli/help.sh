@@ -1,16 +1,18 @@
 #!/usr/bin/env bash
 # --help of sidcar and of every command: exit 0, every option line carries
 # "default:", physical quantities show their unit in brackets; usage errors
-# exit 2.
+# exit 2; --version prints "sidcar VERSION"; "sidcar help CMD" is
+# "sidcar CMD --help", byte for byte.
 #
-# usage: help.sh SIDCAR_EXE
+# usage: help.sh SIDCAR_EXE VERSION
 set -u
 
-if [ $# -ne 1 ]; then
-  echo "usage: $0 SIDCAR_EXE" >&2
+if [ $# -ne 2 ]; then
+  echo "usage: $0 SIDCAR_EXE VERSION" >&2
   exit 2
 fi
 EXE=$1
+VERSION=$2
 if [ ! -x "$EXE" ]; then
   echo "$0: '$EXE' is not an executable" >&2
   exit 2
@@ -62,6 +64,36 @@ if expect_exit "sidcar nosuch" 2 nosuch; then
     bad "sidcar nosuch: stderr does not name 'nosuch': $(cat "$TMP/err")"
   fi
 fi
+
+# --- sidcar --version, sidcar help CMD ----------------------------------------
+if expect_exit "sidcar --version" 0 --version; then
+  if [ "$(cat "$TMP/out")" = "sidcar $VERSION" ] && [ ! -s "$TMP/err" ]; then
+    ok "sidcar --version: $(cat "$TMP/out")"
+  else
+    bad "sidcar --version: '$(cat "$TMP/out")', expected 'sidcar $VERSION'"
+  fi
+fi
+ncmd=0
+for cmd in $(sed -n 's/^  \([a-z]\+\) .*/\1/p' <("$EXE" --help)); do
+  ncmd=$((ncmd + 1))
+  "$EXE" "$cmd" --help >"$TMP/direct" 2>&1
+  rc1=$?
+  "$EXE" help "$cmd" >"$TMP/via_help" 2>&1
+  rc2=$?
+  if [ $rc1 -eq 0 ] && [ $rc2 -eq 0 ] && [ -s "$TMP/direct" ] &&
+     cmp -s "$TMP/direct" "$TMP/via_help"; then
+    ok "sidcar help $cmd = sidcar $cmd --help"
+  else
+    bad "sidcar help $cmd (exit $rc2) differs from sidcar $cmd --help (exit $rc1)"
+  fi
+done
+[ $ncmd -ge 2 ] || bad "sidcar --help lists $ncmd commands"
+if expect_exit "sidcar help nosuch" 2 help nosuch; then
+  grep -qF "nosuch" "$TMP/err" && [ ! -s "$TMP/out" ] &&
+    ok "sidcar help nosuch: message names the command" ||
+    bad "sidcar help nosuch: stderr '$(cat "$TMP/err")'"
+fi
+expect_exit "sidcar help rig run (two commands)" 2 help rig run
 
 # --- sidcar rig --help ---------------------------------------------------------
 expect_exit "sidcar rig -h" 0 rig -h
