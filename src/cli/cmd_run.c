@@ -516,7 +516,7 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen,
 #endif
   scRunFacts facts = {diverged ? "diverged" : "ok",
                       diverged ? res.error.message : NULL, res.run_wall_s,
-                      res.settle_wall_s, load_wall_s, SIDCAR_TOOL_VERSION,
+                      res.settle_wall_s, load_wall_s, SIDCAR_VERSION,
                       a.scenario, argc, argv, a.dt, a.duration,
                       a.record_every, ro.settle, res.settle_s,
                       res.settle_speed};
