@@ -8,7 +8,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
+
+#include "sidcar/output_file.h"
 
 #include "render_internal.h"
 
@@ -156,6 +159,12 @@ bool sc_png_write(const char *path, const unsigned char *rgb, int width,
                   scError *err) {
   if (!check_args(width, height, stride, settings, err))
     return false;
+  // Only a regular file (or a new one) is replaced; through a symbolic
+  // link, the file it names (sidcar/output_file.h).
+  char resolved[4096];
+  if (!sc_output_resolve(path, NULL, resolved, sizeof resolved, err))
+    return false;
+  path = resolved;
   size_t n = strlen(path);
   char *tmp = malloc(n + 40);
   Sink *s = calloc(1, sizeof *s);
@@ -193,6 +202,11 @@ bool sc_png_write(const char *path, const unsigned char *rgb, int width,
     snprintf(why, sizeof why, "%s", strerror(errno));
   }
   free(s);
+  struct stat st;
+  if (ok && lstat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+    ok = false;
+    snprintf(why, sizeof why, "it is no longer a regular file");
+  }
   if (ok && rename(tmp, path) != 0) {
     ok = false;
     snprintf(why, sizeof why, "%s", strerror(errno));

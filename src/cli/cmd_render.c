@@ -10,6 +10,7 @@
 #include "cli_model.h"
 #include "commands.h"
 #include "options.h"
+#include "sidcar/output_file.h"
 #include "sidcar/model.h"
 #include "sidcar/render.h"
 
@@ -108,6 +109,8 @@ static void make_spec(RenderArgs *a, scOption *opt, size_t cap,
 }
 
 // The parent directory of `path` exists, and `path` is not a directory.
+// For --output (a PNG written whole or not at all), it is not a special file
+// (sidcar/output_file.h).
 static bool check_output_path(const char *path, const char *option,
                               scError *err) {
   struct stat st;
@@ -117,6 +120,8 @@ static bool check_output_path(const char *path, const char *option,
                  option, path);
     return false;
   }
+  if (strcmp(option, "output") == 0 && !sc_output_check(path, option, err))
+    return false;
   char dir[4096];
   const char *slash = strrchr(path, '/');
   if (!slash)

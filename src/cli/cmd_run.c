@@ -12,6 +12,7 @@
 #include "options.h"
 #include "sidcar/excitation.h"
 #include "sidcar/pose.h"
+#include "sidcar/output_file.h"
 #include "sidcar/recorder.h"
 #include "sidcar/run.h"
 #include "sidcar/scenario.h"
@@ -449,6 +450,15 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen,
 #endif
   if (!a.output) make_dir("out", &err);
   if (!make_dir(dir, &err)) goto done;
+  // The run's files are written whole at the end: a special file where
+  // one goes is refused now, before the settle (sidcar/output_file.h).
+  {
+    char file[4200];
+    snprintf(file, sizeof file, "%s/channels.csv", dir);
+    if (!sc_output_check(file, "output", &err)) goto done;
+    snprintf(file, sizeof file, "%s/summary.json", dir);
+    if (!sc_output_check(file, "output", &err)) goto done;
+  }
   double load_wall_s = now_s() - t_start;
   rc = SC_EXIT_FAILED;
   ro.inputs = ex.in;

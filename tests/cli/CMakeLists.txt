@@ -8,3 +8,9 @@ add_test(NAME rig_bad_input
 # --help of every command documents every option with a default.
 add_test(NAME cli_help
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/help.sh $<TARGET_FILE:sidcar>)
+# Faults and bad input (issue 15): special output files, extreme inputs,
+# bad YAML and URDF structure, non-finite results.
+add_test(NAME cli_faults
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/faults.sh
+          $<TARGET_FILE:sidcar> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/faults)

@@ -1,0 +1,136 @@
+#!/usr/bin/env bash
+# Faults and bad input (issue 15): every case asserts the exit status, a
+# fragment of the message, and what is on disk afterwards.
+#
+# usage: faults.sh SIDCAR_EXE SOURCE_DIR WORKDIR
+set -u
+
+if [ $# -ne 3 ]; then
+  echo "usage: $0 SIDCAR_EXE SOURCE_DIR WORKDIR" >&2
+  exit 2
+fi
+EXE=$1
+SRC=$2
+WORK=$3
+if [ ! -x "$EXE" ]; then
+  echo "$0: '$EXE' is not an executable" >&2
+  exit 2
+fi
+rm -rf -- "$WORK"
+mkdir -p -- "$WORK" || exit 2
+
+passed=0
+failed=0
+n=0
+ok() { echo "ok   $*"; passed=$((passed + 1)); }
+bad() { echo "FAIL $*"; failed=$((failed + 1)); }
+
+# expect NAME RC FRAGMENT... :: ARGS...
+# Runs `sidcar ARGS...` (with a 120 s limit) and expects exit status RC and
+# every FRAGMENT in stderr. The stderr is left in $LAST_ERR.
+expect() {
+  local name=$1 want=$2
+  shift 2
+  local frags=()
+  while [ $# -gt 0 ] && [ "$1" != "::" ]; do
+    frags+=("$1")
+    shift
+  done
+  shift # the ::
+  LAST_ERR="$WORK/stderr_$n.txt"
+  timeout 120 "$EXE" "$@" >"$WORK/stdout_$n.txt" 2>"$LAST_ERR"
+  local rc=$? why=()
+  [ $rc -eq "$want" ] || why+=("exit status $rc, expected $want")
+  local f
+  for f in "${frags[@]}"; do
+    grep -qF -- "$f" "$LAST_ERR" || why+=("stderr lacks '$f'")
+  done
+  if [ ${#why[@]} -eq 0 ]; then
+    ok "$name: $(head -c 200 "$LAST_ERR" | head -n 1)"
+    n=$((n + 1))
+    return 0
+  fi
+  local IFS=';'
+  bad "$name: ${why[*]}; stderr: $(head -c 400 "$LAST_ERR" | tr '\n' ' ')"
+  n=$((n + 1))
+  return 1
+}
+
+# is_type NAME PATH TEST: `test TEST PATH` holds afterwards.
+is_type() {
+  if [ "$3" "$2" ]; then ok "$1: $2 still there ($3)"
+  else bad "$1: $2 is gone or changed type"; fi
+}
+
+no_tmp() {
+  local left
+  left=$(find "$WORK" -name '*.tmp*' -print)
+  if [ -z "$left" ]; then ok "$1: no temporary files"
+  else bad "$1: temporary files left: $(echo $left)"; rm -f -- $left; fi
+}
+
+RIG=(rig --freq 2 --amp 0.01 --duration 1 --rate 200 --k 1000 --loss 0.2
+     --omega1 1)
+MOUNT="$SRC/vehicles/mount_rig.urdf"
+
+# --- 1. an output that is an existing special file -------------------------
+SP="$WORK/special"
+mkdir -p "$SP"
+mkfifo "$SP/fifo"
+expect "rig --output FIFO" 2 "option --output" "is a FIFO" :: \
+  "${RIG[@]}" --output "$SP/fifo"
+is_type "rig --output FIFO" "$SP/fifo" -p
+expect "rig --plot FIFO" 2 "option --plot" "is a FIFO" :: \
+  "${RIG[@]}" --output "$SP/plot.csv" --plot "$SP/fifo"
+is_type "rig --plot FIFO" "$SP/fifo" -p
+[ -e "$SP/plot.csv" ] && bad "rig --plot FIFO: left $SP/plot.csv"
+mkdir -p "$SP/run"
+mkfifo "$SP/run/channels.csv"
+expect "run: channels.csv a FIFO" 2 "option --output" "channels.csv" \
+  "is a FIFO" :: run "$MOUNT" --duration 0.01 --no-settle --output "$SP/run"
+is_type "run: channels.csv a FIFO" "$SP/run/channels.csv" -p
+[ -e "$SP/run/summary.json" ] && bad "run: channels.csv a FIFO: left summary"
+ln -s "$SP/fifo" "$SP/link_fifo"
+expect "rig --output link to a FIFO" 2 "symbolic link to a FIFO" :: \
+  "${RIG[@]}" --output "$SP/link_fifo"
+is_type "rig --output link to a FIFO" "$SP/link_fifo" -L
+is_type "rig --output link to a FIFO" "$SP/fifo" -p
+ln -s "$SP/nothing" "$SP/dangling"
+expect "rig --output dangling link" 2 "symbolic link to nothing" :: \
+  "${RIG[@]}" --output "$SP/dangling"
+is_type "rig --output dangling link" "$SP/dangling" -L
+# A link to a regular file: the file is replaced, the link stays.
+echo old >"$SP/regular.csv"
+ln -s regular.csv "$SP/link_regular"
+expect "rig --output link to a regular file" 0 :: \
+  "${RIG[@]}" --output "$SP/link_regular"
+is_type "rig --output link to a regular file" "$SP/link_regular" -L
+if head -n 1 "$SP/regular.csv" | grep -q '^t'; then
+  ok "rig --output link to a regular file: the file it names is written"
+else
+  bad "rig --output link to a regular file: $SP/regular.csv not written"
+fi
+if mknod "$SP/null" c 1 3 2>/dev/null; then
+  expect "rig --output char device" 2 "option --output" \
+    "is a character device" :: "${RIG[@]}" --output "$SP/null"
+  is_type "rig --output char device" "$SP/null" -c
+  mknod "$SP/run/summary.json" c 1 3
+  rm -f "$SP/run/channels.csv"
+  expect "run: summary.json a device" 2 "option --output" "summary.json" \
+    "is a character device" :: run "$MOUNT" --duration 0.01 --no-settle \
+    --output "$SP/run"
+  is_type "run: summary.json a device" "$SP/run/summary.json" -c
+  [ -e "$SP/run/channels.csv" ] && bad "run: summary.json a device: left csv"
+  if "$EXE" render --help >/dev/null 2>&1; then
+    expect "render --output char device" 2 "option --output" \
+      "is a character device" :: render "$MOUNT" --output "$SP/null"
+    is_type "render --output char device" "$SP/null" -c
+  fi
+else
+  echo "skip character device cases: mknod is refused here"
+fi
+no_tmp "special files"
+
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
