@@ -2,10 +2,14 @@
 // prescribed excitation, record channels.csv and summary.json.
 #include <errno.h>
 #include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <time.h>
+
+#include <ode/ode.h>
 
 #include "cli_model.h"
 #include "commands.h"
@@ -338,6 +342,45 @@ static bool on_step(void *user, const scSim *s, scError *err) {
 static int run_model(scCommandSpec *spec, RunArgs *a, const scScenario *scen,
                      double t_start);
 
+// ODE's error and debug handlers (process-global, so the CLI's, not the
+// library's): ODE calls them on an internal fault (a non-finite quaternion
+// from a diverged state) and they must not return into it. The checks
+// before each step are meant to stop a run first; should one get through,
+// the rows recorded so far are written with status "diverged" and the
+// program exits 1 from here.
+static RunOutput *g_run_output;
+static const scSim *g_run_sim;
+
+static void ode_fault(int num, const char *msg, va_list ap) {
+  char text[512];
+  vsnprintf(text, sizeof text, msg, ap);
+  char why[700];
+  snprintf(why, sizeof why, "t = %.6g s: ODE internal error %d: %s (the run "
+           "diverged)", g_run_sim ? sc_sim_time(g_run_sim) : 0.0, num, text);
+  fflush(stdout);
+  RunOutput *o = g_run_output;
+  scError err = {{0}};
+  if (o && o->rec) {
+    scRunFacts facts = {"diverged", why, 0.0, 0.0, 0.0};
+    if (sc_recorder_finish(o->rec, &facts, &err))
+      fprintf(stderr, "sidcar run: %s (rows up to then kept in "
+                      "%s/channels.csv)\n", why, o->dir);
+    else
+      fprintf(stderr, "sidcar run: %s; %s\n", why, err.message);
+    sc_recorder_destroy(o->rec);
+    o->rec = NULL;
+  } else {
+    fprintf(stderr, "sidcar run: %s\n", why);
+  }
+  exit(SC_EXIT_FAILED);
+}
+
+static void ode_message(int num, const char *msg, va_list ap) {
+  char text[512];
+  vsnprintf(text, sizeof text, msg, ap);
+  fprintf(stderr, "sidcar run: warning: ODE message %d: %s\n", num, text);
+}
+
 int sc_cmd_run(int argc, char **argv) {
   double t_start = now_s();
   RunArgs a;
@@ -436,6 +479,9 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen,
   scRunResult res;
   memset(&res, 0, sizeof res);
   if (sc_model_blocks_run(m, &err)) goto done;
+  dSetErrorHandler(ode_fault);
+  dSetDebugHandler(ode_fault);
+  dSetMessageHandler(ode_message);
   sim = sc_sim_create(m, &so, &err);
   if (!sim || !make_excitation(&spec, &a, sim, scen, &ex, &err)) goto done;
 #ifdef SIDCAR_HAVE_RENDER
@@ -464,7 +510,11 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen,
   ro.inputs = ex.in;
   ro.user = &out;
   ro.row = on_row;
+  g_run_output = &out;
+  g_run_sim = sim;
   bool ran = sc_run(sim, &ro, &res);
+  g_run_output = NULL;
+  g_run_sim = NULL;
   if (!ran && res.status != SC_RUN_DIVERGED) {
     err = res.error;
     goto done;

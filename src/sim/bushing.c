@@ -1,11 +1,54 @@
 // sidcar:bushing at run time: the 6-DOF SID bushing (sidcar/ode_sid.h)
 // between the bodies of link1 and link2.
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "sidcar/alloc.h"
 #include "sidcar/pose.h"
 #include "sim_internal.h"
+
+// The mass [kg] (translation) or moment [kg m^2] (rotation, bounded above
+// by the trace of the inertia) a channel's force acts on: the two bodies'
+// reduced value, the moving body's alone against the world.
+static double channel_mass(dBodyID b1, dBodyID b2, bool rotation) {
+  double v[2] = {HUGE_VAL, HUGE_VAL};
+  dBodyID b[2] = {b1, b2};
+  for (int i = 0; i < 2; ++i) {
+    if (!b[i] || dBodyIsKinematic(b[i])) continue;
+    dMass mass;
+    dBodyGetMass(b[i], &mass);
+    v[i] = rotation ? mass.I[0] + mass.I[5] + mass.I[10] : mass.mass;
+  }
+  if (isinf(v[0])) return v[1];
+  if (isinf(v[1])) return v[0];
+  return v[0] * v[1] / (v[0] + v[1]);
+}
+
+// Explicit stiffness: a channel of stiffness k (the backbone's slope at
+// x = 0) on mass m oscillates unbounded once k dt^2 / m >= 4 (omega dt >= 2
+// for ODE's semi-implicit Euler), whatever the constraints add.
+static bool check_stability(const scSim *s, const scBushing *bu, dBodyID b1,
+                            dBodyID b2, scError *err) {
+  static const char *names[6] = {"x", "y", "z", "rx", "ry", "rz"};
+  double dt = s->opt.dt;
+  for (int c = 0; c < 6; ++c) {
+    double k = 0.0;
+    sc_curve_eval(&bu->channel[c].curve, 0.0, &k);
+    double mass = channel_mass(b1, b2, c >= 3);
+    if (!(k > 0.0) || !(mass > 0.0) || isinf(mass)) continue;
+    double r = k * dt * dt / mass;
+    if (r < 4.0) continue;
+    sc_error_set(err, "%s:%d: bushing '%s' channel %s: stiffness %g %s with "
+                      "dt = %g s on %g %s gives k dt^2 / m = %.3g >= 4: the "
+                      "explicit spring is unstable; take dt < %.3g s",
+                 s->model->path, bu->line, bu->name, names[c], k,
+                 c >= 3 ? "N*m/rad" : "N/m", dt, mass,
+                 c >= 3 ? "kg m^2" : "kg", r, 2.0 * sqrt(mass / k));
+    return false;
+  }
+  return true;
+}
 
 static bool build(scSim *s, void **data, scError *err) {
   const scModel *m = s->model;
@@ -41,6 +84,7 @@ static bool build(scSim *s, void **data, scError *err) {
     memcpy(def.pos2, f2.p, sizeof def.pos2);
     memcpy(def.quat2, f2.q, sizeof def.quat2);
     for (int c = 0; c < 6; ++c) def.channel[c] = &bu->channel[c];
+    if (!check_stability(s, bu, def.body1, def.body2, err)) return false;
     if (!sc_ode_bushing_init(&e[i], &def, err)) {
       char where[512];
       snprintf(where, sizeof where, "%s:%d: bushing '%s'", m->path, bu->line,

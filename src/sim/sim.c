@@ -187,7 +187,59 @@ static void update_accelerations(scSim *s, long step) {
   }
 }
 
-static void world_step(scSim *s) {
+// The force element channel with the largest force, non-finite first (for
+// the message when a body's force is out of bounds).
+static void worst_channel(const scSim *s, char *out, size_t size) {
+  const scForceRegistry *r = s->forces;
+  double worst = -1.0;
+  snprintf(out, size, "no force element");
+  for (int i = 0; i < sc_force_registry_count(r); ++i)
+    for (int c = 0; c < sc_force_registry_channel_count(r, i); ++c) {
+      const scChannel *ch = sc_force_registry_channel(r, i, c);
+      double f = isfinite(ch->total) ? fabs(ch->total) : HUGE_VAL;
+      if (!(f > worst)) continue;
+      worst = f;
+      snprintf(out, size, "element '%.100s' channel %.20s (%.3g)",
+               sc_force_registry_name(r, i),
+               sc_force_registry_channel_name(r, i, c), ch->total);
+    }
+}
+
+// Before ODE sees the forces: every body's force and torque finite and
+// within what one step can take without running away (|F| dt / m over the
+// speed limit, |T| dt / trace(I) over the rate limit: trace(I) bounds the
+// largest principal moment, so this rejects only certain runaways). ODE
+// aborts on the non-finite quaternions such forces make.
+static bool check_forces(scSim *s, scError *err) {
+  const scModel *m = s->model;
+  for (int b = 0; b < m->nbody; ++b) {
+    if (!s->body[b] || dBodyIsKinematic(s->body[b])) continue;
+    const dReal *f = dBodyGetForce(s->body[b]);
+    const dReal *t = dBodyGetTorque(s->body[b]);
+    double fn = sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
+    double tn = sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+    dMass mass;
+    dBodyGetMass(s->body[b], &mass);
+    double trace = mass.I[0] + mass.I[5] + mass.I[10];
+    double dv = fn * s->opt.dt / mass.mass, dw = tn * s->opt.dt / trace;
+    if (isfinite(dv) && isfinite(dw) && dv <= s->opt.max_speed &&
+        dw <= s->opt.max_rate)
+      continue;
+    char who[200];
+    worst_channel(s, who, sizeof who);
+    sc_error_set(err, "t = %.6g s: body '%s': the force %.3g N and torque "
+                      "%.3g N*m on it would change its speed by %.3g m/s "
+                      "and its rate by %.3g rad/s in one step (limits %g, "
+                      "%g); the largest force is %s, else an external "
+                      "torque input: the run diverged", s->time,
+                 m->link[m->body[b].root_link].name, fn, tn, dv, dw,
+                 s->opt.max_speed, s->opt.max_rate, who);
+    return false;
+  }
+  return true;
+}
+
+static bool world_step(scSim *s, scError *err) {
   scSimProfile *p = s->prof;
   double t0 = p ? prof_now() : 0.0;
   for (int k = 0; k < s->nkind; ++k)
@@ -195,6 +247,15 @@ static void world_step(scSim *s) {
   if (p) prof_lap(&p->before, &t0);
   sc_force_registry_apply(s->forces, s->opt.dt);
   if (p) prof_lap(&p->forces, &t0);
+  if (!check_forces(s, err)) {
+    // ODE's accumulators keep what was added: clear them.
+    for (int b = 0; b < s->model->nbody; ++b)
+      if (s->body[b]) {
+        dBodySetForce(s->body[b], 0, 0, 0);
+        dBodySetTorque(s->body[b], 0, 0, 0);
+      }
+    return false;
+  }
   if (s->opt.quickstep) {
     dWorldSetQuickStepNumIterations(s->world, s->opt.quickstep_iters);
     dWorldQuickStep(s->world, s->opt.dt);
@@ -206,10 +267,11 @@ static void world_step(scSim *s) {
   for (int k = 0; k < s->nkind; ++k)
     if (s->kind[k].kind->after) s->kind[k].kind->after(s, s->kind[k].data);
   if (p) prof_lap(&p->after, &t0);
+  return true;
 }
 
 bool sc_sim_step(scSim *s, scError *err) {
-  world_step(s);
+  if (!world_step(s, err)) return false;
   memset(s->ext_torque, 0, (size_t)s->model->nbody * sizeof *s->ext_torque);
   s->time += s->opt.dt;
   s->steps++;
@@ -250,8 +312,13 @@ bool sc_sim_settle(scSim *s, scError *err) {
   int fastest = -1;
   s->settling = true;
   settle_hooks(s, true);
+  bool diverged = false;
   for (long i = 0; i < max_steps; ++i) {
-    world_step(s);
+    if (!world_step(s, err)) {
+      sc_error_prefix(err, "the settle diverged");
+      diverged = true;
+      break;
+    }
     speed = max_body_speed(s, &fastest);
     if (!isfinite(speed)) break;
     still = speed < s->opt.settle_speed ? still + 1 : 0;
@@ -264,6 +331,14 @@ bool sc_sim_settle(scSim *s, scError *err) {
   memset(s->ext_torque, 0, (size_t)s->model->nbody * sizeof *s->ext_torque);
   s->settling = false;
   settle_hooks(s, false);
+  if (diverged) return false;
+  if (!settled && !isfinite(speed)) {
+    const char *who = fastest >= 0
+        ? s->model->link[s->model->body[fastest].root_link].name : "?";
+    sc_error_set(err, "the settle diverged: link '%s': its speed is no "
+                      "longer finite", who);
+    return false;
+  }
   if (!settled) {
     const char *who = fastest >= 0
         ? s->model->link[s->model->body[fastest].root_link].name : "?";

@@ -132,5 +132,37 @@ fi
 no_tmp "special files"
 
 
+# --- 2. extreme inputs: no ODE abort (134); exit 2 at build or exit 1 -----
+X="$WORK/extreme"
+mkdir -p "$X"
+sed 's/k="1.5e5"/k="2e12"/' "$MOUNT" >"$X/stiff.urdf"
+expect "bushing k = 2e12" 2 "stiff.urdf:134: bushing 'mount_torque_rod'" \
+  "channel x" "k dt^2 / m" :: run "$X/stiff.urdf" --duration 0.01 \
+  --output "$X/o_stiff"
+[ -e "$X/o_stiff/channels.csv" ] && bad "bushing k = 2e12: left channels.csv"
+expect "run --dt 0.1" 2 "mount_rig.urdf:110: bushing 'mount_engine'" \
+  "take dt <" :: run "$MOUNT" --dt 0.1 --duration 1 --output "$X/o_dt"
+sed 's|<origin xyz="-0.36 0 0.27"/>|<origin xyz="-0.36 0 1e200"/>|' "$MOUNT" \
+  >"$X/far.urdf"
+expect "bushing origin z = 1e200" 1 "the settle diverged" "body 'block'" \
+  "mount_torque_rod" :: run "$X/far.urdf" --duration 0.01 --output "$X/o_far"
+expect "--torque-mean 1e10" 1 "diverged" "body 'block'" "would change" :: \
+  run "$MOUNT" --torque-link block --torque-mean 1e10 --duration 0.1 \
+  --output "$X/o_tm"
+printf 'duration: 0.5\ninputs:\n  torque.block.y:\n    points: [[0.0, 0.0], [0.2, 1e308]]\n' \
+  >"$X/ramp.yaml"
+if expect "scenario torque ramp to 1e308" 1 "t = 0.2" "body 'block'" \
+  "diverged" "rows up to then kept" :: run "$MOUNT" --scenario "$X/ramp.yaml" \
+  --output "$X/o_ramp"; then
+  rows=$(($(wc -l <"$X/o_ramp/channels.csv") - 1))
+  if [ "$rows" -ge 100 ] && grep -q '"status": "diverged"' \
+     "$X/o_ramp/summary.json"; then
+    ok "scenario torque ramp to 1e308: $rows rows kept, status diverged"
+  else
+    bad "scenario torque ramp to 1e308: $rows rows, summary: $(head -c 200 "$X/o_ramp/summary.json")"
+  fi
+fi
+no_tmp "extreme inputs"
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -1,7 +1,9 @@
 <?xml version="1.0"?>
-<!-- A 1 kg body on a bushing far too stiff for the time step the test uses
-     (k = 1e12 N/m: omega dt = 1e3 at dt = 1e-3 s): the run must diverge and
-     stop with a message naming the time and the element. -->
+<!-- A 1 kg body on a soft bushing (stable at dt = 1e-3 s: a bushing too
+     stiff for the step is refused when the run is built). The test drives
+     it with an external torque far beyond what the bushing holds
+     (--torque-link mass --torque-mean 1e4): the run must diverge and stop
+     with a message naming the time and the body, rows kept. -->
 <robot name="diverge">
   <link name="world"/>
   <link name="mass">
@@ -17,7 +19,7 @@
   </joint>
   <sidcar:bushing name="too_stiff" link1="world" link2="mass">
     <origin xyz="0 0 1"/>
-    <channel axis="x y z" k="1e12" loss="0.1" omega1="2"/>
-    <channel axis="rx ry rz" k="1e9" loss="0.1" omega1="2"/>
+    <channel axis="x y z" k="1e5" loss="0.1" omega1="2"/>
+    <channel axis="rx ry rz" k="10" loss="0.1" omega1="2"/>
   </sidcar:bushing>
 </robot>

@@ -48,6 +48,7 @@ PY
 
 # A diverging run: exit 1, message with time and element, rows kept.
 "$exe" run "$src/tests/sim/diverge.urdf" --no-settle --dt 1e-3 --duration 1 \
+  --torque-link mass --torque-mean 1e4 \
   --output "$work/d" > /dev/null 2> "$work/d.err"
 rc=$?
 [[ $rc -eq 1 ]] && ok "divergence exits 1" || bad "divergence exits $rc"
