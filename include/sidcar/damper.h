@@ -56,6 +56,8 @@ void sc_ode_damper_apply(scOdeDamper *d, double dt);
 /// A body that carries others through joints has more in truth, so the
 /// estimate is low and the limit below conservative.
 double sc_ode_damper_mass(const scOdeDamper *d);
+/// The same for any hinge or slider (an axis SID's stability bound).
+double sc_ode_joint_axis_mass(dJointID joint, bool slider);
 
 /// The largest stable step [s]: 2 m_eff / max slope (infinity for c = 0).
 double sc_ode_damper_dt_limit(const scOdeDamper *d);

@@ -115,17 +115,21 @@ static double line_inertia(dBodyID b, const double p[3], const double a[3]) {
 }
 
 double sc_ode_damper_mass(const scOdeDamper *d) {
+  return sc_ode_joint_axis_mass(d->joint, d->slider);
+}
+
+double sc_ode_joint_axis_mass(dJointID joint, bool slider) {
   double m[2] = {0.0, 0.0}, p[3] = {0, 0, 0}, a[3] = {0, 0, 1};
-  if (!d->slider) {
+  if (!slider) {
     dVector3 anchor, axis;
-    dJointGetHingeAnchor(d->joint, anchor);
-    dJointGetHingeAxis(d->joint, axis);
+    dJointGetHingeAnchor(joint, anchor);
+    dJointGetHingeAxis(joint, axis);
     for (int i = 0; i < 3; ++i) p[i] = anchor[i], a[i] = axis[i];
   }
   for (int k = 0; k < 2; ++k) {
-    dBodyID b = dJointGetBody(d->joint, k);
+    dBodyID b = dJointGetBody(joint, k);
     if (!b || dBodyIsKinematic(b)) continue; // the world: infinite
-    if (d->slider) {
+    if (slider) {
       dMass mass;
       dBodyGetMass(b, &mass);
       m[k] = (double)mass.mass;

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "sidcar/alloc.h"
+#include "sidcar/damper.h"
 #include "sim_internal.h"
 
 typedef struct AxisSids {
@@ -36,6 +37,23 @@ static bool build(scSim *s, void **data, scError *err) {
       snprintf(where, sizeof where, "%s:%d: sidcar:sid '%s'", m->path,
                js->line, js->name);
       sc_error_prefix(err, where);
+      return false;
+    }
+    // Explicit stiffness, as for bushings (bushing.c): the backbone's slope
+    // at zero on the joint's effective mass, k dt^2 / m >= 4 diverges.
+    double kz = 0.0;
+    sc_curve_eval(&js->params.curve, 0.0, &kz);
+    double mass = sc_ode_joint_axis_mass(id, k->e[i].slider);
+    double dt = s->opt.dt;
+    if (kz > 0.0 && mass > 0.0 && isfinite(mass) && kz * dt * dt / mass >= 4.0) {
+      bool sl = k->e[i].slider;
+      sc_error_set(err, "%s:%d: sidcar:sid '%s': stiffness %g %s with dt = "
+                        "%g s on %g %s (joint '%s''s bodies) gives k dt^2 / "
+                        "m = %.3g >= 4: the explicit spring is unstable; take "
+                        "dt < %.3g s", m->path, js->line, js->name, kz,
+                   sl ? "N/m" : "N*m/rad", dt, mass, sl ? "kg" : "kg m^2",
+                   m->joint[js->joint].name, kz * dt * dt / mass,
+                   2.0 * sqrt(mass / kz));
       return false;
     }
     if (!scs_registered(sc_force_registry_add_axis_sid(s->forces, js->name,

@@ -162,6 +162,10 @@ if expect "scenario torque ramp to 1e308" 1 "t = 0.2" "body 'block'" \
     bad "scenario torque ramp to 1e308: $rows rows, summary: $(head -c 200 "$X/o_ramp/summary.json")"
   fi
 fi
+sed 's/k="1e4"/k="1e12"/' "$SRC/tests/sim/sid_offset.urdf" >"$X/stiff_sid.urdf"
+expect "axis SID k = 1e12" 2 "stiff_sid.urdf:15: sidcar:sid 'column'" \
+  "k dt^2 / m" "take dt <" :: run "$X/stiff_sid.urdf" --duration 0.01 \
+  --output "$X/o_sid"
 no_tmp "extreme inputs"
 
 echo "$passed passed, $failed failed"
