@@ -78,13 +78,26 @@ bool sc_xml_prescan(const char *text, size_t len, const char *name,
     }
     i += n;
   }
-  // Element nesting, identifying markup as TinyXML does.
+  // Element nesting, identifying markup as TinyXML does; after the root
+  // element only comments, processing instructions and white space (TinyXML
+  // reads a second root element and drops trailing text in silence).
   int depth = 0;
+  bool root_done = false;
   line = 1;
   size_t i = 0;
   while (i < len) {
     size_t lt = i;
     while (lt < len && text[lt] != '<') ++lt;
+    if (root_done) {
+      for (size_t k = i; k < lt; ++k) {
+        char ch = text[k];
+        if (ch == ' ' || ch == '\t' || ch == '\n' || ch == '\r') continue;
+        sc_error_set(err, "%s:%d: text after the root element: a URDF "
+                          "file ends with its </robot>", name,
+                     line + lines_in(text, len, i, k));
+        return false;
+      }
+    }
     line += lines_in(text, len, i, lt);
     if (lt >= len) break;
     size_t end; // index after the markup
@@ -95,10 +108,21 @@ bool sc_xml_prescan(const char *text, size_t len, const char *name,
     } else if (starts(text, len, lt, "<?") || starts(text, len, lt, "<!")) {
       end = find(text, len, lt + 2, ">") + 1;
     } else if (starts(text, len, lt, "</")) {
-      if (depth > 0) --depth;
+      if (depth > 0 && --depth == 0) root_done = true;
       end = find(text, len, lt + 2, ">") + 1;
     } else if (lt + 1 < len && is_name_start((unsigned char)text[lt + 1])) {
       // a start tag: up to '>' outside quotes; "/>" closes it at once
+      if (root_done) {
+        size_t k = lt + 1;
+        while (k < len && k - lt < 40 && text[k] != '>' && text[k] != ' ' &&
+               text[k] != '/' && text[k] != '\t' && text[k] != '\n' &&
+               text[k] != '\r')
+          ++k;
+        sc_error_set(err, "%s:%d: a second root element <%.*s>: a URDF file "
+                          "has one (<robot>)", name, line,
+                     (int)(k - lt - 1), text + lt + 1);
+        return false;
+      }
       size_t j = lt + 1;
       char quote = 0;
       bool empty = false;
@@ -113,6 +137,7 @@ bool sc_xml_prescan(const char *text, size_t len, const char *name,
           break;
         }
       }
+      if (empty && depth == 0) root_done = true;
       if (!empty && ++depth > SC_XML_MAX_DEPTH) {
         sc_error_set(err, "%s:%d: elements are nested more than %d deep",
                      name, line, SC_XML_MAX_DEPTH);

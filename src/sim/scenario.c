@@ -164,33 +164,193 @@ static bool parse_root(Ctx *c, scScenario *s) {
   return true;
 }
 
-scScenario *sc_scenario_load(const char *path, scError *err) {
+// Limits of the YAML reader: a scenario nests 4 deep (root, inputs, an
+// input, its points, a point); libyaml's document loader is quadratic in
+// the depth and hangs on `[[[[...` 200k deep, so the depth is checked on
+// the events before any document is built.
+enum { kYamlMaxDepth = 16 };
+#define SC_YAML_MAX_BYTES ((size_t)256 << 20) // 256 MiB
+
+static void yaml_fail(const char *path, const yaml_parser_t *p, scError *err) {
+  sc_error_set(err, "%s:%zu: YAML: %s", path, p->problem_mark.line + 1,
+               p->problem ? p->problem : "syntax error");
+}
+
+// The whole file, at most SC_YAML_MAX_BYTES.
+static unsigned char *read_all(const char *path, size_t *size, scError *err) {
   FILE *fp = fopen(path, "rb");
   if (!fp) {
     sc_error_set(err, "%s: cannot open: %s", path, strerror(errno));
     return NULL;
   }
-  scScenario *s = calloc(1, sizeof *s);
+  size_t cap = 0, n = 0;
+  unsigned char *buf = NULL;
+  const char *why = NULL;
+  for (;;) {
+    if (n == cap) {
+      if (cap >= SC_YAML_MAX_BYTES) {
+        why = "too large";
+        break;
+      }
+      size_t next = cap ? cap * 2 : (size_t)1 << 16;
+      unsigned char *more = realloc(buf, next);
+      if (!more) {
+        why = "out of memory";
+        break;
+      }
+      buf = more;
+      cap = next;
+    }
+    size_t got = fread(buf + n, 1, cap - n, fp);
+    n += got;
+    if (got > 0) continue;
+    if (ferror(fp)) why = "read error";
+    break;
+  }
+  int saved = errno;
+  fclose(fp);
+  if (!why) {
+    *size = n;
+    return buf;
+  }
+  free(buf);
+  if (strcmp(why, "too large") == 0)
+    sc_error_set(err, "%s: larger than %zu MiB, the limit of a YAML input",
+                 path, SC_YAML_MAX_BYTES >> 20);
+  else if (strcmp(why, "read error") == 0)
+    sc_error_set(err, "%s: cannot read: %s", path, strerror(saved));
+  else
+    sc_error_set(err, "%s: out of memory", path);
+  return NULL;
+}
+
+// The events, before the document: one document, no aliases, nesting at
+// most kYamlMaxDepth. Linear in the file.
+static bool check_events(const char *path, const unsigned char *buf,
+                         size_t size, scError *err) {
+  yaml_parser_t p;
+  if (!yaml_parser_initialize(&p)) {
+    sc_error_set(err, "%s: out of memory", path);
+    return false;
+  }
+  yaml_parser_set_input_string(&p, buf, size);
+  int depth = 0, docs = 0;
+  bool ok = true, done = false;
+  while (ok && !done) {
+    yaml_event_t e;
+    if (!yaml_parser_parse(&p, &e)) {
+      yaml_fail(path, &p, err);
+      ok = false;
+      break;
+    }
+    size_t line = e.start_mark.line + 1;
+    switch (e.type) {
+    case YAML_DOCUMENT_START_EVENT:
+      if (++docs > 1) {
+        sc_error_set(err, "%s:%zu: a second YAML document: a scenario is "
+                          "one document", path, line);
+        ok = false;
+      }
+      break;
+    case YAML_SEQUENCE_START_EVENT:
+    case YAML_MAPPING_START_EVENT:
+      if (++depth > kYamlMaxDepth) {
+        sc_error_set(err, "%s:%zu: YAML nested deeper than %d levels", path,
+                     line, kYamlMaxDepth);
+        ok = false;
+      }
+      break;
+    case YAML_SEQUENCE_END_EVENT:
+    case YAML_MAPPING_END_EVENT: --depth; break;
+    case YAML_ALIAS_EVENT:
+      sc_error_set(err, "%s:%zu: YAML aliases (*name) are not supported in "
+                        "a scenario", path, line);
+      ok = false;
+      break;
+    case YAML_STREAM_END_EVENT: done = true; break;
+    default: break;
+    }
+    yaml_event_delete(&e);
+  }
+  yaml_parser_delete(&p);
+  return ok;
+}
+
+static int cmp_key(const void *a, const void *b) {
+  const yaml_node_t *x = *(const yaml_node_t *const *)a;
+  const yaml_node_t *y = *(const yaml_node_t *const *)b;
+  int c = strcmp((const char *)x->data.scalar.value,
+                 (const char *)y->data.scalar.value);
+  if (c) return c;
+  return (x->start_mark.line > y->start_mark.line) -
+         (x->start_mark.line < y->start_mark.line);
+}
+
+// No mapping of the document gives a key twice (libyaml keeps both; the
+// last would win silently). Every node once: n log n.
+static bool check_duplicates(const char *path, yaml_document_t *doc,
+                             scError *err) {
+  for (yaml_node_t *n = doc->nodes.start; n < doc->nodes.top; ++n) {
+    if (n->type != YAML_MAPPING_NODE) continue;
+    size_t count = (size_t)(n->data.mapping.pairs.top -
+                            n->data.mapping.pairs.start);
+    if (count < 2) continue;
+    const yaml_node_t **keys = malloc(count * sizeof *keys);
+    if (!keys) {
+      sc_error_set(err, "%s: out of memory", path);
+      return false;
+    }
+    size_t m = 0;
+    for (yaml_node_pair_t *q = n->data.mapping.pairs.start;
+         q < n->data.mapping.pairs.top; ++q) {
+      const yaml_node_t *k = yaml_document_get_node(doc, q->key);
+      if (k && k->type == YAML_SCALAR_NODE) keys[m++] = k;
+    }
+    qsort(keys, m, sizeof *keys, cmp_key);
+    for (size_t i = 1; i < m; ++i) {
+      if (strcmp((const char *)keys[i - 1]->data.scalar.value,
+                 (const char *)keys[i]->data.scalar.value) != 0)
+        continue;
+      sc_error_set(err, "%s:%d: key '%.60s' is given twice (first at line "
+                        "%d)", path, line_of(keys[i]),
+                   (const char *)keys[i]->data.scalar.value,
+                   line_of(keys[i - 1]));
+      free(keys);
+      return false;
+    }
+    free(keys);
+  }
+  return true;
+}
+
+scScenario *sc_scenario_load(const char *path, scError *err) {
+  size_t size = 0;
+  unsigned char *buf = read_all(path, &size, err);
+  if (!buf) return NULL;
+  scScenario *s = NULL;
   yaml_parser_t parser;
   yaml_document_t doc;
   bool parsed = false, ok = false;
+  if (!check_events(path, buf, size, err)) {
+    free(buf);
+    return NULL;
+  }
+  s = calloc(1, sizeof *s);
   if (s && (s->path = strdup(path)) && yaml_parser_initialize(&parser)) {
-    yaml_parser_set_input_file(&parser, fp);
+    yaml_parser_set_input_string(&parser, buf, size);
     parsed = yaml_parser_load(&parser, &doc);
     if (!parsed) {
-      sc_error_set(err, "%s:%zu: YAML: %s", path,
-                   parser.problem_mark.line + 1,
-                   parser.problem ? parser.problem : "syntax error");
+      yaml_fail(path, &parser, err);
     } else {
       Ctx c = {path, &doc, err};
-      ok = parse_root(&c, s);
+      ok = check_duplicates(path, &doc, err) && parse_root(&c, s);
       yaml_document_delete(&doc);
     }
     yaml_parser_delete(&parser);
   } else {
     sc_error_set(err, "%s: out of memory", path);
   }
-  fclose(fp);
+  free(buf);
   if (!ok) {
     sc_scenario_free(s);
     return NULL;

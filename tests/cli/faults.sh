@@ -168,5 +168,55 @@ expect "axis SID k = 1e12" 2 "stiff_sid.urdf:15: sidcar:sid 'column'" \
   --output "$X/o_sid"
 no_tmp "extreme inputs"
 
+# --- 4. and 5. YAML: depth, documents, duplicate keys, aliases ------------
+Y="$WORK/yaml"
+mkdir -p "$Y"
+head -c 200000 /dev/zero | tr '\0' '[' >"$Y/deep.yaml"
+expect "YAML 200k deep" 2 "deep.yaml:1: YAML nested deeper than 16" :: \
+  run "$MOUNT" --scenario "$Y/deep.yaml" --output "$Y/o"
+printf 'duration: 1\ninputs:\n  torque.block.y: [[0, 0], [1, {a: {b: [[[[[[[[[[[[[[1]]]]]]]]]]]]]]}}]]\n' \
+  >"$Y/deep17.yaml"
+expect "YAML 17 deep" 2 "deep17.yaml:3: YAML nested deeper than 16" :: \
+  run "$MOUNT" --scenario "$Y/deep17.yaml" --output "$Y/o"
+printf 'duration: 0.01\ndt: 1e-4\n\nduration: 2\n' >"$Y/dup_root.yaml"
+expect "YAML duplicate key" 2 "dup_root.yaml:4: key 'duration' is given" \
+  "first at line 1" :: run "$MOUNT" --scenario "$Y/dup_root.yaml" \
+  --output "$Y/o"
+printf 'duration: 0.01\ninputs:\n  torque.block.y:\n    points: [[0, 0], [1, 1]]\n    points: [[0, 0], [1, 2]]\n' \
+  >"$Y/dup_input.yaml"
+expect "YAML duplicate key in an input" 2 "dup_input.yaml:5: key 'points'" \
+  :: run "$MOUNT" --scenario "$Y/dup_input.yaml" --output "$Y/o"
+printf 'duration: 0.01\n---\nduration: 2\n' >"$Y/two_docs.yaml"
+expect "YAML second document" 2 "two_docs.yaml:2: a second YAML document" \
+  :: run "$MOUNT" --scenario "$Y/two_docs.yaml" --output "$Y/o"
+printf -- '---\nduration: 0.01\n...\n---\n' >"$Y/two_docs_end.yaml"
+expect "YAML second (empty) document" 2 "two_docs_end.yaml:4: a second" \
+  :: run "$MOUNT" --scenario "$Y/two_docs_end.yaml" --output "$Y/o"
+printf 'duration: 0.01\nx: &a [1]\ny: *a\n' >"$Y/alias.yaml"
+expect "YAML alias" 2 "alias.yaml:3: YAML aliases" :: \
+  run "$MOUNT" --scenario "$Y/alias.yaml" --output "$Y/o"
+printf -- '---\nduration: 0.01\n' >"$Y/one_doc.yaml"
+expect "YAML one document with ---" 0 :: \
+  run "$MOUNT" --scenario "$Y/one_doc.yaml" --no-settle --output "$Y/o1"
+[ -e "$Y/o/channels.csv" ] && bad "YAML cases: left $Y/o/channels.csv"
+
+# --- 5. URDF: content after the root element ------------------------------
+U="$WORK/urdf"
+mkdir -p "$U"
+nl=$(wc -l <"$MOUNT")
+{ cat "$MOUNT"; printf '<robot name="second"/>\n'; } >"$U/two_robots.urdf"
+expect "URDF second <robot>" 2 \
+  "two_robots.urdf:$((nl + 1)): a second root element <robot>" :: \
+  check "$U/two_robots.urdf"
+{ cat "$MOUNT"; printf '\n  trailing text\n'; } >"$U/trailing.urdf"
+expect "URDF trailing text" 2 \
+  "trailing.urdf:$((nl + 2)): text after the root element" :: \
+  check "$U/trailing.urdf"
+expect "URDF trailing text (run)" 2 "text after the root element" :: \
+  run "$U/trailing.urdf" --output "$U/o"
+[ -e "$U/o/channels.csv" ] && bad "URDF trailing text (run): left output"
+{ cat "$MOUNT"; printf '<!-- a comment -->\n<?pi x?>\n\n'; } >"$U/tail_ok.urdf"
+expect "URDF comment after the root" 0 :: check "$U/tail_ok.urdf"
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
