@@ -398,6 +398,16 @@ int sc_cmd_rig(int argc, char **argv) {
     goto done;
   }
   if (!sc_rig_drive(&p, t, x, n, v, f, NULL, &err)) goto done;
+  // A result that is not finite is a failed run, never a file of inf.
+  for (size_t i = 0; i + 1 < n; ++i) {
+    if (isfinite(v[i]) && isfinite(f[i])) continue;
+    sc_error_set(&err, "row %zu (t = %.9g s, x = %.9g m): the %s is not "
+                       "finite: the displacement or its rate is beyond what "
+                       "the element's law can take (the run failed)", i + 1,
+                 t[i], x[i], isfinite(v[i]) ? "force" : "velocity");
+    rc = SC_EXIT_FAILED;
+    goto done;
+  }
 
   scRigSummary summary;
   if (a.summary) {

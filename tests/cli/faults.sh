@@ -218,5 +218,22 @@ expect "URDF trailing text (run)" 2 "text after the root element" :: \
 { cat "$MOUNT"; printf '<!-- a comment -->\n<?pi x?>\n\n'; } >"$U/tail_ok.urdf"
 expect "URDF comment after the root" 0 :: check "$U/tail_ok.urdf"
 
+# --- 6. rig: non-finite results are a failed run --------------------------
+G="$WORK/rig"
+mkdir -p "$G"
+printf 't,x\n0,0\n0.01,1e298\n0.02,-1e298\n0.03,1e298\n0.04,0\n' >"$G/huge.csv"
+expect "rig x near 1e298" 1 "is not finite" "the run failed" :: \
+  rig --input "$G/huge.csv" --k 1000 --loss 0.2 --omega1 1 \
+  --output "$G/huge_out.csv"
+[ -e "$G/huge_out.csv" ] && bad "rig x near 1e298: left the output"
+expect "rig x near 1e298 (stdout)" 1 "is not finite" :: \
+  rig --input "$G/huge.csv" --k 1000 --loss 0.2 --omega1 1
+if grep -qi 'inf' "$WORK/stdout_$((n - 1)).txt"; then
+  bad "rig x near 1e298 (stdout): wrote inf rows"
+else
+  ok "rig x near 1e298 (stdout): no rows written"
+fi
+no_tmp "rig"
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
