@@ -9,3 +9,9 @@ add_test(NAME rig_bad_input
 add_test(NAME cli_help
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/help.sh $<TARGET_FILE:sidcar>
           ${PROJECT_VERSION})
+# Faults and bad input (issue 15): special output files, extreme inputs,
+# bad YAML and URDF structure, non-finite results.
+add_test(NAME cli_faults
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/faults.sh
+          $<TARGET_FILE:sidcar> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/faults)

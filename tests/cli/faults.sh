@@ -1,0 +1,239 @@
+#!/usr/bin/env bash
+# Faults and bad input (issue 15): every case asserts the exit status, a
+# fragment of the message, and what is on disk afterwards.
+#
+# usage: faults.sh SIDCAR_EXE SOURCE_DIR WORKDIR
+set -u
+
+if [ $# -ne 3 ]; then
+  echo "usage: $0 SIDCAR_EXE SOURCE_DIR WORKDIR" >&2
+  exit 2
+fi
+EXE=$1
+SRC=$2
+WORK=$3
+if [ ! -x "$EXE" ]; then
+  echo "$0: '$EXE' is not an executable" >&2
+  exit 2
+fi
+rm -rf -- "$WORK"
+mkdir -p -- "$WORK" || exit 2
+
+passed=0
+failed=0
+n=0
+ok() { echo "ok   $*"; passed=$((passed + 1)); }
+bad() { echo "FAIL $*"; failed=$((failed + 1)); }
+
+# expect NAME RC FRAGMENT... :: ARGS...
+# Runs `sidcar ARGS...` (with a 120 s limit) and expects exit status RC and
+# every FRAGMENT in stderr. The stderr is left in $LAST_ERR.
+expect() {
+  local name=$1 want=$2
+  shift 2
+  local frags=()
+  while [ $# -gt 0 ] && [ "$1" != "::" ]; do
+    frags+=("$1")
+    shift
+  done
+  shift # the ::
+  LAST_ERR="$WORK/stderr_$n.txt"
+  timeout 120 "$EXE" "$@" >"$WORK/stdout_$n.txt" 2>"$LAST_ERR"
+  local rc=$? why=()
+  [ $rc -eq "$want" ] || why+=("exit status $rc, expected $want")
+  local f
+  for f in "${frags[@]}"; do
+    grep -qF -- "$f" "$LAST_ERR" || why+=("stderr lacks '$f'")
+  done
+  if [ ${#why[@]} -eq 0 ]; then
+    ok "$name: $(head -c 200 "$LAST_ERR" | head -n 1)"
+    n=$((n + 1))
+    return 0
+  fi
+  local IFS=';'
+  bad "$name: ${why[*]}; stderr: $(head -c 400 "$LAST_ERR" | tr '\n' ' ')"
+  n=$((n + 1))
+  return 1
+}
+
+# is_type NAME PATH TEST: `test TEST PATH` holds afterwards.
+is_type() {
+  if [ "$3" "$2" ]; then ok "$1: $2 still there ($3)"
+  else bad "$1: $2 is gone or changed type"; fi
+}
+
+no_tmp() {
+  local left
+  left=$(find "$WORK" -name '*.tmp*' -print)
+  if [ -z "$left" ]; then ok "$1: no temporary files"
+  else bad "$1: temporary files left: $(echo $left)"; rm -f -- $left; fi
+}
+
+RIG=(rig --freq 2 --amp 0.01 --duration 1 --rate 200 --k 1000 --loss 0.2
+     --omega1 1)
+MOUNT="$SRC/vehicles/mount_rig.urdf"
+
+# --- 1. an output that is an existing special file -------------------------
+SP="$WORK/special"
+mkdir -p "$SP"
+mkfifo "$SP/fifo"
+expect "rig --output FIFO" 2 "option --output" "is a FIFO" :: \
+  "${RIG[@]}" --output "$SP/fifo"
+is_type "rig --output FIFO" "$SP/fifo" -p
+expect "rig --plot FIFO" 2 "option --plot" "is a FIFO" :: \
+  "${RIG[@]}" --output "$SP/plot.csv" --plot "$SP/fifo"
+is_type "rig --plot FIFO" "$SP/fifo" -p
+[ -e "$SP/plot.csv" ] && bad "rig --plot FIFO: left $SP/plot.csv"
+mkdir -p "$SP/run"
+mkfifo "$SP/run/channels.csv"
+expect "run: channels.csv a FIFO" 2 "option --output" "channels.csv" \
+  "is a FIFO" :: run "$MOUNT" --duration 0.01 --no-settle --output "$SP/run"
+is_type "run: channels.csv a FIFO" "$SP/run/channels.csv" -p
+[ -e "$SP/run/summary.json" ] && bad "run: channels.csv a FIFO: left summary"
+ln -s "$SP/fifo" "$SP/link_fifo"
+expect "rig --output link to a FIFO" 2 "symbolic link to a FIFO" :: \
+  "${RIG[@]}" --output "$SP/link_fifo"
+is_type "rig --output link to a FIFO" "$SP/link_fifo" -L
+is_type "rig --output link to a FIFO" "$SP/fifo" -p
+ln -s "$SP/nothing" "$SP/dangling"
+expect "rig --output dangling link" 2 "symbolic link to nothing" :: \
+  "${RIG[@]}" --output "$SP/dangling"
+is_type "rig --output dangling link" "$SP/dangling" -L
+# A link to a regular file: the file is replaced, the link stays.
+echo old >"$SP/regular.csv"
+ln -s regular.csv "$SP/link_regular"
+expect "rig --output link to a regular file" 0 :: \
+  "${RIG[@]}" --output "$SP/link_regular"
+is_type "rig --output link to a regular file" "$SP/link_regular" -L
+if head -n 1 "$SP/regular.csv" | grep -q '^t'; then
+  ok "rig --output link to a regular file: the file it names is written"
+else
+  bad "rig --output link to a regular file: $SP/regular.csv not written"
+fi
+if mknod "$SP/null" c 1 3 2>/dev/null; then
+  expect "rig --output char device" 2 "option --output" \
+    "is a character device" :: "${RIG[@]}" --output "$SP/null"
+  is_type "rig --output char device" "$SP/null" -c
+  mknod "$SP/run/summary.json" c 1 3
+  rm -f "$SP/run/channels.csv"
+  expect "run: summary.json a device" 2 "option --output" "summary.json" \
+    "is a character device" :: run "$MOUNT" --duration 0.01 --no-settle \
+    --output "$SP/run"
+  is_type "run: summary.json a device" "$SP/run/summary.json" -c
+  [ -e "$SP/run/channels.csv" ] && bad "run: summary.json a device: left csv"
+  if "$EXE" render --help >/dev/null 2>&1; then
+    expect "render --output char device" 2 "option --output" \
+      "is a character device" :: render "$MOUNT" --output "$SP/null"
+    is_type "render --output char device" "$SP/null" -c
+  fi
+else
+  echo "skip character device cases: mknod is refused here"
+fi
+no_tmp "special files"
+
+
+# --- 2. extreme inputs: no ODE abort (134); exit 2 at build or exit 1 -----
+X="$WORK/extreme"
+mkdir -p "$X"
+sed 's/k="1.5e5"/k="2e12"/' "$MOUNT" >"$X/stiff.urdf"
+expect "bushing k = 2e12" 2 "stiff.urdf:134: bushing 'mount_torque_rod'" \
+  "channel x" "k dt^2 / m" :: run "$X/stiff.urdf" --duration 0.01 \
+  --output "$X/o_stiff"
+[ -e "$X/o_stiff/channels.csv" ] && bad "bushing k = 2e12: left channels.csv"
+expect "run --dt 0.1" 2 "mount_rig.urdf:110: bushing 'mount_engine'" \
+  "take dt <" :: run "$MOUNT" --dt 0.1 --duration 1 --output "$X/o_dt"
+sed 's|<origin xyz="-0.36 0 0.27"/>|<origin xyz="-0.36 0 1e200"/>|' "$MOUNT" \
+  >"$X/far.urdf"
+expect "bushing origin z = 1e200" 1 "the settle diverged" "body 'block'" \
+  "mount_torque_rod" :: run "$X/far.urdf" --duration 0.01 --output "$X/o_far"
+expect "--torque-mean 1e10" 1 "diverged" "body 'block'" "would change" :: \
+  run "$MOUNT" --torque-link block --torque-mean 1e10 --duration 0.1 \
+  --output "$X/o_tm"
+printf 'duration: 0.5\ninputs:\n  torque.block.y:\n    points: [[0.0, 0.0], [0.2, 1e308]]\n' \
+  >"$X/ramp.yaml"
+if expect "scenario torque ramp to 1e308" 1 "t = 0.2" "body 'block'" \
+  "diverged" "rows up to then kept" :: run "$MOUNT" --scenario "$X/ramp.yaml" \
+  --output "$X/o_ramp"; then
+  rows=$(($(wc -l <"$X/o_ramp/channels.csv") - 1))
+  if [ "$rows" -ge 100 ] && grep -q '"status": "diverged"' \
+     "$X/o_ramp/summary.json"; then
+    ok "scenario torque ramp to 1e308: $rows rows kept, status diverged"
+  else
+    bad "scenario torque ramp to 1e308: $rows rows, summary: $(head -c 200 "$X/o_ramp/summary.json")"
+  fi
+fi
+sed 's/k="1e4"/k="1e12"/' "$SRC/tests/sim/sid_offset.urdf" >"$X/stiff_sid.urdf"
+expect "axis SID k = 1e12" 2 "stiff_sid.urdf:15: sidcar:sid 'column'" \
+  "k dt^2 / m" "take dt <" :: run "$X/stiff_sid.urdf" --duration 0.01 \
+  --output "$X/o_sid"
+no_tmp "extreme inputs"
+
+# --- 4. and 5. YAML: depth, documents, duplicate keys, aliases ------------
+Y="$WORK/yaml"
+mkdir -p "$Y"
+head -c 200000 /dev/zero | tr '\0' '[' >"$Y/deep.yaml"
+expect "YAML 200k deep" 2 "deep.yaml:1: YAML nested deeper than 16" :: \
+  run "$MOUNT" --scenario "$Y/deep.yaml" --output "$Y/o"
+printf 'duration: 1\ninputs:\n  torque.block.y: [[0, 0], [1, {a: {b: [[[[[[[[[[[[[[1]]]]]]]]]]]]]]}}]]\n' \
+  >"$Y/deep17.yaml"
+expect "YAML 17 deep" 2 "deep17.yaml:3: YAML nested deeper than 16" :: \
+  run "$MOUNT" --scenario "$Y/deep17.yaml" --output "$Y/o"
+printf 'duration: 0.01\ndt: 1e-4\n\nduration: 2\n' >"$Y/dup_root.yaml"
+expect "YAML duplicate key" 2 "dup_root.yaml:4: key 'duration' is given" \
+  "first at line 1" :: run "$MOUNT" --scenario "$Y/dup_root.yaml" \
+  --output "$Y/o"
+printf 'duration: 0.01\ninputs:\n  torque.block.y:\n    points: [[0, 0], [1, 1]]\n    points: [[0, 0], [1, 2]]\n' \
+  >"$Y/dup_input.yaml"
+expect "YAML duplicate key in an input" 2 "dup_input.yaml:5: key 'points'" \
+  :: run "$MOUNT" --scenario "$Y/dup_input.yaml" --output "$Y/o"
+printf 'duration: 0.01\n---\nduration: 2\n' >"$Y/two_docs.yaml"
+expect "YAML second document" 2 "two_docs.yaml:2: a second YAML document" \
+  :: run "$MOUNT" --scenario "$Y/two_docs.yaml" --output "$Y/o"
+printf -- '---\nduration: 0.01\n...\n---\n' >"$Y/two_docs_end.yaml"
+expect "YAML second (empty) document" 2 "two_docs_end.yaml:4: a second" \
+  :: run "$MOUNT" --scenario "$Y/two_docs_end.yaml" --output "$Y/o"
+printf 'duration: 0.01\nx: &a [1]\ny: *a\n' >"$Y/alias.yaml"
+expect "YAML alias" 2 "alias.yaml:3: YAML aliases" :: \
+  run "$MOUNT" --scenario "$Y/alias.yaml" --output "$Y/o"
+printf -- '---\nduration: 0.01\n' >"$Y/one_doc.yaml"
+expect "YAML one document with ---" 0 :: \
+  run "$MOUNT" --scenario "$Y/one_doc.yaml" --no-settle --output "$Y/o1"
+[ -e "$Y/o/channels.csv" ] && bad "YAML cases: left $Y/o/channels.csv"
+
+# --- 5. URDF: content after the root element ------------------------------
+U="$WORK/urdf"
+mkdir -p "$U"
+nl=$(wc -l <"$MOUNT")
+{ cat "$MOUNT"; printf '<robot name="second"/>\n'; } >"$U/two_robots.urdf"
+expect "URDF second <robot>" 2 \
+  "two_robots.urdf:$((nl + 1)): a second root element <robot>" :: \
+  check "$U/two_robots.urdf"
+{ cat "$MOUNT"; printf '\n  trailing text\n'; } >"$U/trailing.urdf"
+expect "URDF trailing text" 2 \
+  "trailing.urdf:$((nl + 2)): text after the root element" :: \
+  check "$U/trailing.urdf"
+expect "URDF trailing text (run)" 2 "text after the root element" :: \
+  run "$U/trailing.urdf" --output "$U/o"
+[ -e "$U/o/channels.csv" ] && bad "URDF trailing text (run): left output"
+{ cat "$MOUNT"; printf '<!-- a comment -->\n<?pi x?>\n\n'; } >"$U/tail_ok.urdf"
+expect "URDF comment after the root" 0 :: check "$U/tail_ok.urdf"
+
+# --- 6. rig: non-finite results are a failed run --------------------------
+G="$WORK/rig"
+mkdir -p "$G"
+printf 't,x\n0,0\n0.01,1e298\n0.02,-1e298\n0.03,1e298\n0.04,0\n' >"$G/huge.csv"
+expect "rig x near 1e298" 1 "is not finite" "the run failed" :: \
+  rig --input "$G/huge.csv" --k 1000 --loss 0.2 --omega1 1 \
+  --output "$G/huge_out.csv"
+[ -e "$G/huge_out.csv" ] && bad "rig x near 1e298: left the output"
+expect "rig x near 1e298 (stdout)" 1 "is not finite" :: \
+  rig --input "$G/huge.csv" --k 1000 --loss 0.2 --omega1 1
+if grep -qi 'inf' "$WORK/stdout_$((n - 1)).txt"; then
+  bad "rig x near 1e298 (stdout): wrote inf rows"
+else
+  ok "rig x near 1e298 (stdout): no rows written"
+fi
+no_tmp "rig"
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
