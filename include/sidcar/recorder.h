@@ -41,7 +41,7 @@ bool sc_recorder_row(scRecorder *r, scError *err);
 /// object: everything outside it is byte-identical between runs (and
 /// machines) of one build.
 typedef struct scRunFacts {
-  const char *status;   ///< "ok" or "diverged"
+  const char *status;   ///< "ok", "diverged" or "interrupted"
   const char *message;  ///< the divergence message, or NULL
   double wall_s;        ///< wall time of the stepping [s]
   double settle_wall_s; ///< ... of the static equilibrium [s]

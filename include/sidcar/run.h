@@ -8,6 +8,7 @@
 #ifndef SIDCAR_RUN_H
 #define SIDCAR_RUN_H
 
+#include <signal.h>
 #include <stdbool.h>
 
 #include "sidcar/error.h"
@@ -44,6 +45,10 @@ typedef struct scRunOptions {
   /// About every progress_every_s of wall time, and at the end.
   void (*progress)(void *user, const scRunProgress *p);
   double progress_every_s;   ///< [s] of wall time; 0: 0.5
+  /// Set (nonzero) from outside, e.g. a signal handler, to stop the run
+  /// after the current step (or 0.01 s of settle): SC_RUN_INTERRUPTED.
+  /// NULL: never.
+  const volatile sig_atomic_t *cancel;
 } scRunOptions;
 
 typedef enum scRunStatus {
@@ -51,11 +56,13 @@ typedef enum scRunStatus {
   SC_RUN_DIVERGED,       ///< a step left the finite or plausible state
   SC_RUN_SETTLE_FAILED,  ///< no static equilibrium
   SC_RUN_FAILED,         ///< a spin or a callback failed
+  SC_RUN_INTERRUPTED,    ///< *cancel was set (the rows so far recorded)
 } scRunStatus;
 
 typedef struct scRunResult {
   scRunStatus status;
   long steps;            ///< steps taken after t = 0
+  long rows;             ///< rows recorded (the row callback's calls)
   double settle_wall_s;  ///< wall time of the static equilibrium [s]
   double settle_s;       ///< its simulated time [s]
   double settle_speed;   ///< the fastest body's speed at its end [m/s]

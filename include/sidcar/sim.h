@@ -67,8 +67,9 @@ bool sc_sim_settle(scSim *s, scError *err);
 
 /// Called while sc_sim_settle relaxes the model, every 0.01 s of its
 /// simulated time: the time so far [s] and the fastest body's speed [m/s
-/// or rad/s] (progress for long settles). NULL: none.
-typedef void (*scSettleMonitor)(void *user, double settle_s, double speed);
+/// or rad/s] (progress for long settles). Returning false stops the
+/// settle, which then fails with "interrupted". NULL: none.
+typedef bool (*scSettleMonitor)(void *user, double settle_s, double speed);
 void sc_sim_set_settle_monitor(scSim *s, scSettleMonitor fn, void *user);
 
 /// What the last sc_sim_settle took: simulated time [s] and the fastest

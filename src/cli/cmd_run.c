@@ -1,6 +1,7 @@
 // sidcar run: load a model, find its static equilibrium, run it with the
 // prescribed excitation, record channels.csv and summary.json.
 #include <errno.h>
+#include <signal.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -386,6 +387,24 @@ static int run_model(scCommandSpec *spec, RunArgs *a, const scScenario *scen,
 // before each step are meant to stop a run first; should one get through,
 // the rows recorded so far are written with status "diverged" and the
 // program exits 1 from here.
+// SIGINT / SIGTERM: the handler only records the signal; sc_run stops
+// after the current step (its cancel flag) and the rows so far are written
+// whole, status "interrupted"; exit 128 + the signal.
+static volatile sig_atomic_t cancel_signal;
+
+static void on_signal(int sig) { cancel_signal = sig; }
+
+// The results of an earlier run in dir, when this one recorded nothing.
+static void remove_stale(const char *dir) {
+  static const char *const names[] = {"channels.csv", "summary.json"};
+  for (int i = 0; i < 2; ++i) {
+    char path[4200];
+    snprintf(path, sizeof path, "%s/%s", dir, names[i]);
+    struct stat st;
+    if (lstat(path, &st) == 0 && S_ISREG(st.st_mode)) unlink(path);
+  }
+}
+
 static RunOutput *g_run_output;
 static const scSim *g_run_sim;
 
@@ -422,6 +441,13 @@ static void ode_message(int num, const char *msg, va_list ap) {
 
 int sc_cmd_run(int argc, char **argv) {
   double t_start = now_s();
+  // From the start: a signal while the model loads stops the run at once.
+  struct sigaction sa;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, NULL);
+  sigaction(SIGTERM, &sa, NULL);
   RunArgs a;
   memset(&a, 0, sizeof a);
   a.record_every = 10;
@@ -557,14 +583,24 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen,
   }
   g_run_output = &out;
   g_run_sim = sim;
+  ro.cancel = &cancel_signal;
   bool ran = sc_run(sim, &ro, &res);
   g_run_output = NULL;
   g_run_sim = NULL;
-  if (!ran && res.status != SC_RUN_DIVERGED) {
+  bool interrupted = res.status == SC_RUN_INTERRUPTED;
+  if (interrupted) rc = 128 + (int)cancel_signal;
+  if (!ran && (!out.rec || (res.status != SC_RUN_DIVERGED && !interrupted))) {
+    // Nothing of this run was recorded: an older result in the folder must
+    // not look like this run's.
+    remove_stale(dir);
     err = res.error;
+    if (interrupted)
+      sc_error_set(&err, "%s by %s: nothing recorded (an earlier result in "
+                   "%s was removed)", res.error.message,
+                   cancel_signal == SIGINT ? "SIGINT" : "SIGTERM", dir);
     goto done;
   }
-  bool diverged = !ran;
+  bool diverged = !ran && !interrupted;
 #ifdef SIDCAR_HAVE_RENDER
   long nframes = sc_run_frames_count(out.frames);
   bool frames_ok = sc_run_frames_close(out.frames, &err);
@@ -575,13 +611,20 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen,
            a.frames ? a.frames : "", a.frames && a.video ? " and " : "",
            a.video ? a.video : "");
 #endif
-  scRunFacts facts = {diverged ? "diverged" : "ok",
-                      diverged ? res.error.message : NULL, res.run_wall_s,
+  scRunFacts facts = {diverged ? "diverged" : interrupted ? "interrupted"
+                                                       : "ok",
+                      ran ? NULL : res.error.message, res.run_wall_s,
                       res.settle_wall_s, load_wall_s, SIDCAR_VERSION,
                       a.scenario, argc, argv, a.dt, a.duration,
                       a.record_every, ro.settle, res.settle_s,
                       res.settle_speed};
   if (!sc_recorder_finish(out.rec, &facts, &err)) goto done;
+  if (interrupted) {
+    sc_error_set(&err, "%s by %s (rows up to then kept in %s/channels.csv, "
+                 "summary.json status interrupted)", res.error.message,
+                 cancel_signal == SIGINT ? "SIGINT" : "SIGTERM", dir);
+    goto done;
+  }
   if (diverged) {
     sc_error_set(&err, "%s (rows up to then kept in %s/channels.csv)",
                  res.error.message, dir);

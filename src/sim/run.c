@@ -44,16 +44,22 @@ typedef struct SettleWatch {
   double t0, next, every;
 } SettleWatch;
 
-static void settle_report(void *user, double settle_s, double speed) {
+static bool cancelled(const scRunOptions *o) { return o->cancel && *o->cancel; }
+
+static bool settle_report(void *user, double settle_s, double speed) {
   SettleWatch *w = user;
+  if (cancelled(w->o)) return false;
+  if (!w->o->progress) return true;
   double wall = now_s() - w->t0;
-  if (wall < w->next) return;
+  if (wall < w->next) return true;
   w->next = wall + w->every;
   progress(w->o, true, settle_s, wall, speed, false);
+  return true;
 }
 
-static bool row(const scRunOptions *o, scSim *s, scError *err) {
+static bool row(const scRunOptions *o, scSim *s, long *rows, scError *err) {
   if (!o->row) return true;
+  ++*rows;
   double t0 = s->prof ? now_s() : 0.0;
   bool ok = o->row(o->user, s, err);
   if (s->prof) s->prof->record += now_s() - t0;
@@ -73,21 +79,22 @@ bool sc_run(scSim *s, const scRunOptions *o, scRunResult *r) {
   if (o->inputs) sc_sim_inputs_apply(o->inputs, s, 0.0);
   if (o->settle) {
     SettleWatch watch = {o, t0, every, every};
-    if (o->progress) sc_sim_set_settle_monitor(s, settle_report, &watch);
+    if (o->progress || o->cancel)
+      sc_sim_set_settle_monitor(s, settle_report, &watch);
     bool settled = sc_sim_settle(s, &r->error);
     sc_sim_set_settle_monitor(s, NULL, NULL);
     r->settle_wall_s = now_s() - t0;
     sc_sim_settle_result(s, &r->settle_s, &r->settle_speed);
     progress(o, true, r->settle_s, r->settle_wall_s, r->settle_speed, true);
     if (!settled) {
-      r->status = SC_RUN_SETTLE_FAILED;
+      r->status = cancelled(o) ? SC_RUN_INTERRUPTED : SC_RUN_SETTLE_FAILED;
       return false;
     }
   }
   if (s->prof) memset(s->prof, 0, sizeof *s->prof); // the run's steps only
   double t1 = now_s();
   if (o->inputs && !sc_sim_inputs_spin(o->inputs, s, &r->error)) return false;
-  if (!row(o, s, &r->error)) return false;
+  if (!row(o, s, &r->rows, &r->error)) return false;
   if (o->step && !o->step(o->user, s, &r->error)) return false;
   long steps = (long)llround(o->duration_s / s->opt.dt);
   double next_progress = every;
@@ -98,13 +105,18 @@ bool sc_run(scSim *s, const scRunOptions *o, scRunResult *r) {
       break;
     }
     r->steps = i;
-    if (i % o->record_every == 0 && !row(o, s, &r->error)) {
+    if (i % o->record_every == 0 && !row(o, s, &r->rows, &r->error)) {
       r->run_wall_s = now_s() - t1;
       return false;
     }
     if (o->step && !o->step(o->user, s, &r->error)) {
       r->run_wall_s = now_s() - t1;
       return false;
+    }
+    if (cancelled(o)) {
+      r->status = SC_RUN_INTERRUPTED;
+      sc_error_set(&r->error, "interrupted at t = %.6g s", sc_sim_time(s));
+      break;
     }
     if (o->progress && (i & 255) == 0) {
       double wall = now_s() - t1;
@@ -116,7 +128,8 @@ bool sc_run(scSim *s, const scRunOptions *o, scRunResult *r) {
   }
   r->run_wall_s = now_s() - t1;
   progress(o, false, sc_sim_time(s), r->run_wall_s, 0.0, true);
-  if (r->status == SC_RUN_DIVERGED) return false;
+  if (r->status == SC_RUN_DIVERGED || r->status == SC_RUN_INTERRUPTED)
+    return false;
   r->status = SC_RUN_OK;
   return true;
 }

@@ -325,7 +325,7 @@ bool sc_sim_settle(scSim *s, scError *err) {
   s->settling = true;
   settle_hooks(s, true);
   long report_every = (long)ceil(0.01 / s->opt.dt), i = 0;
-  bool diverged = false;
+  bool diverged = false, interrupted = false;
   for (; i < max_steps; ++i) {
     if (!world_step(s, err)) {
       sc_error_prefix(err, "the settle diverged");
@@ -333,8 +333,14 @@ bool sc_sim_settle(scSim *s, scError *err) {
       break;
     }
     speed = max_body_speed(s, &fastest);
-    if (s->settle_monitor && (i + 1) % report_every == 0)
-      s->settle_monitor(s->settle_user, (double)(i + 1) * s->opt.dt, speed);
+    if (s->settle_monitor && (i + 1) % report_every == 0 &&
+        !s->settle_monitor(s->settle_user, (double)(i + 1) * s->opt.dt,
+                           speed)) {
+      sc_error_set(err, "interrupted while settling (t = %.3g s of the "
+                        "settle)", (double)(i + 1) * s->opt.dt);
+      interrupted = true;
+      break;
+    }
     if (!isfinite(speed)) break;
     still = speed < s->opt.settle_speed ? still + 1 : 0;
     if (still >= still_needed) {
@@ -348,7 +354,7 @@ bool sc_sim_settle(scSim *s, scError *err) {
   s->settle_s = (double)(i < max_steps ? i + 1 : max_steps) * s->opt.dt;
   s->settle_residual = speed;
   settle_hooks(s, false);
-  if (diverged) return false;
+  if (diverged || interrupted) return false;
   if (!settled && !isfinite(speed)) {
     const char *who = fastest >= 0
         ? s->model->link[s->model->body[fastest].root_link].name : "?";

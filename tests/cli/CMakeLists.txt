@@ -15,3 +15,8 @@ add_test(NAME cli_faults
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/faults.sh
           $<TARGET_FILE:sidcar> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/faults)
+# SIGINT / SIGTERM during a run (issue 15 item 3).
+add_test(NAME cli_interrupt
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh
+          $<TARGET_FILE:sidcar> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/interrupt)
