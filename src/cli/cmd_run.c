@@ -549,16 +549,6 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen,
   dSetMessageHandler(ode_message);
   sim = sc_sim_create(m, &so, &err);
   if (!sim || !make_excitation(&spec, &a, sim, scen, &ex, &err)) goto done;
-#ifdef SIDCAR_HAVE_RENDER
-  if (a.frames || a.video) {
-    scRunFramesDef fd = {a.frames, a.video, a.fps, 1280, 720, a.follow,
-                         a.arrows, so.ground, so.slope_rad};
-    if (a.size && !sc_parse_size(a.size, &fd.width, &fd.height, &err))
-      goto done;
-    out.frames_def = fd;
-    ro.step = on_step;
-  }
-#endif
   if (!a.output) make_dir("out", &err);
   if (!make_dir(dir, &err)) goto done;
   // The run's files are written whole at the end: a special file where
@@ -570,6 +560,20 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen,
     snprintf(file, sizeof file, "%s/summary.json", dir);
     if (!sc_output_check(file, "output", &err)) goto done;
   }
+#ifdef SIDCAR_HAVE_RENDER
+  if (a.frames || a.video) {
+    scRunFramesDef fd = {a.frames, a.video, a.fps, 1280, 720, a.follow,
+                         a.arrows, so.ground, so.slope_rad};
+    if (a.size && !sc_parse_size(a.size, &fd.width, &fd.height, &err))
+      goto done;
+    out.frames_def = fd;
+    ro.step = on_step;
+    // Made now, before the settle: a bad --frames, --video or --follow is
+    // exit 2 at once (the still camera and the arrows take their measure
+    // at the first frame, t = 0).
+    if (!(out.frames = sc_run_frames_create(&fd, sim, &err))) goto done;
+  }
+#endif
   double load_wall_s = now_s() - t_start;
   rc = SC_EXIT_FAILED;
   ro.inputs = ex.in;

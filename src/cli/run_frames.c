@@ -30,8 +30,13 @@ static void warn(void *user, const char *msg) {
 
 scRunFrames *sc_run_frames_create(const scRunFramesDef *def, const scSim *sim,
                                   scError *err) {
-  scRunFrames *f = calloc(1, sizeof *f);
   const scModel *m = sc_sim_model(sim);
+  if (def->follow && sc_model_link_index(m, def->follow) < 0) {
+    sc_error_set(err, "option --follow: no link '%s' in %s", def->follow,
+                 m->path);
+    return NULL;
+  }
+  scRunFrames *f = calloc(1, sizeof *f);
   if (!f) {
     sc_error_set(err, "out of memory");
     return NULL;
@@ -66,14 +71,6 @@ scRunFrames *sc_run_frames_create(const scRunFramesDef *def, const scSim *sim,
   for (int i = 0; i < sc_sim_probe_count(sim); ++i)
     if (strstr(sc_sim_probe_name(sim, i), "engine_speed[rpm]"))
       f->engine_rpm = sc_sim_probe_source(sim, i);
-  // Arrows: the largest static mount force is drawn 0.25 m long.
-  double fmax = 0.0;
-  for (int i = 0; i < m->nbushing; ++i) {
-    const double *fw = sc_sim_bushing(sim, i)->force_world;
-    double n = sqrt(fw[0] * fw[0] + fw[1] * fw[1] + fw[2] * fw[2]);
-    if (n > fmax) fmax = n;
-  }
-  f->arrow_m_per_n = fmax > 0.0 ? 0.25 / fmax : 1e-3;
   return f;
 }
 
@@ -82,6 +79,17 @@ bool sc_run_frames_step(scRunFrames *f, const scSim *sim, scError *err) {
   // Frame k is due at t = k / fps (a half step of slack against round-off).
   if (t + 1e-9 < (double)f->count / f->def.fps) return true;
   const scModel *m = sc_sim_model(sim);
+  if (f->count == 0) {
+    // Arrows: the largest mount force at t = 0 (the static one after a
+    // settle) is drawn 0.25 m long.
+    double fmax = 0.0;
+    for (int i = 0; i < m->nbushing; ++i) {
+      const double *fw = sc_sim_bushing(sim, i)->force_world;
+      double n = sqrt(fw[0] * fw[0] + fw[1] * fw[1] + fw[2] * fw[2]);
+      if (n > fmax) fmax = n;
+    }
+    f->arrow_m_per_n = fmax > 0.0 ? 0.25 / fmax : 1e-3;
+  }
   sc_sim_link_poses(sim, f->poses);
   scRenderScene s = sc_render_scene_default(m, f->poses);
   s.ground.slope_rad = f->def.slope_rad;

@@ -148,6 +148,15 @@ expect2 amp-without-freq "--shake-freq" "$rig" --shake-amp 1e-3
 expect2 bad-torque-axis "--torque-axis" "$rig" --torque-link block --torque-axis 0,0
 expect2 unknown-torque-link "--torque-link" "$rig" --torque-link nosuch
 expect2 massless-link "arm" "$src/tests/sim/massless.urdf"
+# Frame options are checked before the settle (the car's takes seconds):
+# an unknown --follow link is named, not an internal index.
+t0=$(date +%s.%N)
+expect2 follow-unknown "option --follow: no link 'nosuch' in" \
+  "$src/vehicles/global_car.urdf" --frames "$work/ff" --follow nosuch
+t1=$(date +%s.%N)
+python3 -c "import sys; sys.exit(0 if $t1 - $t0 < 5 else 1)" \
+  && ok "--follow checked before the settle ($(python3 -c "print(round($t1 - $t0, 2))") s)" \
+  || bad "--follow checked late ($t1 - $t0 s)"
 expect2 missing-collision-mesh "not_here.stl" "$src/tests/sim/missing_collision_mesh.urdf"
 # ... while check accepts both, with a warning naming the problem.
 for f in massless missing_collision_mesh; do
