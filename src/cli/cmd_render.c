@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <sys/stat.h>
 
 #include "cli_model.h"
@@ -122,6 +123,14 @@ static bool check_output_path(const char *path, const char *option,
   }
   if (strcmp(option, "output") == 0 && !sc_output_check(path, option, err))
     return false;
+  // The still is PNG data: a name that says another format would lie.
+  const char *ext = strrchr(path, '.');
+  if (strcmp(option, "output") == 0 &&
+      (!ext || strchr(ext, '/') || strcasecmp(ext, ".png") != 0)) {
+    sc_error_set(err, "option --output: '%s': the still is written as PNG; "
+                      "give a name ending in .png", path);
+    return false;
+  }
   char dir[4096];
   const char *slash = strrchr(path, '/');
   if (!slash)

@@ -54,8 +54,11 @@ static void make_spec(RunArgs *a, scOption *opt, size_t cap,
   scOption table[] = {
       STR("scenario", scenario, "none",
           "YAML time tables of inputs: drive.<joint> [m or rad], "
-          "torque.<link>.x|y|z [N*m]; with a sidcar:engine starter, fuel, "
-          "throttle, governor, fuel_cmd, dyno [N*m] (docs/scenarios.md)"),
+          "torque.<link>.x|y|z [N*m], offset.<sidcar:sid> [m or rad], "
+          "crank_torque.<name> [N*m], clutch.<name>, brake, brake.<name>, "
+          "gear, spin.<joint> [rad/s]; with a sidcar:engine starter, fuel, "
+          "throttle, governor, fuel_cmd, dyno [N*m]; `sidcar check FILE` "
+          "lists a model's with units and ranges (docs/scenarios.md)"),
       NUM("duration", duration, "s", "the scenario's, else 1",
           "simulated time after t = 0"),
       NUM("dt", dt, "s", "the scenario's, else 1e-4", "time step"),

@@ -166,6 +166,9 @@ usage "eye without fixed" "--eye" "$W/robot.urdf" --output "$W/x.png" --camera f
 usage "fixed without eye" "--eye" "$W/robot.urdf" --output "$W/x.png" --camera fixed
 usage "unknown link" "--follow" "$W/robot.urdf" --output "$W/x.png" --follow nosuch
 usage "output is a directory" "--output" "$W/robot.urdf" --output "$W"
+# The still is PNG data: another extension is refused, nothing written.
+usage "output not .png" "give a name ending in .png" "$W/robot.urdf" --output "$W/still.jpg"
+[[ ! -e $W/still.jpg ]] && ok "no still.jpg written" || bad "still.jpg written"
 usage "no such directory" "--output" "$W/robot.urdf" --output "$W/nodir/x.png"
 usage "fps without frames" "--fps" "$W/robot.urdf" --output "$W/x.png" --fps 10
 usage "missing file" "nosuch.urdf" "$W/nosuch.urdf" --output "$W/x.png"
