@@ -146,6 +146,10 @@ int sc_sim_input_count(const scSim *s);
 int sc_sim_input_id(const scSim *s, const char *name);
 const scSimInputDef *sc_sim_input_def(const scSim *s, int id);
 
+/// False for the inputs a list summarises instead of naming one by one: a
+/// drive's rate companion (".rate") and the per-link torque.<link>.x|y|z.
+bool sc_sim_input_listed(const scSimInputDef *def);
+
 /// Sets input `id` for the next steps, clamped to its range (rounded for
 /// a whole one). False for a bad id or a value that is not finite (then
 /// nothing changes) and when the value had to be clamped.

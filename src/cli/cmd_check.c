@@ -111,19 +111,15 @@ static void print_run_facts(FILE *out, const scModel *m, bool channels) {
   }
   int n = 0, torques = 0;
   for (int i = 0; i < sc_sim_input_count(s); ++i) {
-    const char *name = sc_sim_input_def(s, i)->name;
-    size_t len = strlen(name);
-    if (strncmp(name, "torque.", 7) == 0) torques++;
-    else if (!(len > 5 && strcmp(name + len - 5, ".rate") == 0)) n++;
+    const scSimInputDef *d = sc_sim_input_def(s, i);
+    if (sc_sim_input_listed(d)) n++;
+    else if (strncmp(d->name, "torque.", 7) == 0) torques++;
   }
   fprintf(out, "inputs          %d, and torque.<link>.x|y|z on %d links\n", n,
           torques / 3);
   for (int i = 0; i < sc_sim_input_count(s); ++i) {
     const scSimInputDef *d = sc_sim_input_def(s, i);
-    size_t len = strlen(d->name);
-    if (strncmp(d->name, "torque.", 7) == 0 ||
-        (len > 5 && strcmp(d->name + len - 5, ".rate") == 0))
-      continue;
+    if (!sc_sim_input_listed(d)) continue;
     fprintf(out, "  %-28s [%s] %g .. %g%s, start %g", d->name, d->unit,
             d->lo, d->hi, d->whole ? " whole" : "",
             sc_sim_input_value(s, i));

@@ -319,17 +319,15 @@ static double now_s(void) {
   return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-// What the run's callbacks write: the recorder and the frames, both made
-// at their first call (t = 0, after the settle: the still camera frames
-// the settled model).
+// What the run's callbacks write: the recorder, made at the first row
+// (t = 0, after the settle), and the frames, made before the settle (they
+// take the still camera's and the arrows' measure at their first frame).
 typedef struct RunOutput {
   const char *dir;
   scRecorder *rec;
   const struct Progress *progress; // NULL: --quiet
 #ifdef SIDCAR_HAVE_RENDER
-  scRunFramesDef frames_def;
-  bool want_frames;
-  scRunFrames *frames;
+  scRunFrames *frames; // made before the settle
 #endif
 } RunOutput;
 
@@ -349,8 +347,6 @@ static bool on_row(void *user, const scSim *s, scError *err) {
 #ifdef SIDCAR_HAVE_RENDER
 static bool on_step(void *user, const scSim *s, scError *err) {
   RunOutput *o = user;
-  if (!o->frames && !(o->frames = sc_run_frames_create(&o->frames_def, s, err)))
-    return false;
   return sc_run_frames_step(o->frames, s, err);
 }
 #endif
@@ -569,7 +565,6 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen,
                          a.arrows, so.ground, so.slope_rad};
     if (a.size && !sc_parse_size(a.size, &fd.width, &fd.height, &err))
       goto done;
-    out.frames_def = fd;
     ro.step = on_step;
     // Made now, before the settle: a bad --frames, --video or --follow is
     // exit 2 at once (the still camera and the arrows take their measure

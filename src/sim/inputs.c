@@ -59,10 +59,7 @@ static void list_inputs(const scSim *s, char *out, size_t cap) {
   out[0] = 0;
   for (int i = 0; i < sc_sim_input_count(s) && used + 1 < cap; ++i) {
     const scSimInputDef *d = sc_sim_input_def(s, i);
-    size_t n = strlen(d->name);
-    if (strncmp(d->name, "torque.", 7) == 0 ||
-        (n > 5 && strcmp(d->name + n - 5, ".rate") == 0))
-      continue;
+    if (!sc_sim_input_listed(d)) continue;
     used += (size_t)snprintf(out + used, cap - used, "%s, ", d->name);
   }
   if (used < cap)

@@ -195,6 +195,12 @@ static void json_number(FILE *fp, double v) {
   else fputs("null", fp);
 }
 
+// `key` (with its separator and quotes, e.g. ", \"max\": ") and a number.
+static void json_key_number(FILE *fp, const char *key, double v) {
+  fputs(key, fp);
+  json_number(fp, v);
+}
+
 // FNV-1a 64 of a file's bytes as 16 hex digits ("" if unreadable): a
 // content hash that says which model or scenario a result came from.
 static void file_hash(const char *path, char out[17]) {
@@ -247,16 +253,13 @@ bool sc_recorder_finish(scRecorder *r, const scRunFacts *f, scError *err) {
     fprintf(fp, "%s", i ? ", " : "");
     json_string(fp, f->argv[i]);
   }
-  fprintf(fp, "],\n  \"dt_s\": ");
-  json_number(fp, f->dt_s);
-  fprintf(fp, ",\n  \"duration_s\": ");
-  json_number(fp, f->duration_s);
+  json_key_number(fp, "],\n  \"dt_s\": ", f->dt_s);
+  json_key_number(fp, ",\n  \"duration_s\": ", f->duration_s);
   fprintf(fp, ",\n  \"record_every\": %ld", f->record_every);
   fprintf(fp, ",\n  \"settle\": {\"done\": %s, \"simulated_s\": ",
           f->settled ? "true" : "false");
   json_number(fp, f->settle_s);
-  fprintf(fp, ", \"residual_speed\": ");
-  json_number(fp, f->settle_speed);
+  json_key_number(fp, ", \"residual_speed\": ", f->settle_speed);
   fputc('}', fp);
   fprintf(fp, ",\n  \"steps\": %ld,\n  \"simulated_time_s\": ", sc_sim_steps(s));
   json_number(fp, sim_s);
@@ -266,34 +269,26 @@ bool sc_recorder_finish(scRecorder *r, const scRunFacts *f, scError *err) {
     const Column *col = &r->col[c];
     fprintf(fp, "%s\n    ", c > 1 ? "," : "");
     json_string(fp, col->name);
-    fprintf(fp, ": {\"static\": ");
-    json_number(fp, col->first);
-    fprintf(fp, ", \"peak\": ");
-    json_number(fp, col->peak);
-    fprintf(fp, ", \"rms\": ");
-    json_number(fp, r->rows ? sqrt(col->sumsq / (double)r->rows) : 0.0);
-    fprintf(fp, ", \"max\": ");
-    json_number(fp, col->max);
-    fprintf(fp, ", \"max_t\": ");
-    json_number(fp, col->max_t);
-    fprintf(fp, ", \"min\": ");
-    json_number(fp, col->min);
-    fprintf(fp, ", \"min_t\": ");
-    json_number(fp, col->min_t);
+    json_key_number(fp, ": {\"static\": ", col->first);
+    json_key_number(fp, ", \"peak\": ", col->peak);
+    json_key_number(fp, ", \"rms\": ",
+                    r->rows ? sqrt(col->sumsq / (double)r->rows) : 0.0);
+    json_key_number(fp, ", \"max\": ", col->max);
+    json_key_number(fp, ", \"max_t\": ", col->max_t);
+    json_key_number(fp, ", \"min\": ", col->min);
+    json_key_number(fp, ", \"min_t\": ", col->min_t);
     fputc('}', fp);
   }
   fprintf(fp, "\n  }");
   // What depends on the machine and the moment: measured, apart.
   char host[256] = "";
   if (gethostname(host, sizeof host - 1) != 0) host[0] = 0;
-  fprintf(fp, ",\n  \"measured\": {\n    \"load_wall_s\": ");
-  json_number(fp, f->load_wall_s);
-  fprintf(fp, ",\n    \"settle_wall_s\": ");
-  json_number(fp, f->settle_wall_s);
-  fprintf(fp, ",\n    \"wall_time_s\": ");
-  json_number(fp, f->wall_s);
-  fprintf(fp, ",\n    \"real_time_factor\": ");
-  json_number(fp, f->wall_s > 0.0 ? sim_s / f->wall_s : INFINITY);
+  json_key_number(fp, ",\n  \"measured\": {\n    \"load_wall_s\": ",
+                  f->load_wall_s);
+  json_key_number(fp, ",\n    \"settle_wall_s\": ", f->settle_wall_s);
+  json_key_number(fp, ",\n    \"wall_time_s\": ", f->wall_s);
+  json_key_number(fp, ",\n    \"real_time_factor\": ",
+                  f->wall_s > 0.0 ? sim_s / f->wall_s : INFINITY);
   fprintf(fp, ",\n    \"host\": ");
   json_string(fp, host);
   fprintf(fp, "\n  }\n}\n");

@@ -236,6 +236,12 @@ const scSimInputDef *sc_sim_input_def(const scSim *s, int id) {
   return (id >= 0 && id < s->ninput) ? &s->input_slot[id].def : NULL;
 }
 
+bool sc_sim_input_listed(const scSimInputDef *d) {
+  size_t n = strlen(d->name);
+  return strncmp(d->name, "torque.", 7) != 0 &&
+         !(n > 5 && strcmp(d->name + n - 5, ".rate") == 0);
+}
+
 bool sc_sim_set_input(scSim *s, int id, double v) {
   if (id < 0 || id >= s->ninput || !isfinite(v)) return false;
   const scSimInputDef *d = &s->input_slot[id].def;

@@ -16,14 +16,10 @@ if [ ! -x "$EXE" ]; then
   echo "$0: '$EXE' is not an executable" >&2
   exit 2
 fi
-rm -rf -- "$WORK"
-mkdir -p -- "$WORK" || exit 2
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+sc_work_dir "$WORK"
 
-passed=0
-failed=0
 n=0
-ok() { echo "ok   $*"; passed=$((passed + 1)); }
-bad() { echo "FAIL $*"; failed=$((failed + 1)); }
 
 # expect NAME RC FRAGMENT... :: ARGS...
 # Runs `sidcar ARGS...` (with a 120 s limit) and expects exit status RC and
@@ -235,5 +231,4 @@ else
 fi
 no_tmp "rig"
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+sc_done

@@ -7,10 +7,8 @@
 # Usage: interrupt.sh SIDCAR_EXE SOURCE_DIR WORKDIR
 set -u
 exe=$1 src=$2 work=$3
-rm -rf "$work" && mkdir -p "$work"
-pass=0 fail=0
-ok() { pass=$((pass + 1)); echo "ok   $1"; }
-bad() { fail=$((fail + 1)); echo "FAIL $1"; }
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+sc_work_dir "$work"
 rig="$src/vehicles/mount_rig.urdf"
 
 # The result in DIR is complete: the CSV parses, every row whole and
@@ -85,5 +83,4 @@ for delay in 0.01 0.03 0.06 0.1 0.2 0.3 0.45 0.6 0.8 1.0; do
   fi
 done
 
-echo "$pass passed, $fail failed"
-[[ $fail -eq 0 ]]
+sc_done

@@ -17,15 +17,11 @@ if [ ! -x "$EXE" ]; then
   echo "$0: '$EXE' is not an executable" >&2
   exit 2
 fi
-rm -rf -- "$WORK"
-mkdir -p -- "$WORK" || exit 2
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+sc_work_dir "$WORK"
 
-passed=0
-failed=0
 n=0
 
-ok() { echo "ok   $*"; passed=$((passed + 1)); }
-bad() { echo "FAIL $*"; failed=$((failed + 1)); }
 
 # Temporary files the output code leaves beside a target, anywhere in WORK.
 leftovers() { find "$WORK" -name '*.tmp.*' -print; }
@@ -335,5 +331,4 @@ else
   echo "skip valid file with --plot: no gnuplot with pngcairo"
 fi
 
-echo "$passed passed, $failed failed"
-[ $failed -eq 0 ]
+sc_done

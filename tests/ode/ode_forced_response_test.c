@@ -29,17 +29,6 @@ static const double kLoss = 0.2;  // tg(phi)
 static const double kForce = 1.0; // F0 [N]
 static const double kStepsPerCycle = 2000.0;
 
-// F0 sin(omega t) on the body along the slider, t at the start of the step.
-typedef struct Drive {
-  dBodyID body;
-  double omega, t;
-} Drive;
-
-static void drive_apply(void *element, double dt) {
-  Drive *d = element;
-  dBodyAddForce(d->body, 0, 0, kForce * sin(d->omega * d->t));
-  d->t += dt;
-}
 
 typedef struct Window {
   double amplitude; // (max - min) / 2 [m]
@@ -61,9 +50,10 @@ static int run_forced(double fraction, int cycles, Window *win) {
     fprintf(stderr, "%s\n", err.message);
     abort();
   }
-  Drive drive = {s.body, w, 0.0};
+  SineForce drive = {s.body, kForce, w, 0.0};
   scForceRegistry *reg = sc_force_registry_create();
-  sc_force_registry_add(reg, "drive", drive_apply, &drive, NULL, 0, NULL, NULL);
+  sc_force_registry_add(reg, "drive", sine_force_apply, &drive, NULL, 0, NULL,
+                        NULL);
   sc_force_registry_add_axis_sid(reg, "mount", &e);
   const long per_window = (long)(10 * kStepsPerCycle);
   int nwin = cycles / 10;

@@ -23,16 +23,6 @@ static const double kForce = 1.0;  // F0 [N]
 static const double kRelease = 0.01; // [m]
 static const double kStepsPerCycle = 2000.0;
 
-typedef struct Drive {
-  dBodyID body;
-  double omega, t;
-} Drive;
-
-static void drive_apply(void *element, double dt) {
-  Drive *d = element;
-  dBodyAddForce(d->body, 0, 0, kForce * sin(d->omega * d->t));
-  d->t += dt;
-}
 
 // Amplitude (max - min) / 2 of each 10-cycle window, over F0 / (k tg).
 static void run_resonance(double f_hz, double fraction, int nwin, double *amp) {
@@ -44,9 +34,10 @@ static void run_resonance(double f_hz, double fraction, int nwin, double *amp) {
   scOdeAxisSid e;
   scError err = {{0}};
   ENSURE(sc_ode_axis_sid_init(&e, s.joint, &p, 0.0, &err));
-  Drive drive = {s.body, w, 0.0};
+  SineForce drive = {s.body, kForce, w, 0.0};
   scForceRegistry *reg = sc_force_registry_create();
-  sc_force_registry_add(reg, "drive", drive_apply, &drive, NULL, 0, NULL, NULL);
+  sc_force_registry_add(reg, "drive", sine_force_apply, &drive, NULL, 0, NULL,
+                        NULL);
   sc_force_registry_add_axis_sid(reg, "mount", &e);
   for (int j = 0; j < nwin; ++j) {
     double lo = INFINITY, hi = -INFINITY;

@@ -58,6 +58,21 @@ static inline int peak_feed(PeakFinder *p, double t, double x, double dt,
   return found;
 }
 
+// F0 sin(omega t) along world z on a body, t at the start of each step: a
+// force callback for a scForceRegistry (a forced slider).
+typedef struct SineForce {
+  dBodyID body;
+  double amplitude; // F0 [N]
+  double omega;     // [rad/s]
+  double t;         // [s]
+} SineForce;
+
+static inline void sine_force_apply(void *element, double dt) {
+  SineForce *d = (SineForce *)element;
+  dBodyAddForce(d->body, 0, 0, d->amplitude * sin(d->omega * d->t));
+  d->t += dt;
+}
+
 // Deterministic pseudo-random numbers in [-1, 1) (xorshift64).
 static inline double test_rnd(unsigned long long *state) {
   *state ^= *state << 13;

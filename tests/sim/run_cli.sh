@@ -3,10 +3,8 @@
 # bad input. Usage: run_cli.sh SIDCAR_EXE SOURCE_DIR WORKDIR
 set -u
 exe=$1 src=$2 work=$3
-rm -rf "$work" && mkdir -p "$work"
-pass=0 fail=0
-ok() { pass=$((pass + 1)); echo "ok   $1"; }
-bad() { fail=$((fail + 1)); echo "FAIL $1"; }
+. "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
+sc_work_dir "$work"
 rig="$src/vehicles/mount_rig.urdf"
 args=(--duration 0.3 --shake-freq 12 --shake-amp 5e-4 --record-every 20)
 
@@ -276,5 +274,4 @@ if "$exe" --help | grep -q '^  render'; then
   expect2 bad-fps "--fps" "$rig" --frames "$work/fx" --fps 0
 fi
 
-echo "$pass passed, $fail failed"
-[[ $fail -eq 0 ]]
+sc_done
