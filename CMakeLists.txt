@@ -44,7 +44,8 @@ target_link_libraries(sidcar_math PUBLIC m)
 target_compile_options(sidcar_math PRIVATE ${SIDCAR_WARNINGS})
 
 # Layer 1: the SID law and the rig analysis (libm only).
-add_library(sidcar_sid STATIC src/sid/curve.c src/sid/sid.c src/sid/rig.c)
+add_library(sidcar_sid STATIC src/sid/curve.c src/sid/sid.c src/sid/ladder.c
+  src/sid/rig.c)
 target_link_libraries(sidcar_sid PUBLIC sidcar_base m)
 target_compile_options(sidcar_sid PRIVATE ${SIDCAR_WARNINGS})
 

@@ -15,6 +15,7 @@
 
 #include "sidcar/curve.h"
 #include "sidcar/error.h"
+#include "sidcar/sid_ladder.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -46,13 +47,20 @@ typedef enum scSidScheme {
   /// damping, and the loop is the same at every frequency from the first
   /// cycles on, in free motion too.
   SC_SID_REVERSAL = 2,
+  /// Not SID: the competitor, a generalised Maxwell (Prony) ladder of
+  /// `states` arms fitted to a constant loss modulus k_s tg(phi) over the
+  /// band [omega1, omega2] (sid_ladder.h): f = spl(x) + k_s tg(phi)
+  /// sum_i a_i (x - u_i), linear in the motion (every tone of a
+  /// multi-tone motion gets its own loss), its dynamic stiffness growing
+  /// with frequency as a causal linear law's must (docs/sid.md).
+  SC_SID_LADDER = 3,
   /// Not SID: a linear spring-damper baseline, f = spl(x) + c v with
   /// c = k_s(0) tg(phi) / SC_SID_VISCOUS_OMEGA (k_s at x = 0 by the
   /// stiffness choice), y and z not advanced (damping = 0 at v = 0, so
   /// static equilibria are the same). For benchmarks (SID against a
   /// spring-damper on the same model, bench/global_car_bench.c); not
   /// offered in URDF files.
-  SC_SID_VISCOUS = 3,
+  SC_SID_VISCOUS = 4,
 } scSidScheme;
 
 /// SC_SID_REVERSAL's major-reversal threshold [-]: a retreat from the
@@ -75,6 +83,8 @@ typedef struct scSidParams {
   scSidStiffness stiffness; ///< k_s choice; default secant
   double fixed_ks;          ///< k_s for SC_SID_FIXED [N/m], >= 0
   scSidScheme scheme;       ///< integrator for y and z; default exact
+  int states;               ///< SC_SID_LADDER's arms, 1..SC_SID_LADDER_MAX;
+                            ///< default SC_SID_LADDER_STATES
 } scSidParams;
 
 /// Per-channel state (part of the run data). Zero-initialised = the paper's
@@ -103,6 +113,12 @@ typedef struct scSidState {
   int nrev;
   double t_rev;    ///< time since the last major reversal [s]
   double half;     ///< the last half-cycle's duration [s]
+  // SC_SID_LADDER: the arms' lagging deflections u_i, and the fit (rates
+  // [1/s], weights) and step factors, cached by (dt, omegas, states)
+  double arm[SC_SID_LADDER_MAX]; ///< [m or rad]
+  int c_states;
+  double c_rate[SC_SID_LADDER_MAX], c_weight[SC_SID_LADDER_MAX];
+  double c_ladder_e[SC_SID_LADDER_MAX], c_ladder_g[SC_SID_LADDER_MAX];
 } scSidState;
 
 /// The force of one step, split into its parts.
@@ -122,7 +138,8 @@ typedef struct scSidForce {
 extern const char *const sc_sid_stiffness_names[];
 
 /// Names of the schemes a model file or `sidcar rig --scheme` may choose,
-/// indexed by scSidScheme, NULL-terminated: "exact", "paper", "reversal".
+/// indexed by scSidScheme, NULL-terminated: "exact", "paper", "reversal",
+/// "ladder".
 /// SC_SID_VISCOUS (C API only) is not among them; sc_sid_scheme_name
 /// names it "viscous".
 extern const char *const sc_sid_scheme_names[];
@@ -130,7 +147,8 @@ extern const char *const sc_sid_scheme_names[];
 /// The name of a stiffness choice, or NULL for a value outside the enum.
 const char *sc_sid_stiffness_name(scSidStiffness s);
 
-/// The name of a scheme ("exact", "paper", "viscous"), or NULL for a value
+/// The name of a scheme ("exact", "paper", "reversal", "ladder",
+/// "viscous"), or NULL for a value
 /// outside the enum.
 const char *sc_sid_scheme_name(scSidScheme s);
 
@@ -151,14 +169,16 @@ bool sc_sid_scheme_from_name(const char *name, scSidScheme *out);
 void sc_sid_fill_defaults(scSidParams *p);
 
 /// Defaults: a linear curve of stiffness k, loss tg(phi), omega_1 =
-/// omega_2 = omega, secant stiffness, exact scheme.
+/// omega_2 = omega, secant stiffness, exact scheme, SC_SID_LADDER_STATES
+/// arms should the scheme become the ladder.
 scSidParams sc_sid_default(double k, double loss, double omega);
 
 /// Checks every parameter: loss, omega1, omega2, stiffness, ks (with
-/// SC_SID_FIXED), scheme, then the curve (k of a linear curve, the stops,
+/// SC_SID_FIXED), scheme, states and the band (with SC_SID_LADDER: 0 <
+/// omega1 < omega2, the band fits with passive arms), then the curve (k of a linear curve, the stops,
 /// the table). The message names the bad one as `before NAME after`, NAME
 /// being its name in URDF and on the command line ("k", "loss", "omega1",
-/// "omega2", "stiffness", "ks", "scheme"): before = after = "'" gives
+/// "omega2", "stiffness", "ks", "scheme", "states"): before = after = "'" gives
 /// "'omega2' must be >= 0 (got -1)", before = "option --", after = "" gives
 /// "option --omega2 must be >= 0 (got -1)". A stop or table fault is
 /// sc_curve_validate's message. NULLs count as "".

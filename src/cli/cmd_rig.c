@@ -19,7 +19,7 @@ static const double kMaxSamples = 5e7;
 typedef struct RigArgs {
   const char *input, *curve, *output, *plot;
   double freq, amp, offset, ramp, duration, rate;
-  double k, loss, omega1, omega2, ks, steady_from;
+  double k, loss, omega1, omega2, ks, steady_from, states;
   double stop_gap, stop_coef, stop_exp;
   double rebound_gap, rebound_coef, rebound_exp;
   int stiffness, scheme;
@@ -71,7 +71,9 @@ static void make_spec(RigArgs *a, scOption *opt, size_t cap,
       {"scheme", SC_OPT_CHOICE, &a->scheme, "", "exact",
        "the law: exact or paper (the appendix's Euler) integrate the "
        "paper's y and z; reversal restarts y at major reversals (free "
-       "motion, docs/sid.md)", sc_sid_scheme_names, false},
+       "motion, docs/sid.md); ladder is the competitor, a Prony ladder "
+       "fitted over the band omega1..omega2", sc_sid_scheme_names, false},
+      NUM("states", states, "-", "8", "scheme ladder: its arms, 1..16"),
       {"output", SC_OPT_STRING, &a->output, "", "standard output",
        "CSV t[s],x[m],v[m/s],f[N]", NULL, false},
       {"summary", SC_OPT_FLAG, &a->summary, "", "off",
@@ -230,6 +232,19 @@ static bool make_params(scCommandSpec *spec, const RigArgs *a, scSidParams *p,
   p->stiffness = (scSidStiffness)a->stiffness;
   p->scheme = (scSidScheme)a->scheme;
   p->fixed_ks = a->ks;
+  if (sc_options_given(spec, "states")) {
+    if (p->scheme != SC_SID_LADDER) {
+      sc_error_set(err, "option --states needs --scheme ladder");
+      return false;
+    }
+    if (a->states != floor(a->states) || !(a->states >= 1) ||
+        a->states > SC_SID_LADDER_MAX) {
+      sc_error_set(err, "option --states must be a whole number 1..%d (got "
+                   "%g)", SC_SID_LADDER_MAX, a->states);
+      return false;
+    }
+    p->states = (int)a->states;
+  }
   bool fixed = (p->stiffness == SC_SID_FIXED);
   if (fixed != sc_options_given(spec, "ks")) {
     sc_error_set(err, fixed ? "option --stiffness fixed needs --ks"

@@ -1,5 +1,6 @@
 // The SID parameter block (shared by sidcar:sid and a bushing's
 // <channel>), and sidcar:sid: SID on a hinge or slider axis.
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -8,7 +9,7 @@
 
 const char *const sc_ext_sid_attrs[] = {"k",         "loss", "omega1",
                                         "omega2",    "stiffness", "ks",
-                                        "scheme",    NULL};
+                                        "scheme",    "states",    NULL};
 
 static bool nonneg(scLoader *ld, const scXmlElem *e, const char *ctx,
                    const char *attr, double v) {
@@ -119,6 +120,17 @@ bool sc_ext_sid_block(scLoader *ld, const scXmlElem *e, const char *ctx,
     return false;
   p->stiffness = (scSidStiffness)s;
   p->scheme = (scSidScheme)sch;
+  if (sc_xml_attr(e, "states")) {
+    double n = 0.0;
+    if (!sc_ld_number(ld, e, ctx, "states", true, &n)) return false;
+    if (p->scheme != SC_SID_LADDER)
+      return sc_ld_error(ld, e->line, "%s: 'states' needs scheme=\"ladder\"",
+                         ctx);
+    if (n != floor(n) || n < 1 || n > SC_SID_LADDER_MAX)
+      return sc_ld_error(ld, e->line, "%s: 'states' must be a whole number "
+                         "1..%d (got %g)", ctx, SC_SID_LADDER_MAX, n);
+    p->states = (int)n;
+  }
   bool has_ks = sc_xml_attr(e, "ks") != NULL;
   if ((p->stiffness == SC_SID_FIXED) != has_ks)
     return sc_ld_error(ld, e->line, has_ks ? "%s: 'ks' needs "
@@ -220,7 +232,9 @@ void sc_ext_sid_describe_params(FILE *out, const scSidParams *p,
   fprintf(out, ", loss %g, omega1 %g 1/s, omega2 %g 1/s, %s stiffness",
           p->loss, p->omega1, p->omega2, sc_sid_stiffness_name(p->stiffness));
   if (p->stiffness == SC_SID_FIXED) fprintf(out, " %g %s", p->fixed_ks, unit);
-  fprintf(out, ", %s scheme\n", sc_sid_scheme_name(p->scheme));
+  fprintf(out, ", %s scheme", sc_sid_scheme_name(p->scheme));
+  if (p->scheme == SC_SID_LADDER) fprintf(out, " of %d states", p->states);
+  fputc('\n', out);
 }
 
 void sc_ext_sid_describe(const scModel *m, FILE *out) {

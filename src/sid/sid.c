@@ -20,6 +20,7 @@ const char *const sc_sid_scheme_names[] = {
     [SC_SID_EXACT] = "exact",
     [SC_SID_PAPER] = "paper",
     [SC_SID_REVERSAL] = "reversal",
+    [SC_SID_LADDER] = "ladder",
     NULL,
 };
 
@@ -41,6 +42,7 @@ const char *sc_sid_scheme_name(scSidScheme s) {
   case SC_SID_EXACT:
   case SC_SID_PAPER:
   case SC_SID_REVERSAL:
+  case SC_SID_LADDER:
     return sc_sid_scheme_names[s];
   case SC_SID_VISCOUS:
     return kViscousName;
@@ -86,6 +88,7 @@ scSidParams sc_sid_default(double k, double loss, double omega) {
   p.stiffness = SC_SID_SECANT;
   p.fixed_ks = 0.0;
   p.scheme = SC_SID_EXACT;
+  p.states = SC_SID_LADDER_STATES;
   sc_sid_fill_defaults(&p);
   return p;
 }
@@ -100,6 +103,29 @@ static bool nonneg(double v, const char *name, Naming n, scError *err) {
   sc_error_set(err, "%s%s%s must be %s (got %g)", n.before, name, n.after,
                isfinite(v) ? ">= 0" : "finite", v);
   return false;
+}
+
+// SC_SID_LADDER's own rules: its arms and its band [omega1, omega2].
+static bool ladder_valid(const scSidParams *p, Naming n, scError *err) {
+  if (p->states < 1 || p->states > SC_SID_LADDER_MAX) {
+    sc_error_set(err, "%sstates%s must be 1..%d for scheme ladder (got %d)",
+                 n.before, n.after, SC_SID_LADDER_MAX, p->states);
+    return false;
+  }
+  if (!(p->omega1 > 0.0) || !(p->omega2 > p->omega1)) {
+    sc_error_set(err, "scheme ladder fits its arms to the band %somega1%s .. "
+                 "%somega2%s [1/s]: needs 0 < omega1 < omega2 (got %g .. %g)",
+                 n.before, n.after, n.before, n.after, p->omega1, p->omega2);
+    return false;
+  }
+  double r[SC_SID_LADDER_MAX], a[SC_SID_LADDER_MAX];
+  if (!sc_sid_ladder_fit(p->omega1, p->omega2, p->states, r, a)) {
+    sc_error_set(err, "scheme ladder: %d %sstates%s cannot fit the band %g .. "
+                 "%g 1/s with passive arms (try fewer states or a wider band)",
+                 p->states, n.before, n.after, p->omega1, p->omega2);
+    return false;
+  }
+  return true;
 }
 
 bool sc_sid_validate_as(const scSidParams *p, const char *before,
@@ -117,10 +143,11 @@ bool sc_sid_validate_as(const scSidParams *p, const char *before,
   if (p->stiffness == SC_SID_FIXED && !nonneg(p->fixed_ks, "ks", n, err))
     return false;
   if (!sc_sid_scheme_name(p->scheme)) {
-    sc_error_set(err, "%sscheme%s must be exact, paper, reversal or viscous",
-                 n.before, n.after);
+    sc_error_set(err, "%sscheme%s must be exact, paper, reversal, ladder or "
+                 "viscous", n.before, n.after);
     return false;
   }
+  if (p->scheme == SC_SID_LADDER && !ladder_valid(p, n, err)) return false;
   if (p->curve.kind == SC_CURVE_LINEAR && !nonneg(p->curve.k, "k", n, err))
     return false;
   return sc_curve_validate(&p->curve, err);
@@ -144,7 +171,9 @@ scSidState sc_sid_state_settled(const scSidParams *p, double x0) {
   s.t = INFINITY;
   for (int i = 0; i < 3; ++i) s.rev[i] = x0; // at rest there for ever
   s.rest = s.ext = x0;
-  if (p->scheme == SC_SID_REVERSAL) return s; // y = 0
+  for (int i = 0; i < SC_SID_LADDER_MAX; ++i) s.arm[i] = x0; // relaxed
+  if (p->scheme == SC_SID_REVERSAL || p->scheme == SC_SID_LADDER)
+    return s; // y = 0
   if (p->omega2 > 0.0) {
     s.z = x0 / p->omega2;
   } else if (p->omega1 > 0.0) {
@@ -154,7 +183,8 @@ scSidState sc_sid_state_settled(const scSidParams *p, double x0) {
 }
 
 scSidState sc_sid_state_start(const scSidParams *p, double x0) {
-  if (p->scheme == SC_SID_REVERSAL) return sc_sid_state_settled(p, x0);
+  if (p->scheme == SC_SID_REVERSAL || p->scheme == SC_SID_LADDER)
+    return sc_sid_state_settled(p, x0);
   return sc_sid_state_zero();
 }
 
@@ -170,12 +200,30 @@ static void exp_coefficients(double w, double h, double *e, double *phi) {
   *phi = -em1 / w;
 }
 
+// SC_SID_LADDER's fit and its step factors (sid_ladder.h) for this dt.
+static void refresh_ladder(const scSidParams *p, scSidState *s, double dt) {
+  s->c_states = 0; // no arms unless the fit succeeds (validated params do)
+  if (!sc_sid_ladder_fit(p->omega1, p->omega2, p->states, s->c_rate,
+                         s->c_weight))
+    return;
+  s->c_states = p->states;
+  for (int i = 0; i < p->states; ++i) {
+    double e, phi;
+    exp_coefficients(s->c_rate[i], dt, &e, &phi);
+    s->c_ladder_e[i] = e;
+    s->c_ladder_g[i] = e * dt - phi;
+  }
+}
+
 static void refresh_cache(const scSidParams *p, scSidState *s, double dt) {
-  if (s->c_dt == dt && s->c_omega1 == p->omega1 && s->c_omega2 == p->omega2)
+  bool ladder_keyed = p->scheme != SC_SID_LADDER || s->c_states == p->states;
+  if (s->c_dt == dt && s->c_omega1 == p->omega1 &&
+      s->c_omega2 == p->omega2 && ladder_keyed)
     return;
   s->c_dt = dt;
   s->c_omega1 = p->omega1;
   s->c_omega2 = p->omega2;
+  if (p->scheme == SC_SID_LADDER) refresh_ladder(p, s, dt);
   exp_coefficients(p->omega1, dt, &s->c_e1, &s->c_phi1);
   exp_coefficients(p->omega2, dt, &s->c_e2, &s->c_phi2);
   s->c_visc = p->scheme == SC_SID_VISCOUS
@@ -273,7 +321,11 @@ scSidForce sc_sid_step(const scSidParams *p, scSidState *s, double x,
     out.total = out.spring + out.damping;
     return out;
   }
-  if (p->scheme == SC_SID_REVERSAL) {
+  double ladder = 0.0; // SC_SID_LADDER: sum_i a_i (x - u_i)
+  if (p->scheme == SC_SID_LADDER) {
+    ladder = sc_sid_ladder_step(s->c_weight, s->c_ladder_e, s->c_ladder_g,
+                                s->c_states, s->arm, x, v);
+  } else if (p->scheme == SC_SID_REVERSAL) {
     reversal_step(s, x, dt);
   } else {
     // exp(-omega_2 t), advanced by one factor a step; flushed to 0 before
@@ -306,7 +358,8 @@ scSidForce sc_sid_step(const scSidParams *p, scSidState *s, double x,
   } else {
     ks = p->fixed_ks;
   }
-  out.damping = sign0(v) * sqrt(fabs(s->y * v)) * ks * p->loss;
+  if (p->scheme == SC_SID_LADDER) out.damping = ladder * ks * p->loss;
+  else out.damping = sign0(v) * sqrt(fabs(s->y * v)) * ks * p->loss;
   out.total = out.spring + out.damping;
   return out;
 }

@@ -198,6 +198,12 @@ bad_case "--ks without --stiffness fixed" "--ks" "--stiffness" :: \
   --input "$WORK/good.csv" "${ELEM[@]}" --ks 500
 bad_case "--scheme bogus" "--scheme" :: \
   --input "$WORK/good.csv" "${ELEM[@]}" --scheme bogus
+bad_case "--states without --scheme ladder" "--states" "--scheme ladder" :: \
+  --input "$WORK/good.csv" "${ELEM[@]}" --states 4
+bad_case "--states 0" "--states" "1..16" :: \
+  --input "$WORK/good.csv" "${ELEM[@]}" --scheme ladder --omega2 100 --states 0
+bad_case "--scheme ladder without a band" "omega2" :: \
+  --input "$WORK/good.csv" "${ELEM[@]}" --scheme ladder
 bad_case "--stop-gap without --stop-coef" "--stop-coef" :: \
   --input "$WORK/good.csv" "${ELEM[@]}" --stop-gap 0.01
 bad_case "--rebound-coef without --rebound-gap" "--rebound-gap" :: \

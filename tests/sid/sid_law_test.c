@@ -288,9 +288,10 @@ static void test_names_defaults_and_naming(void) {
   }
   ENSURE(strcmp(sc_sid_stiffness_names[SC_SID_TANGENT], "tangent") == 0);
   ENSURE(sc_sid_stiffness_names[3] == NULL);
-  ENSURE(sc_sid_scheme_names[3] == NULL); // viscous is not offered
-  static const char *const all[] = {"exact", "paper", "reversal", "viscous"};
-  for (int i = 0; i < 4; ++i) {
+  ENSURE(sc_sid_scheme_names[SC_SID_VISCOUS] == NULL); // not offered
+  static const char *const all[] = {"exact", "paper", "reversal", "ladder",
+                                    "viscous"};
+  for (int i = 0; i < 5; ++i) {
     scSidScheme s = SC_SID_EXACT;
     ENSURE(sc_sid_scheme_from_name(all[i], &s) && (int)s == i);
     ENSURE(strcmp(sc_sid_scheme_name(s), all[i]) == 0);
