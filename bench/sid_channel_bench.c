@@ -250,6 +250,12 @@ int main(int argc, char **argv) {
        .step = sc_sid_step},
       {.name = "SID table 20 pts, tangent ks", .scheme = "exact",
        .kind = CASE_CALLED, .step = sc_sid_step},
+      {.name = "SID linear", .scheme = "revers", .kind = CASE_CALLED,
+       .step = sc_sid_step},
+      {.name = "Prony ladder, 4 states", .scheme = "ladder",
+       .kind = CASE_CALLED, .step = sc_sid_step},
+      {.name = "Prony ladder, 8 states", .scheme = "ladder",
+       .kind = CASE_CALLED, .step = sc_sid_step},
   };
   enum { kCases = sizeof cases / sizeof cases[0], kBaseline = 1 };
   fill_params(&cases[0], &linear, kC, SC_SID_EXACT, SC_SID_SECANT);
@@ -259,6 +265,15 @@ int main(int argc, char **argv) {
   fill_params(&cases[4], &stop, 0.0, SC_SID_EXACT, SC_SID_SECANT);
   fill_params(&cases[5], &table, 0.0, SC_SID_EXACT, SC_SID_SECANT);
   fill_params(&cases[6], &table, 0.0, SC_SID_EXACT, SC_SID_TANGENT);
+  fill_params(&cases[7], &linear, 0.0, SC_SID_REVERSAL, SC_SID_SECANT);
+  fill_params(&cases[8], &linear, 0.0, SC_SID_LADDER, SC_SID_SECANT);
+  fill_params(&cases[9], &linear, 0.0, SC_SID_LADDER, SC_SID_SECANT);
+  // The ladders' band: omega_1 .. 1000 omega_1 (three decades).
+  for (unsigned c = 0; c < kChannels; ++c) {
+    cases[8].params[c].omega2 = cases[9].params[c].omega2 = 1e3 * kOmega;
+    cases[8].params[c].states = 4;
+    cases[9].params[c].states = 8;
+  }
 
   for (unsigned k = 0; k < kCases; ++k) {
     check_params(&cases[k]);
@@ -288,12 +303,15 @@ int main(int argc, char **argv) {
          "%.0f%% beyond the table (+-%g m)\n",
          kAmplitude, 100.0 * in_stop / kHistory, kStopGap,
          100.0 * outside_table / kHistory, kTableHalf);
-  printf("ratio = ns / ns of \"%s\"\n\n", cases[kBaseline].name);
-  printf("%-30s %-6s %10s %8s\n", "case", "scheme", "ns/update", "ratio");
-  double base = cases[kBaseline].best_ns;
+  printf("ratio = ns / ns of \"%s\"; paper = ns / ns of SID linear exact "
+         "(the paper's law)\n\n", cases[kBaseline].name);
+  printf("%-30s %-6s %10s %8s %8s\n", "case", "scheme", "ns/update", "ratio",
+         "paper");
+  double base = cases[kBaseline].best_ns, paper = cases[2].best_ns;
   for (unsigned k = 0; k < kCases; ++k) {
-    printf("%-30s %-6s %10.2f %8.2f\n", cases[k].name, cases[k].scheme,
-           cases[k].best_ns, cases[k].best_ns / base);
+    printf("%-30s %-6s %10.2f %8.2f %8.2f\n", cases[k].name, cases[k].scheme,
+           cases[k].best_ns, cases[k].best_ns / base,
+           cases[k].best_ns / paper);
   }
 
   sc_curve_release(&table);

@@ -34,6 +34,10 @@ typedef struct scOdeAxisSid {
   double raw_last;           ///< joint position at the last read [rad or m]
   double position;           ///< continuous joint position [rad or m]
   scSliderFrame slider_frame; ///< slider only: position and exact rate
+  bool relaxing;             ///< true: sc_sid_relax_step, no state (a
+                             ///< search of the static equilibrium)
+  double mobility;           ///< the damping cap's bound on the axis's
+                             ///< mobility (src/ode/damping_cap.h), at init
 } scOdeAxisSid;
 
 /// Attaches SID to a hinge or slider. x = joint position - offset (for a

@@ -53,6 +53,10 @@ typedef struct scOdeBushing {
                              ///< at frame 2's origin [N] (body1: opposite)
   double torque_world[3];    ///< torque on body2 about frame 2's origin in
                              ///< the last apply [N m] (body1: opposite)
+  bool relaxing;             ///< true: sc_sid_relax_step, no state (a
+                             ///< search of the static equilibrium)
+  double mobility[6];        ///< the damping cap's bound on each channel's
+                             ///< mobility (src/ode/damping_cap.h), at init
   double point_world[3];     ///< frame 2's origin, where force_world acts,
                              ///< in the last apply [m]: with torque_world
                              ///< it gives the moment about any axis

@@ -49,6 +49,10 @@ typedef struct scOdeShaft {
   /// updates velocities first, then positions with the new ones).
   double dt_last;       ///< dt of the last apply [s]; 0 before the first
   double rate_last;     ///< v of the last apply [rad/s]
+  bool relaxing;        ///< true: sc_sid_relax_step, no state (a search
+                        ///< of the static equilibrium)
+  double mobility;      ///< the damping cap's bound on the twist's mobility
+                        ///< (src/ode/damping_cap.h), at init
 } scOdeShaft;
 
 /// Checks and copies the definition; the twist starts at 0 and the state

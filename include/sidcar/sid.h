@@ -209,6 +209,16 @@ scSidState sc_sid_state_start(const scSidParams *p, double x0);
 scSidForce sc_sid_step(const scSidParams *p, scSidState *s, double x,
                        double v, double dt);
 
+/// The step of a search of the static equilibrium (a settle), whatever the
+/// scheme: the paper's law (the exact scheme; the paper scheme stays
+/// itself) on the state s. The equilibrium is the springs' whatever the
+/// damping; the paper's y decays to 0 at rest, so its sqrt(|y v|) term
+/// fades as the motion does and the search converges where another
+/// scheme's persisting y would hold a slow creep. Afterwards the state is
+/// put at rest there for the element's own scheme (sc_sid_state_settled).
+scSidForce sc_sid_relax_step(const scSidParams *p, scSidState *s, double x,
+                             double v, double dt);
+
 /// Damping stiffness k_s [N/m] at x for these parameters.
 double sc_sid_damping_stiffness(const scSidParams *p, double x);
 

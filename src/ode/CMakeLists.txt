@@ -13,7 +13,8 @@ add_library(sidcar_ode STATIC
   clutch.c
   damper.c
   shaft.c
-  engine.c)
+  engine.c
+  damping_cap.c)
 target_link_libraries(sidcar_ode PUBLIC sidcar_math sidcar_sid sidcar_tire
   sidcar_engine PkgConfig::ODE)
 target_compile_options(sidcar_ode PRIVATE ${SIDCAR_WARNINGS})

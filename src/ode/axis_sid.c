@@ -4,6 +4,8 @@
 
 #include "sidcar/axis_sid.h"
 
+#include "damping_cap.h"
+
 // (-pi, pi]
 static double wrap_pi(double a) {
   if (a > M_PI || a <= -M_PI) {
@@ -72,13 +74,31 @@ bool sc_ode_axis_sid_init(scOdeAxisSid *e, dJointID joint, const scSidParams *p,
   e->raw_last = read_raw(e);
   e->position = e->raw_last;
   e->state = sc_sid_state_start(p, e->position - offset);
+  // The joint's forces: a hinge adds pure torques, a slider forces at the
+  // centres of mass (its torques keep the joint, not the coordinate).
+  dBodyID b0 = dJointGetBody(joint, 0), b1 = dJointGetBody(joint, 1);
+  dVector3 ax;
+  if (e->slider) dJointGetSliderAxis(joint, ax);
+  else dJointGetHingeAxis(joint, ax);
+  double a[3] = {ax[0], ax[1], ax[2]};
+  for (int i = 0; i < 2; ++i) {
+    dBodyID b = i ? b1 : b0;
+    if (!b) continue;
+    const dReal *c = dBodyGetPosition(b);
+    double p0[3] = {c[0], c[1], c[2]};
+    e->mobility += e->slider ? sc_ode_point_mobility(b, p0, a)
+                             : sc_ode_turn_mobility(b, a);
+  }
   return true;
 }
 
 void sc_ode_axis_sid_apply(scOdeAxisSid *e, double dt) {
   double x, v;
   read_axis(e, &x, &v);
-  scSidForce f = sc_sid_step(e->params, &e->state, x, v, dt);
+  scSidForce f = (e->relaxing ? sc_sid_relax_step : sc_sid_step)(
+      e->params, &e->state, x, v, dt);
+  f.damping = sc_ode_damping_cap(e->params, f.damping, v, e->mobility, dt);
+  f.total = f.spring + f.damping;
   e->channel = (scChannel){x, v, f.spring, f.damping, f.total, e->state.y};
   if (e->slider)
     dJointAddSliderForce(e->joint, (dReal)-f.total);

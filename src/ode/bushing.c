@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "damping_cap.h"
 #include "rotation.h"
 #include "sidcar/bushing.h"
 
@@ -171,6 +172,17 @@ bool sc_ode_bushing_init(scOdeBushing *b, const scBushingDef *def,
   memset(b, 0, sizeof *b);
   b->def = d;
   for (int c = 0; c < 6; ++c) b->state[c] = sc_sid_state_zero();
+  // Channel c's force acts at p_B along frame 1's axis c on both bodies;
+  // its torque about that axis is a pure torque.
+  Kinematics k;
+  kinematics(&b->def, &k);
+  for (int c = 0; c < 3; ++c) {
+    double ax[3] = {k.RA[0 * 3 + c], k.RA[1 * 3 + c], k.RA[2 * 3 + c]};
+    b->mobility[c] = sc_ode_point_mobility(d.body1, k.pB, ax) +
+                     sc_ode_point_mobility(d.body2, k.pB, ax);
+    b->mobility[c + 3] = sc_ode_turn_mobility(d.body1, ax) +
+                         sc_ode_turn_mobility(d.body2, ax);
+  }
   return true;
 }
 
@@ -189,8 +201,11 @@ void sc_ode_bushing_apply(scOdeBushing *b, double dt) {
   kinematics(&b->def, &k);
   double gen[6]; // F (frame 1 axes) and M (generalised, on theta)
   for (int c = 0; c < 6; ++c) {
-    scSidForce f =
-        sc_sid_step(b->def.channel[c], &b->state[c], k.x[c], k.v[c], dt);
+    scSidForce f = (b->relaxing ? sc_sid_relax_step : sc_sid_step)(
+        b->def.channel[c], &b->state[c], k.x[c], k.v[c], dt);
+    f.damping = sc_ode_damping_cap(b->def.channel[c], f.damping, k.v[c],
+                                   b->mobility[c], dt);
+    f.total = f.spring + f.damping;
     b->channel[c] = (scChannel){k.x[c], k.v[c], f.spring, f.damping,
                                 f.total, b->state[c].y};
     gen[c] = f.total;

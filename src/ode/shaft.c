@@ -3,6 +3,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "damping_cap.h"
 #include "rotation.h"
 #include "sidcar/ode_shaft.h"
 
@@ -72,6 +73,8 @@ bool sc_ode_shaft_init(scOdeShaft *e, const scShaftDef *def, scError *err) {
   e->def = *def;
   e->state = sc_sid_state_zero();
   memcpy(e->axis, s, sizeof e->axis);
+  e->mobility = sc_ode_turn_mobility(def->body1, s) +
+                sc_ode_turn_mobility(def->body2, s);
   return true;
 }
 
@@ -89,7 +92,10 @@ void sc_ode_shaft_apply(scOdeShaft *e, double dt) {
   double s[3], v;
   sc_ode_shaft_rate(e, s, &v);
   double x = e->channel.x + e->dt_last * v;
-  scSidForce f = sc_sid_step(e->def.params, &e->state, x, v, dt);
+  scSidForce f = (e->relaxing ? sc_sid_relax_step : sc_sid_step)(
+      e->def.params, &e->state, x, v, dt);
+  f.damping = sc_ode_damping_cap(e->def.params, f.damping, v, e->mobility, dt);
+  f.total = f.spring + f.damping;
   e->channel = (scChannel){x, v, f.spring, f.damping, f.total, e->state.y};
   memcpy(e->axis, s, sizeof e->axis);
   e->dt_last = dt;

@@ -363,3 +363,12 @@ scSidForce sc_sid_step(const scSidParams *p, scSidState *s, double x,
   out.total = out.spring + out.damping;
   return out;
 }
+
+scSidForce sc_sid_relax_step(const scSidParams *p, scSidState *s, double x,
+                             double v, double dt) {
+  if (p->scheme == SC_SID_EXACT || p->scheme == SC_SID_PAPER)
+    return sc_sid_step(p, s, x, v, dt);
+  scSidParams paper = *p;
+  paper.scheme = SC_SID_EXACT;
+  return sc_sid_step(&paper, s, x, v, dt);
+}

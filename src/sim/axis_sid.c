@@ -74,6 +74,12 @@ static void before(scSim *s, void *data) {
     k->e[i].offset = scs_input(s, k->offset_in[i]);
 }
 
+// The equilibrium search relaxes the axes (sc_sid_relax_step).
+static void settle(scSim *s, void *data, bool begin) {
+  AxisSids *k = data;
+  for (int i = 0; i < s->model->nsid; ++i) k->e[i].relaxing = begin;
+}
+
 static void settled(scSim *s, void *data) {
   AxisSids *k = data;
   for (int i = 0; i < s->model->nsid; ++i) sc_ode_axis_sid_settle(&k->e[i]);
@@ -89,7 +95,8 @@ static void destroy(scSim *s, void *data) {
 }
 
 const scSimKind sc_kind_axis_sid = {.name = "sid", .build = build,
-                                    .before = before, .settled = settled,
+                                    .before = before, .settle = settle,
+                                    .settled = settled,
                                     .destroy = destroy};
 
 int sc_sim_sid_index(const scSim *s, const char *name) {

@@ -99,6 +99,12 @@ static bool build(scSim *s, void **data, scError *err) {
   return true;
 }
 
+// The equilibrium search relaxes the channels (sc_sid_relax_step).
+static void settle(scSim *s, void *data, bool begin) {
+  scOdeBushing *e = data;
+  for (int i = 0; i < s->model->nbushing; ++i) e[i].relaxing = begin;
+}
+
 // SID states at the static deflection; the channels show the static
 // values (a zero-length look at the state).
 static void settled(scSim *s, void *data) {
@@ -119,7 +125,7 @@ static void settled(scSim *s, void *data) {
 }
 
 const scSimKind sc_kind_bushing = {.name = "bushing", .build = build,
-                                   .settled = settled, .destroy = scs_kind_free};
+                                   .settle = settle, .settled = settled, .destroy = scs_kind_free};
 
 const scOdeBushing *sc_sim_bushing(const scSim *s, int i) {
   const scOdeBushing *e = sc_sim_kind_data(s, &sc_kind_bushing);

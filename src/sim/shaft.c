@@ -59,6 +59,12 @@ static bool build(scSim *s, void **data, scError *err) {
   return true;
 }
 
+// The equilibrium search relaxes the shafts (sc_sid_relax_step).
+static void settle(scSim *s, void *data, bool begin) {
+  scOdeShaft *e = data;
+  for (int i = 0; i < s->model->nshaft; ++i) e[i].relaxing = begin;
+}
+
 // SID states at the static twist (velocities were zeroed).
 static void settled(scSim *s, void *data) {
   scOdeShaft *e = data;
@@ -72,7 +78,7 @@ static void restart(scSim *s, void *data) {
 }
 
 const scSimKind sc_kind_shaft = {.name = "shaft", .build = build,
-                                 .settled = settled, .restart = restart,
+                                 .settle = settle, .settled = settled, .restart = restart,
                                  .destroy = scs_kind_free};
 
 const scOdeShaft *sc_sim_shaft(const scSim *s, int i) {
