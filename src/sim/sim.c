@@ -310,13 +310,57 @@ static void settle_hooks(scSim *s, bool begin) {
       s->kind[k].kind->settle(s, s->kind[k].data, begin);
 }
 
+// The settle's own damping: every body's linear and angular velocity
+// decays with this time constant [s], at any speed (threshold 0; ODE's
+// default leaves speeds under 0.01 undamped, where a settle ends). A free
+// rotor (a gearbox shaft in neutral) and a tire's lateral spring (undamped
+// at rest) would else creep for seconds; near the critical damping of the
+// car's slowest modes (about 1 Hz): 0.1 s and 1 s settle slower
+// (docs/architecture.md).
+static const double kSettleDampingTime = 0.3;
+
+// Each body's own damping (linear, angular and their thresholds), kept
+// while the settle's is on: `saved` holds 4 values a body, or is NULL when
+// the settle adds none (no memory: it then relies on the model's).
+static double *settle_damping_on(scSim *s) {
+  int n = s->model->nbody;
+  double *saved = sc_calloc((size_t)(n > 0 ? n : 1), 4 * sizeof *saved);
+  if (!saved) return NULL;
+  double scale = fmin(0.5, s->opt.dt / kSettleDampingTime);
+  for (int b = 0; b < n; ++b) {
+    dBodyID id = s->body[b];
+    if (!id) continue;
+    double *k = saved + 4 * b;
+    k[0] = dBodyGetLinearDamping(id);
+    k[1] = dBodyGetAngularDamping(id);
+    k[2] = dBodyGetLinearDampingThreshold(id);
+    k[3] = dBodyGetAngularDampingThreshold(id);
+    dBodySetLinearDamping(id, scale);
+    dBodySetAngularDamping(id, scale);
+    dBodySetLinearDampingThreshold(id, 0);
+    dBodySetAngularDampingThreshold(id, 0);
+  }
+  return saved;
+}
+
+static void settle_damping_off(scSim *s, double *saved) {
+  if (!saved) return;
+  for (int b = 0; b < s->model->nbody; ++b) {
+    dBodyID id = s->body[b];
+    if (!id) continue;
+    const double *k = saved + 4 * b;
+    dBodySetLinearDamping(id, k[0]);
+    dBodySetAngularDamping(id, k[1]);
+    dBodySetLinearDampingThreshold(id, k[2]);
+    dBodySetAngularDampingThreshold(id, k[3]);
+  }
+  free(saved);
+}
+
 bool sc_sim_settle(scSim *s, scError *err) {
-  // Relaxation until every body is still for 0.1 s of simulated time. The
-  // world damping set here (10 ms) reaches only bodies created after it
-  // (ODE copies it at dBodyCreate): the model's own damping does the work
-  // (docs/architecture.md).
-  double scale = fmin(0.5, s->opt.dt / 0.01);
-  dWorldSetDamping(s->world, scale, scale);
+  // Relaxation until every body is still for 0.1 s of simulated time, with
+  // the settle's own damping on every body.
+  double *own_damping = settle_damping_on(s);
   long max_steps = (long)ceil(s->opt.settle_max_s / s->opt.dt);
   long still_needed = (long)ceil(0.1 / s->opt.dt), still = 0;
   bool settled = false;
@@ -348,7 +392,7 @@ bool sc_sim_settle(scSim *s, scError *err) {
       break;
     }
   }
-  dWorldSetDamping(s->world, 0.0, 0.0);
+  settle_damping_off(s, own_damping);
   memset(s->ext_torque, 0, (size_t)s->model->nbody * sizeof *s->ext_torque);
   s->settling = false;
   s->settle_s = (double)(i < max_steps ? i + 1 : max_steps) * s->opt.dt;

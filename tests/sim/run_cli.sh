@@ -104,7 +104,7 @@ grep -q '^sidcar run: settle: .* s simulated, fastest body .*, done$' "$work/a.e
 
 # A model that does not settle: exit 1, the moving link named, and what
 # to try.
-"$exe" run "$src/tests/sim/free_pendulum.urdf" --duration 0.1 --quiet \
+"$exe" run "$src/tests/sim/free_fall.urdf" --duration 0.1 --quiet \
   --output "$work/free" > /dev/null 2> "$work/free.err"
 rc=$?
 [[ $rc -eq 1 ]] && grep -q "link 'bob' still moves" "$work/free.err" \
