@@ -537,6 +537,7 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen,
   RunOutput out;
   memset(&out, 0, sizeof out);
   char dir[4096];
+  bool made_dir = false, made_frames = false;
   if (a.output) snprintf(dir, sizeof dir, "%s", a.output);
   else snprintf(dir, sizeof dir, "out/%s", m->name ? m->name : "run");
   out.dir = dir;
@@ -548,6 +549,11 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen,
   dSetMessageHandler(ode_message);
   sim = sc_sim_create(m, &so, &err);
   if (!sim || !make_excitation(&spec, &a, sim, scen, &ex, &err)) goto done;
+  // Folders this run makes are taken away again if it stops on bad input
+  // before running (rmdir: only empty ones), so exit 2 leaves nothing.
+  struct stat st_before;
+  made_dir = stat(dir, &st_before) != 0;
+  made_frames = a.frames && stat(a.frames, &st_before) != 0;
   if (!a.output) make_dir("out", &err);
   if (!make_dir(dir, &err)) goto done;
   // The run's files are written whole at the end: a special file where
@@ -643,6 +649,10 @@ done:
 #ifdef SIDCAR_HAVE_RENDER
   sc_run_frames_close(out.frames, NULL);
 #endif
+  if (rc == SC_EXIT_USAGE) {
+    if (made_frames) rmdir(a.frames);
+    if (made_dir) rmdir(dir);
+  }
   sc_recorder_destroy(out.rec);
   sc_sim_destroy(sim);
   free_excitation(&ex);

@@ -155,6 +155,17 @@ t1=$(date +%s.%N)
 python3 -c "import sys; sys.exit(0 if $t1 - $t0 < 5 else 1)" \
   && ok "--follow checked before the settle ($(python3 -c "print(round($t1 - $t0, 2))") s)" \
   || bad "--follow checked late ($t1 - $t0 s)"
+# No ffmpeg for --video (a PATH without it): exit 2 before the settle,
+# and the folders the run made for its output and frames are gone again.
+if grep -q "SIDCAR_HAVE_RENDER" "$src/src/cli/cmd_run.c"; then
+  rm -rf "$work/nov"
+  env PATH=/nonexistent "$exe" run "$rig" --duration 0.01 --output "$work/nov" \
+    --frames "$work/nov/f" --video "$work/nov/v.mp4" > /dev/null 2> "$work/nov.err"
+  rc=$?
+  [[ $rc -eq 2 && ! -e $work/nov ]] && grep -q "ffmpeg is not installed" "$work/nov.err" \
+    && ok "--video without ffmpeg: exit 2, no folder left" \
+    || bad "--video without ffmpeg (exit $rc, $(ls -R "$work/nov" 2>&1)): $(cat "$work/nov.err")"
+fi
 expect2 missing-collision-mesh "not_here.stl" "$src/tests/sim/missing_collision_mesh.urdf"
 # ... while check accepts both, with a warning naming the problem.
 for f in massless missing_collision_mesh; do
