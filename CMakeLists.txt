@@ -59,6 +59,7 @@ endif()
 
 # Input files: numeric tables with file:line errors.
 add_library(sidcar_io STATIC src/io/table_file.c src/io/output_file.c
+  src/io/format_g9.c
   src/io/mesh_file.c)
 target_link_libraries(sidcar_io PUBLIC sidcar_base m)
 target_compile_options(sidcar_io PRIVATE ${SIDCAR_WARNINGS})

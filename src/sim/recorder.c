@@ -8,6 +8,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "sidcar/format_g9.h"
 #include "sidcar/output_file.h"
 
 typedef struct Column {
@@ -24,6 +25,7 @@ struct scRecorder {
   Column *col;
   int ncol, cap;
   double *body_values;  // 6 per body: position, acceleration
+  char *line;           // a row's text, written with one fwrite
   long rows;
 };
 
@@ -115,7 +117,8 @@ scRecorder *sc_recorder_create(const scSim *sim, const char *dir,
   snprintf(r->dir, sizeof r->dir, "%s", dir);
   char path[4200];
   snprintf(path, sizeof path, "%s/channels.csv", dir);
-  if (!make_columns(r)) {
+  if (!make_columns(r) ||
+      !(r->line = malloc((size_t)r->ncol * (SC_G9_MAX + 1) + 2))) {
     sc_error_set(err, "out of memory");
     sc_recorder_destroy(r);
     return NULL;
@@ -123,6 +126,7 @@ scRecorder *sc_recorder_create(const scSim *sim, const char *dir,
   if (!sc_output_open(&r->csv, path, "output", err)) {
     free(r->col);
     free(r->body_values);
+    free(r->line);
     free(r);
     return NULL;
   }
@@ -156,6 +160,7 @@ bool sc_recorder_row(scRecorder *r, scError *err) {
   }
   double t = sc_sim_time(r->sim);
   FILE *fp = r->csv.fp;
+  char *end = r->line;
   for (int c = 0; c < r->ncol; ++c) {
     Column *col = &r->col[c];
     double v = c == 0 ? t : *col->src;
@@ -167,9 +172,12 @@ bool sc_recorder_row(scRecorder *r, scError *err) {
     if (v > col->max) col->max = v, col->max_t = t;
     if (v < col->min) col->min = v, col->min_t = t;
     col->sumsq += v * v;
-    fprintf(fp, c ? ",%.9g" : "%.9g", v);
+    // "%.9g", several times faster than fprintf's (format_g9.h)
+    if (c) *end++ = ',';
+    end += sc_format_g9(v, end);
   }
-  fputc('\n', fp);
+  *end++ = '\n';
+  fwrite(r->line, 1, (size_t)(end - r->line), fp);
   r->rows++;
   if (ferror(fp)) {
     sc_error_set(err, "cannot write %s: %s", r->csv.path, strerror(errno));
@@ -305,5 +313,6 @@ void sc_recorder_destroy(scRecorder *r) {
   sc_output_discard(&r->csv);
   free(r->col);
   free(r->body_values);
+  free(r->line);
   free(r);
 }
