@@ -2,25 +2,50 @@
 #include "run_frames.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "sidcar/render.h"
 
+// A frame's state, copied on the simulation's thread when the frame is
+// due; drawn and encoded on the render thread, so drawing overlaps the
+// simulation (the run with frames costs about the slower of the two).
+typedef struct Snapshot {
+  double t;                  // [s]
+  bool has_rpm;
+  double engine_rad_s;       // [rad/s]
+  scPose *poses;             // nlink + 1
+  scRenderArrow *arrow;      // nbushing + 1
+  int narrow;
+} Snapshot;
+
+enum { kQueue = 3 }; // frames in flight: bounds memory and the lag
+
 struct scRunFrames {
   scRunFramesDef def;
-  scRenderer *renderer;
+  const scModel *m;
+  scRenderer *renderer;      // used by the render thread only, once started
   scFrameWriter *writer;
-  scPose *poses;
-  scRenderArrow *arrow;
-  int narrow;
-  double arrow_m_per_n;
   const double *engine_rpm;  // a recorded engine speed, if the model has one
-  scRenderCamera camera;     // resolved at the first frame
+  double arrow_m_per_n;      // set with the first frame, before it is queued
+  long count;                // frames queued (simulation thread)
+  // render thread only: the still camera and the drawn ground, resolved at
+  // the first frame
+  scRenderCamera camera;
   bool camera_fixed;
   double ground_z;           // drawn ground height [m]
-  long count;
+  long drawn;                // frames drawn
+  // the queue, under mu
+  pthread_t thread;
+  bool started;
+  pthread_mutex_t mu;
+  pthread_cond_t changed;
+  Snapshot slot[kQueue];
+  int head, queued;          // slot[head] is drawn next; queued in use
+  bool closing, failed;
+  scError error;             // the render thread's first error
 };
 
 static void warn(void *user, const char *msg) {
@@ -28,100 +53,28 @@ static void warn(void *user, const char *msg) {
   fprintf(stderr, "warning: %s\n", msg);
 }
 
-scRunFrames *sc_run_frames_create(const scRunFramesDef *def, const scSim *sim,
-                                  scError *err) {
-  const scModel *m = sc_sim_model(sim);
-  if (def->follow && sc_model_link_index(m, def->follow) < 0) {
-    sc_error_set(err, "option --follow: no link '%s' in %s", def->follow,
-                 m->path);
-    return NULL;
-  }
-  scRunFrames *f = calloc(1, sizeof *f);
-  if (!f) {
-    sc_error_set(err, "out of memory");
-    return NULL;
-  }
-  f->def = *def;
-  f->poses = calloc((size_t)m->nlink + 1, sizeof *f->poses);
-  f->arrow = calloc((size_t)m->nbushing + 1, sizeof *f->arrow);
-  if (!f->poses || !f->arrow) {
-    sc_error_set(err, "out of memory");
-    sc_run_frames_close(f, NULL);
-    return NULL;
-  }
-  scRendererDef rd = sc_renderer_default_def();
-  rd.width = def->width;
-  rd.height = def->height;
-  rd.warn = warn;
-  rd.warn_unresolved = false; // the loader warned about missing meshes
-  f->renderer = sc_renderer_create(&rd, err);
-  if (!f->renderer) {
-    sc_run_frames_close(f, NULL);
-    return NULL;
-  }
-  scFrameWriterDef wd = sc_frame_writer_default_def(def->width, def->height);
-  wd.frames_dir = def->frames_dir;
-  wd.video_path = def->video;
-  wd.fps = def->fps;
-  f->writer = sc_frame_writer_create(&wd, err);
-  if (!f->writer) {
-    sc_run_frames_close(f, NULL);
-    return NULL;
-  }
-  for (int i = 0; i < sc_sim_probe_count(sim); ++i)
-    if (strstr(sc_sim_probe_name(sim, i), "engine_speed[rpm]"))
-      f->engine_rpm = sc_sim_probe_source(sim, i);
-  return f;
-}
-
-bool sc_run_frames_step(scRunFrames *f, const scSim *sim, scError *err) {
-  double t = sc_sim_time(sim);
-  // Frame k is due at t = k / fps (a half step of slack against round-off).
-  if (t + 1e-9 < (double)f->count / f->def.fps) return true;
-  const scModel *m = sc_sim_model(sim);
-  if (f->count == 0) {
-    // Arrows: the largest mount force at t = 0 (the static one after a
-    // settle) is drawn 0.25 m long.
-    double fmax = 0.0;
-    for (int i = 0; i < m->nbushing; ++i) {
-      const double *fw = sc_sim_bushing(sim, i)->force_world;
-      double n = sqrt(fw[0] * fw[0] + fw[1] * fw[1] + fw[2] * fw[2]);
-      if (n > fmax) fmax = n;
-    }
-    f->arrow_m_per_n = fmax > 0.0 ? 0.25 / fmax : 1e-3;
-  }
-  sc_sim_link_poses(sim, f->poses);
-  scRenderScene s = sc_render_scene_default(m, f->poses);
+// Draws one snapshot and hands the image to the writer (render thread).
+static bool draw(scRunFrames *f, const Snapshot *snap, scError *err) {
+  const scModel *m = f->m;
+  scRenderScene s = sc_render_scene_default(m, snap->poses);
   s.ground.slope_rad = f->def.slope_rad;
-  if (!f->def.ground && f->count == 0) {
+  if (!f->def.ground && f->drawn == 0) {
     // No ground in the run: draw it under the model as it stands at t = 0.
     double lo[3], hi[3];
-    if (sc_render_bounds(f->renderer, m, f->poses, m->nlink, lo, hi))
+    if (sc_render_bounds(f->renderer, m, snap->poses, m->nlink, lo, hi))
       f->ground_z = lo[2];
   }
   s.ground.height_m = f->def.ground ? 0.0 : f->ground_z;
   s.overlay.title = m->name;
   s.overlay.has_time = true;
-  s.overlay.time_s = t;
-  if (f->engine_rpm) {
+  s.overlay.time_s = snap->t;
+  if (snap->has_rpm) {
     s.overlay.has_engine_speed = true;
-    s.overlay.engine_speed_rad_s = *f->engine_rpm * M_PI / 30.0;
+    s.overlay.engine_speed_rad_s = snap->engine_rad_s;
   }
   if (f->def.arrows) {
-    f->narrow = 0;
-    for (int i = 0; i < m->nbushing; ++i) {
-      const scOdeBushing *b = sc_sim_bushing(sim, i);
-      dVector3 p;
-      dBodyGetRelPointPos(b->def.body2, b->def.pos2[0], b->def.pos2[1],
-                          b->def.pos2[2], p);
-      scRenderArrow *a = &f->arrow[f->narrow++];
-      for (int k = 0; k < 3; ++k) {
-        a->point[k] = p[k];
-        a->force[k] = b->force_world[k];
-      }
-    }
-    s.overlay.arrow = f->arrow;
-    s.overlay.narrow = f->narrow;
+    s.overlay.arrow = snap->arrow;
+    s.overlay.narrow = snap->narrow;
     s.overlay.arrow_m_per_n = f->arrow_m_per_n;
   }
   if (f->def.follow) {
@@ -143,8 +96,154 @@ bool sc_run_frames_step(scRunFrames *f, const scSim *sim, scError *err) {
     s.camera = f->camera;
   }
   if (!sc_render_frame(f->renderer, &s, err)) return false;
-  if (!sc_frame_writer_push(f->writer, sc_renderer_pixels(f->renderer), err))
+  f->drawn++;
+  return sc_frame_writer_push(f->writer, sc_renderer_pixels(f->renderer), err);
+}
+
+// The render thread: draws the queued snapshots in order until closed;
+// after an error it only empties the queue (the run stops at its next
+// frame or at close).
+static void *render_thread(void *arg) {
+  scRunFrames *f = arg;
+  pthread_mutex_lock(&f->mu);
+  for (;;) {
+    while (f->queued == 0 && !f->closing) pthread_cond_wait(&f->changed, &f->mu);
+    if (f->queued == 0) break;
+    Snapshot *snap = &f->slot[f->head];
+    bool skip = f->failed;
+    pthread_mutex_unlock(&f->mu);
+    scError e = {{0}};
+    bool ok = skip || draw(f, snap, &e);
+    pthread_mutex_lock(&f->mu);
+    if (!ok && !f->failed) {
+      f->failed = true;
+      f->error = e;
+    }
+    f->head = (f->head + 1) % kQueue;
+    f->queued--;
+    pthread_cond_broadcast(&f->changed);
+  }
+  pthread_mutex_unlock(&f->mu);
+  return NULL;
+}
+
+static void free_frames(scRunFrames *f) {
+  if (f->renderer) sc_renderer_free(f->renderer);
+  for (int i = 0; i < kQueue; ++i) {
+    free(f->slot[i].poses);
+    free(f->slot[i].arrow);
+  }
+  free(f);
+}
+
+scRunFrames *sc_run_frames_create(const scRunFramesDef *def, const scSim *sim,
+                                  scError *err) {
+  const scModel *m = sc_sim_model(sim);
+  if (def->follow && sc_model_link_index(m, def->follow) < 0) {
+    sc_error_set(err, "option --follow: no link '%s' in %s", def->follow,
+                 m->path);
+    return NULL;
+  }
+  scRunFrames *f = calloc(1, sizeof *f);
+  if (!f) {
+    sc_error_set(err, "out of memory");
+    return NULL;
+  }
+  f->def = *def;
+  f->m = m;
+  for (int i = 0; i < kQueue; ++i) {
+    f->slot[i].poses = calloc((size_t)m->nlink + 1, sizeof *f->slot[i].poses);
+    f->slot[i].arrow = calloc((size_t)m->nbushing + 1, sizeof *f->slot[i].arrow);
+    if (!f->slot[i].poses || !f->slot[i].arrow) {
+      sc_error_set(err, "out of memory");
+      free_frames(f);
+      return NULL;
+    }
+  }
+  scRendererDef rd = sc_renderer_default_def();
+  rd.width = def->width;
+  rd.height = def->height;
+  rd.warn = warn;
+  rd.warn_unresolved = false; // the loader warned about missing meshes
+  f->renderer = sc_renderer_create(&rd, err);
+  if (!f->renderer) {
+    free_frames(f);
+    return NULL;
+  }
+  scFrameWriterDef wd = sc_frame_writer_default_def(def->width, def->height);
+  wd.frames_dir = def->frames_dir;
+  wd.video_path = def->video;
+  wd.fps = def->fps;
+  f->writer = sc_frame_writer_create(&wd, err);
+  if (!f->writer) {
+    free_frames(f);
+    return NULL;
+  }
+  for (int i = 0; i < sc_sim_probe_count(sim); ++i)
+    if (strstr(sc_sim_probe_name(sim, i), "engine_speed[rpm]"))
+      f->engine_rpm = sc_sim_probe_source(sim, i);
+  pthread_mutex_init(&f->mu, NULL);
+  pthread_cond_init(&f->changed, NULL);
+  if (pthread_create(&f->thread, NULL, render_thread, f) != 0) {
+    sc_error_set(err, "frames: cannot start the render thread");
+    sc_frame_writer_close(f->writer, NULL);
+    pthread_mutex_destroy(&f->mu);
+    pthread_cond_destroy(&f->changed);
+    free_frames(f);
+    return NULL;
+  }
+  f->started = true;
+  return f;
+}
+
+bool sc_run_frames_step(scRunFrames *f, const scSim *sim, scError *err) {
+  double t = sc_sim_time(sim);
+  // Frame k is due at t = k / fps (a half step of slack against round-off).
+  if (t + 1e-9 < (double)f->count / f->def.fps) return true;
+  const scModel *m = f->m;
+  if (f->count == 0) {
+    // Arrows: the largest mount force at t = 0 (the static one after a
+    // settle) is drawn 0.25 m long.
+    double fmax = 0.0;
+    for (int i = 0; i < m->nbushing; ++i) {
+      const double *fw = sc_sim_bushing(sim, i)->force_world;
+      double n = sqrt(fw[0] * fw[0] + fw[1] * fw[1] + fw[2] * fw[2]);
+      if (n > fmax) fmax = n;
+    }
+    f->arrow_m_per_n = fmax > 0.0 ? 0.25 / fmax : 1e-3;
+  }
+  pthread_mutex_lock(&f->mu);
+  while (f->queued == kQueue && !f->failed) pthread_cond_wait(&f->changed, &f->mu);
+  if (f->failed) {
+    *err = f->error;
+    pthread_mutex_unlock(&f->mu);
     return false;
+  }
+  Snapshot *snap = &f->slot[(f->head + f->queued) % kQueue];
+  pthread_mutex_unlock(&f->mu);
+  // The slot is the simulation thread's until it is queued.
+  snap->t = t;
+  snap->has_rpm = f->engine_rpm != NULL;
+  snap->engine_rad_s = f->engine_rpm ? *f->engine_rpm * M_PI / 30.0 : 0.0;
+  sc_sim_link_poses(sim, snap->poses);
+  snap->narrow = 0;
+  if (f->def.arrows) {
+    for (int i = 0; i < m->nbushing; ++i) {
+      const scOdeBushing *b = sc_sim_bushing(sim, i);
+      dVector3 p;
+      dBodyGetRelPointPos(b->def.body2, b->def.pos2[0], b->def.pos2[1],
+                          b->def.pos2[2], p);
+      scRenderArrow *a = &snap->arrow[snap->narrow++];
+      for (int k = 0; k < 3; ++k) {
+        a->point[k] = p[k];
+        a->force[k] = b->force_world[k];
+      }
+    }
+  }
+  pthread_mutex_lock(&f->mu);
+  f->queued++;
+  pthread_cond_broadcast(&f->changed);
+  pthread_mutex_unlock(&f->mu);
   f->count++;
   return true;
 }
@@ -154,10 +253,24 @@ long sc_run_frames_count(const scRunFrames *f) { return f ? f->count : 0; }
 bool sc_run_frames_close(scRunFrames *f, scError *err) {
   if (!f) return true;
   bool ok = true;
-  if (f->writer) ok = sc_frame_writer_close(f->writer, err);
-  if (f->renderer) sc_renderer_free(f->renderer);
-  free(f->poses);
-  free(f->arrow);
-  free(f);
+  if (f->started) {
+    pthread_mutex_lock(&f->mu);
+    f->closing = true;
+    pthread_cond_broadcast(&f->changed);
+    pthread_mutex_unlock(&f->mu);
+    pthread_join(f->thread, NULL);
+    if (f->failed) {
+      ok = false;
+      if (err) *err = f->error;
+    }
+    pthread_mutex_destroy(&f->mu);
+    pthread_cond_destroy(&f->changed);
+  }
+  scError werr = {{0}};
+  if (f->writer && !sc_frame_writer_close(f->writer, &werr) && ok) {
+    ok = false;
+    if (err) *err = werr;
+  }
+  free_frames(f);
   return ok;
 }
