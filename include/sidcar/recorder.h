@@ -27,6 +27,25 @@ typedef struct scRecorder scRecorder;
 scRecorder *sc_recorder_create(const scSim *sim, const char *dir,
                                scError *err);
 
+/// sc_recorder_create keeping only the columns whose names match one of
+/// `patterns` (comma-separated globs: `*` any run of characters, `?` any
+/// one, everything else literal, so units in brackets match as written:
+/// "mount_*.z_force[N],*.com_z[m]"); t[s] is always the first column.
+/// NULL or "" keeps every column. A pattern that matches no column fails
+/// ("option --channels: 'x*' matches no column ...").
+scRecorder *sc_recorder_create_selected(const scSim *sim, const char *dir,
+                                        const char *patterns, scError *err);
+
+/// Checks `patterns` as sc_recorder_create_selected does, without opening
+/// anything: every pattern matches at least one of sim's columns (a run
+/// checks this before its settle).
+bool sc_recorder_check_patterns(const scSim *sim, const char *patterns,
+                                scError *err);
+
+/// True when `name` matches the glob `pattern` (`*`, `?`, literal
+/// otherwise), the pattern ending at its first ',' or NUL.
+bool sc_recorder_glob(const char *pattern, const char *name);
+
 /// The columns a recorder of `sim` would write, in order (t[s] first):
 /// fn(user, name) for each (fn NULL: count only); their number, or -1
 /// ("out of memory" in err).

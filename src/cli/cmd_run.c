@@ -40,6 +40,7 @@ typedef struct RunArgs {
   bool no_settle, ground, arrows, quiet;
   double slope, fps;
   const char *frames, *video, *size, *follow;
+  const char *channels; // --channels globs, or NULL: every column
 } RunArgs;
 
 static const char *const kStepper[] = {"step", "quickstep", NULL};
@@ -67,6 +68,11 @@ static void make_spec(RunArgs *a, scOption *opt, size_t cap,
           "corrected each step, 0..1 (docs/engine.md)"),
       STR("output", output, "out/<robot name>",
           "directory for channels.csv and summary.json (created)"),
+      STR("channels", channels, "every column",
+          "record only the columns matching these globs, comma-separated "
+          "(`*` any run, `?` one character, the rest literal: "
+          "'mount_*.z_force[N],*.com_z[m]'; `sidcar check FILE --channels` "
+          "lists the names)"),
       {"record-every", SC_OPT_COUNT, &a->record_every, "steps", "10",
        "record one row every N steps", NULL, false},
       {"stepper", SC_OPT_CHOICE, &a->stepper, "", "step",
@@ -324,6 +330,7 @@ static double now_s(void) {
 // take the still camera's and the arrows' measure at their first frame).
 typedef struct RunOutput {
   const char *dir;
+  const char *channels; // --channels, or NULL
   scRecorder *rec;
   const struct Progress *progress; // NULL: --quiet
 #ifdef SIDCAR_HAVE_RENDER
@@ -340,7 +347,9 @@ static void on_run_progress(void *user, const scRunProgress *p) {
 
 static bool on_row(void *user, const scSim *s, scError *err) {
   RunOutput *o = user;
-  if (!o->rec && !(o->rec = sc_recorder_create(s, o->dir, err))) return false;
+  if (!o->rec &&
+      !(o->rec = sc_recorder_create_selected(s, o->dir, o->channels, err)))
+    return false;
   return sc_recorder_row(o->rec, err);
 }
 
@@ -549,6 +558,8 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen,
   dSetMessageHandler(ode_message);
   sim = sc_sim_create(m, &so, &err);
   if (!sim || !make_excitation(&spec, &a, sim, scen, &ex, &err)) goto done;
+  out.channels = a.channels;
+  if (!sc_recorder_check_patterns(sim, a.channels, &err)) goto done;
   // Folders this run makes are taken away again if it stops on bad input
   // before running (rmdir: only empty ones), so exit 2 leaves nothing.
   struct stat st_before;

@@ -106,8 +106,86 @@ static bool make_columns(scRecorder *r) {
   return ok;
 }
 
+bool sc_recorder_glob(const char *pattern, const char *name) {
+  // Iterative with one backtrack point: linear in practice.
+  const char *star = NULL, *resume = NULL;
+  while (*name) {
+    if (*pattern == '*') {
+      star = pattern++;
+      resume = name;
+    } else if (*pattern && *pattern != ',' &&
+               (*pattern == '?' || *pattern == *name)) {
+      ++pattern;
+      ++name;
+    } else if (star) {
+      pattern = star + 1;
+      name = ++resume;
+    } else {
+      return false;
+    }
+  }
+  while (*pattern == '*') ++pattern;
+  return *pattern == '\0' || *pattern == ',';
+}
+
+// The pattern after the one at p, or NULL after the last.
+static const char *next_pattern(const char *p) {
+  const char *comma = strchr(p, ',');
+  return comma ? comma + 1 : NULL;
+}
+
+static bool matches_any(const char *patterns, const char *name) {
+  for (const char *p = patterns; p; p = next_pattern(p))
+    if (sc_recorder_glob(p, name)) return true;
+  return false;
+}
+
+// Each pattern of `patterns` matches one of r's columns; else err names it.
+static bool every_pattern_used(const scRecorder *r, const char *patterns,
+                               scError *err) {
+  for (const char *p = patterns; p; p = next_pattern(p)) {
+    size_t len = strcspn(p, ",");
+    bool used = false;
+    for (int c = 0; !used && c < r->ncol; ++c)
+      used = sc_recorder_glob(p, r->col[c].name);
+    if (!used) {
+      sc_error_set(err, "option --channels: '%.*s' matches no column (`sidcar "
+                   "check FILE --channels` lists them)", (int)len, p);
+      return false;
+    }
+  }
+  return true;
+}
+
+// Keeps t[s] and the columns matching `patterns`.
+static void select_columns(scRecorder *r, const char *patterns) {
+  int keep = 1;
+  for (int c = 1; c < r->ncol; ++c)
+    if (matches_any(patterns, r->col[c].name)) r->col[keep++] = r->col[c];
+  r->ncol = keep;
+}
+
+bool sc_recorder_check_patterns(const scSim *sim, const char *patterns,
+                                scError *err) {
+  if (!patterns || !*patterns) return true;
+  scRecorder r;
+  memset(&r, 0, sizeof r);
+  r.sim = sim;
+  bool ok = make_columns(&r);
+  if (!ok) sc_error_set(err, "out of memory");
+  ok = ok && every_pattern_used(&r, patterns, err);
+  free(r.col);
+  free(r.body_values);
+  return ok;
+}
+
 scRecorder *sc_recorder_create(const scSim *sim, const char *dir,
                                scError *err) {
+  return sc_recorder_create_selected(sim, dir, NULL, err);
+}
+
+scRecorder *sc_recorder_create_selected(const scSim *sim, const char *dir,
+                                        const char *patterns, scError *err) {
   scRecorder *r = calloc(1, sizeof *r);
   if (!r) {
     sc_error_set(err, "out of memory");
@@ -117,8 +195,19 @@ scRecorder *sc_recorder_create(const scSim *sim, const char *dir,
   snprintf(r->dir, sizeof r->dir, "%s", dir);
   char path[4200];
   snprintf(path, sizeof path, "%s/channels.csv", dir);
-  if (!make_columns(r) ||
-      !(r->line = malloc((size_t)r->ncol * (SC_G9_MAX + 1) + 2))) {
+  if (!make_columns(r)) {
+    sc_error_set(err, "out of memory");
+    sc_recorder_destroy(r);
+    return NULL;
+  }
+  if (patterns && *patterns) {
+    if (!every_pattern_used(r, patterns, err)) {
+      sc_recorder_destroy(r);
+      return NULL;
+    }
+    select_columns(r, patterns);
+  }
+  if (!(r->line = malloc((size_t)r->ncol * (SC_G9_MAX + 1) + 2))) {
     sc_error_set(err, "out of memory");
     sc_recorder_destroy(r);
     return NULL;

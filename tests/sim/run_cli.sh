@@ -166,6 +166,24 @@ if grep -q "SIDCAR_HAVE_RENDER" "$src/src/cli/cmd_run.c"; then
     && ok "--video without ffmpeg: exit 2, no folder left" \
     || bad "--video without ffmpeg (exit $rc, $(ls -R "$work/nov" 2>&1)): $(cat "$work/nov.err")"
 fi
+# --channels: only the columns matching the globs (t first, model order),
+# in the CSV and in summary.json; brackets are literal; a pattern that
+# matches nothing is exit 2 before the settle.
+"$exe" run "$rig" --duration 0.05 --quiet --output "$work/ch" \
+  --channels 'mount_engine.z*,*.com_z[m]' > /dev/null 2> "$work/ch.err"
+rc=$?
+python3 - "$work/ch" <<'PY' && [[ $rc -eq 0 ]] && ok "--channels selects the columns" || bad "--channels (exit $rc): $(cat "$work/ch.err")"
+import csv, json, sys
+d = sys.argv[1]
+h = next(csv.reader(open(d + "/channels.csv")))
+want = ["t[s]"] + ["mount_engine.z" + s for s in ("[m]", "_rate[m/s]", "_spring[N]", "_damping[N]", "_force[N]", "_y[m*s]")] + ["frame.com_z[m]", "block.com_z[m]"]
+assert h == want, h
+s = json.load(open(d + "/summary.json"))
+names = list(s["channels"])
+assert names == want[1:], names  # t is not a channel there
+PY
+expect2 channels-unmatched "option --channels: 'nosuch\*' matches no column" \
+  "$rig" --channels 'mount_engine.z*,nosuch*'
 expect2 missing-collision-mesh "not_here.stl" "$src/tests/sim/missing_collision_mesh.urdf"
 # ... while check accepts both, with a warning naming the problem.
 for f in massless missing_collision_mesh; do
