@@ -24,11 +24,11 @@ static void make_spec(CheckArgs *a, scOption *opt, size_t cap,
       {"package-path", SC_OPT_STRING, &a->package_path, "",
        "$ROS_PACKAGE_PATH",
        "colon-separated directories for package://NAME/PATH meshes "
-       "(DIR/NAME/PATH)", NULL, false},
+       "(DIR/NAME/PATH)", NULL, false, "DIRS"},
       {"channels", SC_OPT_FLAG, &a->channels, "", "off",
        "also list every column a run records (channels.csv's header)", NULL,
-       false},
-      {NULL, 0, NULL, NULL, NULL, NULL, NULL, false},
+       false, NULL},
+      {NULL, 0, NULL, NULL, NULL, NULL, NULL, false, NULL},
   };
   _Static_assert(sizeof table <= SC_MAX_OPTIONS * sizeof(scOption),
                  "option table larger than SC_MAX_OPTIONS");

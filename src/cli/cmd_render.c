@@ -31,30 +31,32 @@ enum { kAaNone, kAaFxaa, kAa2, kAa3, kAa4 };
 
 #define NUM(name, field, unit, def, help) \
   SC_OPT_NUM(name, &a->field, unit, def, help)
+#define STR_AS(name, meta, field, def, help) \
+  SC_OPT_STR_AS(name, meta, &a->field, def, help)
 #define STR(name, field, def, help) \
   SC_OPT_STR(name, &a->field, def, help)
 #define FLAG(name, field, help)                                                \
-  { name, SC_OPT_FLAG, &a->field, "", "off", help, NULL, false }
+  { name, SC_OPT_FLAG, &a->field, "", "off", help, NULL, false, NULL }
 
 static void make_spec(RenderArgs *a, scOption *opt, size_t cap,
                       const char **positional, scCommandSpec *spec) {
   scOption table[] = {
       STR("output", output, "required without --frames or --video",
           "the still, a PNG file"),
-      STR("size", size, "1280x720", "image size WIDTHxHEIGHT [px]"),
-      STR("package-path", package_path, "$ROS_PACKAGE_PATH",
+      STR_AS("size", "WxH", size, "1280x720", "image size WIDTHxHEIGHT [px]"),
+      STR_AS("package-path", "DIRS", package_path, "$ROS_PACKAGE_PATH",
           "colon-separated directories for package://NAME/PATH meshes"),
       {"camera", SC_OPT_CHOICE, &a->camera, "",
        "frame (orbit with --frames or --video)",
        "frame: the whole model from --azimuth/--elevation; fixed: --eye "
        "and --target; follow: tracks --follow LINK; orbit: turns about the "
        "model",
-       kCameras, false},
-      STR("eye", eye, "none", "camera position X,Y,Z [m] (--camera fixed)"),
-      STR("target", target, "the centre of the model's bounding box",
+       kCameras, false, NULL},
+      STR_AS("eye", "X,Y,Z", eye, "none", "camera position X,Y,Z [m] (--camera fixed)"),
+      STR_AS("target", "X,Y,Z", target, "the centre of the model's bounding box",
           "point looked at X,Y,Z [m]; with --camera follow, the offset from "
           "the link"),
-      STR("follow", follow, "the root link",
+      STR_AS("follow", "LINK", follow, "the root link",
           "link the camera tracks (--camera follow or orbit)"),
       NUM("azimuth", azimuth, "deg", "60",
           "camera direction about z, from +x (front) towards +y (left)"),
@@ -65,7 +67,7 @@ static void make_spec(RenderArgs *a, scOption *opt, size_t cap,
       NUM("fov", fov, "deg", "40", "vertical field of view"),
       {"aa", SC_OPT_CHOICE, &a->aa, "", "3x for a still, fxaa for frames",
        "anti-aliasing: none, fxaa (edge blending), 2x/3x/4x supersampling", kAa,
-       false},
+       false, NULL},
       NUM("slope", slope_deg, "deg", "0",
           "road slope: the ground rises along +x"),
       NUM("ground-z", ground_z, "m", "the lowest point of the visuals",
@@ -75,8 +77,8 @@ static void make_spec(RenderArgs *a, scOption *opt, size_t cap,
       FLAG("no-ground", no_ground, "draw no ground"),
       FLAG("no-shadow", no_shadow, "draw no shadow"),
       FLAG("no-text", no_text, "draw no text (the title)"),
-      STR("title", title, "the robot's name", "the text shown top left"),
-      STR("frames", frames, "none",
+      STR_AS("title", "TEXT", title, "the robot's name", "the text shown top left"),
+      STR_AS("frames", "DIR", frames, "none",
           "turntable animation: PNG frames DIR/frame_000000.png, ..."),
       STR("video", video, "none",
           "turntable animation as a video through ffmpeg (FILE.mp4)"),
@@ -85,7 +87,7 @@ static void make_spec(RenderArgs *a, scOption *opt, size_t cap,
       NUM("fps", fps, "1/s", "30", "frames per second of the animation"),
       NUM("orbit-rate", orbit_rate, "deg/s", "30",
           "turntable speed of the camera"),
-      {NULL, 0, NULL, NULL, NULL, NULL, NULL, false},
+      {NULL, 0, NULL, NULL, NULL, NULL, NULL, false, NULL},
   };
   _Static_assert(sizeof table <= SC_MAX_OPTIONS * sizeof(scOption),
                  "option table larger than SC_MAX_OPTIONS");

@@ -47,6 +47,8 @@ static const char *const kStepper[] = {"step", "quickstep", NULL};
 
 #define NUM(name, field, unit, def, help) \
   SC_OPT_NUM(name, &a->field, unit, def, help)
+#define STR_AS(name, meta, field, def, help) \
+  SC_OPT_STR_AS(name, meta, &a->field, def, help)
 #define STR(name, field, def, help) \
   SC_OPT_STR(name, &a->field, def, help)
 
@@ -66,43 +68,43 @@ static void make_spec(RunArgs *a, scOption *opt, size_t cap,
       NUM("erp", erp, "-", "ODE's, 0.2",
           "ODE's error reduction: the share of joint and loop drift "
           "corrected each step, 0..1 (docs/engine.md)"),
-      STR("output", output, "out/<robot name>",
+      STR_AS("output", "DIR", output, "out/<robot name>",
           "directory for channels.csv and summary.json (created)"),
-      STR("channels", channels, "every column",
+      STR_AS("channels", "PATTERN,...", channels, "every column",
           "record only the columns matching these globs, comma-separated "
           "(`*` any run, `?` one character, the rest literal: "
           "'mount_*.z_force[N],*.com_z[m]'; `sidcar check FILE --channels` "
           "lists the names)"),
       {"record-every", SC_OPT_COUNT, &a->record_every, "steps", "10",
-       "record one row every N steps", NULL, false},
+       "record one row every N steps", NULL, false, NULL},
       {"stepper", SC_OPT_CHOICE, &a->stepper, "", "step",
-       "ODE stepper: dWorldStep (exact) or dWorldQuickStep", kStepper, false},
+       "ODE stepper: dWorldStep (exact) or dWorldQuickStep", kStepper, false, NULL},
       {"quiet", SC_OPT_FLAG, &a->quiet, "", "off",
        "no progress lines on stderr (settle, then the run: simulated time, "
-       "real-time factor, time left)", NULL, false},
+       "real-time factor, time left)", NULL, false, NULL},
       {"no-settle", SC_OPT_FLAG, &a->no_settle, "", "off",
        "start from the assembled pose instead of the static equilibrium",
-       NULL, false},
+       NULL, false, NULL},
       {"ground", SC_OPT_FLAG, &a->ground, "", "off",
        "a ground plane through the world origin (collision shapes touch it)",
-       NULL, false},
+       NULL, false, NULL},
       NUM("slope", slope, "%", "0",
           "road grade: the ground rises towards +x by this (tan(angle) * "
           "100; negative = descent); implies --ground"),
-      STR("frames", frames, "none",
+      STR_AS("frames", "DIR", frames, "none",
           "write animation frames DIR/frame_000000.png ... (needs the "
           "renderer)"),
       STR("video", video, "none",
           "also pipe the frames to ffmpeg into FILE.mp4 (needs ffmpeg)"),
       NUM("fps", fps, "1/s", "30", "frames per second of simulated time"),
-      STR("size", size, "1280x720", "frame size WIDTHxHEIGHT [px]"),
-      STR("follow", follow, "none (a still camera framing the model at "
+      STR_AS("size", "WxH", size, "1280x720", "frame size WIDTHxHEIGHT [px]"),
+      STR_AS("follow", "LINK", follow, "none (a still camera framing the model at "
           "t = 0)", "link the camera follows"),
       {"arrows", SC_OPT_FLAG, &a->arrows, "", "off",
-       "draw the bushings' forces as arrows in the frames", NULL, false},
-      STR("package-path", package_path, "$ROS_PACKAGE_PATH",
+       "draw the bushings' forces as arrows in the frames", NULL, false, NULL},
+      STR_AS("package-path", "DIRS", package_path, "$ROS_PACKAGE_PATH",
           "directories for package:// URIs, colon-separated"),
-      STR("shake", shake, "the model's only sidcar:drive",
+      STR_AS("shake", "JOINT", shake, "the model's only sidcar:drive",
           "drive joint moved by the shaker"),
       NUM("shake-freq", shake_freq, "Hz", "no shaking",
           "shaker sine frequency (sweep start)"),
@@ -114,14 +116,14 @@ static void make_spec(RunArgs *a, scOption *opt, size_t cap,
           "shaker amplitude rises linearly over this time"),
       STR("shake-file", shake_file, "none",
           "shaker displacement history, columns t [s], position [m or rad]"),
-      STR("torque-link", torque_link, "none",
+      STR_AS("torque-link", "LINK", torque_link, "none",
           "link that gets an external torque (engine torque reaction)"),
-      STR("torque-axis", torque_axis, "0,1,0",
+      STR_AS("torque-axis", "X,Y,Z", torque_axis, "0,1,0",
           "torque axis in the link's frame, X,Y,Z (normalised)"),
       NUM("torque-mean", torque_mean, "N*m", "0", "mean torque"),
       NUM("torque-amp", torque_amp, "N*m", "0", "torque sine amplitude"),
       NUM("torque-freq", torque_freq, "Hz", "0", "torque sine frequency"),
-      {NULL, 0, NULL, NULL, NULL, NULL, NULL, false},
+      {NULL, 0, NULL, NULL, NULL, NULL, NULL, false, NULL},
   };
   _Static_assert(sizeof table <= SC_MAX_OPTIONS * sizeof(scOption),
                  "option table larger than SC_MAX_OPTIONS");

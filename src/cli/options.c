@@ -167,6 +167,8 @@ void sc_options_print_help(const scCommandSpec *spec, FILE *out) {
     case SC_OPT_CHOICE: meta = " NAME"; break;
     case SC_OPT_FLAG: meta = ""; break;
     }
+    char named[32];
+    if (o->meta) snprintf(named, sizeof named, " %s", o->meta), meta = named;
     snprintf(left, sizeof left, "--%s%s", o->name, meta);
     fprintf(out, "  %-22s %s", left, o->help);
     if (o->unit && *o->unit) fprintf(out, " [%s]", o->unit);
@@ -178,7 +180,7 @@ void sc_options_print_help(const scCommandSpec *spec, FILE *out) {
     }
     fprintf(out, "; default: %s\n", o->default_text);
   }
-  fprintf(out, "  %-22s %s\n", "--help", "print this help and exit; default: off");
+  fprintf(out, "  %-22s %s\n", "--help", "print this help and exit");
 }
 
 bool sc_parse_vec3(const char *text, const char *option, double v[3],

@@ -28,6 +28,8 @@ typedef struct scOption {
   const char *help;           // one line
   const char *const *choices; // NULL-terminated, for SC_OPT_CHOICE
   bool given;                 // set by the parser
+  const char *meta;           // the value's name in --help ("DIR", "LINK");
+                              // NULL: X, N, FILE or NAME by the kind
 } scOption;
 
 typedef struct scCommandSpec {
@@ -63,9 +65,12 @@ int sc_options_parse_command(scCommandSpec *spec, int argc, char **argv);
 
 // Table rows for the common kinds of option.
 #define SC_OPT_NUM(name, target, unit, def, help) \
-  {name, SC_OPT_NUMBER, target, unit, def, help, NULL, false}
+  {name, SC_OPT_NUMBER, target, unit, def, help, NULL, false, NULL}
 #define SC_OPT_STR(name, target, def, help) \
-  {name, SC_OPT_STRING, target, "", def, help, NULL, false}
+  {name, SC_OPT_STRING, target, "", def, help, NULL, false, NULL}
+// A string option whose value is not a file: meta names it in --help.
+#define SC_OPT_STR_AS(name, meta, target, def, help) \
+  {name, SC_OPT_STRING, target, "", def, help, NULL, false, meta}
 
 // "X,Y,Z" (three finite numbers) for --option; message names the option.
 bool sc_parse_vec3(const char *text, const char *option, double v[3],

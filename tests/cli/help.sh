@@ -102,16 +102,27 @@ if expect_exit "sidcar rig --help" 0 rig --help; then
   cp "$TMP/out" "$help"
   [ -s "$TMP/err" ] && bad "sidcar rig --help wrote to stderr"
 
-  # every option line has a default
+  # every option line has a default (--help itself has none to give), and
+  # no metavar says FILE for what is not a file
   lines=0
   missing=()
   while IFS= read -r line; do
     lines=$((lines + 1))
     case "$line" in
       *"default:"*) ;;
+      "  --help "*) ;;
       *) missing+=("$line") ;;
     esac
   done < <(grep -E '^  --' "$help")
+  "$EXE" run --help >"$TMP/run_help" 2>&1
+  for o in output:DIR frames:DIR size:WxH follow:LINK shake:JOINT \
+           torque-link:LINK torque-axis:X,Y,Z channels:PATTERN; do
+    grep -q -- "^  --${o%%:*} ${o#*:}" "$TMP/run_help" \
+      && ok "run --help: --${o%%:*} ${o#*:}" \
+      || bad "run --help: --${o%%:*} is not shown as ${o#*:}"
+  done
+  grep -q -- '^  --help .*default:' "$TMP/run_help" \
+    && bad "run --help: --help has a default" || ok "run --help: --help has no default"
   if [ $lines -lt 10 ]; then
     bad "sidcar rig --help: only $lines option lines"
   elif [ ${#missing[@]} -eq 0 ]; then
