@@ -11,7 +11,9 @@
 ///       starter: {interp: step, points: [[0, 1], [0.8, 0]]}
 ///       throttle: [[0, 0], [1.5, 0.2]]      # linear by default
 ///
-/// Every error names the file and line.
+/// Every error names the file and line (docs/scenarios.md lists the
+/// limits: one document, no aliases, 16 levels, 256 MiB, no byte-order
+/// mark, decimal numbers only).
 #ifndef SIDCAR_SCENARIO_H
 #define SIDCAR_SCENARIO_H
 
@@ -40,6 +42,8 @@ typedef struct scScenario {
   char *path;
   double duration;   ///< [s], 0 if not given
   double dt;         ///< [s], 0 if not given
+  int duration_line; ///< source line of duration's value, 0 if not given
+  int dt_line;       ///< source line of dt's value, 0 if not given
   double slope_pct;  ///< road grade [%] (rise per run x 100), if has_slope
   bool has_slope;    ///< `slope:` given: the run has a ground plane at that
                      ///< grade (the command line's --slope overrides)

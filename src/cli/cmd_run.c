@@ -480,13 +480,30 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen,
   scSimOptions so = sc_sim_default_options();
   scRunOptions ro;
   sc_run_defaults(scen, &so, &ro);
-  if (!sc_options_given(&spec, "duration")) a.duration = ro.duration_s;
-  if (!sc_options_given(&spec, "dt")) a.dt = so.dt;
+  bool dur_opt = sc_options_given(&spec, "duration");
+  bool dt_opt = sc_options_given(&spec, "dt");
+  if (!dur_opt) a.duration = ro.duration_s;
+  if (!dt_opt) a.dt = so.dt;
+  // A dt or duration the scenario gave is reported at its line (issue 15).
+  int dt_line = !dt_opt && scen ? scen->dt_line : 0;
+  int dur_line = !dur_opt && scen ? scen->duration_line : 0;
+  char msg[4400];
   if (!(a.duration > 0.0))
     return fail(SC_EXIT_USAGE, "option --duration must be > 0");
-  if (!(a.dt > 0.0) || a.dt > a.duration)
-    return fail(SC_EXIT_USAGE, "option --dt must be > 0 and at most "
-                               "--duration");
+  if (!(a.dt > 0.0) || a.dt > a.duration) {
+    if (a.dt > 0.0 && dt_line)
+      snprintf(msg, sizeof msg, "%s:%d: dt = %g s is longer than the run's "
+               "duration %g s%s", scen->path, dt_line, a.dt, a.duration,
+               dur_opt ? " (--duration)" : "");
+    else if (a.dt > 0.0 && dur_line)
+      snprintf(msg, sizeof msg, "option --dt: %g s is longer than the "
+               "scenario's duration (%s:%d: %g s)", a.dt, scen->path,
+               dur_line, a.duration);
+    else
+      snprintf(msg, sizeof msg, "option --dt must be > 0 and at most "
+               "--duration");
+    return fail(SC_EXIT_USAGE, msg);
+  }
   if (!(a.fps > 0.0) || a.fps > 1000.0)
     return fail(SC_EXIT_USAGE, "option --fps must be > 0 and at most 1000");
 #ifndef SIDCAR_HAVE_RENDER
@@ -497,9 +514,20 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen,
 #endif
   if (a.record_every < 1)
     return fail(SC_EXIT_USAGE, "option --record-every must be >= 1");
-  if (a.duration / a.dt > 1e9)
-    return fail(SC_EXIT_USAGE, "options --duration / --dt give more than "
-                               "1e9 steps");
+  if (a.duration / a.dt > 1e9) {
+    if (dt_line)
+      snprintf(msg, sizeof msg, "%s:%d: dt = %g s gives more than 1e9 steps "
+               "in %g s%s", scen->path, dt_line, a.dt, a.duration,
+               dur_opt ? " (--duration)" : "");
+    else if (dur_line)
+      snprintf(msg, sizeof msg, "%s:%d: duration = %g s gives more than 1e9 "
+               "steps of %g s%s", scen->path, dur_line, a.duration, a.dt,
+               dt_opt ? " (--dt)" : "");
+    else
+      snprintf(msg, sizeof msg, "options --duration / --dt give more than "
+               "1e9 steps");
+    return fail(SC_EXIT_USAGE, msg);
+  }
   ro.duration_s = a.duration;
   ro.record_every = a.record_every;
   ro.settle = !a.no_settle;

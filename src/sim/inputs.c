@@ -67,14 +67,29 @@ static void list_inputs(const scSim *s, char *out, size_t cap) {
                                            "spin.<joint>");
 }
 
-static bool bind(scSimInputs *x, int id, const scScenarioInput *in) {
+// Binds input id to the table `in`; an input the scenario gives twice,
+// by two of its names ("starter" and "engine.starter"), is an error (the
+// later would win in silence): false with err set. `brake` is bound
+// first and a brake.<name> overrides it.
+static bool bind(scSimInputs *x, int id, const scScenario *sc,
+                 const scScenarioInput *in, scError *err) {
   for (int k = 0; k < x->nbind; ++k) {
     if (x->bind[k].id != id) continue;
+    const scScenarioInput *was = x->bind[k].in;
+    if (strcmp(was->name, "brake") != 0) {
+      sc_error_set(err, "%s:%d: input '%s' is input '%s' again (line %d): "
+                        "give it once", sc->path, in->line, in->name,
+                   was->name, was->line);
+      return false;
+    }
     x->bind[k].in = in; // brake.<name> after `brake`: the later one
     return true;
   }
   Binding *b = sc_realloc(x->bind, (size_t)x->nbind + 1, sizeof *b);
-  if (!b) return false;
+  if (!b) {
+    sc_error_set(err, "out of memory");
+    return false;
+  }
   x->bind = b;
   x->bind[x->nbind++] = (Binding){id, -1, in};
   return true;
@@ -102,7 +117,7 @@ static bool bind_scenario(scSimInputs *x, scSim *s, const scScenario *sc,
           if (strncmp(sc_sim_input_def(s, k)->name, "brake.", 6) != 0)
             continue;
           if (!check_range(s, k, sc, in, err)) return false;
-          if (!bind(x, k, in)) goto oom;
+          if (!bind(x, k, sc, in, err)) return false;
           any = true;
         }
         if (any) continue;
@@ -117,7 +132,7 @@ static bool bind_scenario(scSimInputs *x, scSim *s, const scScenario *sc,
         int id = sc_sim_input_id(s, n);
         if (id >= 0) {
           if (!check_range(s, id, sc, in, err)) return false;
-          if (!bind(x, id, in)) goto oom;
+          if (!bind(x, id, sc, in, err)) return false;
           if (sc_sim_input_def(s, id)->with_rate)
             x->bind[x->nbind - 1].rate_id = id + 1;
           continue;
@@ -131,9 +146,6 @@ static bool bind_scenario(scSimInputs *x, scSim *s, const scScenario *sc,
     }
   }
   return true;
-oom:
-  sc_error_set(err, "out of memory");
-  return false;
 }
 
 scSimInputs *sc_sim_inputs_create(scSim *s, const scScenario *sc,

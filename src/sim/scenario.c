@@ -1,6 +1,7 @@
 // Scenario files: YAML time tables of commands, parsed with libyaml.
 #include "sidcar/scenario.h"
 
+#include <ctype.h>
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -26,19 +27,97 @@ static const char *scalar(const yaml_node_t *n) {
                                           : NULL;
 }
 
+// Text of the file fit for a one-line message: at most 40 bytes, a
+// control character (a quoted "\n") shown as '?'.
+typedef struct Shown { char s[48]; } Shown;
+static Shown shown(const char *text) {
+  Shown o;
+  size_t n = 0;
+  for (; text && text[n] && n < 40; ++n) {
+    unsigned char ch = (unsigned char)text[n];
+    o.s[n] = ch < 0x20 || ch == 0x7f ? '?' : (char)ch;
+  }
+  if (text && text[n]) o.s[n++] = '~'; // cut
+  o.s[n] = 0;
+  return o;
+}
+
+static bool has_control(const char *text) {
+  for (const unsigned char *p = (const unsigned char *)text; *p; ++p)
+    if (*p < 0x20 || *p == 0x7f) return true;
+  return false;
+}
+
+static const char *node_kind(const yaml_node_t *n) {
+  return !n ? "nothing"
+         : n->type == YAML_SEQUENCE_NODE ? "a list"
+         : n->type == YAML_MAPPING_NODE  ? "a mapping"
+                                         : "text";
+}
+
+// A decimal number as written by people: [+-]digits[.digits][e[+-]digits]
+// (either side of the point may be empty, not both). Not YAML 1.1's
+// 0x1f, 0o17, 1_000 or strtod's hex floats, nan and inf.
+static bool decimal(const char *s) {
+  const char *p = s;
+  bool digits = false;
+  if (*p == '+' || *p == '-') ++p;
+  while (isdigit((unsigned char)*p)) ++p, digits = true;
+  if (*p == '.') {
+    ++p;
+    while (isdigit((unsigned char)*p)) ++p, digits = true;
+  }
+  if (!digits) return false;
+  if (*p == 'e' || *p == 'E') {
+    ++p;
+    if (*p == '+' || *p == '-') ++p;
+    if (!isdigit((unsigned char)*p)) return false;
+    while (isdigit((unsigned char)*p)) ++p;
+  }
+  return *p == 0;
+}
+
+// YAML's and C's spellings of NaN and infinity: .nan, .inf, -.Inf, nan,
+// inf, infinity.
+static bool non_finite_word(const char *s) {
+  if (*s == '+' || *s == '-') ++s;
+  if (*s == '.') ++s;
+  char w[10];
+  size_t n = 0;
+  for (; s[n] && n + 1 < sizeof w; ++n) w[n] = (char)tolower((unsigned char)s[n]);
+  if (s[n]) return false;
+  w[n] = 0;
+  return strcmp(w, "nan") == 0 || strcmp(w, "inf") == 0 ||
+         strcmp(w, "infinity") == 0;
+}
+
 static bool number(Ctx *c, const yaml_node_t *n, const char *what,
                    double *out) {
   const char *s = scalar(n);
   char msg[256];
   if (!s) {
-    snprintf(msg, sizeof msg, "%s must be a number", what);
+    snprintf(msg, sizeof msg, "%s must be a number, not %s", what,
+             node_kind(n));
     return fail(c, n, msg);
   }
-  char *end;
-  errno = 0;
-  double v = strtod(s, &end);
-  if (end == s || *end != 0 || !isfinite(v)) {
-    snprintf(msg, sizeof msg, "%s: '%.40s' is not a finite number", what, s);
+  if (!*s) {
+    snprintf(msg, sizeof msg, "%s has no value (a number goes here)", what);
+    return fail(c, n, msg);
+  }
+  if (non_finite_word(s)) {
+    snprintf(msg, sizeof msg, "%s: '%s' is not a finite number", what,
+             shown(s).s);
+    return fail(c, n, msg);
+  }
+  if (!decimal(s)) {
+    snprintf(msg, sizeof msg, "%s: '%s' is not a number (a decimal such "
+             "as 0.5 or 1e-4)", what, shown(s).s);
+    return fail(c, n, msg);
+  }
+  double v = strtod(s, NULL);
+  if (!isfinite(v)) {
+    snprintf(msg, sizeof msg, "%s: '%s' is not a finite number (beyond "
+             "1.8e308)", what, shown(s).s);
     return fail(c, n, msg);
   }
   *out = v;
@@ -58,7 +137,8 @@ static bool parse_points(Ctx *c, const yaml_node_t *seq, scScenarioInput *in) {
     yaml_node_t *pt = yaml_document_get_node(c->doc, it[i]);
     if (!pt || pt->type != YAML_SEQUENCE_NODE ||
         pt->data.sequence.items.top - pt->data.sequence.items.start != 2)
-      return fail(c, pt ? pt : seq, "a point must be [t, value]");
+      return fail(c, pt ? pt : seq, "a point must be [t, value] (two "
+                                    "numbers in brackets)");
     yaml_node_t *tn = yaml_document_get_node(c->doc, pt->data.sequence.items.start[0]);
     yaml_node_t *vn = yaml_document_get_node(c->doc, pt->data.sequence.items.start[1]);
     if (!number(c, tn, "t", &in->t[i]) || !number(c, vn, "value", &in->v[i]))
@@ -66,8 +146,8 @@ static bool parse_points(Ctx *c, const yaml_node_t *seq, scScenarioInput *in) {
     if (i > 0 && !(in->t[i] > in->t[i - 1])) {
       char msg[200];
       snprintf(msg, sizeof msg, "input '%s': t = %g is not after %g (points "
-               "must be in increasing time order)", in->name, in->t[i],
-               in->t[i - 1]);
+               "must be in increasing time order)", shown(in->name).s,
+               in->t[i], in->t[i - 1]);
       return fail(c, tn, msg);
     }
     in->n = i + 1;
@@ -82,9 +162,14 @@ static bool parse_input(Ctx *c, const char *name, const yaml_node_t *key,
   in->interp = SC_INTERP_LINEAR;
   if (!in->name) return fail(c, key, "out of memory");
   if (val->type == YAML_SEQUENCE_NODE) return parse_points(c, val, in);
-  if (val->type != YAML_MAPPING_NODE)
-    return fail(c, val, "an input is a list of [t, value] points or a "
-                        "mapping {interp, points}");
+  if (val->type != YAML_MAPPING_NODE) {
+    char msg[200];
+    snprintf(msg, sizeof msg, "input '%s': an input is a list of [t, value] "
+             "points or a mapping {interp, points}, not %s%s",
+             shown(name).s, node_kind(val),
+             scalar(val) && !*scalar(val) ? " (nothing)" : "");
+    return fail(c, val, msg);
+  }
   const yaml_node_t *points = NULL;
   for (yaml_node_pair_t *p = val->data.mapping.pairs.start;
        p < val->data.mapping.pairs.top; ++p) {
@@ -93,15 +178,16 @@ static bool parse_input(Ctx *c, const char *name, const yaml_node_t *key,
     const char *ks = scalar(k);
     if (ks && strcmp(ks, "points") == 0) {
       points = v;
-    } else if (ks && strcmp(ks, "interp") == 0) {
+    } else if (strcmp(ks, "interp") == 0) {
       const char *vs = scalar(v);
       if (vs && strcmp(vs, "linear") == 0) in->interp = SC_INTERP_LINEAR;
       else if (vs && strcmp(vs, "step") == 0) in->interp = SC_INTERP_STEP;
       else return fail(c, v, "interp must be linear or step");
     } else {
       char msg[200];
-      snprintf(msg, sizeof msg, "input '%s': unknown key '%.40s' (expected "
-               "interp, points)", name, ks ? ks : "?");
+      if (!ks) return fail(c, k, "a key must be text, not a list or mapping");
+      snprintf(msg, sizeof msg, "input '%s': unknown key '%s' (expected "
+               "interp, points)", shown(name).s, shown(ks).s);
       return fail(c, k, msg);
     }
   }
@@ -112,7 +198,8 @@ static bool parse_input(Ctx *c, const char *name, const yaml_node_t *key,
 static bool parse_root(Ctx *c, scScenario *s) {
   yaml_node_t *root = yaml_document_get_root_node(c->doc);
   if (!root) {
-    sc_error_set(c->err, "%s: empty scenario", c->path);
+    sc_error_set(c->err, "%s:1: empty scenario: no duration, dt, slope or "
+                 "inputs (a file of nothing but comments)", c->path);
     return false;
   }
   if (root->type != YAML_MAPPING_NODE)
@@ -122,21 +209,29 @@ static bool parse_root(Ctx *c, scScenario *s) {
     yaml_node_t *k = yaml_document_get_node(c->doc, p->key);
     yaml_node_t *v = yaml_document_get_node(c->doc, p->value);
     const char *ks = scalar(k);
-    if (ks && strcmp(ks, "duration") == 0) {
+    if (!ks) return fail(c, k, "a key must be text, not a list or mapping");
+    if (strcmp(ks, "duration") == 0) {
       if (!number(c, v, "duration", &s->duration)) return false;
       if (!(s->duration > 0.0)) return fail(c, v, "duration must be > 0");
-    } else if (ks && strcmp(ks, "dt") == 0) {
+      s->duration_line = line_of(v);
+    } else if (strcmp(ks, "dt") == 0) {
       if (!number(c, v, "dt", &s->dt)) return false;
       if (!(s->dt > 0.0)) return fail(c, v, "dt must be > 0");
-    } else if (ks && strcmp(ks, "slope") == 0) {
+      s->dt_line = line_of(v);
+    } else if (strcmp(ks, "slope") == 0) {
       // Road grade [%]: a scenario of a hill start carries its hill.
       if (!number(c, v, "slope", &s->slope_pct)) return false;
       if (!(fabs(s->slope_pct) <= 100.0))
         return fail(c, v, "slope must be within -100..100 % (45 degrees)");
       s->has_slope = true;
-    } else if (ks && strcmp(ks, "inputs") == 0) {
-      if (v->type != YAML_MAPPING_NODE)
-        return fail(c, v, "inputs must be a mapping of input names");
+    } else if (strcmp(ks, "inputs") == 0) {
+      if (v->type != YAML_MAPPING_NODE) {
+        char msg[200];
+        snprintf(msg, sizeof msg, "inputs must be a mapping of input names "
+                 "to tables, not %s%s", node_kind(v),
+                 scalar(v) && !*scalar(v) ? " (nothing)" : "");
+        return fail(c, v, msg);
+      }
       size_t n = (size_t)(v->data.mapping.pairs.top - v->data.mapping.pairs.start);
       s->input = calloc(n + 1, sizeof *s->input);
       if (!s->input) return fail(c, v, "out of memory");
@@ -146,9 +241,16 @@ static bool parse_root(Ctx *c, scScenario *s) {
         yaml_node_t *iv = yaml_document_get_node(c->doc, q->value);
         const char *name = scalar(ik);
         if (!name || !*name) return fail(c, ik, "an input name must be text");
+        if (has_control(name)) {
+          char msg[200];
+          snprintf(msg, sizeof msg, "input name '%s' has a control "
+                   "character", shown(name).s);
+          return fail(c, ik, msg);
+        }
         if (sc_scenario_find(s, name)) {
           char msg[200];
-          snprintf(msg, sizeof msg, "input '%.60s' is given twice", name);
+          snprintf(msg, sizeof msg, "input '%s' is given twice",
+                   shown(name).s);
           return fail(c, ik, msg);
         }
         if (!parse_input(c, name, ik, iv, &s->input[s->ninput++]))
@@ -156,8 +258,8 @@ static bool parse_root(Ctx *c, scScenario *s) {
       }
     } else {
       char msg[200];
-      snprintf(msg, sizeof msg, "unknown key '%.40s' (expected duration, dt, "
-               "slope, inputs)", ks ? ks : "?");
+      snprintf(msg, sizeof msg, "unknown key '%s' (expected duration, dt, "
+               "slope, inputs)", shown(ks).s);
       return fail(c, k, msg);
     }
   }
@@ -171,9 +273,50 @@ static bool parse_root(Ctx *c, scScenario *s) {
 enum { kYamlMaxDepth = 16 };
 #define SC_YAML_MAX_BYTES ((size_t)256 << 20) // 256 MiB
 
-static void yaml_fail(const char *path, const yaml_parser_t *p, scError *err) {
-  sc_error_set(err, "%s:%zu: YAML: %s", path, p->problem_mark.line + 1,
-               p->problem ? p->problem : "syntax error");
+// libyaml's message at its line. A reader error (bad UTF-8, a control
+// character) carries a byte offset, not a mark: its line is counted here.
+static void yaml_fail(const char *path, const yaml_parser_t *p,
+                      const unsigned char *buf, size_t size, scError *err) {
+  size_t line = p->problem_mark.line + 1;
+  if (p->error == YAML_READER_ERROR) {
+    line = 1;
+    for (size_t i = 0; i < p->problem_offset && i < size; ++i)
+      line += buf[i] == '\n';
+  }
+  const char *what = p->problem ? p->problem : "syntax error";
+  // A tab where YAML takes spaces (indentation): libyaml says "found
+  // character that cannot start any token".
+  size_t at = p->problem_mark.index;
+  if (p->error == YAML_SCANNER_ERROR && at < size && buf[at] == '\t')
+    what = "a tab: YAML indents with spaces, never tabs";
+  sc_error_set(err, "%s:%zu: YAML: %s", path, line, what);
+}
+
+// What libyaml would take but a scenario does not: a byte-order mark (an
+// editor's; YAML allows it, the table files do not, and a UTF-16 one
+// would make libyaml read UTF-16) and a NUL byte (a binary file).
+static bool check_bytes(const char *path, const unsigned char *buf,
+                        size_t size, scError *err) {
+  if (size >= 3 && buf[0] == 0xEF && buf[1] == 0xBB && buf[2] == 0xBF) {
+    sc_error_set(err, "%s:1: the file starts with a UTF-8 byte-order mark: "
+                      "save the file without it", path);
+    return false;
+  }
+  if (size >= 2 && ((buf[0] == 0xFF && buf[1] == 0xFE) ||
+                    (buf[0] == 0xFE && buf[1] == 0xFF))) {
+    sc_error_set(err, "%s:1: the file starts with a UTF-16 byte-order mark: "
+                      "save it as UTF-8 without it", path);
+    return false;
+  }
+  const unsigned char *nul = memchr(buf, 0, size);
+  if (nul) {
+    size_t line = 1;
+    for (const unsigned char *q = buf; q < nul; ++q) line += *q == '\n';
+    sc_error_set(err, "%s:%zu: contains a NUL byte (not a text file?)", path,
+                 line);
+    return false;
+  }
+  return true;
 }
 
 // The whole file, at most SC_YAML_MAX_BYTES.
@@ -239,7 +382,7 @@ static bool check_events(const char *path, const unsigned char *buf,
   while (ok && !done) {
     yaml_event_t e;
     if (!yaml_parser_parse(&p, &e)) {
-      yaml_fail(path, &p, err);
+      yaml_fail(path, &p, buf, size, err);
       ok = false;
       break;
     }
@@ -311,9 +454,9 @@ static bool check_duplicates(const char *path, yaml_document_t *doc,
       if (strcmp((const char *)keys[i - 1]->data.scalar.value,
                  (const char *)keys[i]->data.scalar.value) != 0)
         continue;
-      sc_error_set(err, "%s:%d: key '%.60s' is given twice (first at line "
+      sc_error_set(err, "%s:%d: key '%s' is given twice (first at line "
                         "%d)", path, line_of(keys[i]),
-                   (const char *)keys[i]->data.scalar.value,
+                   shown((const char *)keys[i]->data.scalar.value).s,
                    line_of(keys[i - 1]));
       free(keys);
       return false;
@@ -331,7 +474,8 @@ scScenario *sc_scenario_load(const char *path, scError *err) {
   yaml_parser_t parser;
   yaml_document_t doc;
   bool parsed = false, ok = false;
-  if (!check_events(path, buf, size, err)) {
+  if (!check_bytes(path, buf, size, err) ||
+      !check_events(path, buf, size, err)) {
     free(buf);
     return NULL;
   }
@@ -340,7 +484,7 @@ scScenario *sc_scenario_load(const char *path, scError *err) {
     yaml_parser_set_input_string(&parser, buf, size);
     parsed = yaml_parser_load(&parser, &doc);
     if (!parsed) {
-      yaml_fail(path, &parser, err);
+      yaml_fail(path, &parser, buf, size, err);
     } else {
       Ctx c = {path, &doc, err};
       ok = check_duplicates(path, &doc, err) && parse_root(&c, s);
