@@ -79,8 +79,22 @@ bool sc_table_read(const char *path, size_t cols, const char *const *names,
       ok = false;
       break;
     }
+    if (lineno == 1 && (unsigned char)buf[0] == 0xEF &&
+        (unsigned char)buf[1] == 0xBB && (unsigned char)buf[2] == 0xBF) {
+      sc_error_set(err, "%s:1: the file starts with a UTF-8 byte-order "
+                        "mark: save the file without it", path);
+      ok = false;
+      break;
+    }
     char *hash = strchr(buf, '#');
     if (hash) *hash = 0;
+    if (strchr(buf, ';')) {
+      // a spreadsheet's export in a locale with decimal commas
+      sc_error_set(err, "%s:%zu: ';' is not a column separator: use commas "
+                        "or spaces (and a decimal point)", path, lineno);
+      ok = false;
+      break;
+    }
     char *field[kMaxCols + 1];
     int n = split_fields(buf, field, kMaxCols);
     if (n == 0) continue;

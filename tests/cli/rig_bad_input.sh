@@ -150,6 +150,24 @@ bad_case "trailing comma" "trailing_comma.csv:2:" "empty field" :: \
 printf '0,0\n0.1\0,0\n' >"$WORK/nul.csv"
 bad_case "NUL byte" "nul.csv:2:" :: --input "$WORK/nul.csv" "${ELEM[@]}"
 
+# a spreadsheet's export in a decimal-comma locale, an editor's BOM
+w semicolon.csv 't;x\n0;0\n0,01;0,001\n'
+bad_case "';' separated" "semicolon.csv:1:" \
+  "';' is not a column separator: use commas or spaces" :: \
+  --input "$WORK/semicolon.csv" "${ELEM[@]}"
+w semicolon_late.csv '# t, x\n0,0\n0.01;0.001\n'
+bad_case "';' on a later line" "semicolon_late.csv:3:" \
+  "';' is not a column separator" :: \
+  --input "$WORK/semicolon_late.csv" "${ELEM[@]}"
+printf '\xef\xbb\xbft,x\n0,0\n0.01,0.001\n' >"$WORK/bom.csv"
+bad_case "UTF-8 byte-order mark" "bom.csv:1:" \
+  "a UTF-8 byte-order mark: save the file without it" :: \
+  --input "$WORK/bom.csv" "${ELEM[@]}"
+printf '\xef\xbb\xbfx,f\n-0.02,-30\n0,0\n0.02,40\n' >"$WORK/bom_curve.csv"
+bad_case "UTF-8 byte-order mark in --curve" "bom_curve.csv:1:" \
+  "byte-order mark" :: --input "$WORK/good.csv" --curve "$WORK/bom_curve.csv" \
+  --loss 0.2 --omega1 1
+
 bad_case "missing input file" "no_such.csv" "cannot open" :: \
   --input "$WORK/no_such.csv" "${ELEM[@]}"
 

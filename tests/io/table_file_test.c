@@ -319,6 +319,35 @@ static void test_column_count_names_columns(void) {
   ENSURE(has(&err, "expected 2 columns"));
 }
 
+// A spreadsheet's ';' export and an editor's byte-order mark are named,
+// not reported as a header or a bad number.
+static void test_semicolon_and_bom(void) {
+  scTable t;
+  scError err;
+  const char *const semi[] = {"t;x\n0;1\n1;2\n", "0;1\n", "0,5;1,5\n",
+                              "# t;x in a comment is fine\n0 1\n1;2\n"};
+  const size_t semi_line[] = {1, 1, 1, 3};
+  for (size_t i = 0; i < sizeof semi / sizeof semi[0]; ++i) {
+    ENSURE(!read_text(semi[i], 2, false, 1, &t, &err));
+    ENSURE(names_line(&err, semi_line[i]));
+    ENSURE(has(&err, "';' is not a column separator: use commas or spaces"));
+    ENSURE(released(&t));
+  }
+  const char bom[] = "\xEF\xBB\xBFt,x\n0,1\n1,2\n";
+  ENSURE(!read_text(bom, 2, false, 1, &t, &err));
+  ENSURE(names_line(&err, 1));
+  ENSURE(has(&err, "UTF-8 byte-order mark: save the file without it"));
+  ENSURE(released(&t));
+  // a BOM's bytes further on are just a bad field
+  ENSURE(!read_text("0,1\n\xEF\xBB\xBF" "1,2\n", 2, false, 1, &t, &err));
+  ENSURE(names_line(&err, 2));
+  ENSURE(has(&err, "not a number"));
+  // a comment with ';' after the data is cut before the check
+  ENSURE(read_text("0,1 # a;b\n1,2\n", 2, false, 1, &t, &err));
+  ENSURE(t.rows == 2);
+  sc_table_free(&t);
+}
+
 static void test_missing_file(void) {
   scTable t;
   scError err = {{0}};
@@ -343,6 +372,7 @@ int main(int argc, char **argv) {
   RUN_TEST(test_increasing_first, filter);
   RUN_TEST(test_nan_and_inf_rejected, filter);
   RUN_TEST(test_empty_field, filter);
+  RUN_TEST(test_semicolon_and_bom, filter);
   RUN_TEST(test_column_count_names_columns, filter);
   RUN_TEST(test_missing_file, filter);
   TEST_MAIN_END();
