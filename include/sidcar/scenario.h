@@ -53,6 +53,10 @@ typedef struct scScenario {
 
 /// Reads a scenario; NULL with "file:line: ..." in err on bad input.
 scScenario *sc_scenario_load(const char *path, scError *err);
+/// The same from `size` bytes of text in memory (no NUL needed); path
+/// names it in messages and becomes the scenario's path.
+scScenario *sc_scenario_load_string(const char *text, size_t size,
+                                    const char *path, scError *err);
 void sc_scenario_free(scScenario *s);
 
 /// The input with this name, or NULL.

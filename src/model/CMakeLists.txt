@@ -4,7 +4,7 @@ pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 
 option(SIDCAR_FUZZ
-  "instrument the model layer for libFuzzer, build tests/urdf/fuzz_loader (clang)"
+  "instrument the model layer for libFuzzer, build tests/urdf/fuzz_loader and tests/scenario/fuzz_scenario (clang)"
   OFF)
 
 add_library(sidcar_model STATIC

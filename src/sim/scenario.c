@@ -52,6 +52,7 @@ static const char *node_kind(const yaml_node_t *n) {
   return !n ? "nothing"
          : n->type == YAML_SEQUENCE_NODE ? "a list"
          : n->type == YAML_MAPPING_NODE  ? "a mapping"
+         : !*n->data.scalar.value        ? "nothing (an empty value)"
                                          : "text";
 }
 
@@ -165,9 +166,8 @@ static bool parse_input(Ctx *c, const char *name, const yaml_node_t *key,
   if (val->type != YAML_MAPPING_NODE) {
     char msg[200];
     snprintf(msg, sizeof msg, "input '%s': an input is a list of [t, value] "
-             "points or a mapping {interp, points}, not %s%s",
-             shown(name).s, node_kind(val),
-             scalar(val) && !*scalar(val) ? " (nothing)" : "");
+             "points or a mapping {interp, points}, not %s", shown(name).s,
+             node_kind(val));
     return fail(c, val, msg);
   }
   const yaml_node_t *points = NULL;
@@ -199,11 +199,12 @@ static bool parse_root(Ctx *c, scScenario *s) {
   yaml_node_t *root = yaml_document_get_root_node(c->doc);
   if (!root) {
     sc_error_set(c->err, "%s:1: empty scenario: no duration, dt, slope or "
-                 "inputs (a file of nothing but comments)", c->path);
+                 "inputs (an empty file, or nothing but comments)", c->path);
     return false;
   }
   if (root->type != YAML_MAPPING_NODE)
-    return fail(c, root, "a scenario is a mapping (duration, dt, inputs)");
+    return fail(c, root, "a scenario is a mapping (duration, dt, slope, "
+                         "inputs)");
   for (yaml_node_pair_t *p = root->data.mapping.pairs.start;
        p < root->data.mapping.pairs.top; ++p) {
     yaml_node_t *k = yaml_document_get_node(c->doc, p->key);
@@ -228,8 +229,7 @@ static bool parse_root(Ctx *c, scScenario *s) {
       if (v->type != YAML_MAPPING_NODE) {
         char msg[200];
         snprintf(msg, sizeof msg, "inputs must be a mapping of input names "
-                 "to tables, not %s%s", node_kind(v),
-                 scalar(v) && !*scalar(v) ? " (nothing)" : "");
+                 "to tables, not %s", node_kind(v));
         return fail(c, v, msg);
       }
       size_t n = (size_t)(v->data.mapping.pairs.top - v->data.mapping.pairs.start);
@@ -273,16 +273,41 @@ static bool parse_root(Ctx *c, scScenario *s) {
 enum { kYamlMaxDepth = 16 };
 #define SC_YAML_MAX_BYTES ((size_t)256 << 20) // 256 MiB
 
+// The length of the YAML line break at buf[i] (0: none), as libyaml
+// counts lines: CR LF, CR, LF, NEL (U+0085), LS and PS (U+2028, U+2029).
+static size_t line_break(const unsigned char *buf, size_t size, size_t i) {
+  if (buf[i] == '\r') return i + 1 < size && buf[i + 1] == '\n' ? 2 : 1;
+  if (buf[i] == '\n') return 1;
+  if (buf[i] == 0xC2 && i + 1 < size && buf[i + 1] == 0x85) return 2;
+  if (buf[i] == 0xE2 && i + 2 < size && buf[i + 1] == 0x80 &&
+      (buf[i + 2] == 0xA8 || buf[i + 2] == 0xA9))
+    return 3;
+  return 0;
+}
+
+// The line of byte `at` (1-based); at == size: the number of lines (a
+// final line break does not start another).
+static size_t line_at(const unsigned char *buf, size_t size, size_t at) {
+  size_t line = 1;
+  for (size_t i = 0; i < at && i < size;) {
+    size_t n = line_break(buf, size, i);
+    i += n ? n : 1;
+    if (n && (i < size || at < size)) ++line;
+  }
+  return line;
+}
+
 // libyaml's message at its line. A reader error (bad UTF-8, a control
 // character) carries a byte offset, not a mark: its line is counted here.
 static void yaml_fail(const char *path, const yaml_parser_t *p,
                       const unsigned char *buf, size_t size, scError *err) {
   size_t line = p->problem_mark.line + 1;
-  if (p->error == YAML_READER_ERROR) {
-    line = 1;
-    for (size_t i = 0; i < p->problem_offset && i < size; ++i)
-      line += buf[i] == '\n';
-  }
+  if (p->error == YAML_READER_ERROR)
+    line = line_at(buf, size, p->problem_offset);
+  // At the end of the stream libyaml's mark is past the last line: a
+  // truncated file is reported at its last line.
+  size_t lines = line_at(buf, size, size);
+  if (line > lines) line = lines;
   const char *what = p->problem ? p->problem : "syntax error";
   // A tab where YAML takes spaces (indentation): libyaml says "found
   // character that cannot start any token".
@@ -310,8 +335,7 @@ static bool check_bytes(const char *path, const unsigned char *buf,
   }
   const unsigned char *nul = memchr(buf, 0, size);
   if (nul) {
-    size_t line = 1;
-    for (const unsigned char *q = buf; q < nul; ++q) line += *q == '\n';
+    size_t line = line_at(buf, size, (size_t)(nul - buf));
     sc_error_set(err, "%s:%zu: contains a NUL byte (not a text file?)", path,
                  line);
     return false;
@@ -470,15 +494,26 @@ scScenario *sc_scenario_load(const char *path, scError *err) {
   size_t size = 0;
   unsigned char *buf = read_all(path, &size, err);
   if (!buf) return NULL;
+  scScenario *s = sc_scenario_load_string((const char *)buf, size, path, err);
+  free(buf);
+  return s;
+}
+
+scScenario *sc_scenario_load_string(const char *text, size_t size,
+                                    const char *path, scError *err) {
+  const unsigned char *buf = (const unsigned char *)text;
+  if (size > SC_YAML_MAX_BYTES) {
+    sc_error_set(err, "%s: larger than %zu MiB, the limit of a YAML input",
+                 path, SC_YAML_MAX_BYTES >> 20);
+    return NULL;
+  }
   scScenario *s = NULL;
   yaml_parser_t parser;
   yaml_document_t doc;
   bool parsed = false, ok = false;
   if (!check_bytes(path, buf, size, err) ||
-      !check_events(path, buf, size, err)) {
-    free(buf);
+      !check_events(path, buf, size, err))
     return NULL;
-  }
   s = calloc(1, sizeof *s);
   if (s && (s->path = strdup(path)) && yaml_parser_initialize(&parser)) {
     yaml_parser_set_input_string(&parser, buf, size);
@@ -494,7 +529,6 @@ scScenario *sc_scenario_load(const char *path, scError *err) {
   } else {
     sc_error_set(err, "%s: out of memory", path);
   }
-  free(buf);
   if (!ok) {
     sc_scenario_free(s);
     return NULL;

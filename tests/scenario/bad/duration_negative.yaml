@@ -1,0 +1,4 @@
+# bad: a negative duration
+# line: 4
+# expect: duration must be > 0
+duration: -1

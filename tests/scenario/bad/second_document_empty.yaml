@@ -1,0 +1,6 @@
+# bad: an empty second document after ...
+# line: 6
+# expect: a second YAML document
+duration: 1
+...
+---
