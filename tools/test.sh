@@ -2,7 +2,7 @@
 # The README's second command: installs what is missing, builds with
 # warnings fatal, runs every test; then again under AddressSanitizer +
 # UndefinedBehaviorSanitizer (without the global car's full acceptance);
-# then fuzzes the URDF loader. Idempotent.
+# then fuzzes the URDF loader and the scenario parser. Idempotent.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 bash tools/setup.sh
@@ -25,3 +25,7 @@ UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 # The URDF loader under libFuzzer (clang, ASan + UBSan) for a bounded time,
 # seeded with the bad, good and zoo corpora (tests/urdf/fuzz.sh).
 bash tests/urdf/fuzz.sh "${SIDCAR_FUZZ_SECONDS:-60}"
+
+# The scenario (YAML) parser likewise, 30 s, seeded with the bad scenario
+# corpus and every scenario in the tree (tests/scenario/fuzz.sh).
+bash tests/scenario/fuzz.sh "${SIDCAR_SCENARIO_FUZZ_SECONDS:-30}"

@@ -13,12 +13,15 @@ typedef struct Ctx {
   const char *path;
   yaml_document_t *doc;
   scError *err;
+  int lines; // the file's: an empty node at its end is put on the last
 } Ctx;
 
 static int line_of(const yaml_node_t *n) { return (int)n->start_mark.line + 1; }
 
 static bool fail(Ctx *c, const yaml_node_t *n, const char *what) {
-  sc_error_set(c->err, "%s:%d: %s", c->path, n ? line_of(n) : 0, what);
+  int line = n ? line_of(n) : 1;
+  sc_error_set(c->err, "%s:%d: %s", c->path, line > c->lines ? c->lines : line,
+               what);
   return false;
 }
 
@@ -178,7 +181,7 @@ static bool parse_input(Ctx *c, const char *name, const yaml_node_t *key,
     const char *ks = scalar(k);
     if (ks && strcmp(ks, "points") == 0) {
       points = v;
-    } else if (strcmp(ks, "interp") == 0) {
+    } else if (ks && strcmp(ks, "interp") == 0) {
       const char *vs = scalar(v);
       if (vs && strcmp(vs, "linear") == 0) in->interp = SC_INTERP_LINEAR;
       else if (vs && strcmp(vs, "step") == 0) in->interp = SC_INTERP_STEP;
@@ -197,7 +200,8 @@ static bool parse_input(Ctx *c, const char *name, const yaml_node_t *key,
 
 static bool parse_root(Ctx *c, scScenario *s) {
   yaml_node_t *root = yaml_document_get_root_node(c->doc);
-  if (!root) {
+  if (!root || (root->type == YAML_SCALAR_NODE && !*scalar(root) &&
+                root->data.scalar.style == YAML_PLAIN_SCALAR_STYLE)) {
     sc_error_set(c->err, "%s:1: empty scenario: no duration, dt, slope or "
                  "inputs (an empty file, or nothing but comments)", c->path);
     return false;
@@ -456,7 +460,7 @@ static int cmp_key(const void *a, const void *b) {
 // No mapping of the document gives a key twice (libyaml keeps both; the
 // last would win silently). Every node once: n log n.
 static bool check_duplicates(const char *path, yaml_document_t *doc,
-                             scError *err) {
+                             int lines, scError *err) {
   for (yaml_node_t *n = doc->nodes.start; n < doc->nodes.top; ++n) {
     if (n->type != YAML_MAPPING_NODE) continue;
     size_t count = (size_t)(n->data.mapping.pairs.top -
@@ -478,10 +482,11 @@ static bool check_duplicates(const char *path, yaml_document_t *doc,
       if (strcmp((const char *)keys[i - 1]->data.scalar.value,
                  (const char *)keys[i]->data.scalar.value) != 0)
         continue;
+      int at = line_of(keys[i]), first = line_of(keys[i - 1]);
       sc_error_set(err, "%s:%d: key '%s' is given twice (first at line "
-                        "%d)", path, line_of(keys[i]),
+                        "%d)", path, at > lines ? lines : at,
                    shown((const char *)keys[i]->data.scalar.value).s,
-                   line_of(keys[i - 1]));
+                   first > lines ? lines : first);
       free(keys);
       return false;
     }
@@ -521,8 +526,8 @@ scScenario *sc_scenario_load_string(const char *text, size_t size,
     if (!parsed) {
       yaml_fail(path, &parser, buf, size, err);
     } else {
-      Ctx c = {path, &doc, err};
-      ok = check_duplicates(path, &doc, err) && parse_root(&c, s);
+      Ctx c = {path, &doc, err, (int)line_at(buf, size, size)};
+      ok = check_duplicates(path, &doc, c.lines, err) && parse_root(&c, s);
       yaml_document_delete(&doc);
     }
     yaml_parser_delete(&parser);
