@@ -11,7 +11,9 @@
 ///       starter: {interp: step, points: [[0, 1], [0.8, 0]]}
 ///       throttle: [[0, 0], [1.5, 0.2]]      # linear by default
 ///
-/// Every error names the file and line.
+/// Every error names the file and line (docs/scenarios.md lists the
+/// limits: one document, no aliases, 16 levels, 256 MiB, no byte-order
+/// mark, decimal numbers only).
 #ifndef SIDCAR_SCENARIO_H
 #define SIDCAR_SCENARIO_H
 
@@ -40,6 +42,8 @@ typedef struct scScenario {
   char *path;
   double duration;   ///< [s], 0 if not given
   double dt;         ///< [s], 0 if not given
+  int duration_line; ///< source line of duration's value, 0 if not given
+  int dt_line;       ///< source line of dt's value, 0 if not given
   double slope_pct;  ///< road grade [%] (rise per run x 100), if has_slope
   bool has_slope;    ///< `slope:` given: the run has a ground plane at that
                      ///< grade (the command line's --slope overrides)
@@ -49,6 +53,10 @@ typedef struct scScenario {
 
 /// Reads a scenario; NULL with "file:line: ..." in err on bad input.
 scScenario *sc_scenario_load(const char *path, scError *err);
+/// The same from `size` bytes of text in memory (no NUL needed); path
+/// names it in messages and becomes the scenario's path.
+scScenario *sc_scenario_load_string(const char *text, size_t size,
+                                    const char *path, scError *err);
 void sc_scenario_free(scScenario *s);
 
 /// The input with this name, or NULL.
