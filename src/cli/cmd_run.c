@@ -497,6 +497,11 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen,
 #endif
   if (a.record_every < 1)
     return fail(SC_EXIT_USAGE, "option --record-every must be >= 1");
+  // --size is checked whether or not frames are asked (like --fps): a bad
+  // value is a mistake even where it has no effect.
+  int frame_w = 1280, frame_h = 720;
+  if (a.size && !sc_parse_size(a.size, &frame_w, &frame_h, &err))
+    return fail(SC_EXIT_USAGE, err.message);
   if (a.duration / a.dt > 1e9)
     return fail(SC_EXIT_USAGE, "options --duration / --dt give more than "
                                "1e9 steps");
@@ -561,10 +566,8 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen,
   }
 #ifdef SIDCAR_HAVE_RENDER
   if (a.frames || a.video) {
-    scRunFramesDef fd = {a.frames, a.video, a.fps, 1280, 720, a.follow,
-                         a.arrows, so.ground, so.slope_rad};
-    if (a.size && !sc_parse_size(a.size, &fd.width, &fd.height, &err))
-      goto done;
+    scRunFramesDef fd = {a.frames, a.video, a.fps, frame_w, frame_h,
+                         a.follow, a.arrows, so.ground, so.slope_rad};
     ro.step = on_step;
     // Made now, before the settle: a bad --frames, --video or --follow is
     // exit 2 at once (the still camera and the arrows take their measure

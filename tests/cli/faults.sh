@@ -214,6 +214,22 @@ expect "URDF trailing text (run)" 2 "text after the root element" :: \
 { cat "$MOUNT"; printf '<!-- a comment -->\n<?pi x?>\n\n'; } >"$U/tail_ok.urdf"
 expect "URDF comment after the root" 0 :: check "$U/tail_ok.urdf"
 
+# --- 5b. run --size without --frames (issue 15 item 5): checked anyway ----
+Z="$WORK/size"
+mkdir -p "$Z"
+for v in 0x0 1x0 15x16 16x15 -640x480 640x-480 8193x100 \
+         99999999999999999999x100 640x480x 640 x480 abc; do
+  expect "run --size '$v' (no frames)" 2 "option --size: '$v' is not" \
+    "WIDTHxHEIGHT with 16 to 8192" :: run "$MOUNT" --size "$v" \
+    --duration 0.01 --no-settle --quiet --output "$Z/o"
+done
+expect "run --size '' (no frames)" 2 "option --size: empty value" :: \
+  run "$MOUNT" --size '' --duration 0.01 --no-settle --quiet --output "$Z/o"
+[ -e "$Z/o" ] && bad "run --size: left the output folder $Z/o"
+expect "run --size 16x8192 (no frames)" 0 :: run "$MOUNT" --size 16x8192 \
+  --duration 0.01 --no-settle --quiet --output "$Z/ok"
+[ -s "$Z/ok/channels.csv" ] || bad "run --size 16x8192: no channels.csv"
+
 # --- 6. rig: non-finite results are a failed run --------------------------
 G="$WORK/rig"
 mkdir -p "$G"
