@@ -72,6 +72,20 @@ static bool sort_diagnostics(scLoader *ld) {
   return true;
 }
 
+// What the byte checks let through with a warning (not blocking a run).
+static bool warn_prescan(scLoader *ld, const scXmlPrescan *pre) {
+  if (pre->dashdash_comments == 0) return true;
+  int more = pre->dashdash_comments - 1;
+  if (more == 0)
+    return sc_ld_warn(ld, pre->dashdash_line, false,
+                      "an XML comment contains '--' (not valid XML; read "
+                      "as a comment all the same)");
+  return sc_ld_warn(ld, pre->dashdash_line, false,
+                    "an XML comment contains '--' (not valid XML; read as a "
+                    "comment all the same), and %d more comment%s after it",
+                    more, more == 1 ? "" : "s");
+}
+
 static void loader_free(scLoader *ld) {
   sc_xml_free((scXmlElem *)ld->doc);
   free(ld->link_xml);
@@ -112,8 +126,10 @@ scModel *sc_model_load_urdf_string(const char *xml, size_t len,
     return NULL;
   }
   scModel *m = ld.m;
+  scXmlPrescan pre;
   bool ok = (m->path = sc_ld_strdup(&ld, name)) != NULL &&
-            sc_xml_prescan(xml, len, name, ld.err) &&
+            sc_xml_prescan(xml, len, name, &pre, ld.err) &&
+            warn_prescan(&ld, &pre) &&
             (ld.doc = sc_tinyxml_read(xml, len, name, ld.err)) != NULL &&
             sc_urdf_check(&ld) &&
             (m->name = sc_ld_strdup(&ld, sc_xml_attr(ld.robot, "name"))) &&

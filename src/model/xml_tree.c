@@ -58,7 +58,8 @@ static bool is_name_start(unsigned char c) {
 }
 
 bool sc_xml_prescan(const char *text, size_t len, const char *name,
-                    scError *err) {
+                    scXmlPrescan *found, scError *err) {
+  if (found) memset(found, 0, sizeof *found);
   const unsigned char *u = (const unsigned char *)text;
   int line = 1;
   for (size_t i = 0; i < len;) {
@@ -102,7 +103,18 @@ bool sc_xml_prescan(const char *text, size_t len, const char *name,
     if (lt >= len) break;
     size_t end; // index after the markup
     if (starts(text, len, lt, "<!--")) {
-      end = find(text, len, lt + 4, "-->") + 3;
+      size_t close = find(text, len, lt + 4, "-->");
+      end = close + 3;
+      // XML forbids "--" inside a comment and a comment ending "--->";
+      // TinyXML and urdfdom read both, ROS files have them: a warning.
+      size_t dd = find(text, close, lt + 4, "--");
+      if (dd >= close && close < len && close > lt + 4 &&
+          text[close - 1] == '-')
+        dd = close - 1;
+      if (dd < close && found) {
+        if (found->dashdash_comments++ == 0)
+          found->dashdash_line = line + lines_in(text, len, lt, dd);
+      }
     } else if (starts(text, len, lt, "<![CDATA[")) {
       end = find(text, len, lt + 9, "]]>") + 3;
     } else if (starts(text, len, lt, "<?") || starts(text, len, lt, "<!")) {

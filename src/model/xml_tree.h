@@ -33,11 +33,19 @@ struct scXmlElem {
 /// Deepest element nesting the loader accepts (TinyXML parses recursively).
 enum { SC_XML_MAX_DEPTH = 64 };
 
+/// What the byte checks accept but the loader warns about.
+typedef struct scXmlPrescan {
+  /// Comments holding "--" or ending "--->" (invalid XML that TinyXML and
+  /// urdfdom read), and the line of the first one's "--" (0: none).
+  int dashdash_comments, dashdash_line;
+} scXmlPrescan;
+
 /// Checks the raw bytes before any XML parser sees them: no NUL or other
 /// control bytes (tab, CR, LF are fine), valid UTF-8, elements nested no
-/// deeper than SC_XML_MAX_DEPTH. "NAME:LINE: ..." in err on failure.
+/// deeper than SC_XML_MAX_DEPTH. "NAME:LINE: ..." in err on failure; what
+/// passes but deserves a warning in *found (NULL: not wanted).
 bool sc_xml_prescan(const char *text, size_t len, const char *name,
-                    scError *err);
+                    scXmlPrescan *found, scError *err);
 
 /// A new element appended to parent's children (parent NULL: a document
 /// node). NULL when out of memory.

@@ -213,6 +213,35 @@ expect "URDF trailing text (run)" 2 "text after the root element" :: \
 [ -e "$U/o/channels.csv" ] && bad "URDF trailing text (run): left output"
 { cat "$MOUNT"; printf '<!-- a comment -->\n<?pi x?>\n\n'; } >"$U/tail_ok.urdf"
 expect "URDF comment after the root" 0 :: check "$U/tail_ok.urdf"
+# A comment holding "--" (ROS files have them; not valid XML, which TinyXML
+# and urdfdom read): a warning naming file:line, exit 0, the model whole.
+{ head -n 1 "$MOUNT"; printf '<!-- run it with\n   --duration 2 -->\n'
+  tail -n +2 "$MOUNT"; } >"$U/dashdash.urdf"
+expect "URDF comment with '--' (check)" 0 \
+  "warning: $U/dashdash.urdf:3: an XML comment contains '--'" :: \
+  check "$U/dashdash.urdf"
+if [ "$(grep -c . "$LAST_ERR")" -eq 1 ] &&
+   grep -q '^warnings *1 (0 block a run)' "$WORK/stdout_$((n - 1)).txt" &&
+   grep -q '^total mass \[kg\] 190$' "$WORK/stdout_$((n - 1)).txt"; then
+  ok "URDF comment with '--' (check): one warning, the model read whole"
+else
+  bad "URDF comment with '--' (check): $(cat "$LAST_ERR" "$WORK/stdout_$((n - 1)).txt")"
+fi
+# Three such comments (one ending "--->"): one warning at the first, the
+# others counted; a run goes on (exit 0) with the warning.
+{ head -n 1 "$MOUNT"; printf '<!-- plain -->\n<!-- ends badly --->\n'
+  tail -n +2 "$MOUNT"; printf '<!-- a -- b -->\n<!-- -- -->\n'; } \
+  >"$U/dashdash3.urdf"
+expect "URDF comments with '--' (run)" 0 \
+  "warning: $U/dashdash3.urdf:3: an XML comment contains '--'" \
+  "and 2 more comments after it" :: run "$U/dashdash3.urdf" \
+  --duration 0.01 --no-settle --quiet --output "$U/o_dd"
+[ -s "$U/o_dd/channels.csv" ] || bad "URDF comments with '--' (run): no channels.csv"
+printf '<?xml version="1.0"?>\n<!-- fine - dashes - apart -->\n<!---->\n' \
+  >"$U/dash_ok.urdf"
+tail -n +2 "$MOUNT" >>"$U/dash_ok.urdf"
+expect "URDF comments with single dashes" 0 :: check "$U/dash_ok.urdf"
+grep -q warning "$LAST_ERR" && bad "URDF comments with single dashes: $(cat "$LAST_ERR")"
 
 # --- 5b. run --size without --frames (issue 15 item 5): checked anyway ----
 Z="$WORK/size"

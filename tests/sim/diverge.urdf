@@ -2,7 +2,7 @@
 <!-- A 1 kg body on a soft bushing (stable at dt = 1e-3 s: a bushing too
      stiff for the step is refused when the run is built). The test drives
      it with an external torque far beyond what the bushing holds
-     (--torque-link mass --torque-mean 1e4): the run must diverge and stop
+     (run options torque-link mass, torque-mean 1e4): the run must diverge and stop
      with a message naming the time and the body, rows kept. -->
 <robot name="diverge">
   <link name="world"/>
