@@ -111,6 +111,10 @@ static bool merge(scLoader *ld) {
 }
 
 // What a run cannot simulate: warnings that block `sidcar run`.
+static const double kMinMass = 1e-20, kMaxMass = 1e20;      // [kg]
+static const double kMinMoment = 1e-30, kMaxMoment = 1e30;  // [kg m^2]
+static const double kMaxReach = 1e6;                        // [m]
+
 static bool run_diagnostics(scLoader *ld) {
   scModel *m = ld->m;
   for (int bi = 0; bi < m->nbody; ++bi) {
@@ -133,6 +137,17 @@ static bool run_diagnostics(scLoader *ld) {
         return false;
       continue;
     }
+    // ODE divides by the mass and the moments and multiplies the mass by
+    // gravity: a subnormal one is an infinite inverse, 1e308 an infinite
+    // weight, and ODE asserts (tests/cli/run_fuzz.sh). No vehicle part is
+    // near these bounds.
+    if (!(b->mass >= kMinMass && b->mass <= kMaxMass)) {
+      if (!sc_ld_warn(ld, L->line, true, "link '%s': %s has a mass of %g "
+                      "kg; a run needs %g to %g kg (ODE divides by it)",
+                      L->name, holder, b->mass, kMinMass, kMaxMass))
+        return false;
+      continue;
+    }
     double ev[3];
     sc_sym3_eigenvalues(b->inertia, ev);
     if (!(ev[0] > 1e-12 * ev[2]) || !(ev[2] > 0.0)) {
@@ -141,7 +156,31 @@ static bool run_diagnostics(scLoader *ld) {
                       " needs all three > 0", L->name, holder, ev[0], ev[1],
                       ev[2]))
         return false;
+    } else if (!(ev[0] >= kMinMoment && ev[2] <= kMaxMoment)) {
+      if (!sc_ld_warn(ld, L->line, true, "link '%s': %s has principal "
+                      "moments of inertia %g, %g, %g kg m^2; a run needs "
+                      "%g to %g (ODE divides by them)", L->name, holder,
+                      ev[0], ev[1], ev[2], kMinMoment, kMaxMoment))
+        return false;
     }
+  }
+  // Far from the origin a double no longer resolves a step's motion, and
+  // ODE's joint terms overflow (its quaternions turn non-finite): every
+  // link frame and centre of mass within kMaxReach at the zero pose.
+  for (int i = 0; i < m->nlink; ++i) {
+    const scLink *L = &m->link[i];
+    double c[3], far = 0.0;
+    sc_quat_rotate(ld->pose0[i].q, L->inertial.p, c);
+    for (int k = 0; k < 3; ++k) {
+      far = fmax(far, fabs(ld->pose0[i].p[k]));
+      if (L->has_inertial) far = fmax(far, fabs(ld->pose0[i].p[k] + c[k]));
+      if (!isfinite(ld->pose0[i].p[k] + c[k])) far = INFINITY;
+    }
+    if (!(far <= kMaxReach) &&
+        !sc_ld_warn(ld, L->line, true, "link '%s' (its frame or centre of "
+                    "mass) is %g m from the origin at the zero pose; a run "
+                    "needs every link within %g m", L->name, far, kMaxReach))
+      return false;
   }
   scPose *pose = ld->pose0;
   for (int j = 0; j < m->njoint; ++j) {

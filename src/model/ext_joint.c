@@ -115,6 +115,12 @@ bool sc_ext_gear(scLoader *ld, const scXmlElem *e) {
     return false;
   if (g->ratio == 0.0)
     return sc_ld_error(ld, e->line, "%s: 'ratio' must not be 0", ctx);
+  // ODE's transmission puts the mesh's pitch radii at dist / (1 + |ratio|)
+  // and |ratio| times that: beyond 1e16 one of them rounds to 0 and ODE
+  // asserts. No gear pair is near; chain meshes for a larger reduction.
+  if (!(fabs(g->ratio) >= 1e-4 && fabs(g->ratio) <= 1e4))
+    return sc_ld_error(ld, e->line, "%s: 'ratio' must be within 1e-4 .. "
+                       "1e4 in magnitude (got %g)", ctx, g->ratio);
   if (!(g->backlash >= 0.0))
     return sc_ld_error(ld, e->line, "%s: 'backlash' must be >= 0 (got %g "
                        "rad)", ctx, g->backlash);

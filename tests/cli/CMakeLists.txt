@@ -20,3 +20,10 @@ add_test(NAME cli_interrupt
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh
           $<TARGET_FILE:sidcar> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/interrupt)
+# The run path with mutated numbers in small models (issue 15): no signal,
+# no hang, no ODE assertion; exit 2 names file:line, exit 1 what diverged.
+add_test(NAME cli_run_fuzz
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh
+          $<TARGET_FILE:sidcar> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/run_fuzz)
+set_tests_properties(cli_run_fuzz PROPERTIES TIMEOUT 600)

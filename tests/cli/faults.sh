@@ -162,6 +162,33 @@ sed 's/k="1e4"/k="1e12"/' "$SRC/tests/sim/sid_offset.urdf" >"$X/stiff_sid.urdf"
 expect "axis SID k = 1e12" 2 "stiff_sid.urdf:15: sidcar:sid 'column'" \
   "k dt^2 / m" "take dt <" :: run "$X/stiff_sid.urdf" --duration 0.01 \
   --output "$X/o_sid"
+# What ODE divides by or multiplies into gravity, and positions it cannot
+# resolve (found by run_fuzz.sh: ODE asserted in dxNormalize4 or in its
+# transmission): refused before ODE sees them, exit 2 naming file:line.
+sed '44s/value="40"/value="1e-310"/' "$MOUNT" >"$X/denormal.urdf"
+expect "mass 1e-310 (subnormal)" 2 "denormal.urdf:41: link 'frame'" \
+  "has a mass of 1e-310 kg; a run needs 1e-20 to 1e+20 kg" :: \
+  run "$X/denormal.urdf" --duration 0.01 --no-settle --output "$X/o_m"
+sed '81s/value="150"/value="1e308"/' "$MOUNT" >"$X/heavy.urdf"
+expect "mass 1e308" 2 "heavy.urdf:78: link 'block'" "mass of 1e+308 kg" :: \
+  run "$X/heavy.urdf" --duration 0.01 --output "$X/o_m"
+sed '82s/ixx="6.5" ixy="0" ixz="0.4" iyy="4.5" iyz="0" izz="5.5"/ixx="4e-320" ixy="0" ixz="0" iyy="4e-320" iyz="0" izz="4e-320"/' \
+  "$MOUNT" >"$X/tiny_i.urdf"
+expect "inertia 4e-320" 2 "tiny_i.urdf:78: link 'block'" \
+  "principal moments of inertia" "a run needs 1e-30 to 1e+30" :: \
+  run "$X/tiny_i.urdf" --duration 0.01 --output "$X/o_m"
+sed '72s|<origin xyz="0 0 0"/>|<origin xyz="0 0 1e45"/>|' "$MOUNT" >"$X/far_joint.urdf"
+expect "joint origin z = 1e45" 2 "far_joint.urdf:41: link 'frame' (its frame" \
+  "is 1e+45 m from the origin" "within 1e+06 m" :: \
+  run "$X/far_joint.urdf" --duration 0.01 --output "$X/o_m"
+expect "joint origin z = 1e45 (check)" 0 "[blocks a run]" :: \
+  check "$X/far_joint.urdf"
+sed 's/ratio="-0.289435600578871"/ratio="-3e122"/' "$SRC/vehicles/driveline.urdf" \
+  >"$X/gear.urdf"
+expect "gear ratio 3e122" 2 "gear.urdf:232: sidcar:gear 'first_gear'" \
+  "'ratio' must be within 1e-4 .. 1e4 in magnitude" :: \
+  run "$X/gear.urdf" --duration 0.01 --output "$X/o_m"
+[ -e "$X/o_m" ] && bad "refused models: left $X/o_m"
 no_tmp "extreme inputs"
 
 # --- 4. and 5. YAML: depth, documents, duplicate keys, aliases ------------
