@@ -27,3 +27,9 @@ add_test(NAME cli_run_fuzz
           $<TARGET_FILE:sidcar> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/run_fuzz)
 set_tests_properties(cli_run_fuzz PROPERTIES TIMEOUT 600)
+# SIGINT / SIGTERM at 20 seeded moments, half in the settle, half in the
+# run (issue 15).
+add_test(NAME cli_interrupt_random
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_random.sh
+          $<TARGET_FILE:sidcar> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/interrupt_random)
