@@ -162,6 +162,33 @@ sed 's/k="1e4"/k="1e12"/' "$SRC/tests/sim/sid_offset.urdf" >"$X/stiff_sid.urdf"
 expect "axis SID k = 1e12" 2 "stiff_sid.urdf:15: sidcar:sid 'column'" \
   "k dt^2 / m" "take dt <" :: run "$X/stiff_sid.urdf" --duration 0.01 \
   --output "$X/o_sid"
+# What ODE divides by or multiplies into gravity, and positions it cannot
+# resolve (found by run_fuzz.sh: ODE asserted in dxNormalize4 or in its
+# transmission): refused before ODE sees them, exit 2 naming file:line.
+sed '44s/value="40"/value="1e-310"/' "$MOUNT" >"$X/denormal.urdf"
+expect "mass 1e-310 (subnormal)" 2 "denormal.urdf:41: link 'frame'" \
+  "has a mass of 1e-310 kg; a run needs 1e-20 to 1e+20 kg" :: \
+  run "$X/denormal.urdf" --duration 0.01 --no-settle --output "$X/o_m"
+sed '81s/value="150"/value="1e308"/' "$MOUNT" >"$X/heavy.urdf"
+expect "mass 1e308" 2 "heavy.urdf:78: link 'block'" "mass of 1e+308 kg" :: \
+  run "$X/heavy.urdf" --duration 0.01 --output "$X/o_m"
+sed '82s/ixx="6.5" ixy="0" ixz="0.4" iyy="4.5" iyz="0" izz="5.5"/ixx="4e-320" ixy="0" ixz="0" iyy="4e-320" iyz="0" izz="4e-320"/' \
+  "$MOUNT" >"$X/tiny_i.urdf"
+expect "inertia 4e-320" 2 "tiny_i.urdf:78: link 'block'" \
+  "principal moments of inertia" "a run needs 1e-30 to 1e+30" :: \
+  run "$X/tiny_i.urdf" --duration 0.01 --output "$X/o_m"
+sed '72s|<origin xyz="0 0 0"/>|<origin xyz="0 0 1e45"/>|' "$MOUNT" >"$X/far_joint.urdf"
+expect "joint origin z = 1e45" 2 "far_joint.urdf:41: link 'frame' (its frame" \
+  "is 1e+45 m from the origin" "within 1e+06 m" :: \
+  run "$X/far_joint.urdf" --duration 0.01 --output "$X/o_m"
+expect "joint origin z = 1e45 (check)" 0 "[blocks a run]" :: \
+  check "$X/far_joint.urdf"
+sed 's/ratio="-0.289435600578871"/ratio="-3e122"/' "$SRC/vehicles/driveline.urdf" \
+  >"$X/gear.urdf"
+expect "gear ratio 3e122" 2 "gear.urdf:232: sidcar:gear 'first_gear'" \
+  "'ratio' must be within 1e-4 .. 1e4 in magnitude" :: \
+  run "$X/gear.urdf" --duration 0.01 --output "$X/o_m"
+[ -e "$X/o_m" ] && bad "refused models: left $X/o_m"
 no_tmp "extreme inputs"
 
 # --- 4. and 5. YAML: depth, documents, duplicate keys, aliases ------------
@@ -213,6 +240,51 @@ expect "URDF trailing text (run)" 2 "text after the root element" :: \
 [ -e "$U/o/channels.csv" ] && bad "URDF trailing text (run): left output"
 { cat "$MOUNT"; printf '<!-- a comment -->\n<?pi x?>\n\n'; } >"$U/tail_ok.urdf"
 expect "URDF comment after the root" 0 :: check "$U/tail_ok.urdf"
+# A comment holding "--" (ROS files have them; not valid XML, which TinyXML
+# and urdfdom read): a warning naming file:line, exit 0, the model whole.
+{ head -n 1 "$MOUNT"; printf '<!-- run it with\n   --duration 2 -->\n'
+  tail -n +2 "$MOUNT"; } >"$U/dashdash.urdf"
+expect "URDF comment with '--' (check)" 0 \
+  "warning: $U/dashdash.urdf:3: an XML comment contains '--'" :: \
+  check "$U/dashdash.urdf"
+if [ "$(grep -c . "$LAST_ERR")" -eq 1 ] &&
+   grep -q '^warnings *1 (0 block a run)' "$WORK/stdout_$((n - 1)).txt" &&
+   grep -q '^total mass \[kg\] 190$' "$WORK/stdout_$((n - 1)).txt"; then
+  ok "URDF comment with '--' (check): one warning, the model read whole"
+else
+  bad "URDF comment with '--' (check): $(cat "$LAST_ERR" "$WORK/stdout_$((n - 1)).txt")"
+fi
+# Three such comments (one ending "--->"): one warning at the first, the
+# others counted; a run goes on (exit 0) with the warning.
+{ head -n 1 "$MOUNT"; printf '<!-- plain -->\n<!-- ends badly --->\n'
+  tail -n +2 "$MOUNT"; printf '<!-- a -- b -->\n<!-- -- -->\n'; } \
+  >"$U/dashdash3.urdf"
+expect "URDF comments with '--' (run)" 0 \
+  "warning: $U/dashdash3.urdf:3: an XML comment contains '--'" \
+  "and 2 more comments after it" :: run "$U/dashdash3.urdf" \
+  --duration 0.01 --no-settle --quiet --output "$U/o_dd"
+[ -s "$U/o_dd/channels.csv" ] || bad "URDF comments with '--' (run): no channels.csv"
+printf '<?xml version="1.0"?>\n<!-- fine - dashes - apart -->\n<!---->\n' \
+  >"$U/dash_ok.urdf"
+tail -n +2 "$MOUNT" >>"$U/dash_ok.urdf"
+expect "URDF comments with single dashes" 0 :: check "$U/dash_ok.urdf"
+grep -q warning "$LAST_ERR" && bad "URDF comments with single dashes: $(cat "$LAST_ERR")"
+
+# --- 5b. run --size without --frames (issue 15 item 5): checked anyway ----
+Z="$WORK/size"
+mkdir -p "$Z"
+for v in 0x0 1x0 15x16 16x15 -640x480 640x-480 8193x100 \
+         99999999999999999999x100 640x480x 640 x480 abc; do
+  expect "run --size '$v' (no frames)" 2 "option --size: '$v' is not" \
+    "WIDTHxHEIGHT with 16 to 8192" :: run "$MOUNT" --size "$v" \
+    --duration 0.01 --no-settle --quiet --output "$Z/o"
+done
+expect "run --size '' (no frames)" 2 "option --size: empty value" :: \
+  run "$MOUNT" --size '' --duration 0.01 --no-settle --quiet --output "$Z/o"
+[ -e "$Z/o" ] && bad "run --size: left the output folder $Z/o"
+expect "run --size 16x8192 (no frames)" 0 :: run "$MOUNT" --size 16x8192 \
+  --duration 0.01 --no-settle --quiet --output "$Z/ok"
+[ -s "$Z/ok/channels.csv" ] || bad "run --size 16x8192: no channels.csv"
 
 # --- 6. rig: non-finite results are a failed run --------------------------
 G="$WORK/rig"
