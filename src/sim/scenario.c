@@ -6,28 +6,61 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <stdint.h>
 #include <string.h>
 #include <yaml.h>
 
+// The document as a compact tree, built from libyaml's events (its own
+// document loader takes about 25 times the file in memory; this about 2):
+// nodes in one array, a collection's children contiguous in `kid` (a
+// mapping's as key, value, key, value), scalars' text in one arena.
+typedef enum NodeType { SCALAR, SEQUENCE, MAPPING } NodeType;
+typedef struct Node {  // 12 bytes: a large table is millions of them
+  unsigned type : 2;   // NodeType
+  unsigned plain : 1;  // a scalar written plain (not quoted)
+  unsigned line : 29;  // where it starts, 1-based (a file's lines are
+                       // fewer: 256 MiB at most)
+  uint32_t a, b;       // scalar: text offset; collection: first kid, count
+} Node;
+typedef struct Doc {
+  Node *node;
+  size_t nnode, cap_node;
+  uint32_t *kid;
+  size_t nkid, cap_kid;
+  char *text;
+  size_t ntext, cap_text;
+  uint32_t root;       // UINT32_MAX: no node
+} Doc;
+typedef const Node CNode; // what the parser below reads
+
 typedef struct Ctx {
   const char *path;
-  yaml_document_t *doc;
+  const Doc *doc;
   scError *err;
   int lines; // the file's: an empty node at its end is put on the last
 } Ctx;
 
-static int line_of(const yaml_node_t *n) { return (int)n->start_mark.line + 1; }
+static int line_of(const CNode *n) { return (int)n->line; }
 
-static bool fail(Ctx *c, const yaml_node_t *n, const char *what) {
+static bool fail(Ctx *c, const CNode *n, const char *what) {
   int line = n ? line_of(n) : 1;
   sc_error_set(c->err, "%s:%d: %s", c->path, line > c->lines ? c->lines : line,
                what);
   return false;
 }
 
-static const char *scalar(const yaml_node_t *n) {
-  return n && n->type == YAML_SCALAR_NODE ? (const char *)n->data.scalar.value
-                                          : NULL;
+static const char *text_of(const Doc *d, const Node *n) {
+  return d->text + n->a;
+}
+
+static const char *scalar_in(const Doc *d, const CNode *n) {
+  return n && n->type == SCALAR ? text_of(d, n) : NULL;
+}
+#define scalar(n) scalar_in(c->doc, (n))
+
+// Child i of a collection (a mapping's key k is 2k, its value 2k + 1).
+static const Node *kid(const Doc *d, const Node *n, size_t i) {
+  return &d->node[d->kid[n->a + i]];
 }
 
 // Text of the file fit for a one-line message: at most 40 bytes, a
@@ -51,13 +84,14 @@ static bool has_control(const char *text) {
   return false;
 }
 
-static const char *node_kind(const yaml_node_t *n) {
+static const char *node_kind_in(const Doc *d, const CNode *n) {
   return !n ? "nothing"
-         : n->type == YAML_SEQUENCE_NODE ? "a list"
-         : n->type == YAML_MAPPING_NODE  ? "a mapping"
-         : !*n->data.scalar.value        ? "nothing (an empty value)"
-                                         : "text";
+         : n->type == SEQUENCE   ? "a list"
+         : n->type == MAPPING    ? "a mapping"
+         : !*text_of(d, n)       ? "nothing (an empty value)"
+                                 : "text";
 }
+#define node_kind(n) node_kind_in(c->doc, (n))
 
 // A decimal number as written by people: [+-]digits[.digits][e[+-]digits]
 // (either side of the point may be empty, not both). Not YAML 1.1's
@@ -95,7 +129,7 @@ static bool non_finite_word(const char *s) {
          strcmp(w, "infinity") == 0;
 }
 
-static bool number(Ctx *c, const yaml_node_t *n, const char *what,
+static bool number(Ctx *c, const CNode *n, const char *what,
                    double *out) {
   const char *s = scalar(n);
   char msg[256];
@@ -128,23 +162,20 @@ static bool number(Ctx *c, const yaml_node_t *n, const char *what,
   return true;
 }
 
-static bool parse_points(Ctx *c, const yaml_node_t *seq, scScenarioInput *in) {
-  if (seq->type != YAML_SEQUENCE_NODE)
+static bool parse_points(Ctx *c, const CNode *seq, scScenarioInput *in) {
+  if (seq->type != SEQUENCE)
     return fail(c, seq, "points must be a list of [t, value] pairs");
-  yaml_node_item_t *it = seq->data.sequence.items.start;
-  size_t n = (size_t)(seq->data.sequence.items.top - it);
+  size_t n = seq->b;
   if (n == 0) return fail(c, seq, "an input needs at least one point");
   in->t = malloc(n * sizeof *in->t);
   in->v = malloc(n * sizeof *in->v);
   if (!in->t || !in->v) return fail(c, seq, "out of memory");
   for (size_t i = 0; i < n; ++i) {
-    yaml_node_t *pt = yaml_document_get_node(c->doc, it[i]);
-    if (!pt || pt->type != YAML_SEQUENCE_NODE ||
-        pt->data.sequence.items.top - pt->data.sequence.items.start != 2)
-      return fail(c, pt ? pt : seq, "a point must be [t, value] (two "
-                                    "numbers in brackets)");
-    yaml_node_t *tn = yaml_document_get_node(c->doc, pt->data.sequence.items.start[0]);
-    yaml_node_t *vn = yaml_document_get_node(c->doc, pt->data.sequence.items.start[1]);
+    CNode *pt = kid(c->doc, seq, i);
+    if (pt->type != SEQUENCE || pt->b != 2)
+      return fail(c, pt, "a point must be [t, value] (two numbers in "
+                         "brackets)");
+    CNode *tn = kid(c->doc, pt, 0), *vn = kid(c->doc, pt, 1);
     if (!number(c, tn, "t", &in->t[i]) || !number(c, vn, "value", &in->v[i]))
       return false;
     if (i > 0 && !(in->t[i] > in->t[i - 1])) {
@@ -159,25 +190,23 @@ static bool parse_points(Ctx *c, const yaml_node_t *seq, scScenarioInput *in) {
   return true;
 }
 
-static bool parse_input(Ctx *c, const char *name, const yaml_node_t *key,
-                        const yaml_node_t *val, scScenarioInput *in) {
+static bool parse_input(Ctx *c, const char *name, const CNode *key,
+                        const CNode *val, scScenarioInput *in) {
   in->name = strdup(name);
   in->line = line_of(key);
   in->interp = SC_INTERP_LINEAR;
   if (!in->name) return fail(c, key, "out of memory");
-  if (val->type == YAML_SEQUENCE_NODE) return parse_points(c, val, in);
-  if (val->type != YAML_MAPPING_NODE) {
+  if (val->type == SEQUENCE) return parse_points(c, val, in);
+  if (val->type != MAPPING) {
     char msg[200];
     snprintf(msg, sizeof msg, "input '%s': an input is a list of [t, value] "
              "points or a mapping {interp, points}, not %s", shown(name).s,
              node_kind(val));
     return fail(c, val, msg);
   }
-  const yaml_node_t *points = NULL;
-  for (yaml_node_pair_t *p = val->data.mapping.pairs.start;
-       p < val->data.mapping.pairs.top; ++p) {
-    yaml_node_t *k = yaml_document_get_node(c->doc, p->key);
-    yaml_node_t *v = yaml_document_get_node(c->doc, p->value);
+  const CNode *points = NULL;
+  for (size_t p = 0; p < val->b; ++p) {
+    CNode *k = kid(c->doc, val, 2 * p), *v = kid(c->doc, val, 2 * p + 1);
     const char *ks = scalar(k);
     if (ks && strcmp(ks, "points") == 0) {
       points = v;
@@ -199,20 +228,19 @@ static bool parse_input(Ctx *c, const char *name, const yaml_node_t *key,
 }
 
 static bool parse_root(Ctx *c, scScenario *s) {
-  yaml_node_t *root = yaml_document_get_root_node(c->doc);
-  if (!root || (root->type == YAML_SCALAR_NODE && !*scalar(root) &&
-                root->data.scalar.style == YAML_PLAIN_SCALAR_STYLE)) {
+  CNode *root =
+      c->doc->root == UINT32_MAX ? NULL : &c->doc->node[c->doc->root];
+  if (!root || (root->type == SCALAR && !*scalar(root) && root->plain)) {
     sc_error_set(c->err, "%s:1: empty scenario: no duration, dt, slope or "
                  "inputs (an empty file, or nothing but comments)", c->path);
     return false;
   }
-  if (root->type != YAML_MAPPING_NODE)
+  if (root->type != MAPPING)
     return fail(c, root, "a scenario is a mapping (duration, dt, slope, "
                          "inputs)");
-  for (yaml_node_pair_t *p = root->data.mapping.pairs.start;
-       p < root->data.mapping.pairs.top; ++p) {
-    yaml_node_t *k = yaml_document_get_node(c->doc, p->key);
-    yaml_node_t *v = yaml_document_get_node(c->doc, p->value);
+  for (size_t p = 0; p < root->b; ++p) {
+    CNode *k = kid(c->doc, root, 2 * p);
+    CNode *v = kid(c->doc, root, 2 * p + 1);
     const char *ks = scalar(k);
     if (!ks) return fail(c, k, "a key must be text, not a list or mapping");
     if (strcmp(ks, "duration") == 0) {
@@ -230,19 +258,18 @@ static bool parse_root(Ctx *c, scScenario *s) {
         return fail(c, v, "slope must be within -100..100 % (45 degrees)");
       s->has_slope = true;
     } else if (strcmp(ks, "inputs") == 0) {
-      if (v->type != YAML_MAPPING_NODE) {
+      if (v->type != MAPPING) {
         char msg[200];
         snprintf(msg, sizeof msg, "inputs must be a mapping of input names "
                  "to tables, not %s", node_kind(v));
         return fail(c, v, msg);
       }
-      size_t n = (size_t)(v->data.mapping.pairs.top - v->data.mapping.pairs.start);
+      size_t n = v->b;
       s->input = calloc(n + 1, sizeof *s->input);
       if (!s->input) return fail(c, v, "out of memory");
-      for (yaml_node_pair_t *q = v->data.mapping.pairs.start;
-           q < v->data.mapping.pairs.top; ++q) {
-        yaml_node_t *ik = yaml_document_get_node(c->doc, q->key);
-        yaml_node_t *iv = yaml_document_get_node(c->doc, q->value);
+      for (size_t q = 0; q < n; ++q) {
+        CNode *ik = kid(c->doc, v, 2 * q);
+        CNode *iv = kid(c->doc, v, 2 * q + 1);
         const char *name = scalar(ik);
         if (!name || !*name) return fail(c, ik, "an input name must be text");
         if (has_control(name)) {
@@ -395,19 +422,57 @@ static unsigned char *read_all(const char *path, size_t *size, scError *err) {
   return NULL;
 }
 
-// The events, before the document: one document, no aliases, nesting at
-// most kYamlMaxDepth. Linear in the file.
-static bool check_events(const char *path, const unsigned char *buf,
-                         size_t size, scError *err) {
+static void doc_free(Doc *d) {
+  free(d->node);
+  free(d->kid);
+  free(d->text);
+  memset(d, 0, sizeof *d);
+}
+
+// Room for `more` items in a growable array (doubling); false: no memory.
+static bool grow(void **arr, size_t *cap, size_t need, size_t size) {
+  if (need <= *cap) return true;
+  size_t next = *cap ? *cap : 1024;
+  while (next < need) next *= 2;
+  void *p = realloc(*arr, next * size);
+  if (!p) return false;
+  *arr = p;
+  *cap = next;
+  return true;
+}
+
+// A new node of `type` at `line`; its index, or UINT32_MAX without memory.
+static uint32_t add_node(Doc *d, NodeType type, int line) {
+  if (d->nnode >= UINT32_MAX - 1 ||
+      !grow((void **)&d->node, &d->cap_node, d->nnode + 1, sizeof *d->node))
+    return UINT32_MAX;
+  Node *n = &d->node[d->nnode];
+  memset(n, 0, sizeof *n);
+  n->type = (unsigned)type & 3u;
+  n->line = (unsigned)line & 0x1fffffffu;
+  return (uint32_t)d->nnode++;
+}
+
+// The events, as they come: one document, no aliases, nesting at most
+// kYamlMaxDepth, and the tree built. Linear in the file. `open` holds the
+// collections being read and `done` the finished children not yet given
+// to their collection (a collection's are the top of it when it ends).
+static bool build_doc(const char *path, const unsigned char *buf, size_t size,
+                      Doc *d, scError *err) {
   yaml_parser_t p;
   if (!yaml_parser_initialize(&p)) {
     sc_error_set(err, "%s: out of memory", path);
     return false;
   }
   yaml_parser_set_input_string(&p, buf, size);
+  d->root = UINT32_MAX;
+  uint32_t open[kYamlMaxDepth + 1];
+  size_t open_done[kYamlMaxDepth + 1]; // `done`'s height when each opened
+  uint32_t *done = NULL;
+  size_t ndone = 0, cap_done = 0;
   int depth = 0, docs = 0;
-  bool ok = true, done = false;
-  while (ok && !done) {
+  bool ok = true, finished = false, oom = false;
+  while (ok && !finished) {
     yaml_event_t e;
     if (!yaml_parser_parse(&p, &e)) {
       yaml_fail(path, &p, buf, size, err);
@@ -415,6 +480,7 @@ static bool check_events(const char *path, const unsigned char *buf,
       break;
     }
     size_t line = e.start_mark.line + 1;
+    uint32_t made = UINT32_MAX; // a node finished by this event
     switch (e.type) {
     case YAML_DOCUMENT_START_EVENT:
       if (++docs > 1) {
@@ -425,68 +491,113 @@ static bool check_events(const char *path, const unsigned char *buf,
       break;
     case YAML_SEQUENCE_START_EVENT:
     case YAML_MAPPING_START_EVENT:
-      if (++depth > kYamlMaxDepth) {
+      if (depth + 1 > kYamlMaxDepth) {
         sc_error_set(err, "%s:%zu: YAML nested deeper than %d levels", path,
                      line, kYamlMaxDepth);
         ok = false;
+        break;
       }
+      open[depth] = add_node(d, e.type == YAML_SEQUENCE_START_EVENT ? SEQUENCE
+                                                                    : MAPPING,
+                             (int)line);
+      open_done[depth++] = ndone;
+      if (open[depth - 1] == UINT32_MAX) oom = true;
       break;
     case YAML_SEQUENCE_END_EVENT:
-    case YAML_MAPPING_END_EVENT: --depth; break;
+    case YAML_MAPPING_END_EVENT: {
+      uint32_t id = open[--depth];
+      size_t from = open_done[depth], n = ndone - from;
+      if (!grow((void **)&d->kid, &d->cap_kid, d->nkid + n, sizeof *d->kid)) {
+        oom = true;
+        break;
+      }
+      memcpy(d->kid + d->nkid, done + from, n * sizeof *done);
+      d->node[id].a = (uint32_t)d->nkid;
+      d->node[id].b = (uint32_t)(d->node[id].type == MAPPING ? n / 2 : n);
+      d->nkid += n;
+      ndone = from;
+      made = id;
+      break;
+    }
+    case YAML_SCALAR_EVENT: {
+      size_t len = e.data.scalar.length;
+      made = add_node(d, SCALAR, (int)line);
+      if (made == UINT32_MAX || d->ntext + len + 1 > UINT32_MAX ||
+          !grow((void **)&d->text, &d->cap_text, d->ntext + len + 1, 1)) {
+        oom = true;
+        break;
+      }
+      memcpy(d->text + d->ntext, e.data.scalar.value, len);
+      d->text[d->ntext + len] = '\0';
+      d->node[made].a = (uint32_t)d->ntext;
+      d->node[made].plain = e.data.scalar.style == YAML_PLAIN_SCALAR_STYLE;
+      d->ntext += len + 1;
+      break;
+    }
     case YAML_ALIAS_EVENT:
       sc_error_set(err, "%s:%zu: YAML aliases (*name) are not supported in "
                         "a scenario", path, line);
       ok = false;
       break;
-    case YAML_STREAM_END_EVENT: done = true; break;
+    case YAML_STREAM_END_EVENT: finished = true; break;
     default: break;
+    }
+    if (made != UINT32_MAX && ok && !oom) {
+      if (depth == 0) {
+        d->root = made;
+      } else if (!grow((void **)&done, &cap_done, ndone + 1, sizeof *done)) {
+        oom = true;
+      } else {
+        done[ndone++] = made;
+      }
+    }
+    if (oom && ok) {
+      sc_error_set(err, "%s: out of memory", path);
+      ok = false;
     }
     yaml_event_delete(&e);
   }
+  free(done);
   yaml_parser_delete(&p);
   return ok;
 }
 
+typedef struct Key {
+  const char *text;
+  int line;
+} Key;
+
 static int cmp_key(const void *a, const void *b) {
-  const yaml_node_t *x = *(const yaml_node_t *const *)a;
-  const yaml_node_t *y = *(const yaml_node_t *const *)b;
-  int c = strcmp((const char *)x->data.scalar.value,
-                 (const char *)y->data.scalar.value);
+  const Key *x = a, *y = b;
+  int c = strcmp(x->text, y->text);
   if (c) return c;
-  return (x->start_mark.line > y->start_mark.line) -
-         (x->start_mark.line < y->start_mark.line);
+  return (x->line > y->line) - (x->line < y->line);
 }
 
 // No mapping of the document gives a key twice (libyaml keeps both; the
 // last would win silently). Every node once: n log n.
-static bool check_duplicates(const char *path, yaml_document_t *doc,
-                             int lines, scError *err) {
-  for (yaml_node_t *n = doc->nodes.start; n < doc->nodes.top; ++n) {
-    if (n->type != YAML_MAPPING_NODE) continue;
-    size_t count = (size_t)(n->data.mapping.pairs.top -
-                            n->data.mapping.pairs.start);
-    if (count < 2) continue;
-    const yaml_node_t **keys = malloc(count * sizeof *keys);
+static bool check_duplicates(const char *path, const Doc *d, int lines,
+                             scError *err) {
+  for (size_t i = 0; i < d->nnode; ++i) {
+    const Node *n = &d->node[i];
+    if (n->type != MAPPING || n->b < 2) continue;
+    Key *keys = malloc(n->b * sizeof *keys);
     if (!keys) {
       sc_error_set(err, "%s: out of memory", path);
       return false;
     }
     size_t m = 0;
-    for (yaml_node_pair_t *q = n->data.mapping.pairs.start;
-         q < n->data.mapping.pairs.top; ++q) {
-      const yaml_node_t *k = yaml_document_get_node(doc, q->key);
-      if (k && k->type == YAML_SCALAR_NODE) keys[m++] = k;
+    for (size_t q = 0; q < n->b; ++q) {
+      const Node *k = kid(d, n, 2 * q);
+      if (k->type == SCALAR) keys[m++] = (Key){text_of(d, k), (int)k->line};
     }
     qsort(keys, m, sizeof *keys, cmp_key);
-    for (size_t i = 1; i < m; ++i) {
-      if (strcmp((const char *)keys[i - 1]->data.scalar.value,
-                 (const char *)keys[i]->data.scalar.value) != 0)
-        continue;
-      int at = line_of(keys[i]), first = line_of(keys[i - 1]);
+    for (size_t j = 1; j < m; ++j) {
+      if (strcmp(keys[j - 1].text, keys[j].text) != 0) continue;
+      int at = keys[j].line, first = keys[j - 1].line;
       sc_error_set(err, "%s:%d: key '%s' is given twice (first at line "
                         "%d)", path, at > lines ? lines : at,
-                   shown((const char *)keys[i]->data.scalar.value).s,
-                   first > lines ? lines : first);
+                   shown(keys[j].text).s, first > lines ? lines : first);
       free(keys);
       return false;
     }
@@ -512,28 +623,20 @@ scScenario *sc_scenario_load_string(const char *text, size_t size,
                  path, SC_YAML_MAX_BYTES >> 20);
     return NULL;
   }
+  if (!check_bytes(path, buf, size, err)) return NULL;
+  Doc doc;
+  memset(&doc, 0, sizeof doc);
   scScenario *s = NULL;
-  yaml_parser_t parser;
-  yaml_document_t doc;
-  bool parsed = false, ok = false;
-  if (!check_bytes(path, buf, size, err) ||
-      !check_events(path, buf, size, err))
-    return NULL;
-  s = calloc(1, sizeof *s);
-  if (s && (s->path = strdup(path)) && yaml_parser_initialize(&parser)) {
-    yaml_parser_set_input_string(&parser, buf, size);
-    parsed = yaml_parser_load(&parser, &doc);
-    if (!parsed) {
-      yaml_fail(path, &parser, buf, size, err);
-    } else {
-      Ctx c = {path, &doc, err, (int)line_at(buf, size, size)};
-      ok = check_duplicates(path, &doc, c.lines, err) && parse_root(&c, s);
-      yaml_document_delete(&doc);
-    }
-    yaml_parser_delete(&parser);
-  } else {
+  bool ok = build_doc(path, buf, size, &doc, err);
+  if (ok && (!(s = calloc(1, sizeof *s)) || !(s->path = strdup(path)))) {
     sc_error_set(err, "%s: out of memory", path);
+    ok = false;
   }
+  if (ok) {
+    Ctx c = {path, &doc, err, (int)line_at(buf, size, size)};
+    ok = check_duplicates(path, &doc, c.lines, err) && parse_root(&c, s);
+  }
+  doc_free(&doc);
   if (!ok) {
     sc_scenario_free(s);
     return NULL;

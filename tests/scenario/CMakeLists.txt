@@ -23,3 +23,11 @@ if(SIDCAR_FUZZ)
                          -fsanitize=fuzzer)
   target_link_options(fuzz_scenario PRIVATE -fsanitize=fuzzer)
 endif()
+
+# A 25 MB table: peak memory growth within 4x the file (not under the
+# sanitizers, whose shadow memory would be counted).
+if(NOT SIDCAR_SANITIZE)
+  add_test(NAME scenario_memory
+    COMMAND python3 ${_scn}/memory.py $<TARGET_FILE:sidcar>
+            ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/memory)
+endif()
