@@ -10,6 +10,7 @@
 
 #include "sidcar/format_g9.h"
 #include "sidcar/output_file.h"
+#include "sidcar/sim_kind.h"
 
 typedef struct Column {
   char name[160];     // element.channel[unit]
@@ -24,7 +25,9 @@ struct scRecorder {
   scOutputFile csv;
   Column *col;
   int ncol, cap;
-  double *body_values;  // 6 per body: position, acceleration
+  double *body_values;  // 10 per body: position, acceleration, quaternion
+                        // w x y z; then 2 per joint: position, rate
+  double t_last;        // the last row's time [s]
   char *line;           // a row's text, written with one fwrite
   long rows;
 };
@@ -91,19 +94,70 @@ static bool make_columns(scRecorder *r) {
       ok = add_column(r, &bu->point_world[i], "%s.point_world_%c[m]",
                       m->bushing[b].name, axes[i]);
   }
-  r->body_values = calloc((size_t)m->nbody * 6 + 1, sizeof(double));
+  r->body_values = calloc((size_t)m->nbody * 10 + (size_t)m->njoint * 2 + 1,
+                          sizeof(double));
   if (!r->body_values) return false;
+  static const char quat[] = "wxyz";
   for (int b = 0; ok && b < m->nbody; ++b) {
     if (m->body[b].is_world) continue;
     const char *n = m->link[m->body[b].root_link].name;
     for (int i = 0; ok && i < 3; ++i)
-      ok = add_column(r, &r->body_values[6 * b + i], "%s.com_%c[m]", n,
+      ok = add_column(r, &r->body_values[10 * b + i], "%s.com_%c[m]", n,
                       axes[i]);
     for (int i = 0; ok && i < 3; ++i)
-      ok = add_column(r, &r->body_values[6 * b + 3 + i], "%s.acc_%c[m/s^2]",
+      ok = add_column(r, &r->body_values[10 * b + 3 + i], "%s.acc_%c[m/s^2]",
                       n, axes[i]);
   }
+  // What any URDF has: each moving body's orientation (its root link's
+  // frame, a unit quaternion) and each hinge's and slider's position and
+  // rate; after the rest, so the columns above keep their places.
+  for (int b = 0; ok && b < m->nbody; ++b) {
+    if (m->body[b].is_world) continue;
+    const char *n = m->link[m->body[b].root_link].name;
+    for (int i = 0; ok && i < 4; ++i)
+      ok = add_column(r, &r->body_values[10 * b + 6 + i], "%s.quat_%c[-]", n,
+                      quat[i]);
+  }
+  double *jv = r->body_values + (size_t)m->nbody * 10;
+  for (int j = 0; ok && j < m->njoint; ++j) {
+    dJointID id = sc_sim_joint(r->sim, j);
+    if (!id) continue;
+    dJointType type = dJointGetType(id);
+    if (type != dJointTypeHinge && type != dJointTypeSlider) continue;
+    bool hinge = type == dJointTypeHinge;
+    ok = add_column(r, &jv[2 * j], "%s.position[%s]", m->joint[j].name,
+                    hinge ? "rad" : "m") &&
+         add_column(r, &jv[2 * j + 1], "%s.rate[%s]", m->joint[j].name,
+                    hinge ? "rad/s" : "m/s");
+  }
   return ok;
+}
+
+// Each hinge's and slider's position and rate now. A hinge's angle is
+// continuous: ODE's, in (-pi, pi], plus the whole turns that put it
+// nearest the last row's angle moved on by the mean of the two rows' rates
+// (exact for a steady acceleration; wrong only if the angle strays from
+// that by half a turn between two rows).
+static void read_joints(scRecorder *r, double t) {
+  const scModel *m = sc_sim_model(r->sim);
+  double *jv = r->body_values + (size_t)m->nbody * 10;
+  for (int j = 0; j < m->njoint; ++j) {
+    dJointID id = sc_sim_joint(r->sim, j);
+    if (!id) continue;
+    dJointType type = dJointGetType(id);
+    if (type == dJointTypeSlider) {
+      jv[2 * j] = dJointGetSliderPosition(id);
+      jv[2 * j + 1] = dJointGetSliderPositionRate(id);
+    } else if (type == dJointTypeHinge) {
+      double raw = dJointGetHingeAngle(id), rate = dJointGetHingeAngleRate(id);
+      if (r->rows > 0) {
+        double guess = jv[2 * j] + 0.5 * (jv[2 * j + 1] + rate) * (t - r->t_last);
+        raw += 2.0 * M_PI * round((guess - raw) / (2.0 * M_PI));
+      }
+      jv[2 * j] = raw;
+      jv[2 * j + 1] = rate;
+    }
+  }
 }
 
 bool sc_recorder_glob(const char *pattern, const char *name) {
@@ -244,10 +298,14 @@ bool sc_recorder_row(scRecorder *r, scError *err) {
   const scModel *m = sc_sim_model(r->sim);
   for (int b = 0; b < m->nbody; ++b) {
     if (m->body[b].is_world) continue;
-    sc_sim_body_motion(r->sim, b, &r->body_values[6 * b], NULL,
-                       &r->body_values[6 * b + 3]);
+    double *bv = &r->body_values[10 * b];
+    sc_sim_body_motion(r->sim, b, bv, NULL, bv + 3);
+    scPose pose = sc_sim_link_pose(r->sim, m->body[b].root_link);
+    for (int i = 0; i < 4; ++i) bv[6 + i] = pose.q[i];
   }
   double t = sc_sim_time(r->sim);
+  read_joints(r, t);
+  r->t_last = t;
   FILE *fp = r->csv.fp;
   char *end = r->line;
   for (int c = 0; c < r->ncol; ++c) {

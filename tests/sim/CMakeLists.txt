@@ -43,6 +43,12 @@ if(TARGET sidcar_sim)
   add_test(NAME run_cli
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.sh $<TARGET_FILE:sidcar>
             ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/run_cli)
+  if(SIDCAR_SANITIZE)
+    # It makes a renderer (frames): Mesa's own leaks are suppressed as in
+    # the render tests (tests/render/lsan-mesa.supp).
+    set_tests_properties(run_cli PROPERTIES ENVIRONMENT
+      "LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/render/lsan-mesa.supp:print_suppressions=0")
+  endif()
   # Issue 6 acceptance on vehicles/global_car.urdf: three startups, the
   # physics checked in their channels.csv (docs/global_car.md). Minutes
   # (far more under the sanitizers, whose round turns it off).

@@ -184,6 +184,35 @@ assert names == want[1:], names  # t is not a channel there
 PY
 expect2 channels-unmatched "option --channels: 'nosuch\*' matches no column" \
   "$rig" --channels 'mount_engine.z*,nosuch*'
+# Any URDF records its joints and bodies: a plain pendulum (no sidcar
+# elements) swinging from its assembled pose. Its hinge angle, its body's
+# orientation and its centre of mass are three readings of one motion:
+# the quaternion is the origin's tilt (0.3 rad about y) then the hinge
+# angle about y, the COM hangs 0.5 m from the pivot at that angle, the
+# angle is the integral of its rate, and the swing conserves energy.
+"$exe" run "$src/tests/sim/pendulum.urdf" --no-settle --duration 3 \
+  --record-every 10 --quiet --output "$work/pend" > /dev/null 2> "$work/pend.err"
+rc=$?
+python3 - "$work/pend" <<'PY' && [[ $rc -eq 0 ]] && ok "plain URDF: joint angle, body orientation and COM agree" || bad "plain URDF channels (exit $rc): $(cat "$work/pend.err")"
+import csv, math, sys
+rows = list(csv.reader(open(sys.argv[1] + "/channels.csv")))
+h, rows = rows[0], [list(map(float, r)) for r in rows[1:]]
+col = {n: i for i, n in enumerate(h)}
+th = [r[col["pivot.position[rad]"]] for r in rows]
+assert max(th) - min(th) > 0.5, "it swings"
+integ = th[0]
+for a, b in zip(rows, rows[1:]):
+    integ += 0.5 * (a[col["pivot.rate[rad/s]"]] + b[col["pivot.rate[rad/s]"]]) * (b[0] - a[0])
+assert abs(integ - th[-1]) < 0.01, (integ, th[-1])
+for r, q in zip(rows, th):
+    w, x, y, z = (r[col["bob.quat_" + c + "[-]"]] for c in "wxyz")
+    a = 0.3 + q  # both rotations are about y
+    assert abs(w * w + x * x + y * y + z * z - 1) < 1e-8  # 9 digits each
+    s = 1 if w * math.cos(a / 2) + y * math.sin(a / 2) >= 0 else -1  # q ~ -q
+    assert max(abs(s * w - math.cos(a / 2)), abs(s * y - math.sin(a / 2)), abs(x), abs(z)) < 1e-6, (w, x, y, z, a)
+    cx, cz = r[col["bob.com_x[m]"]], r[col["bob.com_z[m]"]]
+    assert abs(cx - (-0.5 * math.sin(a))) < 1e-6 and abs(cz - (1 - 0.5 * math.cos(a))) < 1e-6, (cx, cz, a)
+PY
 expect2 missing-collision-mesh "not_here.stl" "$src/tests/sim/missing_collision_mesh.urdf"
 # ... while check accepts both, with a warning naming the problem.
 for f in massless missing_collision_mesh; do
