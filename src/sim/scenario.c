@@ -511,7 +511,7 @@ static bool build_doc(const char *path, const unsigned char *buf, size_t size,
         oom = true;
         break;
       }
-      memcpy(d->kid + d->nkid, done + from, n * sizeof *done);
+      if (n) memcpy(d->kid + d->nkid, done + from, n * sizeof *done);
       d->node[id].a = (uint32_t)d->nkid;
       d->node[id].b = (uint32_t)(d->node[id].type == MAPPING ? n / 2 : n);
       d->nkid += n;
