@@ -1,7 +1,27 @@
-# The libFuzzer run shared by tests/urdf/fuzz.sh and tests/scenario/fuzz.sh
-# (source it): every seed once (none may crash, leak or hang), then fuzzing
-# for a bounded time; a failure prints the sanitizer's report and leaves
-# the input in OUT.
+# What tests/urdf/fuzz.sh and tests/scenario/fuzz.sh share (source it):
+# the clang build with ASan + UBSan + libFuzzer, and the run: every seed
+# once (none may crash, leak or hang), then fuzzing for a bounded time; a
+# failure prints the sanitizer's report and leaves the input in OUT.
+
+# sc_fuzz_build SRC BUILD SHARED TARGET: configures BUILD as the fuzz build
+# and builds TARGET (exit 2 with the log's tail if either fails).
+sc_fuzz_build() {
+  local src=$1 build=$2 shared=$3 target=$4 jobs tool
+  jobs=$(nproc 2>/dev/null || echo 2)
+  for tool in clang clang++ cmake; do
+    command -v "$tool" >/dev/null || { echo "fuzz.sh: needs $tool" >&2; exit 2; }
+  done
+  mkdir -p "$build"
+  cmake -S "$src" -B "$build" -DCMAKE_C_COMPILER=clang \
+    -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DSIDCAR_FUZZ=ON -DSIDCAR_SANITIZE=ON -DSIDCAR_FUZZ_TEST=OFF \
+    -DSIDCAR_SHARED_DIR="$shared" >"$build/fuzz-configure.log" 2>&1 ||
+    { cat "$build/fuzz-configure.log" >&2; exit 2; }
+  cmake --build "$build" --target "$target" -j"$jobs" \
+    >"$build/fuzz-$target-build.log" 2>&1 ||
+    { tail -n 40 "$build/fuzz-$target-build.log" >&2; exit 2; }
+}
+
 #
 # sc_fuzz_run FUZZER OUT WORK DICT SECONDS
 #   OUT   folder kept for crash inputs (emptied of old ones first)

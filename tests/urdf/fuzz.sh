@@ -13,19 +13,8 @@ src=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 secs=${1:-60}
 build=${SIDCAR_FUZZ_BUILD:-$src/build-fuzz}
 shared=${SIDCAR_SHARED_DIR:-$src/../shared}
-jobs=$(nproc 2>/dev/null || echo 2)
-for tool in clang clang++ cmake; do
-  command -v "$tool" >/dev/null || { echo "fuzz.sh: needs $tool" >&2; exit 2; }
-done
-
-mkdir -p "$build"
-cmake -S "$src" -B "$build" -DCMAKE_C_COMPILER=clang \
-  -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DSIDCAR_FUZZ=ON -DSIDCAR_SANITIZE=ON -DSIDCAR_FUZZ_TEST=OFF \
-  -DSIDCAR_SHARED_DIR="$shared" >"$build/fuzz-configure.log" 2>&1 ||
-  { cat "$build/fuzz-configure.log" >&2; exit 2; }
-cmake --build "$build" --target fuzz_loader -j"$jobs" >"$build/fuzz-build.log" 2>&1 ||
-  { tail -n 40 "$build/fuzz-build.log" >&2; exit 2; }
+. "$src/tests/fuzz_lib.sh"
+sc_fuzz_build "$src" "$build" "$shared" fuzz_loader
 fuzzer=$build/tests/urdf/fuzz_loader
 
 work=$(mktemp -d "${TMPDIR:-/tmp}/sidcar-fuzz-XXXXXX")
@@ -39,5 +28,4 @@ done < <(find "$src/tests/urdf/bad" "$src/tests/urdf/good" \
               "$shared/urdf-zoo" -name '*.urdf' 2>/dev/null | sort)
 echo "fuzz.sh: $n seed files"
 
-. "$src/tests/fuzz_lib.sh"
 sc_fuzz_run "$fuzzer" "$build/urdf-fuzz" "$work" "$src/tests/urdf/fuzz.dict" "$secs"
