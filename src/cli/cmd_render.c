@@ -19,7 +19,7 @@ typedef struct RenderArgs {
   const char *output, *size, *package_path, *eye, *target, *follow, *title;
   const char *frames, *video;
   int camera, aa;
-  double azimuth, elevation, distance, fov, slope_deg, ground_z, grid;
+  double azimuth, elevation, distance, fov, slope_pct, ground_z, grid;
   double duration, fps, orbit_rate;
   bool no_ground, no_shadow, no_text;
 } RenderArgs;
@@ -68,8 +68,9 @@ static void make_spec(RenderArgs *a, scOption *opt, size_t cap,
       {"aa", SC_OPT_CHOICE, &a->aa, "", "3x for a still, fxaa for frames",
        "anti-aliasing: none, fxaa (edge blending), 2x/3x/4x supersampling", kAa,
        false, NULL},
-      NUM("slope", slope_deg, "deg", "0",
-          "road slope: the ground rises along +x"),
+      NUM("slope", slope_pct, "%", "0",
+          "road grade, as `sidcar run --slope` and scenarios give it: the "
+          "ground rises towards +x by this (tan(angle) * 100)"),
       NUM("ground-z", ground_z, "m", "the lowest point of the visuals",
           "ground height at x = 0"),
       NUM("grid", grid, "m", "a power of ten that suits the model",
@@ -259,12 +260,12 @@ static bool make_scene(scCommandSpec *spec, const RenderArgs *a,
   scRenderGround *g = &s->ground;
   g->show = !a->no_ground;
   g->shadow = !a->no_shadow;
-  if (!(fabs(a->slope_deg) < 80.0)) {
-    sc_error_set(err, "option --slope must be within +-80 deg (got %g)",
-                 a->slope_deg);
+  if (!(fabs(a->slope_pct) <= 100.0)) {
+    sc_error_set(err, "option --slope must be within -100..100 %% (got %g)",
+                 a->slope_pct);
     return false;
   }
-  g->slope_rad = a->slope_deg * M_PI / 180.0;
+  g->slope_rad = atan(a->slope_pct / 100.0);
   if (sc_options_given(spec, "grid")) {
     if (!(a->grid > 0.0)) {
       sc_error_set(err, "option --grid must be > 0 (got %g)", a->grid);

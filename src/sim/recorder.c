@@ -74,7 +74,7 @@ static bool make_columns(scRecorder *r) {
            add_column(r, &ch->damping, "%s.%s_damping[%s]", e, n,
                       unit_f(k)) &&
            add_column(r, &ch->total, "%s.%s_force[%s]", e, n, unit_f(k)) &&
-           add_column(r, &ch->y, "%s.%s_y[%s*s]", e, n, unit_x(k));
+           add_column(r, &ch->y, "%s.%s_sid_y[%s*s]", e, n, unit_x(k));
     }
   }
   for (int i = 0; ok && i < sc_sim_probe_count(r->sim); ++i)

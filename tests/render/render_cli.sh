@@ -164,6 +164,7 @@ usage "bad size" "--size" "$W/robot.urdf" --output "$W/x.png" --size 8x8
 usage "bad eye" "--eye" "$W/robot.urdf" --output "$W/x.png" --eye 1,2
 usage "eye without fixed" "--eye" "$W/robot.urdf" --output "$W/x.png" --camera frame --eye 1,2,3
 usage "fixed without eye" "--eye" "$W/robot.urdf" --output "$W/x.png" --camera fixed
+usage "slope over 100 %" "option --slope must be within -100..100 %" "$W/robot.urdf" --output "$W/x.png" --slope 150
 usage "unknown link" "--follow" "$W/robot.urdf" --output "$W/x.png" --follow nosuch
 usage "output is a directory" "--output" "$W/robot.urdf" --output "$W"
 # The still is PNG data: another extension is refused, nothing written.

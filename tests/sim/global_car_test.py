@@ -579,7 +579,7 @@ def sid_y_bounded(r, name, root):
     for mname in MOUNTS:
         for ch in ("x", "y", "z", "rx", "ry", "rz"):
             x = r[f"{mname}.{ch}[{'m' if len(ch) == 1 else 'rad'}]"]
-            y = r[f"{mname}.{ch}_y[{'m' if len(ch) == 1 else 'rad'}*s]"]
+            y = r[f"{mname}.{ch}_sid_y[{'m' if len(ch) == 1 else 'rad'}*s]"]
             omega1 = 2.0
             bound = 2 * max(abs(v - x[0]) for v in x) / omega1
             worst = max(worst, max(abs(v) for v in y) / max(bound, 1e-12))

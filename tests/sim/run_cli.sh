@@ -176,7 +176,7 @@ python3 - "$work/ch" <<'PY' && [[ $rc -eq 0 ]] && ok "--channels selects the col
 import csv, json, sys
 d = sys.argv[1]
 h = next(csv.reader(open(d + "/channels.csv")))
-want = ["t[s]"] + ["mount_engine.z" + s for s in ("[m]", "_rate[m/s]", "_spring[N]", "_damping[N]", "_force[N]", "_y[m*s]")] + ["frame.com_z[m]", "block.com_z[m]"]
+want = ["t[s]"] + ["mount_engine.z" + s for s in ("[m]", "_rate[m/s]", "_spring[N]", "_damping[N]", "_force[N]", "_sid_y[m*s]")] + ["frame.com_z[m]", "block.com_z[m]"]
 assert h == want, h
 s = json.load(open(d + "/summary.json"))
 names = list(s["channels"])
