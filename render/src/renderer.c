@@ -865,23 +865,34 @@ static void downsample(const scRenderer *r, unsigned char *dst) {
   }
 }
 
-static void draw_overlay_text(scRenderer *r, const scRenderScene *s) {
-  const scRenderOverlay *o = &s->overlay;
-  char lines[6][160];
+int sc_render_overlay_lines(const scRenderOverlay *o,
+                            char lines[][SC_RENDER_LINE]) {
   int n = 0;
   if (o->title && *o->title)
-    snprintf(lines[n++], sizeof lines[0], "%s", o->title);
+    snprintf(lines[n++], SC_RENDER_LINE, "%s", o->title);
   if (o->has_time)
-    snprintf(lines[n++], sizeof lines[0], "t = %.3f s", o->time_s);
+    snprintf(lines[n++], SC_RENDER_LINE, "t = %.3f s", o->time_s);
   if (o->has_engine_speed)
-    snprintf(lines[n++], sizeof lines[0], "engine %.0f rpm",
+    snprintf(lines[n++], SC_RENDER_LINE, "engine %.0f rpm",
              o->engine_speed_rad_s * 60.0 / (2.0 * M_PI));
   if (o->has_vehicle_speed)
-    snprintf(lines[n++], sizeof lines[0], "speed %.1f km/h",
+    snprintf(lines[n++], SC_RENDER_LINE, "speed %.1f km/h",
              o->vehicle_speed_m_s * 3.6);
+  if (o->has_gear) {
+    if (o->gear == 0)
+      snprintf(lines[n++], SC_RENDER_LINE, "neutral");
+    else
+      snprintf(lines[n++], SC_RENDER_LINE, "gear %d", o->gear);
+  }
   if (o->show_arrows && o->narrow > 0)
-    snprintf(lines[n++], sizeof lines[0], "arrows: 1 m = %.4g N",
+    snprintf(lines[n++], SC_RENDER_LINE, "arrows: 1 m = %.4g N",
              1.0 / o->arrow_m_per_n);
+  return n;
+}
+
+static void draw_overlay_text(scRenderer *r, const scRenderScene *s) {
+  char lines[SC_RENDER_MAX_LINES][SC_RENDER_LINE];
+  int n = sc_render_overlay_lines(&s->overlay, lines);
   if (n == 0)
     return;
   int w = r->def.width, h = r->def.height;

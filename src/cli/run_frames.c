@@ -16,6 +16,10 @@ typedef struct Snapshot {
   double t;                  // [s]
   bool has_rpm;
   double engine_rad_s;       // [rad/s]
+  bool has_speed;
+  double speed_m_s;          // the vehicle's [m/s]
+  bool has_gear;
+  int gear;                  // 0 = neutral
   scPose *poses;             // nlink + 1
   scRenderArrow *arrow;      // nbushing + 1
   int narrow;
@@ -29,6 +33,8 @@ struct scRunFrames {
   scRenderer *renderer;      // used by the render thread only, once started
   scFrameWriter *writer;
   const double *engine_rpm;  // a recorded engine speed, if the model has one
+  const double *vehicle_speed; // the vehicle's speed probe, if any
+  int gear_input;            // the `gear` input's id, or -1
   double arrow_m_per_n;      // set with the first frame, before it is queued
   long count;                // frames queued (simulation thread)
   // render thread only: the still camera and the drawn ground, resolved at
@@ -72,6 +78,10 @@ static bool draw(scRunFrames *f, const Snapshot *snap, scError *err) {
     s.overlay.has_engine_speed = true;
     s.overlay.engine_speed_rad_s = snap->engine_rad_s;
   }
+  s.overlay.has_vehicle_speed = snap->has_speed;
+  s.overlay.vehicle_speed_m_s = snap->speed_m_s;
+  s.overlay.has_gear = snap->has_gear;
+  s.overlay.gear = snap->gear;
   if (f->def.arrows) {
     s.overlay.arrow = snap->arrow;
     s.overlay.narrow = snap->narrow;
@@ -179,9 +189,13 @@ scRunFrames *sc_run_frames_create(const scRunFramesDef *def, const scSim *sim,
     free_frames(f);
     return NULL;
   }
-  for (int i = 0; i < sc_sim_probe_count(sim); ++i)
-    if (strstr(sc_sim_probe_name(sim, i), "engine_speed[rpm]"))
-      f->engine_rpm = sc_sim_probe_source(sim, i);
+  for (int i = 0; i < sc_sim_probe_count(sim); ++i) {
+    const char *name = sc_sim_probe_name(sim, i);
+    if (strstr(name, "engine_speed[rpm]")) f->engine_rpm = sc_sim_probe_source(sim, i);
+    if (strcmp(name, "vehicle.speed[m/s]") == 0)
+      f->vehicle_speed = sc_sim_probe_source(sim, i);
+  }
+  f->gear_input = sc_sim_input_id(sim, "gear");
   pthread_mutex_init(&f->mu, NULL);
   pthread_cond_init(&f->changed, NULL);
   if (pthread_create(&f->thread, NULL, render_thread, f) != 0) {
@@ -225,6 +239,12 @@ bool sc_run_frames_step(scRunFrames *f, const scSim *sim, scError *err) {
   snap->t = t;
   snap->has_rpm = f->engine_rpm != NULL;
   snap->engine_rad_s = f->engine_rpm ? *f->engine_rpm * M_PI / 30.0 : 0.0;
+  snap->has_speed = f->vehicle_speed != NULL;
+  snap->speed_m_s = f->vehicle_speed ? *f->vehicle_speed : 0.0;
+  snap->has_gear = f->gear_input >= 0;
+  snap->gear = f->gear_input >= 0
+                   ? (int)lround(sc_sim_input_value(sim, f->gear_input))
+                   : 0;
   sc_sim_link_poses(sim, snap->poses);
   snap->narrow = 0;
   if (f->def.arrows) {

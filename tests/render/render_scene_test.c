@@ -309,6 +309,37 @@ static unsigned char *render_car(int ss, bool fxaa, size_t *len) {
   return png;
 }
 
+// The text panel says what a car run shows (issue 14 item 8): engine and
+// vehicle speed and the gear, each only where the overlay has it.
+static void test_overlay_lines(void) {
+  scRenderScene s = sc_render_scene_default(NULL, NULL);
+  scRenderOverlay *o = &s.overlay;
+  char lines[SC_RENDER_MAX_LINES][SC_RENDER_LINE];
+  o->title = NULL;
+  ENSURE(sc_render_overlay_lines(o, lines) == 0);
+  o->title = "global_car";
+  o->has_time = true;
+  o->time_s = 6.0;
+  o->has_engine_speed = true;
+  o->engine_speed_rad_s = 1587.0 * M_PI / 30.0;
+  o->has_vehicle_speed = true;
+  o->vehicle_speed_m_s = 11.7 / 3.6;
+  o->has_gear = true;
+  o->gear = 1;
+  scRenderArrow arrow = {{0, 0, 0}, {0, 0, 1}};
+  o->arrow = &arrow;
+  o->narrow = 1;
+  o->arrow_m_per_n = 1e-4;
+  int n = sc_render_overlay_lines(o, lines);
+  const char *want[] = {"global_car", "t = 6.000 s", "engine 1587 rpm",
+                        "speed 11.7 km/h", "gear 1", "arrows: 1 m = 1e+04 N"};
+  ENSURE(n == 6);
+  for (int i = 0; i < n; ++i) ENSURE(strcmp(lines[i], want[i]) == 0);
+  o->gear = 0;
+  sc_render_overlay_lines(o, lines);
+  ENSURE(strcmp(lines[4], "neutral") == 0);
+}
+
 static void test_byte_identical(void) {
   const int cases[3][2] = {{1, 1}, {1, 0}, {2, 0}};
   for (int c = 0; c < 3; ++c) {
@@ -589,6 +620,7 @@ static void test_arrows(void) {
 int main(int argc, char **argv) {
   unsetenv("DISPLAY");
   g_filter = argc > 1 ? argv[1] : NULL;
+  RUN_TEST(test_overlay_lines, g_filter);
   RUN_TEST(test_box_silhouette, g_filter);
   RUN_TEST(test_projection_agrees, g_filter);
   RUN_TEST(test_byte_identical, g_filter);

@@ -156,12 +156,26 @@ typedef struct scRenderOverlay {
   double engine_speed_rad_s;  ///< crankshaft speed [rad/s], shown in rpm
   bool has_vehicle_speed;     ///< show vehicle_speed_m_s; default false
   double vehicle_speed_m_s;   ///< [m/s], shown in km/h
+  bool has_gear;              ///< show gear; default false
+  int gear;                   ///< the selected gear, 0 = neutral
   bool show_arrows;           ///< draw `arrow` (the toggle); default true
   const scRenderArrow *arrow; ///< narrow forces; drawn over the model
   int narrow;                 ///< number of arrows; default 0
   double arrow_m_per_n;       ///< arrow length per newton [m/N] (> 0);
                               ///< default 1e-3 (1 mm per N)
 } scRenderOverlay;
+
+/// Room for one line of the overlay's text panel.
+#define SC_RENDER_LINE 160
+/// Lines the panel can hold.
+#define SC_RENDER_MAX_LINES 8
+
+/// The text panel's lines, top to bottom, as drawn: the title, "t = 1.500
+/// s", "engine 859 rpm", "speed 29.8 km/h", "gear 2" (or "neutral"),
+/// "arrows: 1 m = 1.25e+04 N", each only where the overlay has it; their
+/// number (at most SC_RENDER_MAX_LINES).
+int sc_render_overlay_lines(const scRenderOverlay *o,
+                            char lines[][SC_RENDER_LINE]);
 
 /// One frame's input.
 typedef struct scRenderScene {
