@@ -404,7 +404,7 @@ static void momentum(dBodyID *b, int n, double P[3], double L[3],
 // Three free bodies in a chain of two lossy bushings, no gravity, started
 // with velocities, spins and deflections, for 4000 steps of dWorldStep.
 // Returns the largest drift of P and L relative to their scales.
-static void run_free_chain(int spheres, double *dp, double *dl) {
+static void run_free_chain(int spheres, double dt, double *dp, double *dl) {
   dWorldID w = dWorldCreate();
   dWorldSetGravity(w, 0, 0, 0);
   dBodyID b[3];
@@ -451,8 +451,8 @@ static void run_free_chain(int spheres, double *dp, double *dl) {
   momentum(b, 3, P0, L0, &ps, &ls);
   double pmax = ps, lmax = ls;
   *dp = *dl = 0.0;
-  const double dt = 1e-3;
-  for (int s = 0; s < 4000; ++s) {
+  const long steps = lround(4.0 / dt); // 4 s
+  for (long s = 0; s < steps; ++s) {
     sc_ode_bushing_apply(&bush[0], dt);
     sc_ode_bushing_apply(&bush[1], dt);
     dWorldStep(w, dt);
@@ -477,22 +477,31 @@ static void run_free_chain(int spheres, double *dp, double *dl) {
 // exact for internal forces: only round-off is left, about eps per step
 // and operation on the scales sum |m v|, sum |x m v| + |I omega|; over
 // 4000 steps a random walk gives ~sqrt(4000) * 10 eps ~ 1.4e-13, required
-// 1e-12. With anisotropic bodies ODE's own rotation update (I_world
-// changes over the step; gyroscopic term) does not keep L exactly, with
-// or without bushings: that drift is printed, not tested.
+// 1e-12. With anisotropic bodies ODE's rotation update is not exact: the
+// gyroscopic term omega x (I omega) is taken explicitly and I_world at the
+// step's start, an error of order dt^2 |omega|^2 |L| a step whatever the
+// forces, so |dL| / |L| grows as dt T |omega|^2 (first order in dt). Internal
+// bushing forces add nothing to it: the drift halves with the step (ratio
+// 2, asserted within 1.7..2.3 for dt = 1e-3 against 5e-4 over the same
+// 4 s), which a bushing that broke momentum conservation would not show
+// (its error per unit time would not vanish with dt); P stays exact.
 static void test_momentum_of_free_bodies(void) {
   double dp, dl;
-  run_free_chain(1, &dp, &dl);
+  run_free_chain(1, 1e-3, &dp, &dl);
   printf("  spheres: max |dP| / sum|m v| = %.1e, max |dL| / scale = %.1e "
          "(bound 1e-12)\n",
          dp, dl);
   ENSURE(dp < 1e-12);
   ENSURE(dl < 1e-12);
-  run_free_chain(0, &dp, &dl);
-  printf("  boxes:   max |dP| / sum|m v| = %.1e, max |dL| / scale = %.1e "
-         "(L: ODE's rotation update of anisotropic bodies)\n",
-         dp, dl);
-  ENSURE(dp < 1e-12);
+  double dp2, dl2;
+  run_free_chain(0, 1e-3, &dp, &dl);
+  run_free_chain(0, 5e-4, &dp2, &dl2);
+  printf("  boxes:   max |dP| / sum|m v| = %.1e, max |dL| / scale = %.1e at "
+         "dt 1e-3, %.1e at 5e-4 (ratio %.2f: first order, ODE's rotation "
+         "update)\n",
+         dp, dl, dl2, dl / dl2);
+  ENSURE(dp < 1e-12 && dp2 < 1e-12);
+  ENSURE(dl / dl2 >= 1.7 && dl / dl2 <= 2.3);
 }
 
 // frame2_from_frame1 gives an undeflected bushing at any poses; settle
