@@ -11,7 +11,9 @@
 // a burst of load on this shared machine hits one column of one run), the
 // cases round robin; the force elements also timed alone at the end state.
 // Also counts the bodies, joints, constraint rows and islands that
-// dWorldStep solves. Recorded in docs/benchmarks.md.
+// dWorldStep solves, and times issue 13's baseline in the same run: ODE's
+// dWorldStep on a 30-hinge chain (the car's step in chains). Recorded in
+// docs/benchmarks.md.
 // Usage: global_car_bench [repeats [duration_s [sid|linear]]]
 //   (defaults 3, the scenario's duration, both cases; one case only is
 //   for profiling it, perf record ...)
@@ -283,6 +285,38 @@ static void print_row(const char *name, const Result *r) {
          p->step * us, p->after * us, r->record * us, other * us);
 }
 
+// The baseline of issue 13, in the same run: ODE's dWorldStep on a chain
+// of 30 boxes (0.3 kg, 0.1 m) on hinges about y, hanging from the world and
+// swinging under gravity (150 rows in one island, as dense as the car's
+// biggest is not). Best of `repeats` runs of `steps` steps [s a step].
+static double chain_step_s(int repeats, long steps) {
+  dInitODE2(0); // its own use of ODE (the sims' may have closed it)
+  double best = INFINITY;
+  for (int r = 0; r < repeats; ++r) {
+    dWorldID w = dWorldCreate();
+    dWorldSetGravity(w, 0, 0, -9.81);
+    dBodyID prev = 0;
+    for (int i = 0; i < 30; ++i) {
+      dBodyID b = dBodyCreate(w);
+      dMass m;
+      dMassSetBoxTotal(&m, 0.3, 0.1, 0.02, 0.02);
+      dBodySetMass(b, &m);
+      dBodySetPosition(b, 0.1 * i + 0.05, 0, 0);
+      dJointID j = dJointCreateHinge(w, 0);
+      dJointAttach(j, b, prev);
+      dJointSetHingeAnchor(j, 0.1 * i, 0, 0);
+      dJointSetHingeAxis(j, 0, 1, 0);
+      prev = b;
+    }
+    double t0 = now();
+    for (long k = 0; k < steps; ++k) dWorldStep(w, 1e-4);
+    best = fmin(best, (now() - t0) / (double)steps);
+    dWorldDestroy(w);
+  }
+  dCloseODE();
+  return best;
+}
+
 int main(int argc, char **argv) {
   int repeats = argc > 1 ? atoi(argv[1]) : 3;
   double duration = argc > 2 ? atof(argv[2]) : 0.0;
@@ -358,6 +392,12 @@ int main(int argc, char **argv) {
     printf("%s %d/%d/%d %s", i ? "," : "", cen.island[i].rows,
            cen.island[i].bodies, cen.island[i].joints, cen.island[i].link);
   printf("\n");
+  double chain = chain_step_s(repeats, 5000);
+  double car_step = best[0].total > 0.0 ? best[0].total / (double)best[0].steps
+                                        : best[1].total / (double)best[1].steps;
+  printf("baseline: ODE dWorldStep on a 30-hinge chain %.1f us/step; the "
+         "car's whole step %.1f us = %.2f chains\n", chain * 1e6,
+         car_step * 1e6, car_step / chain);
   sc_scenario_free(sc);
   sc_model_free(m);
   sc_model_free(mv);
