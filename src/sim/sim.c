@@ -34,6 +34,8 @@ scSimOptions sc_sim_default_options(void) {
   return o;
 }
 
+static void set_step_bounds(scSim *s);
+
 scSim *sc_sim_create(const scModel *m, const scSimOptions *o, scError *err) {
   if (sc_model_blocks_run(m, err)) return NULL;
   if (!(o->dt > 0.0) || !isfinite(o->dt)) {
@@ -63,11 +65,13 @@ scSim *sc_sim_create(const scModel *m, const scSimOptions *o, scError *err) {
   s->vel_prev = sc_calloc((size_t)m->nbody * (size_t)s->opt.accel_steps,
                           sizeof *s->vel_prev);
   s->acc = sc_calloc((size_t)m->nbody, sizeof *s->acc);
+  s->step_bound = sc_calloc((size_t)m->nbody, sizeof *s->step_bound);
   s->ext_torque = sc_calloc((size_t)m->nbody, sizeof *s->ext_torque);
   s->kind = sc_calloc((size_t)nkind, sizeof *s->kind);
   s->forces = sc_force_registry_create();
   if (!s->body || !s->link_in_body || !s->link_zero || !s->joint_id ||
-      !s->vel_prev || !s->acc || !s->ext_torque || !s->kind || !s->forces) {
+      !s->vel_prev || !s->acc || !s->step_bound || !s->ext_torque ||
+      !s->kind || !s->forces) {
     sc_error_set(err, "out of memory");
     sc_sim_destroy(s);
     return NULL;
@@ -86,6 +90,7 @@ scSim *sc_sim_create(const scModel *m, const scSimOptions *o, scError *err) {
       return NULL;
     }
   }
+  set_step_bounds(s);
   return s;
 }
 
@@ -108,6 +113,7 @@ void sc_sim_destroy(scSim *s) {
   free(s->link_zero);
   free(s->joint_id);
   free(s->vel_prev);
+  free(s->step_bound);
   free(s->acc);
   free(s->ext_torque);
   free(s->input);
@@ -215,26 +221,46 @@ static void worst_channel(const scSim *s, char *out, size_t size) {
     }
 }
 
+// The force and torque [N, N m] that change body b's speed by the speed
+// limit and its rate by the rate limit in one step: |F| dt / m and
+// |T| dt / trace(I) (trace(I) bounds the largest principal moment, so a
+// torque over it is a certain runaway).
+static void body_step_limits(const scSim *s, int b, double *f, double *t) {
+  dMass mass;
+  dBodyGetMass(s->body[b], &mass);
+  *f = s->opt.max_speed * mass.mass / s->opt.dt;
+  *t = s->opt.max_rate * (mass.I[0] + mass.I[5] + mass.I[10]) / s->opt.dt;
+}
+
+// The bounds check_forces compares with, squared, once: masses and the
+// step do not change during a run.
+static void set_step_bounds(scSim *s) {
+  for (int b = 0; b < s->model->nbody; ++b) {
+    if (!s->body[b]) continue;
+    double f, t;
+    body_step_limits(s, b, &f, &t);
+    s->step_bound[b][0] = f * f;
+    s->step_bound[b][1] = t * t;
+  }
+}
+
 // Before ODE sees the forces: every body's force and torque finite and
-// within what one step can take without running away (|F| dt / m over the
-// speed limit, |T| dt / trace(I) over the rate limit: trace(I) bounds the
-// largest principal moment, so this rejects only certain runaways). ODE
-// aborts on the non-finite quaternions such forces make.
+// within what one step can take without running away (body_step_limits).
+// ODE aborts on the non-finite quaternions such forces make. In the step
+// loop: squared norms against bounds computed once.
 static bool check_forces(scSim *s, scError *err) {
   const scModel *m = s->model;
   for (int b = 0; b < m->nbody; ++b) {
     if (!s->body[b] || dBodyIsKinematic(s->body[b])) continue;
     const dReal *f = dBodyGetForce(s->body[b]);
     const dReal *t = dBodyGetTorque(s->body[b]);
-    double fn = sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
-    double tn = sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
-    dMass mass;
-    dBodyGetMass(s->body[b], &mass);
-    double trace = mass.I[0] + mass.I[5] + mass.I[10];
-    double dv = fn * s->opt.dt / mass.mass, dw = tn * s->opt.dt / trace;
-    if (isfinite(dv) && isfinite(dw) && dv <= s->opt.max_speed &&
-        dw <= s->opt.max_rate)
-      continue;
+    double f2 = f[0] * f[0] + f[1] * f[1] + f[2] * f[2];
+    double t2 = t[0] * t[0] + t[1] * t[1] + t[2] * t[2];
+    if (f2 <= s->step_bound[b][0] && t2 <= s->step_bound[b][1]) continue;
+    double fl, tl; // NaN or over: the message, with the changes per step
+    body_step_limits(s, b, &fl, &tl);
+    double fn = sqrt(f2), tn = sqrt(t2);
+    double dv = fn / fl * s->opt.max_speed, dw = tn / tl * s->opt.max_rate;
     char who[200];
     worst_channel(s, who, sizeof who);
     sc_error_set(err, "t = %.6g s: body '%s': the force %.3g N and torque "

@@ -50,6 +50,8 @@ struct scSim {
                             // the last accel_steps steps, a ring indexed
                             // by the step count
   double (*acc)[3];         // nbody
+  double (*step_bound)[2];  // nbody: the largest |F|^2 [N^2] and |T|^2
+                            // [(N m)^2] one step may take (check_forces)
   double (*ext_torque)[3];  // nbody: external torque [N m] for the next
                             // step (or the whole of a settle)
   Probe *probe;
