@@ -12,13 +12,12 @@
 // A frame's state, copied on the simulation's thread when the frame is
 // due; drawn and encoded on the render thread, so drawing overlaps the
 // simulation (the run with frames costs about the slower of the two).
+// (Which of the values a run has is fixed when the frames are made: the
+// scRunFrames sources below, read-only once the render thread runs.)
 typedef struct Snapshot {
   double t;                  // [s]
-  bool has_rpm;
   double engine_rad_s;       // [rad/s]
-  bool has_speed;
   double speed_m_s;          // the vehicle's [m/s]
-  bool has_gear;
   int gear;                  // 0 = neutral
   scPose *poses;             // nlink + 1
   scRenderArrow *arrow;      // nbushing + 1
@@ -74,13 +73,11 @@ static bool draw(scRunFrames *f, const Snapshot *snap, scError *err) {
   s.overlay.title = m->name;
   s.overlay.has_time = true;
   s.overlay.time_s = snap->t;
-  if (snap->has_rpm) {
-    s.overlay.has_engine_speed = true;
-    s.overlay.engine_speed_rad_s = snap->engine_rad_s;
-  }
-  s.overlay.has_vehicle_speed = snap->has_speed;
+  s.overlay.has_engine_speed = f->engine_rpm != NULL;
+  s.overlay.engine_speed_rad_s = snap->engine_rad_s;
+  s.overlay.has_vehicle_speed = f->vehicle_speed != NULL;
   s.overlay.vehicle_speed_m_s = snap->speed_m_s;
-  s.overlay.has_gear = snap->has_gear;
+  s.overlay.has_gear = f->gear_input >= 0;
   s.overlay.gear = snap->gear;
   if (f->def.arrows) {
     s.overlay.arrow = snap->arrow;
@@ -237,11 +234,8 @@ bool sc_run_frames_step(scRunFrames *f, const scSim *sim, scError *err) {
   pthread_mutex_unlock(&f->mu);
   // The slot is the simulation thread's until it is queued.
   snap->t = t;
-  snap->has_rpm = f->engine_rpm != NULL;
   snap->engine_rad_s = f->engine_rpm ? *f->engine_rpm * M_PI / 30.0 : 0.0;
-  snap->has_speed = f->vehicle_speed != NULL;
   snap->speed_m_s = f->vehicle_speed ? *f->vehicle_speed : 0.0;
-  snap->has_gear = f->gear_input >= 0;
   snap->gear = f->gear_input >= 0
                    ? (int)lround(sc_sim_input_value(sim, f->gear_input))
                    : 0;

@@ -219,17 +219,28 @@ static void select_columns(scRecorder *r, const char *patterns) {
   r->ncol = keep;
 }
 
+// A recorder's columns only, nothing opened (check_patterns, columns):
+// false with "out of memory"; free_columns takes them away either way.
+static bool columns_only(const scSim *sim, scRecorder *r, scError *err) {
+  memset(r, 0, sizeof *r);
+  r->sim = sim;
+  if (make_columns(r)) return true;
+  sc_error_set(err, "out of memory");
+  return false;
+}
+
+static void free_columns(scRecorder *r) {
+  free(r->col);
+  free(r->body_values);
+  free(r->line);
+}
+
 bool sc_recorder_check_patterns(const scSim *sim, const char *patterns,
                                 scError *err) {
   if (!patterns || !*patterns) return true;
   scRecorder r;
-  memset(&r, 0, sizeof r);
-  r.sim = sim;
-  bool ok = make_columns(&r);
-  if (!ok) sc_error_set(err, "out of memory");
-  ok = ok && every_pattern_used(&r, patterns, err);
-  free(r.col);
-  free(r.body_values);
+  bool ok = columns_only(sim, &r, err) && every_pattern_used(&r, patterns, err);
+  free_columns(&r);
   return ok;
 }
 
@@ -267,10 +278,7 @@ scRecorder *sc_recorder_create_selected(const scSim *sim, const char *dir,
     return NULL;
   }
   if (!sc_output_open(&r->csv, path, "output", err)) {
-    free(r->col);
-    free(r->body_values);
-    free(r->line);
-    free(r);
+    sc_recorder_destroy(r);
     return NULL;
   }
   for (int c = 0; c < r->ncol; ++c)
@@ -283,14 +291,10 @@ int sc_recorder_columns(const scSim *sim, void (*fn)(void *user,
                                                      const char *name),
                         void *user, scError *err) {
   scRecorder r;
-  memset(&r, 0, sizeof r);
-  r.sim = sim;
-  bool ok = make_columns(&r);
-  if (!ok) sc_error_set(err, "out of memory");
+  bool ok = columns_only(sim, &r, err);
   for (int c = 0; ok && fn && c < r.ncol; ++c) fn(user, r.col[c].name);
   int n = ok ? r.ncol : -1;
-  free(r.col);
-  free(r.body_values);
+  free_columns(&r);
   return n;
 }
 
@@ -458,8 +462,6 @@ bool sc_recorder_finish(scRecorder *r, const scRunFacts *f, scError *err) {
 void sc_recorder_destroy(scRecorder *r) {
   if (!r) return;
   sc_output_discard(&r->csv);
-  free(r->col);
-  free(r->body_values);
-  free(r->line);
+  free_columns(r);
   free(r);
 }
