@@ -250,7 +250,7 @@ int main(int argc, char **argv) {
        .step = sc_sid_step},
       {.name = "SID table 20 pts, tangent ks", .scheme = "exact",
        .kind = CASE_CALLED, .step = sc_sid_step},
-      {.name = "SID linear", .scheme = "revers", .kind = CASE_CALLED,
+      {.name = "SID linear", .scheme = "reversal", .kind = CASE_CALLED,
        .step = sc_sid_step},
       {.name = "Prony ladder, 4 states", .scheme = "ladder",
        .kind = CASE_CALLED, .step = sc_sid_step},
@@ -305,11 +305,11 @@ int main(int argc, char **argv) {
          100.0 * outside_table / kHistory, kTableHalf);
   printf("ratio = ns / ns of \"%s\"; paper = ns / ns of SID linear exact "
          "(the paper's law)\n\n", cases[kBaseline].name);
-  printf("%-30s %-6s %10s %8s %8s\n", "case", "scheme", "ns/update", "ratio",
+  printf("%-30s %-8s %10s %8s %8s\n", "case", "scheme", "ns/update", "ratio",
          "paper");
   double base = cases[kBaseline].best_ns, paper = cases[2].best_ns;
   for (unsigned k = 0; k < kCases; ++k) {
-    printf("%-30s %-6s %10.2f %8.2f %8.2f\n", cases[k].name, cases[k].scheme,
+    printf("%-30s %-8s %10.2f %8.2f %8.2f\n", cases[k].name, cases[k].scheme,
            cases[k].best_ns, cases[k].best_ns / base,
            cases[k].best_ns / paper);
   }

@@ -21,6 +21,7 @@
 
 #include "sidcar/sid.h"
 #include "../test.h"
+#include "imposed_sine.h"
 
 static const double kK = 1e5;    // [N/m]
 static const double kLoss = 0.2; // tg(phi)
@@ -75,32 +76,11 @@ static void test_validation_names_the_band_and_states(void) {
   ENSURE(strstr(err.message, "states"));
 }
 
-// Loop energy of cycle c of an imposed sine from rest over pi k tg X^2.
-static void imposed_cycles(const scSidParams *p, double f_hz, int cycles,
-                           double *ratio) {
-  const int per = 400;
-  const double w = 2 * M_PI * f_hz, dt = 1.0 / (f_hz * per);
-  scSidState s = sc_sid_state_zero();
-  double x_prev = 0, f_prev = 0;
-  for (int c = 0; c < cycles; ++c) {
-    double e = 0.0;
-    for (int i = 0; i < per; ++i) {
-      double t = (c * per + i + 1) * dt;
-      double x = kX * sin(w * t), v = kX * w * cos(w * t);
-      double f = sc_sid_step(p, &s, x, v, dt).total;
-      e += 0.5 * (f + f_prev) * (x - x_prev);
-      x_prev = x;
-      f_prev = f;
-    }
-    ratio[c] = e / (M_PI * kK * kLoss * kX * kX);
-  }
-}
-
 static void test_loop_energy_at_every_frequency(void) {
   scSidParams p = ladder(0.5, 2000, 8);
   for (double f = 1; f <= 1000; f *= 10) {
     double r[100], lo = 1e9, hi = -1e9;
-    imposed_cycles(&p, f, 100, r);
+    sid_imposed_cycles(&p, kK, kLoss, kX, f, 100, 0.0, r);
     for (int c = 9; c < 100; ++c) lo = fmin(lo, r[c]), hi = fmax(hi, r[c]);
     printf("  %6g Hz: cycles 10..100 %.4f..%.4f of pi k tg X^2\n", f, lo, hi);
     ENSURE(lo >= 0.99 && hi <= 1.01);

@@ -16,32 +16,11 @@
 #include "sidcar/rig.h"
 #include "sidcar/sid.h"
 #include "../test.h"
+#include "imposed_sine.h"
 
 static const double kK = 1e5;    // [N/m]
 static const double kLoss = 0.2; // tg(phi)
 static const double kX = 1e-3;   // amplitude [m]
-
-// Loop energy of each cycle c (closed polygon of f dx) of an imposed sine
-// from rest, over the reference pi k tg X^2, into ratio[c], c < cycles.
-static void imposed_cycles(const scSidParams *p, double f_hz, int cycles,
-                           double offset, double *ratio) {
-  const int per = 400;
-  const double w = 2 * M_PI * f_hz, dt = 1.0 / (f_hz * per);
-  scSidState s = sc_sid_state_zero();
-  double x_prev = offset, f_prev = sc_curve_force(&p->curve, offset);
-  for (int c = 0; c < cycles; ++c) {
-    double e = 0.0;
-    for (int i = 0; i < per; ++i) {
-      double t = (c * per + i + 1) * dt;
-      double x = offset + kX * sin(w * t), v = kX * w * cos(w * t);
-      double f = sc_sid_step(p, &s, x, v, dt).total;
-      e += 0.5 * (f + f_prev) * (x - x_prev);
-      x_prev = x;
-      f_prev = f;
-    }
-    ratio[c] = e / (M_PI * kK * kLoss * kX * kX);
-  }
-}
 
 static void test_loop_energy_at_every_frequency_from_rest(void) {
   scSidParams rev = sc_sid_default(kK, kLoss, 2 * M_PI * 0.01);
@@ -50,8 +29,8 @@ static void test_loop_energy_at_every_frequency_from_rest(void) {
   paper.scheme = SC_SID_EXACT;
   for (double f = 1; f <= 1000; f *= 10) {
     double r[100], q[100], lo = 1e9, hi = -1e9, plo = 1e9, phi = -1e9;
-    imposed_cycles(&rev, f, 100, 0.0, r);
-    imposed_cycles(&paper, f, 100, 0.0, q);
+    sid_imposed_cycles(&rev, kK, kLoss, kX, f, 100, 0.0, r);
+    sid_imposed_cycles(&paper, kK, kLoss, kX, f, 100, 0.0, q);
     for (int c = 9; c < 100; ++c) {
       lo = fmin(lo, r[c]), hi = fmax(hi, r[c]);
       plo = fmin(plo, q[c]), phi = fmax(phi, q[c]);
