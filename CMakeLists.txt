@@ -66,6 +66,13 @@ target_compile_options(sidcar_io PRIVATE ${SIDCAR_WARNINGS})
 
 find_package(PkgConfig REQUIRED)
 
+# SID parameters from measured data (include/sidcar/fit.h): least squares
+# through the rig, MINPACK's Levenberg-Marquardt from Debian's cminpack.
+pkg_check_modules(CMINPACK REQUIRED IMPORTED_TARGET cminpack)
+add_library(sidcar_fit STATIC src/fit/fit.c)
+target_link_libraries(sidcar_fit PUBLIC sidcar_sid PRIVATE PkgConfig::CMINPACK)
+target_compile_options(sidcar_fit PRIVATE ${SIDCAR_WARNINGS})
+
 # Layer 2: SID force elements on ODE (the plugin face).
 if(EXISTS ${CMAKE_SOURCE_DIR}/src/ode/CMakeLists.txt)
   add_subdirectory(src/ode)

@@ -69,6 +69,22 @@ bool sc_rig_analyze(const scSidParams *p, const double *t, const double *x,
                     const double *f, size_t n, double t_from,
                     double frequency_hz, scRigSummary *out, scError *err);
 
+
+/// A steady sine test, as an elastomer test machine reports it: the
+/// element rests at `preload` [m] (sc_sid_state_settled), then
+/// x = preload + amplitude cos(2 pi freq t) is imposed for `cycles` cycles
+/// of `samples_per_cycle` samples (the rig's forward-difference velocity),
+/// and the last cycles (all but the first) are analysed. For the paper's
+/// law (exact, paper) the strain integral and the moving average start
+/// on their periodic solution (the fixed point of one period, which is
+/// affine in them), so the element is on its steady cycle from the start:
+/// no `5 / omega_1` of settling. The reversal law learns its reversal
+/// points in the first cycle. Needs freq > 0, amplitude > 0,
+/// samples_per_cycle >= 16, cycles >= 2.
+bool sc_rig_steady(const scSidParams *p, double freq_hz, double amplitude,
+                   double preload, int samples_per_cycle, int cycles,
+                   scRigSummary *out, scError *err);
+
 #ifdef __cplusplus
 }
 #endif

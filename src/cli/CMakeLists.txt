@@ -1,8 +1,8 @@
 # The sidcar program: one file per command.
 add_executable(sidcar
   main.c options.c gnuplot.c
-  cmd_rig.c)
-target_link_libraries(sidcar PRIVATE sidcar_sid sidcar_io)
+  cmd_rig.c cmd_fit.c)
+target_link_libraries(sidcar PRIVATE sidcar_sid sidcar_fit sidcar_io)
 target_compile_options(sidcar PRIVATE ${SIDCAR_WARNINGS})
 # sidcar --version: the project's version (CMakeLists.txt project()).
 target_compile_definitions(sidcar PRIVATE SIDCAR_VERSION="${PROJECT_VERSION}")

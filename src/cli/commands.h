@@ -6,6 +6,7 @@
 enum { SC_EXIT_OK = 0, SC_EXIT_FAILED = 1, SC_EXIT_USAGE = 2 };
 
 int sc_cmd_rig(int argc, char **argv);
+int sc_cmd_fit(int argc, char **argv);
 int sc_cmd_check(int argc, char **argv);
 int sc_cmd_run(int argc, char **argv);
 int sc_cmd_render(int argc, char **argv);

@@ -13,6 +13,8 @@ typedef struct Command {
 static const Command kCommands[] = {
     {"rig", sc_cmd_rig,
      "drive one SID element with an imposed displacement (test rig)"},
+    {"fit", sc_cmd_fit,
+     "fit SID parameters to measured sine tests or force histories"},
     {"check", sc_cmd_check, "validate a URDF model and summarise it"},
 #ifdef SIDCAR_HAVE_SIM
     {"run", sc_cmd_run,

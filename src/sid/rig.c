@@ -2,6 +2,7 @@
 #include "sidcar/rig.h"
 
 #include <complex.h>
+#include <stdlib.h>
 #include <math.h>
 #include <string.h>
 
@@ -143,4 +144,76 @@ bool sc_rig_analyze(const scSidParams *p, const double *t, const double *x,
   out->isd_dynamic_stiffness = k * sqrt(1.0 + p->loss * p->loss);
   out->isd_loss_angle_deg = degrees(atan(p->loss));
   return true;
+}
+
+// The state after one period of x (samples_per_cycle steps) from s.
+static scSidState one_period(const scSidParams *p, scSidState s,
+                             const double *x, int samples, double dt) {
+  for (int i = 0; i < samples; ++i)
+    sc_sid_step(p, &s, x[i], (x[i + 1] - x[i]) / dt, dt);
+  return s;
+}
+
+// Puts s (settled at the preload) on the steady cycle of x: with the
+// element time "for ever" the step is affine in (y, z), so one period maps
+// s to A s + b, and three periods (from s and from s moved along y and
+// along z) give A and the fixed point s* = s + (I - A)^-1 (P(s) - s). No
+// fixed point (omega_1 or omega_2 = 0: an eigenvalue 1) keeps s.
+static void periodic_start(const scSidParams *p, const double *x,
+                           int samples, double dt, scSidState *s) {
+  double scale = 0.0; // [m s]: the size of y and z
+  for (int i = 0; i < samples; ++i) scale = fmax(scale, fabs(x[i]) * dt);
+  scale = fmax(scale * samples, 1e-12);
+  scSidState p0 = one_period(p, *s, x, samples, dt);
+  scSidState sy = *s, sz = *s;
+  sy.y += scale;
+  sz.z += scale;
+  scSidState py = one_period(p, sy, x, samples, dt);
+  scSidState pz = one_period(p, sz, x, samples, dt);
+  // I - A, columns (y, z); r = P(s) - s.
+  double a11 = 1.0 - (py.y - p0.y) / scale, a12 = -(pz.y - p0.y) / scale;
+  double a21 = -(py.z - p0.z) / scale, a22 = 1.0 - (pz.z - p0.z) / scale;
+  double r1 = p0.y - s->y, r2 = p0.z - s->z;
+  double det = a11 * a22 - a12 * a21;
+  if (!(fabs(det) > 1e-12) || !isfinite(det)) return;
+  s->y += (a22 * r1 - a12 * r2) / det;
+  s->z += (a11 * r2 - a21 * r1) / det;
+}
+
+bool sc_rig_steady(const scSidParams *p, double freq_hz, double amplitude,
+                   double preload, int samples_per_cycle, int cycles,
+                   scRigSummary *out, scError *err) {
+  if (!sc_sid_validate(p, err)) return false;
+  if (!(freq_hz > 0.0) || !(amplitude > 0.0) || !isfinite(preload) ||
+      samples_per_cycle < 16 || cycles < 2) {
+    sc_error_set(err, "steady sine test: needs frequency > 0, amplitude > "
+                      "0, a finite preload, >= 16 samples a cycle, >= 2 "
+                      "cycles (got %g Hz, %g m, %g m, %d, %d)",
+                 freq_hz, amplitude, preload, samples_per_cycle, cycles);
+    return false;
+  }
+  size_t n = (size_t)samples_per_cycle * (size_t)cycles + 1;
+  double *t = malloc(n * sizeof *t), *x = malloc(n * sizeof *x);
+  double *f = malloc(n * sizeof *f);
+  bool ok = t && x && f;
+  if (!ok) sc_error_set(err, "steady sine test: out of memory");
+  double w = 2.0 * M_PI * freq_hz; // [rad/s]
+  double dt = 1.0 / (freq_hz * samples_per_cycle); // [s]
+  for (size_t i = 0; ok && i < n; ++i) {
+    t[i] = (double)i * dt;
+    x[i] = preload + amplitude * cos(w * t[i]);
+  }
+  scSidState s = sc_sid_state_settled(p, preload);
+  if (ok && (p->scheme == SC_SID_EXACT || p->scheme == SC_SID_PAPER))
+    periodic_start(p, x, samples_per_cycle, dt, &s);
+  for (size_t i = 0; ok && i + 1 < n; ++i) {
+    double v = (x[i + 1] - x[i]) / dt;
+    f[i] = sc_sid_step(p, &s, x[i], v, dt).total;
+  }
+  if (ok)
+    ok = sc_rig_analyze(p, t, x, f, n, 1.0 / freq_hz, freq_hz, out, err);
+  free(t);
+  free(x);
+  free(f);
+  return ok;
 }
