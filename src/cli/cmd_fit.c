@@ -501,11 +501,19 @@ static bool plot(const scFitProblem *pb, const scFitResult *r,
     return false;
   }
   int groups = 0;
+  char(*label)[64] = calloc(pb->npoints + 1, sizeof *label);
+  if (!label) {
+    fclose(fp);
+    unlink(data);
+    sc_error_set(err, "--plot: out of memory");
+    return false;
+  }
   if (pb->npoints) {
     const scFitPoint **order = malloc(pb->npoints * sizeof *order);
     if (!order) {
       fclose(fp);
       unlink(data);
+      free(label);
       sc_error_set(err, "--plot: out of memory");
       return false;
     }
@@ -517,7 +525,9 @@ static bool plot(const scFitProblem *pb, const scFitResult *r,
       if (k == 0 || q->preload != order[k - 1]->preload ||
           q->amplitude != order[k - 1]->amplitude) {
         if (k) fputs("\n\n", fp);
-        fprintf(fp, "# X = %g m, preload = %g m\n", q->amplitude, q->preload);
+        snprintf(label[groups], sizeof label[groups],
+                 "X %.3g mm, preload %.3g mm", 1e3 * q->amplitude,
+                 1e3 * q->preload);
         ++groups;
       }
       fprintf(fp, "%.9g %.9g %.9g %.9g %.9g\n", q->freq_hz, q->stiffness,
@@ -540,6 +550,7 @@ static bool plot(const scFitProblem *pb, const scFitResult *r,
   FILE *s = ok ? open_memstream(&script, &len) : NULL;
   if (!s) {
     unlink(data);
+    free(label);
     sc_error_set(err, "--plot: cannot write the temporary data file");
     return false;
   }
@@ -547,27 +558,27 @@ static bool plot(const scFitProblem *pb, const scFitResult *r,
   fprintf(s, "set terminal pngcairo size %d,600 font 'sans,11'\nset output ",
           600 * panels + 200);
   sc_gnuplot_quote(s, png);
-  fprintf(s, "\nset grid\nset key left top font ',9'\nset multiplot layout "
-             "1,%d title 'sidcar fit: measured (points, grey) and fitted (lines, blue), "
-             "RMS residual %.3g %%'\n", panels, 100.0 * r->rms);
-  if (pb->npoints) {
-    fprintf(s, "set logscale x\nset xlabel 'f [Hz]'\nset title 'dynamic "
-               "stiffness'\nset ylabel '|K*| [N/m]'\nplot for [i=0:%d] ",
-            groups - 1);
-    sc_gnuplot_quote(s, data);
-    fputs(" index i using 1:2 with points pt 7 lc i+1 title columnheader(1), "
-          "for [i=0:", s);
-    fprintf(s, "%d] ", groups - 1);
-    sc_gnuplot_quote(s, data);
-    fprintf(s, " index i using 1:3 with lines lw 1.5 lc i+1 notitle\n"
-               "set title 'loss angle'\nset ylabel 'loss angle [deg]'\n"
-               "plot for [i=0:%d] ", groups - 1);
-    sc_gnuplot_quote(s, data);
-    fprintf(s, " index i using 1:4 with points pt 7 lc i+1 notitle, for "
-               "[i=0:%d] ", groups - 1);
-    sc_gnuplot_quote(s, data);
-    fputs(" index i using 1:5 with lines lw 1.5 lc i+1 notitle\n"
-          "unset logscale x\n", s);
+  fprintf(s, "\nset grid\nset key inside right center vertical font "
+             "',9'\nset offsets graph 0.03, graph 0.03, graph 0.05, graph "
+             "0.05\nset multiplot layout 1,%d title 'sidcar fit: measured "
+             "(points; grey in the loops) and fitted (lines), RMS residual "
+             "%.3g %%'\n", panels, 100.0 * r->rms);
+  // One clause per group and column: points measured, lines fitted.
+  static const struct { const char *title, *ylabel; int meas, fit; }
+      kPanel[2] = {{"dynamic stiffness", "|K*| [N/m]", 2, 3},
+                   {"loss angle", "loss angle [deg]", 4, 5}};
+  for (int k = 0; pb->npoints && k < 2; ++k) {
+    fprintf(s, "set logscale x\nset xlabel 'f [Hz]'\nset title '%s'\nset "
+               "ylabel '%s'\nplot ", kPanel[k].title, kPanel[k].ylabel);
+    for (int g = 0; g < groups; ++g) {
+      sc_gnuplot_quote(s, data);
+      fprintf(s, " index %d using 1:%d with points pt 7 lc %d title '%s', ",
+              g, kPanel[k].meas, g + 1, k == 0 ? label[g] : "");
+      sc_gnuplot_quote(s, data);
+      fprintf(s, " index %d using 1:%d with lines lw 1.5 lc %d notitle%s", g,
+              kPanel[k].fit, g + 1, g + 1 < groups ? ", " : "\n");
+    }
+    fputs("unset logscale x\n", s);
   }
   if (pb->nhistories) {
     fprintf(s, "set title 'loops'\nset xlabel 'x [m]'\nset ylabel 'f [N]'\n"
@@ -582,6 +593,7 @@ static bool plot(const scFitProblem *pb, const scFitResult *r,
   fclose(s);
   ok = sc_gnuplot_run(script, err);
   free(script);
+  free(label);
   unlink(data);
   return ok;
 }
