@@ -69,7 +69,8 @@ find_package(PkgConfig REQUIRED)
 # SID parameters from measured data (include/sidcar/fit.h): least squares
 # through the rig, MINPACK's Levenberg-Marquardt from Debian's cminpack.
 pkg_check_modules(CMINPACK REQUIRED IMPORTED_TARGET cminpack)
-add_library(sidcar_fit STATIC src/fit/fit.c)
+add_library(sidcar_fit STATIC src/fit/fit.c src/fit/fit_params.c
+  src/fit/fit_start.c src/fit/fit_residual.c src/fit/fit_interval.c)
 target_link_libraries(sidcar_fit PUBLIC sidcar_sid PRIVATE PkgConfig::CMINPACK)
 target_compile_options(sidcar_fit PRIVATE ${SIDCAR_WARNINGS})
 
