@@ -79,6 +79,10 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/src/sim/CMakeLists.txt AND TARGET sidcar_ode
    AND TARGET sidcar_model)
   add_subdirectory(src/sim)
 endif()
+# Modes about the static equilibrium (LAPACK): used by the CLI only.
+if(TARGET sidcar_sim)
+  add_subdirectory(src/modes)
+endif()
 # The off-screen renderer (OSMesa, PNG); the core does not depend on it.
 if(EXISTS ${CMAKE_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)

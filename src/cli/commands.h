@@ -9,5 +9,6 @@ int sc_cmd_rig(int argc, char **argv);
 int sc_cmd_check(int argc, char **argv);
 int sc_cmd_run(int argc, char **argv);
 int sc_cmd_render(int argc, char **argv);
+int sc_cmd_modes(int argc, char **argv);
 
 #endif

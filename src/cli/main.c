@@ -18,6 +18,10 @@ static const Command kCommands[] = {
     {"run", sc_cmd_run,
      "simulate a URDF model from static equilibrium; record channels"},
 #endif
+#ifdef SIDCAR_HAVE_MODES
+    {"modes", sc_cmd_modes,
+     "rigid-body modes about the static equilibrium (frequency, damping)"},
+#endif
 #ifdef SIDCAR_HAVE_RENDER
     {"render", sc_cmd_render, "draw a URDF model off-screen (PNG, video)"},
 #endif
