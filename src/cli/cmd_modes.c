@@ -204,6 +204,8 @@ static void write_json(FILE *f, const scModel *m, const scModesOptions *o,
   put_vec(f, r->com, 3);
   fputs(",\n  \"inertia\": ", f);
   put_vec(f, r->inertia, 9);
+  fputs(",\n  \"body_rotation\": ", f);
+  put_vec(f, r->body_rot, 9);
   fprintf(f, ",\n  \"group_bodies\": %d,\n  \"eigenvalues\": {\"physical\": "
              "%d, \"constraint\": %d},\n",
           r->ngroup, r->physical, r->constraint);

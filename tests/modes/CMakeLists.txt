@@ -1,0 +1,22 @@
+# sidcar modes (src/modes, docs/modes.md): against eigen-solutions and
+# free responses computed in the tests (Debian's python3 with
+# python3-numpy), and its bad input.
+if(TARGET sidcar_modes)
+  # Debian's interpreter, whose numpy is python3-numpy (not one on PATH)
+  find_program(SIDCAR_SYSTEM_PYTHON3 python3 PATHS /usr/bin /bin
+               NO_DEFAULT_PATH)
+  add_test(NAME modes_test
+    COMMAND ${SIDCAR_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/modes_test.py
+            $<TARGET_FILE:sidcar> ${CMAKE_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/modes_test)
+  add_test(NAME modes_cli
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/modes_cli.sh
+            $<TARGET_FILE:sidcar> ${CMAKE_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/modes_cli)
+  if(SIDCAR_SANITIZE)
+    # --frames makes a renderer: Mesa's own leaks are suppressed as in the
+    # render tests (tests/render/lsan-mesa.supp).
+    set_tests_properties(modes_cli PROPERTIES ENVIRONMENT
+      "LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/render/lsan-mesa.supp:print_suppressions=0")
+  endif()
+endif()
