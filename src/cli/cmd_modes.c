@@ -17,7 +17,7 @@
 
 typedef struct ModesArgs {
   const char *package_path, *body, *lock, *crank_axis, *output, *frames;
-  const char *size;
+  const char *size, *scenario;
   double dt, firing_hz, amplitude, frame_cycles;
   long frames_per_cycle;
   bool no_lock_crank;
@@ -42,6 +42,10 @@ static void make_spec(ModesArgs *a, scOption *opt, const char **positional,
                     "axis"),
       SC_OPT_NUM("firing-hz", &a->firing_hz, "Hz", "the engine's idle",
                  "idle firing frequency the modes are compared with"),
+      {"scenario", SC_OPT_STRING, &a->scenario, "", "none",
+       "a scenario whose inputs at t = 0 hold in the settle and the "
+       "linearisation (brakes on, a gear: docs/scenarios.md)", NULL, false,
+       NULL},
       SC_OPT_NUM("dt", &a->dt, "s", "1e-4",
                  "time step of the linearised step (as the run's)"),
       SC_OPT_STR_AS("output", "DIR", &a->output, "out/modes",
@@ -300,6 +304,9 @@ int sc_cmd_modes(int argc, char **argv) {
   }
   scModel *m = sc_cli_load_model(&spec, a.package_path);
   if (!m) return SC_EXIT_USAGE;
+  scScenario *scen = NULL;
+  if (a.scenario && !(scen = sc_scenario_load(a.scenario, &err))) goto done;
+  o.scenario = scen;
   o.sim.dt = a.dt;
   o.firing_hz = a.firing_hz;
   o.lock_cranks = !a.no_lock_crank;
@@ -351,6 +358,7 @@ int sc_cmd_modes(int argc, char **argv) {
 done:
   if (rc != SC_EXIT_OK) fprintf(stderr, "sidcar modes: %s\n", err.message);
   sc_modes_result_free(&r);
+  sc_scenario_free(scen);
   sc_model_free(m);
   return rc;
 }

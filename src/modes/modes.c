@@ -26,6 +26,7 @@
 #include <string.h>
 
 #include "sidcar/alloc.h"
+#include "sidcar/sim_inputs.h"
 #include "sidcar/sim_kind.h"
 #include "sidcar/sim_linear.h"
 
@@ -115,10 +116,25 @@ static bool apply_locks(const Work *w, scSim *s, scError *err) {
   return true;
 }
 
+// A sim of the model with the scenario's inputs at t = 0 (or NULL, with
+// the message: 2, bad input).
+static scSim *make_sim(const Work *w, scError *err) {
+  scSim *s = sc_sim_create(w->m, &w->o->sim, err);
+  if (!s || !w->o->scenario) return s;
+  scSimInputs *in = sc_sim_inputs_create(s, w->o->scenario, err);
+  if (!in) {
+    sc_sim_destroy(s);
+    return NULL;
+  }
+  sc_sim_inputs_apply(in, s, 0.0);
+  sc_sim_inputs_free(in);
+  return s;
+}
+
 // The step's Jacobian about the settled state with the channels as
 // set_viscous left them.
 static int jacobian(Work *w, double *A, scError *err) {
-  scSim *s = sc_sim_create(w->m, &w->o->sim, err);
+  scSim *s = make_sim(w, err);
   if (!s) return 2;
   sc_sim_state_restore(s, w->saved);
   sc_sim_hold_engines(s);
@@ -576,7 +592,7 @@ int sc_modes_compute(scModel *m, const scModesOptions *o, scModesResult *r,
                      scError *err) {
   memset(r, 0, sizeof *r);
   Work w = {.m = m, .o = o};
-  scSim *s = sc_sim_create(m, &o->sim, err);
+  scSim *s = make_sim(&w, err);
   if (!s) return 2;
   int rc = 0;
   bool *in_group = NULL;

@@ -12,6 +12,7 @@
 
 #include "sidcar/error.h"
 #include "sidcar/model.h"
+#include "sidcar/scenario.h"
 #include "sidcar/sim.h"
 
 enum { SC_MODES_MAX_LOCK = 32 };
@@ -26,6 +27,9 @@ typedef struct scModesOptions {
   double crank_axis[3];      ///< in the body's root-link frame [-]
   double eps;                ///< finite-difference step [m, rad, m/s, rad/s]
   double firing_hz;          ///< idle firing frequency [Hz]; 0: the engine's
+  const scScenario *scenario; ///< its inputs at t = 0 hold in the settle
+                             ///< and the linearisation (brakes, gear);
+                             ///< NULL: the inputs' start values
 } scModesOptions;
 
 /// Defaults: sc_sim_default_options, body 0, cranks locked, eps 1e-6.

@@ -155,6 +155,22 @@ static bool step_from(scSim *s, const double *saved, const double *after,
   return true;
 }
 
+// False (message naming the body) unless the tangent d (n) of an
+// unperturbed step against the first is 0.
+static bool repeats(const scSim *s, const double *d, int n, const char *when,
+                    scError *err) {
+  for (int i = 0; i < n; ++i) {
+    if (fabs(d[i]) <= 1e-12) continue;
+    int b = sc_sim_moving_body(s, i / 12);
+    sc_error_set(err, "the step does not repeat %s (body '%s' differs by "
+                      "%.3g): an element keeps a state the linearisation "
+                      "cannot reset", when,
+                 s->model->link[s->model->body[b].root_link].name, d[i]);
+    return false;
+  }
+  return true;
+}
+
 bool sc_sim_step_jacobian(scSim *s, double eps, double *A, scError *err) {
   int nm = sc_sim_moving_count(s), n = 12 * nm;
   double *saved = sc_sim_state_save(s), *after = NULL;
@@ -162,26 +178,21 @@ bool sc_sim_step_jacobian(scSim *s, double eps, double *A, scError *err) {
   double *minus = sc_calloc((size_t)n + 1, sizeof *minus);
   bool ok = saved && plus && minus;
   if (!ok) sc_error_set(err, "out of memory");
-  // The unperturbed step, twice: the end state must repeat exactly, else
-  // some element keeps a state of its own that a restore does not reset.
+  // The unperturbed step, before and after the perturbed ones: its end
+  // state must repeat exactly, else some element keeps a state of its own
+  // that a restore does not reset (or the perturbations moved it).
   if (ok) ok = step_from(s, saved, saved, -1, 0, 0.0, plus, err);
   if (ok) ok = (after = sc_sim_state_save(s)) != NULL;
   if (ok) ok = step_from(s, saved, after, -1, 0, 0.0, minus, err);
-  for (int i = 0; ok && i < n; ++i) {
-    if (fabs(minus[i]) <= 1e-12) continue;
-    int b = sc_sim_moving_body(s, i / 12);
-    sc_error_set(err, "the step does not repeat from the same state (body "
-                      "'%s' differs by %.3g): an element keeps a state the "
-                      "linearisation cannot reset",
-                 s->model->link[s->model->body[b].root_link].name, minus[i]);
-    ok = false;
-  }
+  if (ok) ok = repeats(s, minus, n, "from the same state", err);
   for (int col = 0; ok && col < n; ++col) {
     ok = step_from(s, saved, after, col / 12, col % 12, eps, plus, err) &&
          step_from(s, saved, after, col / 12, col % 12, -eps, minus, err);
     for (int row = 0; ok && row < n; ++row)
       A[(size_t)row * n + col] = (plus[row] - minus[row]) / (2.0 * eps);
   }
+  if (ok) ok = step_from(s, saved, after, -1, 0, 0.0, minus, err);
+  if (ok) ok = repeats(s, minus, n, "after the perturbed steps", err);
   if (saved) sc_sim_state_restore(s, saved);
   free(saved);
   free(after);

@@ -39,6 +39,9 @@ expect 2 "option --dt must be > 0" "$rig" --dt 0
 expect 2 "option --firing-hz must be > 0" "$rig" --firing-hz -3
 expect 2 "give one URDF file" --body block
 expect 2 "no-such.urdf" "$work/no-such.urdf"
+expect 2 "no-such.yaml" "$rig" --scenario "$work/no-such.yaml"
+printf 'inputs:\n  nosuch: [[0, 1]]\n' >"$work/bad_input.yaml"
+expect 2 "input 'nosuch'" "$rig" --scenario "$work/bad_input.yaml"
 # the crank left free: zero frequency, named
 expect 2 "free mechanism.*link 'crankshaft'" "$src/vehicles/powertrain.urdf" \
   --body block --no-lock-crank
