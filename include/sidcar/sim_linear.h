@@ -40,6 +40,10 @@ void sc_sim_state_restore(scSim *s, const double *saved);
 /// for a joint with no ODE hinge or slider (fixed, floating, driven).
 bool sc_sim_lock_joint(scSim *s, int joint, scError *err);
 
+/// Holds model body `body` where it is: kinematic (ODE integrates it no
+/// more), at rest. It then leaves the moving bodies (and the state).
+void sc_sim_hold_body(scSim *s, int body);
+
 /// Holds every sidcar:engine as the static settle does: nothing applied,
 /// the crank held by its static friction (an engine at rest, ignition off).
 void sc_sim_hold_engines(scSim *s);

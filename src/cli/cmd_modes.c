@@ -20,7 +20,7 @@ typedef struct ModesArgs {
   const char *size, *scenario;
   double dt, firing_hz, amplitude, frame_cycles;
   long frames_per_cycle;
-  bool no_lock_crank;
+  bool no_lock_crank, isolate;
 } ModesArgs;
 
 static void make_spec(ModesArgs *a, scOption *opt, const char **positional,
@@ -36,6 +36,10 @@ static void make_spec(ModesArgs *a, scOption *opt, const char **positional,
        "leave each sidcar:engine's crank free (it is locked to the block: "
        "the engine at rest, its rotating parts move with the block)", NULL,
        false, NULL},
+      {"isolate", SC_OPT_FLAG, &a->isolate, "", "off",
+       "hold every body outside the body's group (joined to it by joints) "
+       "at rest: the powertrain on its mounts in a vehicle", NULL, false,
+       NULL},
       SC_OPT_STR_AS("crank-axis", "X,Y,Z", &a->crank_axis,
                     "the engine's crank axis",
                     "crank axis in the body's frame, for the torque roll "
@@ -310,6 +314,7 @@ int sc_cmd_modes(int argc, char **argv) {
   o.sim.dt = a.dt;
   o.firing_hz = a.firing_hz;
   o.lock_cranks = !a.no_lock_crank;
+  o.isolate = a.isolate;
   if (a.body) {
     int link = sc_model_link_index(m, a.body);
     if (link < 0) {

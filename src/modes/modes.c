@@ -63,6 +63,9 @@ typedef struct Work {
   ChannelRef *ch;
   int nch;
   double *saved; // the settled state (sc_sim_state_save)
+  const bool *in_group;     // per moving body of the settled sim
+  int *full_body;           // those bodies (model indices)
+  int nfull;
   int n;         // 12 x moving bodies
 } Work;
 
@@ -138,6 +141,9 @@ static int jacobian(Work *w, double *A, scError *err) {
   if (!s) return 2;
   sc_sim_state_restore(s, w->saved);
   sc_sim_hold_engines(s);
+  if (w->o->isolate)
+    for (int k = 0; k < w->nfull; ++k)
+      if (!w->in_group[k]) sc_sim_hold_body(s, w->full_body[k]);
   int rc = 0;
   if (!apply_locks(w, s, err)) rc = 2;
   else if (!sc_sim_step_jacobian(s, w->o->eps, A, err)) rc = 1;
@@ -588,6 +594,33 @@ static int analyse(Work *w, const double *A0, const double *D, int k0,
   return rc;
 }
 
+// Keeps the settled sim's moving bodies for the holds; with o->isolate
+// the modes are of the group alone (every other body held at rest): the
+// moving bodies become the group's, *k0 the body's index among them.
+static int isolate(Work *w, const scModesOptions *o, scModesResult *r,
+                   const bool *in_group, int *k0, scError *err) {
+  w->in_group = in_group;
+  w->nfull = r->nmoving;
+  w->full_body = sc_calloc((size_t)r->nmoving + 1, sizeof *w->full_body);
+  if (!w->full_body) {
+    sc_error_set(err, "out of memory");
+    return 1;
+  }
+  memcpy(w->full_body, r->moving_body, sizeof *w->full_body * (size_t)r->nmoving);
+  if (!o->isolate) return 0;
+  int j = 0;
+  for (int k = 0; k < r->nmoving; ++k) {
+    if (!in_group[k]) continue;
+    if (k == *k0) *k0 = j;
+    r->moving_body[j] = r->moving_body[k];
+    memmove(r->body_com + 3 * j, r->body_com + 3 * k, 3 * sizeof *r->body_com);
+    j++;
+  }
+  r->nmoving = j;
+  w->n = 12 * j;
+  return 0;
+}
+
 int sc_modes_compute(scModel *m, const scModesOptions *o, scModesResult *r,
                      scError *err) {
   memset(r, 0, sizeof *r);
@@ -653,6 +686,7 @@ int sc_modes_compute(scModel *m, const scModesOptions *o, scModesResult *r,
                      m->engine[0].params.ncyl / 2.0; // four-stroke
   }
   sc_sim_destroy(s);
+  if (!rc) rc = isolate(&w, o, r, in_group, &k0, err);
   if (!rc) {
     set_viscous(&w, false);
     rc = jacobian(&w, A0, err);
@@ -667,6 +701,7 @@ int sc_modes_compute(scModel *m, const scModesOptions *o, scModesResult *r,
     rc = analyse(&w, A0, A1, k0, rb, r, err);
   }
   free(w.ch);
+  free(w.full_body);
   free(w.saved);
   free(A0);
   free(A1);

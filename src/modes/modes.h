@@ -23,6 +23,8 @@ typedef struct scModesOptions {
   int lock[SC_MODES_MAX_LOCK]; ///< joints locked besides engine cranks
   int nlock;
   bool lock_cranks;          ///< lock every sidcar:engine's crank joint
+  bool isolate;              ///< hold every body outside the body's group
+                             ///< (the powertrain on its mounts in a car)
   bool crank_axis_given;     ///< crank_axis set (else the engine's)
   double crank_axis[3];      ///< in the body's root-link frame [-]
   double eps;                ///< finite-difference step [m, rad, m/s, rad/s]

@@ -83,6 +83,14 @@ bool sc_sim_lock_joint(scSim *s, int joint, scError *err) {
   return false;
 }
 
+void sc_sim_hold_body(scSim *s, int body) {
+  dBodyID id = body >= 0 && body < s->model->nbody ? s->body[body] : 0;
+  if (!id) return;
+  dBodySetLinearVel(id, 0, 0, 0);
+  dBodySetAngularVel(id, 0, 0, 0);
+  dBodySetKinematic(id);
+}
+
 extern const scSimKind sc_kind_engine;
 
 void sc_sim_hold_engines(scSim *s) {

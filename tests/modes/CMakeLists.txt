@@ -13,6 +13,15 @@ if(TARGET sidcar_modes)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/modes_cli.sh
             $<TARGET_FILE:sidcar> ${CMAKE_SOURCE_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/modes_cli)
+  # The global car's powertrain on its mounts (settle 6 s of the car: about
+  # 20 s): in the first round only, with the car's other full acceptance.
+  if(SIDCAR_FULL_ACCEPTANCE)
+    add_test(NAME modes_global_car
+      COMMAND ${SIDCAR_SYSTEM_PYTHON3}
+              ${CMAKE_CURRENT_SOURCE_DIR}/modes_global_car.py
+              $<TARGET_FILE:sidcar> ${CMAKE_SOURCE_DIR}
+              ${CMAKE_CURRENT_BINARY_DIR}/modes_global_car)
+  endif()
   if(SIDCAR_SANITIZE)
     # --frames makes a renderer: Mesa's own leaks are suppressed as in the
     # render tests (tests/render/lsan-mesa.supp).
