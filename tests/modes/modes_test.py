@@ -93,6 +93,33 @@ for axis in ([0, 1, 0], [1, 0, 1]):
     check(d < 0.1, "crank axis %s: TRA %.5f deg from I^-1 e (%s)" %
           (axis, d, np.round(tra / np.linalg.norm(tra), 5)))
 
+# -- the elastic centre: the mounts' stiffness at rest (no preload term)
+# moved to a point P = COM + p, K_P = T^T K T with T = [[1, [p]x], [0, 1]];
+# its coupling block A [p]x + B is symmetric at the centre: solved here by
+# least squares over the three components of its skew part ---------------
+q0 = rig.static_deflection()
+K = rig.elastic(rot)
+A, B = K[:3, :3], K[:3, 3:]
+
+
+def skew_part(p):
+    C = A @ np.array([[0, -p[2], p[1]], [p[2], 0, -p[0]], [-p[1], p[0], 0]]) + B
+    return np.array([C[2, 1] - C[1, 2], C[0, 2] - C[2, 0], C[1, 0] - C[0, 1]])
+
+
+c0 = skew_part(np.zeros(3))
+L = np.column_stack([skew_part(np.eye(3)[i]) - c0 for i in range(3)])
+p_centre = np.linalg.lstsq(L, -c0, rcond=None)[0]
+centre = rig.com + q0[:3] + p_centre
+ec = res["elastic_centre"]
+d = np.linalg.norm(np.array(ec["point"]) - centre)
+check(d < 1e-4, "elastic centre %s m, %.2g m from the test's %s" %
+      (np.round(ec["point"], 5), d, np.round(centre, 5)))
+u = np.linalg.solve(K, np.array([0, 0, 0, *(rot @ [0, 1, 0])]))[3:]
+d = angle_deg(ec["roll_axis"], u)
+check(d < 0.01, "elastic roll axis %.4f deg from the rotation K^-1 [0; e]"
+      % d)
+
 # -- deterministic ---------------------------------------------------------
 modes(RIG, os.path.join(WORK, "rig2"), "--body", "block", "--crank-axis",
       "0,1,0")
