@@ -184,11 +184,27 @@ static void print_table(FILE *out, const scModel *m, const scModesOptions *o,
             r->elastic_axis[2], r->elastic_tra_angle_deg);
 }
 
+// JSON has no NaN/Inf: null.
 static void put_g9(FILE *f, double v) {
   char buf[SC_G9_MAX];
-  if (!isfinite(v)) v = 0.0;
+  if (!isfinite(v)) {
+    fputs("null", f);
+    return;
+  }
   sc_format_g9(v, buf);
   fputs(buf, f);
+}
+
+// A JSON string: quotes, backslashes and control characters escaped.
+static void put_string(FILE *f, const char *s) {
+  fputc('"', f);
+  for (; s && *s; ++s) {
+    unsigned char ch = (unsigned char)*s;
+    if (ch == '"' || ch == '\\') fprintf(f, "\\%c", ch);
+    else if (ch < 0x20) fprintf(f, "\\u%04x", ch);
+    else fputc(ch, f);
+  }
+  fputc('"', f);
 }
 
 static void put_vec(FILE *f, const double *v, int n) {
@@ -202,9 +218,11 @@ static void put_vec(FILE *f, const double *v, int n) {
 
 static void write_json(FILE *f, const scModel *m, const scModesOptions *o,
                        const scModesResult *r) {
-  fprintf(f, "{\n  \"model\": \"%s\",\n  \"body\": \"%s\",\n", m->name,
-          m->link[m->body[o->body].root_link].name);
-  fputs("  \"dt\": ", f);
+  fputs("{\n  \"model\": ", f);
+  put_string(f, m->name);
+  fputs(",\n  \"body\": ", f);
+  put_string(f, m->link[m->body[o->body].root_link].name);
+  fputs(",\n  \"dt\": ", f);
   put_g9(f, o->sim.dt);
   fputs(",\n  \"mass\": ", f);
   put_g9(f, r->mass);
@@ -264,8 +282,9 @@ static void write_json(FILE *f, const scModel *m, const scModesOptions *o,
     }
     fputs(",\n     \"bodies\": {", f);
     for (int b = 0; b < r->nmoving; ++b) {
-      fprintf(f, "%s\"%s\": ", b ? ", " : "",
-              m->link[m->body[r->moving_body[b]].root_link].name);
+      if (b) fputs(", ", f);
+      put_string(f, m->link[m->body[r->moving_body[b]].root_link].name);
+      fputs(": ", f);
       put_vec(f, md->body_shape + 6 * b, 6);
     }
     fprintf(f, "}}%s\n", k + 1 < r->nmode ? "," : "");
