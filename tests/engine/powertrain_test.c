@@ -465,6 +465,149 @@ static void test_shaking_force_order2(void) {
   sc_model_free(m);
 }
 
+// Kinetic energy of an ODE body [J]: m v^2 / 2 + w^T (R I R^T) w / 2.
+static double body_kinetic(dBodyID b) {
+  dMass ms;
+  dBodyGetMass(b, &ms);
+  const dReal *v = dBodyGetLinearVel(b), *w = dBodyGetAngularVel(b);
+  const dReal *R = dBodyGetRotation(b); // row-major 3x4
+  double wb[3]; // w in the body frame: R^T w
+  for (int i = 0; i < 3; ++i)
+    wb[i] = R[0 * 4 + i] * w[0] + R[1 * 4 + i] * w[1] + R[2 * 4 + i] * w[2];
+  double rot = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) rot += wb[i] * ms.I[i * 4 + j] * wb[j];
+  return 0.5 * ms.mass * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) +
+         0.5 * rot;
+}
+
+// Issue 14 item 5: the gas work reaches the crank through the multibody
+// mechanism. The block held, the crank turned at a constant 1500 rpm by a
+// velocity motor (a cycle, 4 pi, is 800 steps of 1e-4 s), fuel on at full
+// throttle. Over the 3rd fired cycle:
+//  - the indicated work, the integral of p dV: the run's cylinder
+//    pressures p_n (each computed at the step's start angle theta_n)
+//    against the closed-form volume V(theta) (sc_engine_volume),
+//    trapezoidal in the samples: second order in the step (the big-end
+//    work below came out 1738.70, 1738.67, 1738.65 J at dt 1e-4, 5e-5,
+//    2.5e-5 s: the continuous value);
+//  - on the ODE bodies, the big-end joints' constraint force and torque on
+//    the crankshaft (dJointFeedback) times its velocity and rate after
+//    the step (semi-implicit Euler moves a body by v_{n+1} dt), plus the
+//    change of kinetic energy of pistons and rods and less gravity's work
+//    on them (both nearly 0 over a whole cycle at constant speed): what
+//    the rods pass on. Required within 1 % of the integral of p dV (the
+//    loop joints' error, 1e-5 m of 80 mm of stroke, is 1e-4 of it);
+//  - on the ODE bodies, the gas force times the piston body's velocity:
+//    the work the element puts in. The force of a step is p_n A held over
+//    it (forces at the start positions, as semi-implicit Euler wants:
+//    src/ode/engine.c), so this is the forward rectangle rule of p dV,
+//    which exceeds the integral by (1/2) sum (p_n - p_n+1) dV_n, first
+//    order in the step. Required within 1 % of that rectangle rule, the
+//    excess over the integral printed (the mechanism's constraint
+//    stabilisation does not pass it on to the crank).
+static void test_gas_work_through_mechanism(void) {
+  scModel *m = load(true);
+  scSim *s = m ? make(m, false) : NULL;
+  ENSURE(s);
+  const scEngine *e = sc_sim_engine_model(s, 0);
+  int ncyl = e->p.ncyl;
+  const double dt = sc_sim_options(s)->dt, w = 1500 * M_PI / 30;
+  const long per_cycle = (long)llround(4 * M_PI / (w * dt));
+  dJointID crank = joint(s, "crank");
+  dJointSetHingeParam(crank, dParamVel, w);
+  dJointSetHingeParam(crank, dParamFMax, 1e6);
+  sc_sim_set_input(s, sc_sim_input_id(s, "fuel"), 1);
+  sc_sim_set_input(s, sc_sim_input_id(s, "governor"), 0);
+  sc_sim_set_input(s, sc_sim_input_id(s, "fuel_cmd"), 1);
+  sc_sim_set_input(s, sc_sim_input_id(s, "throttle"), 1);
+  dBodyID crank_body = dJointGetBody(crank, 0);
+  dJointID pin[SC_ENGINE_MAX_CYL], bore[SC_ENGINE_MAX_CYL];
+  dBodyID piston[SC_ENGINE_MAX_CYL], rod[SC_ENGINE_MAX_CYL];
+  static dJointFeedback fb[SC_ENGINE_MAX_CYL];
+  for (int c = 0; c < ncyl; ++c) {
+    char name[16];
+    snprintf(name, sizeof name, "crank_pin%d", c + 1);
+    pin[c] = joint(s, name);
+    snprintf(name, sizeof name, "bore%d", c + 1);
+    bore[c] = joint(s, name);
+    ENSURE(pin[c] && bore[c]);
+    dJointSetFeedback(pin[c], &fb[c]);
+    piston[c] = dJointGetBody(bore[c], 0);
+    rod[c] = dJointGetBody(pin[c], 0) == crank_body ? dJointGetBody(pin[c], 1)
+                                                    : dJointGetBody(pin[c], 0);
+    ENSURE(rod[c] && rod[c] != crank_body);
+  }
+  double w_trap = 0, w_rect = 0, w_piston = 0, w_pin = 0;
+  double ke0 = 0, ke1 = 0, w_grav = 0, z0[2 * SC_ENGINE_MAX_CYL];
+  double th_prev = 0, p_prev[SC_ENGINE_MAX_CYL] = {0};
+  const long first = 2 * per_cycle, last = 3 * per_cycle; // steps [first, last)
+  for (long k = 0; k <= last; ++k) {
+    if (k == first) {
+      for (int c = 0; c < ncyl; ++c) {
+        ke0 += body_kinetic(piston[c]) + body_kinetic(rod[c]);
+        z0[2 * c] = dBodyGetPosition(piston[c])[2];
+        z0[2 * c + 1] = dBodyGetPosition(rod[c])[2];
+      }
+    }
+    if (k == last) {
+      for (int c = 0; c < ncyl; ++c) {
+        ke1 += body_kinetic(piston[c]) + body_kinetic(rod[c]);
+        dMass mp, mr;
+        dBodyGetMass(piston[c], &mp);
+        dBodyGetMass(rod[c], &mr);
+        double g = -sc_sim_options(s)->gravity[2];
+        w_grav -= mp.mass * g * (dBodyGetPosition(piston[c])[2] - z0[2 * c]);
+        w_grav -= mr.mass * g * (dBodyGetPosition(rod[c])[2] - z0[2 * c + 1]);
+      }
+    }
+    ENSURE(step(s));
+    // After step k: the angle theta_k and pressures p_k it was applied at,
+    // the bodies' velocities at its end.
+    const scSimEngineInfo *in = sc_sim_engine_info(s, 0);
+    if (k > first) { // the pressures of step k - 1 over [theta_k-1, theta_k]
+      for (int c = 0; c < ncyl; ++c) {
+        double dv = sc_engine_volume(e, sc_engine_cyl_alpha(e, c, in->theta)) -
+                    sc_engine_volume(e, sc_engine_cyl_alpha(e, c, th_prev));
+        w_rect += p_prev[c] * dv;
+        w_trap += 0.5 * (p_prev[c] + in->out.p[c]) * dv;
+      }
+    }
+    th_prev = in->theta;
+    for (int c = 0; c < ncyl; ++c) p_prev[c] = in->out.p[c];
+    if (k < first || k == last) continue;
+    const dReal *vc = dBodyGetLinearVel(crank_body);
+    const dReal *wc = dBodyGetAngularVel(crank_body);
+    for (int c = 0; c < ncyl; ++c) {
+      dVector3 axis;
+      dJointGetSliderAxis(bore[c], axis);
+      const dReal *vp = dBodyGetLinearVel(piston[c]);
+      double v_along = vp[0] * axis[0] + vp[1] * axis[1] + vp[2] * axis[2];
+      w_piston += -in->out.force[c] * v_along * dt;
+      bool on_1 = dJointGetBody(pin[c], 0) == crank_body;
+      const dReal *f = on_1 ? fb[c].f1 : fb[c].f2;
+      const dReal *t = on_1 ? fb[c].t1 : fb[c].t2;
+      w_pin += (f[0] * vc[0] + f[1] * vc[1] + f[2] * vc[2] +
+                t[0] * wc[0] + t[1] * wc[1] + t[2] * wc[2]) * dt;
+    }
+  }
+  double passed = w_pin + (ke1 - ke0) - w_grav;
+  printf("  1500 rpm, full throttle, one cycle of %d cylinders: integral of "
+         "p dV %.3f J (the step's rectangle rule %.3f, %+.2e)\n"
+         "  big-end work on the crank %.3f J + kinetic %.5f J - gravity "
+         "%.5f J = %.3f J (%+.2e)\n"
+         "  gas force x piston velocity %.3f J: %+.2e of the rectangle "
+         "rule, %+.2e of the integral\n",
+         ncyl, w_trap, w_rect, w_rect / w_trap - 1, w_pin, ke1 - ke0, w_grav,
+         passed, passed / w_trap - 1, w_piston, w_piston / w_rect - 1,
+         w_piston / w_trap - 1);
+  ENSURE(w_trap > 100.0 * ncyl); // a fired cycle: 400 J a cylinder
+  ENSURE_REL(passed, w_trap, 0.01);
+  ENSURE_REL(w_piston, w_rect, 0.01);
+  sc_sim_destroy(s);
+  sc_model_free(m);
+}
+
 // The URDF element's errors name the file, the line and the element.
 static void test_engine_element_errors(void) {
   FILE *f = fopen(kFile, "rb");
@@ -515,5 +658,6 @@ int main(int argc, char **argv) {
   RUN_TEST(test_idle_mount_order2, filter);
   RUN_TEST(test_dyno_mount_moment, filter);
   RUN_TEST(test_shaking_force_order2, filter);
+  RUN_TEST(test_gas_work_through_mechanism, filter);
   TEST_MAIN_END();
 }
