@@ -303,6 +303,19 @@ typedef struct scModel {
   struct scModelExt *ext;  ///< next, in file order (sidcar/model_ext.h)
 } scModel;
 
+/// One attribute set over the file's (`sidcar run --set NAME=VALUE`,
+/// docs/run.md): NAME is [KIND:]ELEMENT.[CHILD.]...ATTR, ELEMENT a
+/// sidcar: element's name (KIND: its kind, `bushing`, ... where names
+/// clash), or `link:NAME` / `joint:NAME` (with the short forms
+/// link:NAME.mass|ixx..izz and joint:NAME.lower|upper|effort|velocity|
+/// damping|friction); a CHILD by its tag, where only one has it, or by
+/// its axis, side or name ('+' for the blanks: `rx+ry+rz`). VALUE is
+/// written in as if the file said it, so it is checked like the file.
+typedef struct scOverride {
+  const char *name;  ///< "mount_engine.z.k"
+  const char *value; ///< "2.4e5"
+} scOverride;
+
 /// How to load.
 typedef struct scLoadOptions {
   /// Colon-separated directories searched for package://NAME/... : a
@@ -314,6 +327,12 @@ typedef struct scLoadOptions {
 /// "file:line: what is wrong" in err. Never aborts on user data.
 scModel *sc_model_load_urdf(const char *path, const scLoadOptions *opt,
                             scError *err);
+
+/// sc_model_load_urdf with the n attributes `ov` set over the file's, in
+/// order. A name that matches nothing, or a value the loader rejects,
+/// fails with "option --set NAME=VALUE: what is wrong".
+scModel *sc_model_load_urdf_set(const char *path, const scLoadOptions *opt,
+                                const scOverride *ov, int n, scError *err);
 
 /// The same from a buffer (the fuzzer's entry); `name` stands for the file
 /// in messages and relative mesh paths resolve against `base_dir` (NULL:

@@ -76,6 +76,10 @@ typedef struct scRunFacts {
   bool settled;              ///< a static equilibrium was found first
   double settle_s;           ///< its simulated time [s]
   double settle_speed;       ///< the fastest body's speed at its end
+  /// Attributes set over the model file's (--set), in the order given:
+  /// summary.json's "overrides" object (left out when there are none).
+  const scOverride *overrides;
+  int noverrides;
 } scRunFacts;
 
 /// Writes summary.json and puts both files in place.

@@ -9,7 +9,7 @@ target_compile_definitions(sidcar PRIVATE SIDCAR_VERSION="${PROJECT_VERSION}")
 # build/sidcar, where the README and tools/ expect it.
 set_target_properties(sidcar PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # sidcar check: the URDF loader's validation and summary.
-target_sources(sidcar PRIVATE cmd_check.c cli_model.c)
+target_sources(sidcar PRIVATE cmd_check.c cli_model.c overrides.c)
 target_link_libraries(sidcar PRIVATE sidcar_model)
 # sidcar run needs the simulation layer (ODE elements + model loader).
 if(TARGET sidcar_sim)

@@ -5,6 +5,12 @@
 
 scModel *sc_cli_load_model(const scCommandSpec *spec,
                            const char *package_path) {
+  return sc_cli_load_model_set(spec, package_path, NULL, 0);
+}
+
+scModel *sc_cli_load_model_set(const scCommandSpec *spec,
+                               const char *package_path,
+                               const scOverride *ov, int n) {
   if (spec->positional_count != 1) {
     fprintf(stderr, "sidcar %s: give one URDF file (see sidcar %s --help)\n",
             spec->name, spec->name);
@@ -12,7 +18,7 @@ scModel *sc_cli_load_model(const scCommandSpec *spec,
   }
   scLoadOptions opt = {package_path};
   scError err = {{0}};
-  scModel *m = sc_model_load_urdf(spec->positional[0], &opt, &err);
+  scModel *m = sc_model_load_urdf_set(spec->positional[0], &opt, ov, n, &err);
   if (!m) fprintf(stderr, "sidcar %s: %s\n", spec->name, err.message);
   return m;
 }

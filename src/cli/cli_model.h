@@ -10,5 +10,9 @@
 // and it loads. Diagnostics are left to the caller.
 scModel *sc_cli_load_model(const scCommandSpec *spec,
                            const char *package_path);
+/// The same with attributes set over the file's (--set; NULL: none).
+scModel *sc_cli_load_model_set(const scCommandSpec *spec,
+                               const char *package_path,
+                               const scOverride *ov, int n);
 
 #endif

@@ -7,6 +7,7 @@
 #include "cli_model.h"
 #include "commands.h"
 #include "options.h"
+#include "overrides.h"
 #include "sidcar/model.h"
 #ifdef SIDCAR_HAVE_SIM
 #include "sidcar/recorder.h"
@@ -16,6 +17,7 @@
 typedef struct CheckArgs {
   const char *package_path;
   bool channels;
+  scOptList sets; // --set NAME=VALUE
 } CheckArgs;
 
 static void make_spec(CheckArgs *a, scOption *opt, size_t cap,
@@ -28,6 +30,8 @@ static void make_spec(CheckArgs *a, scOption *opt, size_t cap,
       {"channels", SC_OPT_FLAG, &a->channels, "", "off",
        "also list every column a run records (channels.csv's header)", NULL,
        false, NULL},
+      {"set", SC_OPT_LIST, &a->sets, "", "none", sc_cli_set_help, NULL,
+       false, "NAME=VALUE"},
       {NULL, 0, NULL, NULL, NULL, NULL, NULL, false, NULL},
   };
   _Static_assert(sizeof table <= SC_MAX_OPTIONS * sizeof(scOption),
@@ -35,7 +39,7 @@ static void make_spec(CheckArgs *a, scOption *opt, size_t cap,
   (void)cap;
   memcpy(opt, table, sizeof table);
   spec->name = "check";
-  spec->usage = "sidcar check FILE.urdf [--package-path DIRS]";
+  spec->usage = "sidcar check FILE.urdf [--package-path DIRS] [--set NAME=VALUE ...]";
   spec->summary =
       "Loads a URDF file and its sidcar: extension elements (see\n"
       "docs/urdf-extensions.md), checks everything, and prints a summary:\n"
@@ -136,14 +140,21 @@ static void print_run_facts(FILE *out, const scModel *m, bool channels) {
 #endif
 
 int sc_cmd_check(int argc, char **argv) {
-  CheckArgs a = {NULL, false};
+  CheckArgs a;
+  memset(&a, 0, sizeof a);
   scOption options[SC_MAX_OPTIONS];
   const char *positional[1] = {NULL};
   scCommandSpec spec;
   make_spec(&a, options, sizeof options, positional, &spec);
   int parsed = sc_options_parse_command(&spec, argc, argv);
   if (parsed >= 0) return parsed;
-  scModel *m = sc_cli_load_model(&spec, a.package_path);
+  scCliOverrides sets;
+  scError err = {{0}};
+  if (!sc_cli_overrides(&a.sets, &sets, &err)) {
+    fprintf(stderr, "sidcar check: %s\n", err.message);
+    return SC_EXIT_USAGE;
+  }
+  scModel *m = sc_cli_load_model_set(&spec, a.package_path, sets.ov, sets.n);
   if (!m) return SC_EXIT_USAGE;
   for (int i = 0; i < m->ndiag; ++i)
     fprintf(stderr, "warning: %s%s\n", m->diag[i].message,

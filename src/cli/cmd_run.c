@@ -16,6 +16,7 @@
 #include "cli_model.h"
 #include "commands.h"
 #include "options.h"
+#include "overrides.h"
 #include "sidcar/excitation.h"
 #include "sidcar/pose.h"
 #include "sidcar/output_file.h"
@@ -41,6 +42,7 @@ typedef struct RunArgs {
   double slope, fps;
   const char *frames, *video, *size, *follow;
   const char *channels; // --channels globs, or NULL: every column
+  scOptList sets;       // --set NAME=VALUE
 } RunArgs;
 
 static const char *const kStepper[] = {"step", "quickstep", NULL};
@@ -62,6 +64,8 @@ static void make_spec(RunArgs *a, scOption *opt, size_t cap,
           "gear, spin.<joint> [rad/s]; with a sidcar:engine starter, fuel, "
           "throttle, governor, fuel_cmd, dyno [N*m]; `sidcar check FILE` "
           "lists a model's with units and ranges (docs/scenarios.md)"),
+      {"set", SC_OPT_LIST, &a->sets, "", "none", sc_cli_set_help, NULL,
+       false, "NAME=VALUE"},
       NUM("duration", duration, "s", "the scenario's, else 1",
           "simulated time after t = 0"),
       NUM("dt", dt, "s", "the scenario's, else 1e-4", "time step"),
@@ -570,7 +574,10 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen,
   if (a.ground) so.ground = true;
   sc_run_couple(&so, &ro);
 
-  scModel *m = sc_cli_load_model(&spec, a.package_path);
+  scCliOverrides sets;
+  if (!sc_cli_overrides(&a.sets, &sets, &err))
+    return fail(SC_EXIT_USAGE, err.message);
+  scModel *m = sc_cli_load_model_set(&spec, a.package_path, sets.ov, sets.n);
   if (!m) return SC_EXIT_USAGE;
   for (int i = 0; i < m->ndiag; ++i)
     fprintf(stderr, "warning: %s\n", m->diag[i].message);
@@ -669,7 +676,7 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen,
                       res.settle_wall_s, load_wall_s, SIDCAR_VERSION,
                       a.scenario, argc, argv, a.dt, a.duration,
                       a.record_every, ro.settle, res.settle_s,
-                      res.settle_speed};
+                      res.settle_speed, sets.ov, sets.n};
   if (!sc_recorder_finish(out.rec, &facts, &err)) goto done;
   if (interrupted) {
     sc_error_set(&err, "%s by %s (rows up to then kept in %s/channels.csv, "

@@ -83,6 +83,20 @@ static bool set_value(scOption *o, const char *text, scError *err) {
                i ? ", " : " ", o->choices[i]);
     }
     return false;
+  case SC_OPT_LIST: {
+    scOptList *l = o->target;
+    if (*text == 0) {
+      sc_error_set(err, "option --%s: empty value", o->name);
+      return false;
+    }
+    if (l->n >= SC_MAX_REPEATS) {
+      sc_error_set(err, "option --%s: given more than %d times", o->name,
+                   SC_MAX_REPEATS);
+      return false;
+    }
+    l->v[l->n++] = text;
+    return true;
+  }
   case SC_OPT_FLAG:
     break;
   }
@@ -129,7 +143,7 @@ scParseResult sc_options_parse(scCommandSpec *spec, int argc, char **argv,
                    (int)name_len, name, spec->name);
       return SC_PARSE_ERROR;
     }
-    if (o->given) {
+    if (o->given && o->kind != SC_OPT_LIST) {
       sc_error_set(err, "option --%s is given twice", o->name);
       return SC_PARSE_ERROR;
     }
@@ -164,6 +178,7 @@ void sc_options_print_help(const scCommandSpec *spec, FILE *out) {
     case SC_OPT_NUMBER: meta = " X"; break;
     case SC_OPT_COUNT: meta = " N"; break;
     case SC_OPT_STRING: meta = " FILE"; break;
+    case SC_OPT_LIST: meta = " X"; break;
     case SC_OPT_CHOICE: meta = " NAME"; break;
     case SC_OPT_FLAG: meta = ""; break;
     }

@@ -14,15 +14,24 @@ typedef enum scOptKind {
   SC_OPT_STRING, // const char *
   SC_OPT_CHOICE, // int index into choices
   SC_OPT_FLAG,   // bool, takes no value
+  SC_OPT_LIST,   // scOptList, repeatable: every value in order
 } scOptKind;
 
 // Room for a command's option table (checked at compile time).
 enum { SC_MAX_OPTIONS = 64 };
 
+// The values of a repeatable option (argv's own strings).
+enum { SC_MAX_REPEATS = 64 };
+typedef struct scOptList {
+  int n;
+  const char *v[SC_MAX_REPEATS];
+} scOptList;
+
 typedef struct scOption {
   const char *name;           // "k" for --k
   scOptKind kind;
-  void *target;               // double*, long*, const char**, int*, bool*
+  void *target;               // double*, long*, const char**, int*, bool*,
+                              // scOptList*
   const char *unit;           // "N/m", "s", "" for none
   const char *default_text;   // "required", "0", "secant", ...
   const char *help;           // one line

@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 
 #include "loader.h"
+#include "override.h"
 #include "sidcar/model.h"
 #include "urdf_adapter.h"
 
@@ -102,6 +103,30 @@ static void loader_free(scLoader *ld) {
   free(ld->diag_line);
 }
 
+// --set: the edited text is loaded like a file (override.h).
+static scModel *load_set(const char *xml, size_t len, const char *name,
+                         const char *base_dir, const scLoadOptions *opt,
+                         const scOverride *ov, int n, scError *err) {
+  if (n <= 0)
+    return sc_model_load_urdf_string(xml, len, name, base_dir, opt, err);
+  scError local = {{0}};
+  if (!err) err = &local;
+  int *lines = calloc((size_t)n, sizeof *lines);
+  char *edited = NULL;
+  size_t edited_len = 0;
+  scModel *m = NULL;
+  if (!lines) sc_error_set(err, "%s: out of memory", name);
+  else if (sc_override_text(xml, len, name, ov, n, &edited, &edited_len,
+                            lines, err)) {
+    m = sc_model_load_urdf_string(edited, edited_len, name, base_dir, opt,
+                                  err);
+    if (!m) sc_override_blame(ov, n, lines, name, err);
+  }
+  free(edited);
+  free(lines);
+  return m;
+}
+
 scModel *sc_model_load_urdf_string(const char *xml, size_t len,
                                    const char *name, const char *base_dir,
                                    const scLoadOptions *opt, scError *err) {
@@ -147,6 +172,11 @@ scModel *sc_model_load_urdf_string(const char *xml, size_t len,
 
 scModel *sc_model_load_urdf(const char *path, const scLoadOptions *opt,
                             scError *err) {
+  return sc_model_load_urdf_set(path, opt, NULL, 0, err);
+}
+
+scModel *sc_model_load_urdf_set(const char *path, const scLoadOptions *opt,
+                                const scOverride *ov, int n, scError *err) {
   FILE *f = fopen(path, "rb");
   if (!f) {
     sc_error_set(err, "%s: cannot open: %s", path, strerror(errno));
@@ -196,7 +226,7 @@ scModel *sc_model_load_urdf(const char *path, const scLoadOptions *opt,
   if (slash == dir) slash[1] = 0;
   else if (slash) *slash = 0;
   else strcpy(dir, ".");
-  scModel *m = sc_model_load_urdf_string(buf, len, path, dir, opt, err);
+  scModel *m = load_set(buf, len, path, dir, opt, ov, n, err);
   free(buf);
   free(dir);
   return m;

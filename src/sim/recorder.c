@@ -412,7 +412,18 @@ bool sc_recorder_finish(scRecorder *r, const scRunFacts *f, scError *err) {
     fprintf(fp, "%s", i ? ", " : "");
     json_string(fp, f->argv[i]);
   }
-  json_key_number(fp, "],\n  \"dt_s\": ", f->dt_s);
+  fputc(']', fp);
+  if (f->noverrides > 0) {
+    fprintf(fp, ",\n  \"overrides\": {");
+    for (int i = 0; i < f->noverrides; ++i) {
+      fprintf(fp, "%s", i ? ", " : "");
+      json_string(fp, f->overrides[i].name);
+      fprintf(fp, ": ");
+      json_string(fp, f->overrides[i].value);
+    }
+    fputc('}', fp);
+  }
+  json_key_number(fp, ",\n  \"dt_s\": ", f->dt_s);
   json_key_number(fp, ",\n  \"duration_s\": ", f->duration_s);
   fprintf(fp, ",\n  \"record_every\": %ld", f->record_every);
   fprintf(fp, ",\n  \"settle\": {\"done\": %s, \"simulated_s\": ",

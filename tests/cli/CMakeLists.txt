@@ -33,3 +33,9 @@ add_test(NAME cli_interrupt_random
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_random.sh
           $<TARGET_FILE:sidcar> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/interrupt_random)
+# --set NAME=VALUE on run and check (issue 17): the value set is the value
+# written (byte-identical to an edited copy), bad names and values exit 2.
+add_test(NAME cli_set
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/set.sh
+          $<TARGET_FILE:sidcar> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/set)
