@@ -1,6 +1,7 @@
 # The simulation layer: ODE world from a model, step loop, recorder.
 add_library(sidcar_sim STATIC sim.c world.c structure.c kinds.c contact.c
-  recorder.c excitation.c scenario.c time_table.c axis_sid.c bushing.c
+  recorder.c excitation.c scenario.c yaml_doc.c time_table.c axis_sid.c
+  bushing.c
   joint_damping.c drive.c link_torque.c run.c
   gear.c crank_torque.c spin.c engine_element.c tire.c
   clutch.c damper.c vehicle.c shaft.c brake.c inputs.c)

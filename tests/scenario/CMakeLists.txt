@@ -15,6 +15,7 @@ if(SIDCAR_FUZZ)
   pkg_check_modules(SCN_YAML REQUIRED IMPORTED_TARGET yaml-0.1)
   add_executable(fuzz_scenario fuzz_scenario.c
     ${CMAKE_SOURCE_DIR}/src/sim/scenario.c
+    ${CMAKE_SOURCE_DIR}/src/sim/yaml_doc.c
     ${CMAKE_SOURCE_DIR}/src/sim/time_table.c)
   target_include_directories(fuzz_scenario PRIVATE ${CMAKE_SOURCE_DIR}/include)
   target_link_libraries(fuzz_scenario PRIVATE sidcar_base PkgConfig::SCN_YAML
