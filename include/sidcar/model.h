@@ -334,6 +334,17 @@ scModel *sc_model_load_urdf(const char *path, const scLoadOptions *opt,
 scModel *sc_model_load_urdf_set(const char *path, const scLoadOptions *opt,
                                 const scOverride *ov, int n, scError *err);
 
+/// The names --set takes in the file at `path` that match the glob
+/// `pattern` (`*` any run of characters, `?` one, the rest literal): every
+/// attribute written on a sidcar: element or its children
+/// ("mount_engine.z.loss"), and the short forms of links ("link:NAME.mass",
+/// the inertia's) and joints (their limits and dynamics), in file order.
+/// *names: a malloc'd array of *n malloc'd strings (sc_model_settable_free).
+/// False with "file:line: ..." in err when the file is not XML.
+bool sc_model_settable(const char *path, const char *pattern, char ***names,
+                       int *n, scError *err);
+void sc_model_settable_free(char **names, int n);
+
 /// The same from a buffer (the fuzzer's entry); `name` stands for the file
 /// in messages and relative mesh paths resolve against `base_dir` (NULL:
 /// the current directory).

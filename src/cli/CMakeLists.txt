@@ -16,6 +16,13 @@ if(TARGET sidcar_sim)
   target_sources(sidcar PRIVATE cmd_run.c)
   target_link_libraries(sidcar PRIVATE sidcar_sim)
   target_compile_definitions(sidcar PRIVATE SIDCAR_HAVE_SIM=1)
+  # sidcar sweep: points as child runs, here or on Slurm; summaries read
+  # with json-c, the sensitivities' least squares by LAPACK (dgelsy).
+  pkg_check_modules(JSONC REQUIRED IMPORTED_TARGET json-c)
+  pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
+  target_sources(sidcar PRIVATE cmd_sweep.c sweep_spec.c sweep_point.c
+    sweep_table.c sweep_slurm.c)
+  target_link_libraries(sidcar PRIVATE PkgConfig::JSONC PkgConfig::LAPACKE)
 endif()
 # sidcar render: the off-screen renderer (render/), when it is built.
 if(TARGET sidcar_render)

@@ -147,6 +147,17 @@ static void make_spec(RunArgs *a, scOption *opt, size_t cap,
   spec->max_positional = 1;
 }
 
+int sc_cmd_run_option(const char *name) {
+  RunArgs a;
+  memset(&a, 0, sizeof a);
+  scOption options[SC_MAX_OPTIONS];
+  scCommandSpec spec;
+  const char *positional[1] = {NULL};
+  make_spec(&a, options, sizeof options, &spec, positional);
+  const scOption *o = sc_options_find(&spec, name);
+  return !o ? -1 : o->kind == SC_OPT_FLAG ? 0 : 1;
+}
+
 static int fail(int code, const char *msg) {
   fprintf(stderr, "sidcar run: %s\n", msg);
   return code;

@@ -10,5 +10,10 @@ int sc_cmd_fit(int argc, char **argv);
 int sc_cmd_check(int argc, char **argv);
 int sc_cmd_run(int argc, char **argv);
 int sc_cmd_render(int argc, char **argv);
+int sc_cmd_sweep(int argc, char **argv);
+
+/// sidcar run's option --NAME: 1 takes a value, 0 a flag, -1 no such
+/// option (sidcar sweep checks a spec's run options with it).
+int sc_cmd_run_option(const char *name);
 
 #endif

@@ -19,6 +19,8 @@ static const Command kCommands[] = {
 #ifdef SIDCAR_HAVE_SIM
     {"run", sc_cmd_run,
      "simulate a URDF model from static equilibrium; record channels"},
+    {"sweep", sc_cmd_sweep,
+     "run a design of experiments here or on Slurm; one merged table"},
 #endif
 #ifdef SIDCAR_HAVE_RENDER
     {"render", sc_cmd_render, "draw a URDF model off-screen (PNG, video)"},

@@ -501,3 +501,135 @@ void sc_override_blame(const scOverride *ov, int n, const int *lines,
   }
   sc_error_set(err, "%s (the file with %s)", msg, with);
 }
+
+// --- the names the file offers (sc_model_settable) ----------------------------
+
+// `*` any run, `?` one character, the rest literal.
+static bool glob(const char *p, const char *s) {
+  for (; *p; ++p, ++s) {
+    if (*p == '*') {
+      for (const char *t = s;; ++t) {
+        if (glob(p + 1, t)) return true;
+        if (!*t) return false;
+      }
+    }
+    if (!*s || (*p != '?' && *p != *s)) return false;
+  }
+  return !*s;
+}
+
+typedef struct Names {
+  const char *pattern;
+  char **v;
+  int n;
+  bool oom;
+} Names;
+
+static void offer(Names *ns, const char *name) {
+  if (ns->oom || !glob(ns->pattern, name)) return;
+  char **grown = realloc(ns->v, (size_t)(ns->n + 1) * sizeof *grown);
+  char *copy = grown ? strdup(name) : NULL;
+  if (grown) ns->v = grown;
+  if (!copy) {
+    ns->oom = true;
+    return;
+  }
+  ns->v[ns->n++] = copy;
+}
+
+// prefix.ATTR for every attribute of e, then each child's under
+// prefix.SELECTOR.
+static void offer_tree(Names *ns, const scXmlElem *e, const char *prefix,
+                       bool top) {
+  char name[600];
+  for (int i = 0; i < e->nattr; ++i) {
+    if (top && strcmp(e->attr[i].name, "name") == 0) continue;
+    snprintf(name, sizeof name, "%s.%s", prefix, e->attr[i].name);
+    offer(ns, name);
+  }
+  for (int i = 0; i < e->nchild; ++i) {
+    char sel[200];
+    selector(e, e->child[i], sel, sizeof sel);
+    snprintf(name, sizeof name, "%s.%s", prefix, sel);
+    offer_tree(ns, e->child[i], name, false);
+  }
+}
+
+bool sc_model_settable(const char *path, const char *pattern, char ***names,
+                       int *n, scError *err) {
+  *names = NULL;
+  *n = 0;
+  FILE *f = fopen(path, "rb");
+  if (!f) {
+    sc_error_set(err, "%s: cannot open", path);
+    return false;
+  }
+  char *buf = NULL;
+  size_t len = 0, cap = 0, got;
+  do {
+    if (len == cap) {
+      char *more = cap < (64u << 20) ? realloc(buf, cap ? 2 * cap : 65536)
+                                     : NULL;
+      if (!more) {
+        free(buf);
+        fclose(f);
+        sc_error_set(err, "%s: too large or out of memory", path);
+        return false;
+      }
+      buf = more;
+      cap = cap ? 2 * cap : 65536;
+    }
+    got = fread(buf + len, 1, cap - len, f);
+    len += got;
+  } while (got > 0);
+  fclose(f);
+  scXmlElem *doc = sc_xml_prescan(buf, len, path, NULL, err)
+                       ? sc_tinyxml_read(buf, len, path, err)
+                       : NULL;
+  free(buf);
+  if (!doc) return false;
+  const scXmlElem *robot = sc_xml_child(doc, "robot");
+  Names ns = {pattern, NULL, 0, false};
+  for (int i = 0; robot && i < robot->nchild; ++i) {
+    const scXmlElem *e = robot->child[i];
+    const char *en = elem_name(e);
+    char prefix[300];
+    if (en && strncmp(e->name, "sidcar:", 7) == 0) {
+      offer_tree(&ns, e, en, true);
+    } else if (en && (strcmp(e->name, "link") == 0 ||
+                      strcmp(e->name, "joint") == 0)) {
+      snprintf(prefix, sizeof prefix, "%s:%s", e->name, en);
+      for (size_t k = 0; k < sizeof kShort / sizeof kShort[0]; ++k) {
+        if (strcmp(kShort[k].tag, e->name) != 0) continue;
+        // the short form where the file has what it stands for
+        const scXmlElem *at = e;
+        char path_buf[64];
+        snprintf(path_buf, sizeof path_buf, "%s", kShort[k].path);
+        char *part = path_buf, *dot;
+        while (at && (dot = strchr(part, '.'))) {
+          *dot = 0;
+          at = sc_xml_child(at, part);
+          part = dot + 1;
+        }
+        if (!at) continue;
+        char name[400];
+        snprintf(name, sizeof name, "%s.%s", prefix, kShort[k].attr);
+        offer(&ns, name);
+      }
+    }
+  }
+  sc_xml_free(doc);
+  if (ns.oom) {
+    sc_model_settable_free(ns.v, ns.n);
+    sc_error_set(err, "%s: out of memory", path);
+    return false;
+  }
+  *names = ns.v;
+  *n = ns.n;
+  return true;
+}
+
+void sc_model_settable_free(char **names, int n) {
+  for (int i = 0; i < n; ++i) free(names[i]);
+  free(names);
+}
