@@ -16,7 +16,7 @@ add_test(NAME global_car_urdf_generated
           ${CMAKE_CURRENT_BINARY_DIR}/global_car_generated.urdf)
 
 # Areas with their own test folders (each has a CMakeLists.txt).
-foreach(area sid fit io engine ode urdf sim scenario render cli install packages)
+foreach(area sid fit io engine ode urdf sim scenario render cli sweep install packages)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

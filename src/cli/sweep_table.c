@@ -413,8 +413,9 @@ bool sweep_table_write(const SweepSpec *s, const SweepPlan *p, bool plots,
     }
     good = sc_output_commit(&sens, err);
   }
-  // The plots read a table of the ok points (numbers only).
-  if (good && plots && count[0] > 0) {
+  // The plots read a table of the ok points (numbers only); one point
+  // is no plot.
+  if (good && plots && count[0] > 1) {
     char pdir[PATH_MAX + 32], data[PATH_MAX + 48];
     snprintf(pdir, sizeof pdir, "%s/plots", p->dir);
     if (mkdir(pdir, 0777) != 0 && errno != EEXIST) {

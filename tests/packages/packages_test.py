@@ -46,13 +46,15 @@ import shutil
 import subprocess
 import sys
 
-PKG_MODULES = ["ode", "urdfdom", "tinyxml", "yaml-0.1", "osmesa", "libpng"]
+PKG_MODULES = ["ode", "urdfdom", "tinyxml", "yaml-0.1", "osmesa", "libpng",
+               "json-c", "lapacke"]
 # Programs the build and the tests run (tests/**/*.sh, CMakeLists.txt,
 # src/cli/gnuplot.c, tools/test.sh).
 PROGRAMS = ["bash", "sh", "python3", "gnuplot", "cmp", "diff", "awk", "sed",
             "grep", "od", "timeout", "mknod", "mktemp", "check_urdf", "ldd",
             "cmake", "ctest", "pkg-config", "clang", "clang++", "dpkg",
-            "dpkg-query", "ar", "ld"]
+            "dpkg-query", "ar", "ld", "munged", "mungekey", "slurmctld",
+            "slurmd", "sbatch", "squeue", "scontrol", "scancel", "sinfo"]
 CLANG_RUNTIMES = ["libclang_rt.fuzzer-x86_64.a", "libclang_rt.asan-x86_64.a",
                   "libclang_rt.asan_cxx-x86_64.a",
                   "libclang_rt.ubsan_standalone-x86_64.a",
