@@ -117,6 +117,19 @@ rc=$?
   && ok "--timeout 0.5 on a 20000 s run: status timeout, exit 1" \
   || bad "timeout: rc $rc: $(cat "$work/to/sweep.csv")"
 
+# SIGINT to the sweep: the running point stops, the table is written with
+# it interrupted; exit 130.
+"$exe" sweep "$t/mount_rig_long.yaml" --output "$work/int" > "$work/int.out" 2>&1 &
+pid=$!
+for _ in $(seq 100); do [[ -e $work/int/points/p0000/run.log ]] && break; sleep 0.05; done
+sleep 0.5
+kill -INT $pid
+wait $pid
+rc=$?
+[[ $rc -eq 130 ]] && grep -q '^0,200000,interrupted,' "$work/int/sweep.csv" \
+  && ok "SIGINT: the point interrupted in the table, exit 130" \
+  || bad "SIGINT: rc $rc: $(cat "$work/int/sweep.csv" 2>&1)"
+
 # 4. The Latin hypercube: the same seed the same points, one in each of the
 # 6 strata of each parameter (log strata for the stiffness); a glob sets
 # both top mounts' vertical loss.
