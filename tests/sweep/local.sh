@@ -102,6 +102,19 @@ rc=$?
   && [[ $(grep -c ',0.35,ok,' "$work/a/sweep.csv") -eq 4 ]] \
   && ok "one level changed: only its 4 points run again" || bad "changed level: rc $rc: $(head -n 1 "$work/a3.out")"
 
+# --collect merges again (exit 0, the same table); not once the spec has
+# changed since the plan.
+cp "$work/a/sweep.csv" "$work/a_before.csv"
+"$exe" sweep --collect "$work/a" > /dev/null 2>&1
+rc=$?
+[[ $rc -eq 0 ]] && cmp -s <(physics "$work/a/sweep.csv") <(physics "$work/a_before.csv") \
+  && ok "--collect of a finished sweep: exit 0, the same table" || bad "--collect: rc $rc"
+echo "# edited" >> "$changed"
+"$exe" sweep --collect "$work/a" > /dev/null 2> "$work/collect.err"
+rc=$?
+[[ $rc -eq 2 ]] && grep -q "changed.yaml changed since the sweep in .* was planned" "$work/collect.err" \
+  && ok "--collect after the spec changed: exit 2, says so" || bad "--collect changed: rc $rc: $(cat "$work/collect.err")"
+
 # 3. Statuses: ok, diverged, failed in one sweep, each a row; exit 1.
 "$exe" sweep "$t/statuses.yaml" --output "$work/st" > "$work/st.out" 2>&1
 rc=$?
@@ -263,4 +276,9 @@ bad_opt "--timeout with --slurm" "option --timeout is for points run here" "$spe
 bad_opt "--sbatch-arg not an option" "option --sbatch-arg: an sbatch option starts with '-'" "$spec" --slurm --sbatch-arg=time=5
 bad_opt "--collect of no sweep" "plan.txt: cannot open" --collect "$work/nothing"
 bad_opt "no spec" "give one SPEC.yaml"
+# --slurm where there is no Slurm: exit 2, says what to install.
+PATH=/nonexistent "$exe" sweep "$spec" --slurm --output "$work/noslurm" > /dev/null 2> "$work/noslurm.err"
+rc=$?
+[[ $rc -eq 2 ]] && grep -q "cannot run sbatch .*slurm-client, slurm-wlm" "$work/noslurm.err" \
+  && ok "--slurm without sbatch: exit 2, names the packages" || bad "no sbatch: rc $rc: $(cat "$work/noslurm.err")"
 sc_done
