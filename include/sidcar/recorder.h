@@ -1,6 +1,7 @@
 /// @file recorder.h
 /// Records a run: channels.csv (a header of element.channel[unit] names,
-/// first column time, then one row per recorded step) and summary.json
+/// first column time, then one row per recorded step) or channels.h5 (the
+/// same columns in HDF5, sc_recorder_create_format) and summary.json
 /// (what the run was: tool version, model and scenario with content
 /// hashes, options, dt, the settle; static value, peak, RMS, maximum and
 /// minimum with their times of every column; steps; and apart, in
@@ -35,6 +36,20 @@ scRecorder *sc_recorder_create(const scSim *sim, const char *dir,
 /// ("option --channels: 'x*' matches no column ...").
 scRecorder *sc_recorder_create_selected(const scSim *sim, const char *dir,
                                         const char *patterns, scError *err);
+
+/// The file the channels go to: channels.csv ("%.9g", a header of the
+/// names) or channels.h5 (HDF5, exact doubles: a group per element, a
+/// dataset per channel with its units, summary.json's facts as attributes;
+/// sidcar/hdf5_writer.h).
+typedef enum scRecordFormat { SC_RECORD_CSV, SC_RECORD_HDF5 } scRecordFormat;
+
+/// sc_recorder_create_selected writing `format`.
+scRecorder *sc_recorder_create_format(const scSim *sim, const char *dir,
+                                      const char *patterns,
+                                      scRecordFormat format, scError *err);
+
+/// "channels.csv" or "channels.h5".
+const char *sc_recorder_file_name(scRecordFormat format);
 
 /// Checks `patterns` as sc_recorder_create_selected does, without opening
 /// anything: every pattern matches at least one of sim's columns (a run
@@ -78,7 +93,8 @@ typedef struct scRunFacts {
   double settle_speed;       ///< the fastest body's speed at its end
 } scRunFacts;
 
-/// Writes summary.json and puts both files in place.
+/// Writes summary.json (and, in channels.h5, its facts as attributes) and
+/// puts both files in place.
 bool sc_recorder_finish(scRecorder *r, const scRunFacts *facts, scError *err);
 
 /// Frees the recorder; discards the files if not finished.

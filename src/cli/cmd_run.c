@@ -37,6 +37,7 @@ typedef struct RunArgs {
   double erp;
   long record_every;
   int stepper;
+  int format; // scRecordFormat: 0 csv, 1 hdf5
   bool no_settle, ground, arrows, quiet;
   double slope, fps;
   const char *frames, *video, *size, *follow;
@@ -44,6 +45,7 @@ typedef struct RunArgs {
 } RunArgs;
 
 static const char *const kStepper[] = {"step", "quickstep", NULL};
+static const char *const kFormat[] = {"csv", "hdf5", NULL}; // scRecordFormat
 
 #define NUM(name, field, unit, def, help) \
   SC_OPT_NUM(name, &a->field, unit, def, help)
@@ -69,12 +71,16 @@ static void make_spec(RunArgs *a, scOption *opt, size_t cap,
           "ODE's error reduction: the share of joint and loop drift "
           "corrected each step, 0..1 (docs/engine.md)"),
       STR_AS("output", "DIR", output, "out/<robot name>",
-          "directory for channels.csv and summary.json (created)"),
+          "directory for channels.csv (or .h5) and summary.json (created)"),
       STR_AS("channels", "PATTERN,...", channels, "every column",
           "record only the columns matching these globs, comma-separated "
           "(`*` any run, `?` one character, the rest literal: "
           "'mount_*.z_force[N],*.com_z[m]'; `sidcar check FILE --channels` "
           "lists the names)"),
+      {"format", SC_OPT_CHOICE, &a->format, "", "csv",
+       "the channels' file: channels.csv (%.9g) or channels.h5 (HDF5, exact "
+       "doubles, a group per element, units as attributes)", kFormat, false,
+       NULL},
       {"record-every", SC_OPT_COUNT, &a->record_every, "steps", "10",
        "record one row every N steps", NULL, false, NULL},
       {"stepper", SC_OPT_CHOICE, &a->stepper, "", "step",
@@ -333,6 +339,7 @@ static double now_s(void) {
 typedef struct RunOutput {
   const char *dir;
   const char *channels; // --channels, or NULL
+  scRecordFormat format; // --format
   scRecorder *rec;
   const struct Progress *progress; // NULL: --quiet
 #ifdef SIDCAR_HAVE_RENDER
@@ -350,7 +357,8 @@ static void on_run_progress(void *user, const scRunProgress *p) {
 static bool on_row(void *user, const scSim *s, scError *err) {
   RunOutput *o = user;
   if (!o->rec &&
-      !(o->rec = sc_recorder_create_selected(s, o->dir, o->channels, err)))
+      !(o->rec = sc_recorder_create_format(s, o->dir, o->channels, o->format,
+                                           err)))
     return false;
   return sc_recorder_row(o->rec, err);
 }
@@ -404,15 +412,19 @@ static volatile sig_atomic_t cancel_signal;
 
 static void on_signal(int sig) { cancel_signal = sig; }
 
+// dir/name, when it is a regular file of an earlier run.
+static void remove_regular(const char *dir, const char *name) {
+  char path[4200];
+  snprintf(path, sizeof path, "%s/%s", dir, name);
+  struct stat st;
+  if (lstat(path, &st) == 0 && S_ISREG(st.st_mode)) unlink(path);
+}
+
 // The results of an earlier run in dir, when this one recorded nothing.
 static void remove_stale(const char *dir) {
-  static const char *const names[] = {"channels.csv", "summary.json"};
-  for (int i = 0; i < 2; ++i) {
-    char path[4200];
-    snprintf(path, sizeof path, "%s/%s", dir, names[i]);
-    struct stat st;
-    if (lstat(path, &st) == 0 && S_ISREG(st.st_mode)) unlink(path);
-  }
+  static const char *const names[] = {"channels.csv", "channels.h5",
+                                      "summary.json"};
+  for (int i = 0; i < 3; ++i) remove_regular(dir, names[i]);
 }
 
 static RunOutput *g_run_output;
@@ -432,7 +444,7 @@ static void ode_fault(int num, const char *msg, va_list ap) {
                         .tool_version = SIDCAR_VERSION};
     if (sc_recorder_finish(o->rec, &facts, &err))
       fprintf(stderr, "sidcar run: %s (rows up to then kept in "
-                      "%s/channels.csv)\n", why, o->dir);
+                      "%s/%s)\n", why, o->dir, sc_recorder_file_name(o->format));
     else
       fprintf(stderr, "sidcar run: %s; %s\n", why, err.message);
     sc_recorder_destroy(o->rec);
@@ -594,6 +606,8 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen,
   sim = sc_sim_create(m, &so, &err);
   if (!sim || !make_excitation(&spec, &a, sim, scen, &ex, &err)) goto done;
   out.channels = a.channels;
+  out.format = a.format == 1 ? SC_RECORD_HDF5 : SC_RECORD_CSV;
+  const char *channels_file = sc_recorder_file_name(out.format);
   if (!sc_recorder_check_patterns(sim, a.channels, &err)) goto done;
   // Folders this run makes are taken away again if it stops on bad input
   // before running (rmdir: only empty ones), so exit 2 leaves nothing.
@@ -606,7 +620,7 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen,
   // one goes is refused now, before the settle (sidcar/output_file.h).
   {
     char file[4200];
-    snprintf(file, sizeof file, "%s/channels.csv", dir);
+    snprintf(file, sizeof file, "%s/%s", dir, channels_file);
     if (!sc_output_check(file, "output", &err)) goto done;
     snprintf(file, sizeof file, "%s/summary.json", dir);
     if (!sc_output_check(file, "output", &err)) goto done;
@@ -671,21 +685,27 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen,
                       a.record_every, ro.settle, res.settle_s,
                       res.settle_speed};
   if (!sc_recorder_finish(out.rec, &facts, &err)) goto done;
+  // An earlier run's channels in the other format are not this run's.
+  remove_regular(dir, sc_recorder_file_name(out.format == SC_RECORD_HDF5
+                                                ? SC_RECORD_CSV
+                                                : SC_RECORD_HDF5));
   if (interrupted) {
-    sc_error_set(&err, "%s by %s (rows up to then kept in %s/channels.csv, "
+    sc_error_set(&err, "%s by %s (rows up to then kept in %s/%s, "
                  "summary.json status interrupted)", res.error.message,
-                 cancel_signal == SIGINT ? "SIGINT" : "SIGTERM", dir);
+                 cancel_signal == SIGINT ? "SIGINT" : "SIGTERM", dir,
+                 channels_file);
     goto done;
   }
   if (diverged) {
-    sc_error_set(&err, "%s (rows up to then kept in %s/channels.csv)",
-                 res.error.message, dir);
+    sc_error_set(&err, "%s (rows up to then kept in %s/%s)",
+                 res.error.message, dir, channels_file);
     goto done;
   }
   printf("sidcar run: %s: %ld steps of %g s, %.3g s simulated in %.3g s "
-         "(real-time factor %.3g)\n  %s/channels.csv\n  %s/summary.json\n",
+         "(real-time factor %.3g)\n  %s/%s\n  %s/summary.json\n",
          a.file, sc_sim_steps(sim), a.dt, sc_sim_time(sim), facts.wall_s,
-         facts.wall_s > 0 ? sc_sim_time(sim) / facts.wall_s : 0.0, dir, dir);
+         facts.wall_s > 0 ? sc_sim_time(sim) / facts.wall_s : 0.0, dir,
+         channels_file, dir);
   rc = SC_EXIT_OK;
 
 done:

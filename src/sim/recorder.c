@@ -1,4 +1,5 @@
-// The run recorder: channels.csv and summary.json (see recorder.h).
+// The run recorder: channels.csv or channels.h5, and summary.json (see
+// recorder.h).
 #include "sidcar/recorder.h"
 
 #include <errno.h>
@@ -9,11 +10,13 @@
 #include <unistd.h>
 
 #include "sidcar/format_g9.h"
+#include "sidcar/hdf5_writer.h"
 #include "sidcar/output_file.h"
 #include "sidcar/sim_kind.h"
 
 typedef struct Column {
   char name[160];     // element.channel[unit]
+  const char *what;   // a description (HDF5's attribute), static text
   const double *src;  // where the value lives (stable during the run)
   double first, peak, sumsq;
   double max, max_t, min, min_t; // signed extremes and when [s]
@@ -22,7 +25,10 @@ typedef struct Column {
 struct scRecorder {
   const scSim *sim;
   char dir[4096];
-  scOutputFile csv;
+  scRecordFormat format;
+  scOutputFile csv;     // channels.csv (SC_RECORD_CSV)
+  scH5Writer *h5;       // channels.h5 (SC_RECORD_HDF5)
+  double *values;       // a row's values, for h5
   Column *col;
   int ncol, cap;
   double *body_values;  // 10 per body: position, acceleration, quaternion
@@ -32,11 +38,12 @@ struct scRecorder {
   long rows;
 };
 
-static bool add_column(scRecorder *r, const double *src, const char *fmt,
-                       ...) __attribute__((format(printf, 3, 4)));
+static bool add_column(scRecorder *r, const double *src, const char *what,
+                       const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
 
-static bool add_column(scRecorder *r, const double *src, const char *fmt,
-                       ...) {
+static bool add_column(scRecorder *r, const double *src, const char *what,
+                       const char *fmt, ...) {
   if (r->ncol == r->cap) {
     int nc = r->cap ? 2 * r->cap : 64;
     Column *c = realloc(r->col, (size_t)nc * sizeof *c);
@@ -51,6 +58,7 @@ static bool add_column(scRecorder *r, const double *src, const char *fmt,
   vsnprintf(c->name, sizeof c->name, fmt, ap);
   va_end(ap);
   c->src = src;
+  c->what = what;
   return true;
 }
 
@@ -61,38 +69,50 @@ static const char *unit_f(scChannelKind k) { return k ? "N*m" : "N"; }
 static bool make_columns(scRecorder *r) {
   const scForceRegistry *reg = sc_sim_forces(r->sim);
   static double zero_time;
-  bool ok = add_column(r, &zero_time, "t[s]");
+  bool ok = add_column(r, &zero_time,
+                       "simulated time from t = 0, the static equilibrium",
+                       "t[s]");
   for (int i = 0; ok && i < sc_force_registry_count(reg); ++i) {
     const char *e = sc_force_registry_name(reg, i);
     for (int c = 0; ok && c < sc_force_registry_channel_count(reg, i); ++c) {
       const scChannel *ch = sc_force_registry_channel(reg, i, c);
       const char *n = sc_force_registry_channel_name(reg, i, c);
       scChannelKind k = sc_force_registry_channel_kind(reg, i, c);
-      ok = add_column(r, &ch->x, "%s.%s[%s]", e, n, unit_x(k)) &&
-           add_column(r, &ch->v, "%s.%s_rate[%s]", e, n, unit_v(k)) &&
-           add_column(r, &ch->spring, "%s.%s_spring[%s]", e, n, unit_f(k)) &&
-           add_column(r, &ch->damping, "%s.%s_damping[%s]", e, n,
-                      unit_f(k)) &&
-           add_column(r, &ch->total, "%s.%s_force[%s]", e, n, unit_f(k)) &&
-           add_column(r, &ch->y, "%s.%s_sid_y[%s*s]", e, n, unit_x(k));
+      ok = add_column(r, &ch->x, "the channel's deflection", "%s.%s[%s]", e,
+                      n, unit_x(k)) &&
+           add_column(r, &ch->v, "the channel's deflection rate",
+                      "%s.%s_rate[%s]", e, n, unit_v(k)) &&
+           add_column(r, &ch->spring, "the channel's elastic (spring) force",
+                      "%s.%s_spring[%s]", e, n, unit_f(k)) &&
+           add_column(r, &ch->damping, "the channel's damping force",
+                      "%s.%s_damping[%s]", e, n, unit_f(k)) &&
+           add_column(r, &ch->total, "the channel's force, spring + damping",
+                      "%s.%s_force[%s]", e, n, unit_f(k)) &&
+           add_column(r, &ch->y, "SID's strain integral y of the channel",
+                      "%s.%s_sid_y[%s*s]", e, n, unit_x(k));
     }
   }
   for (int i = 0; ok && i < sc_sim_probe_count(r->sim); ++i)
-    ok = add_column(r, sc_sim_probe_source(r->sim, i), "%s",
-                    sc_sim_probe_name(r->sim, i));
+    ok = add_column(r, sc_sim_probe_source(r->sim, i),
+                    "a quantity the element records (docs/run.md, Outputs)",
+                    "%s", sc_sim_probe_name(r->sim, i));
   const scModel *m = sc_sim_model(r->sim);
   static const char axes[] = "xyz";
   for (int b = 0; ok && b < m->nbushing; ++b) {
     const scOdeBushing *bu = sc_sim_bushing(r->sim, b);
     for (int i = 0; ok && i < 3; ++i)
-      ok = add_column(r, &bu->force_world[i], "%s.force_world_%c[N]",
-                      m->bushing[b].name, axes[i]);
+      ok = add_column(r, &bu->force_world[i],
+                      "the bushing's force on its second link, world axes",
+                      "%s.force_world_%c[N]", m->bushing[b].name, axes[i]);
     for (int i = 0; ok && i < 3; ++i)
-      ok = add_column(r, &bu->torque_world[i], "%s.torque_world_%c[N*m]",
-                      m->bushing[b].name, axes[i]);
+      ok = add_column(r, &bu->torque_world[i],
+                      "the bushing's torque on its second link about its "
+                      "point, world axes",
+                      "%s.torque_world_%c[N*m]", m->bushing[b].name, axes[i]);
     for (int i = 0; ok && i < 3; ++i)
-      ok = add_column(r, &bu->point_world[i], "%s.point_world_%c[m]",
-                      m->bushing[b].name, axes[i]);
+      ok = add_column(r, &bu->point_world[i],
+                      "the point the bushing's force acts at, world axes",
+                      "%s.point_world_%c[m]", m->bushing[b].name, axes[i]);
   }
   r->body_values = calloc((size_t)m->nbody * 10 + (size_t)m->njoint * 2 + 1,
                           sizeof(double));
@@ -102,11 +122,14 @@ static bool make_columns(scRecorder *r) {
     if (m->body[b].is_world) continue;
     const char *n = m->link[m->body[b].root_link].name;
     for (int i = 0; ok && i < 3; ++i)
-      ok = add_column(r, &r->body_values[10 * b + i], "%s.com_%c[m]", n,
-                      axes[i]);
-    for (int i = 0; ok && i < 3; ++i)
-      ok = add_column(r, &r->body_values[10 * b + 3 + i], "%s.acc_%c[m/s^2]",
+      ok = add_column(r, &r->body_values[10 * b + i],
+                      "the body's centre of mass, world axes", "%s.com_%c[m]",
                       n, axes[i]);
+    for (int i = 0; ok && i < 3; ++i)
+      ok = add_column(r, &r->body_values[10 * b + 3 + i],
+                      "the body's centre of mass acceleration, world axes, "
+                      "the mean since the previous row",
+                      "%s.acc_%c[m/s^2]", n, axes[i]);
   }
   // What any URDF has: each moving body's orientation (its root link's
   // frame, a unit quaternion) and each hinge's and slider's position and
@@ -115,8 +138,10 @@ static bool make_columns(scRecorder *r) {
     if (m->body[b].is_world) continue;
     const char *n = m->link[m->body[b].root_link].name;
     for (int i = 0; ok && i < 4; ++i)
-      ok = add_column(r, &r->body_values[10 * b + 6 + i], "%s.quat_%c[-]", n,
-                      quat[i]);
+      ok = add_column(r, &r->body_values[10 * b + 6 + i],
+                      "the body's orientation (its root link's frame), a "
+                      "unit quaternion w, x, y, z",
+                      "%s.quat_%c[-]", n, quat[i]);
   }
   double *jv = r->body_values + (size_t)m->nbody * 10;
   for (int j = 0; ok && j < m->njoint; ++j) {
@@ -125,10 +150,13 @@ static bool make_columns(scRecorder *r) {
     dJointType type = dJointGetType(id);
     if (type != dJointTypeHinge && type != dJointTypeSlider) continue;
     bool hinge = type == dJointTypeHinge;
-    ok = add_column(r, &jv[2 * j], "%s.position[%s]", m->joint[j].name,
-                    hinge ? "rad" : "m") &&
-         add_column(r, &jv[2 * j + 1], "%s.rate[%s]", m->joint[j].name,
-                    hinge ? "rad/s" : "m/s");
+    ok = add_column(r, &jv[2 * j],
+                    hinge ? "the hinge's angle, continuous over turns"
+                          : "the slider's position",
+                    "%s.position[%s]", m->joint[j].name, hinge ? "rad" : "m") &&
+         add_column(r, &jv[2 * j + 1],
+                    hinge ? "the hinge's rate" : "the slider's rate",
+                    "%s.rate[%s]", m->joint[j].name, hinge ? "rad/s" : "m/s");
   }
   return ok;
 }
@@ -233,6 +261,7 @@ static void free_columns(scRecorder *r) {
   free(r->col);
   free(r->body_values);
   free(r->line);
+  free(r->values);
 }
 
 bool sc_recorder_check_patterns(const scSim *sim, const char *patterns,
@@ -251,15 +280,45 @@ scRecorder *sc_recorder_create(const scSim *sim, const char *dir,
 
 scRecorder *sc_recorder_create_selected(const scSim *sim, const char *dir,
                                         const char *patterns, scError *err) {
+  return sc_recorder_create_format(sim, dir, patterns, SC_RECORD_CSV, err);
+}
+
+const char *sc_recorder_file_name(scRecordFormat format) {
+  return format == SC_RECORD_HDF5 ? "channels.h5" : "channels.csv";
+}
+
+// channels.h5 with r's columns (their names and descriptions).
+static bool open_h5(scRecorder *r, const char *path, scError *err) {
+  const char **names = malloc((size_t)r->ncol * sizeof *names);
+  const char **what = malloc((size_t)r->ncol * sizeof *what);
+  r->values = malloc((size_t)r->ncol * sizeof *r->values);
+  if (!names || !what || !r->values) {
+    sc_error_set(err, "out of memory");
+  } else {
+    for (int c = 0; c < r->ncol; ++c) {
+      names[c] = r->col[c].name;
+      what[c] = r->col[c].what;
+    }
+    r->h5 = sc_h5_create(path, "output", r->ncol, names, what, err);
+  }
+  free(names);
+  free(what);
+  return r->h5 != NULL;
+}
+
+scRecorder *sc_recorder_create_format(const scSim *sim, const char *dir,
+                                      const char *patterns,
+                                      scRecordFormat format, scError *err) {
   scRecorder *r = calloc(1, sizeof *r);
   if (!r) {
     sc_error_set(err, "out of memory");
     return NULL;
   }
   r->sim = sim;
+  r->format = format;
   snprintf(r->dir, sizeof r->dir, "%s", dir);
   char path[4200];
-  snprintf(path, sizeof path, "%s/channels.csv", dir);
+  snprintf(path, sizeof path, "%s/%s", dir, sc_recorder_file_name(format));
   if (!make_columns(r)) {
     sc_error_set(err, "out of memory");
     sc_recorder_destroy(r);
@@ -271,6 +330,13 @@ scRecorder *sc_recorder_create_selected(const scSim *sim, const char *dir,
       return NULL;
     }
     select_columns(r, patterns);
+  }
+  if (format == SC_RECORD_HDF5) {
+    if (!open_h5(r, path, err)) {
+      sc_recorder_destroy(r);
+      return NULL;
+    }
+    return r;
   }
   if (!(r->line = malloc((size_t)r->ncol * (SC_G9_MAX + 1) + 2))) {
     sc_error_set(err, "out of memory");
@@ -298,6 +364,29 @@ int sc_recorder_columns(const scSim *sim, void (*fn)(void *user,
   return n;
 }
 
+// The statistics of summary.json: v, column c's value at time t.
+static void add_to_stats(scRecorder *r, Column *col, double v, double t) {
+  if (r->rows == 0) {
+    col->first = col->max = col->min = v;
+    col->max_t = col->min_t = t;
+  }
+  if (fabs(v) > col->peak || !isfinite(v)) col->peak = fabs(v);
+  if (v > col->max) col->max = v, col->max_t = t;
+  if (v < col->min) col->min = v, col->min_t = t;
+  col->sumsq += v * v;
+}
+
+// The row to channels.h5: exact doubles, buffered a chunk of rows.
+static bool h5_row(scRecorder *r, double t, scError *err) {
+  for (int c = 0; c < r->ncol; ++c) {
+    double v = c == 0 ? t : *r->col[c].src;
+    add_to_stats(r, &r->col[c], v, t);
+    r->values[c] = v;
+  }
+  r->rows++;
+  return sc_h5_row(r->h5, r->values, err);
+}
+
 bool sc_recorder_row(scRecorder *r, scError *err) {
   const scModel *m = sc_sim_model(r->sim);
   for (int b = 0; b < m->nbody; ++b) {
@@ -310,19 +399,13 @@ bool sc_recorder_row(scRecorder *r, scError *err) {
   double t = sc_sim_time(r->sim);
   read_joints(r, t);
   r->t_last = t;
+  if (r->h5) return h5_row(r, t, err);
   FILE *fp = r->csv.fp;
   char *end = r->line;
   for (int c = 0; c < r->ncol; ++c) {
     Column *col = &r->col[c];
     double v = c == 0 ? t : *col->src;
-    if (r->rows == 0) {
-      col->first = col->max = col->min = v;
-      col->max_t = col->min_t = t;
-    }
-    if (fabs(v) > col->peak || !isfinite(v)) col->peak = fabs(v);
-    if (v > col->max) col->max = v, col->max_t = t;
-    if (v < col->min) col->min = v, col->min_t = t;
-    col->sumsq += v * v;
+    add_to_stats(r, col, v, t);
     // "%.9g", several times faster than fprintf's (format_g9.h)
     if (c) *end++ = ',';
     end += sc_format_g9(v, end);
@@ -374,6 +457,58 @@ static void file_hash(const char *path, char out[17]) {
   }
   fclose(fp);
   snprintf(out, 17, "%016llx", h);
+}
+
+static double column_rms(const scRecorder *r, const Column *col) {
+  return r->rows ? sqrt(col->sumsq / (double)r->rows) : 0.0;
+}
+
+// What summary.json says, outside its `measured` object, as attributes of
+// channels.h5: the run's of the root group, each column's statistics of
+// its dataset (exact doubles; byte-identical between runs).
+static bool h5_summary(scRecorder *r, const scRunFacts *f, scError *err) {
+  scH5Writer *w = r->h5;
+  const scSim *s = r->sim;
+  char hash[17];
+  bool ok = sc_h5_attr_text(w, -1, "model", sc_sim_model(s)->path, err) &&
+            sc_h5_attr_text(w, -1, "status", f->status, err) &&
+            (!f->message ||
+             sc_h5_attr_text(w, -1, "message", f->message, err)) &&
+            sc_h5_attr_text(w, -1, "tool_name", "sidcar", err) &&
+            sc_h5_attr_text(w, -1, "tool_version",
+                            f->tool_version ? f->tool_version : "", err);
+  file_hash(sc_sim_model(s)->path, hash);
+  ok = ok &&
+       sc_h5_attr_text(w, -1, "model_file", sc_sim_model(s)->path, err) &&
+       sc_h5_attr_text(w, -1, "model_file_fnv1a64", hash, err);
+  if (ok && f->scenario_path) {
+    file_hash(f->scenario_path, hash);
+    ok = sc_h5_attr_text(w, -1, "scenario_file", f->scenario_path, err) &&
+         sc_h5_attr_text(w, -1, "scenario_file_fnv1a64", hash, err);
+  }
+  ok = ok &&
+       sc_h5_attr_texts(w, -1, "options", f->argc, f->argv, err) &&
+       sc_h5_attr_double(w, -1, "dt_s", f->dt_s, err) &&
+       sc_h5_attr_double(w, -1, "duration_s", f->duration_s, err) &&
+       sc_h5_attr_long(w, -1, "record_every", f->record_every, err) &&
+       sc_h5_attr_long(w, -1, "settle_done", f->settled, err) &&
+       sc_h5_attr_double(w, -1, "settle_simulated_s", f->settle_s, err) &&
+       sc_h5_attr_double(w, -1, "settle_residual_speed", f->settle_speed,
+                         err) &&
+       sc_h5_attr_long(w, -1, "steps", sc_sim_steps(s), err) &&
+       sc_h5_attr_double(w, -1, "simulated_time_s", sc_sim_time(s), err) &&
+       sc_h5_attr_long(w, -1, "rows", r->rows, err);
+  for (int c = 1; ok && c < r->ncol; ++c) {
+    const Column *col = &r->col[c];
+    ok = sc_h5_attr_double(w, c, "static", col->first, err) &&
+         sc_h5_attr_double(w, c, "peak", col->peak, err) &&
+         sc_h5_attr_double(w, c, "rms", column_rms(r, col), err) &&
+         sc_h5_attr_double(w, c, "max", col->max, err) &&
+         sc_h5_attr_double(w, c, "max_t", col->max_t, err) &&
+         sc_h5_attr_double(w, c, "min", col->min, err) &&
+         sc_h5_attr_double(w, c, "min_t", col->min_t, err);
+  }
+  return ok;
 }
 
 static void json_file(FILE *fp, const char *key, const char *path) {
@@ -430,8 +565,7 @@ bool sc_recorder_finish(scRecorder *r, const scRunFacts *f, scError *err) {
     json_string(fp, col->name);
     json_key_number(fp, ": {\"static\": ", col->first);
     json_key_number(fp, ", \"peak\": ", col->peak);
-    json_key_number(fp, ", \"rms\": ",
-                    r->rows ? sqrt(col->sumsq / (double)r->rows) : 0.0);
+    json_key_number(fp, ", \"rms\": ", column_rms(r, col));
     json_key_number(fp, ", \"max\": ", col->max);
     json_key_number(fp, ", \"max_t\": ", col->max_t);
     json_key_number(fp, ", \"min\": ", col->min);
@@ -451,8 +585,10 @@ bool sc_recorder_finish(scRecorder *r, const scRunFacts *f, scError *err) {
   fprintf(fp, ",\n    \"host\": ");
   json_string(fp, host);
   fprintf(fp, "\n  }\n}\n");
-  // The CSV first, then the summary that describes it.
-  if (!sc_output_commit(&r->csv, err)) {
+  // The channels first, then the summary that describes them.
+  bool ok = r->h5 ? h5_summary(r, f, err) && sc_h5_commit(r->h5, err)
+                  : sc_output_commit(&r->csv, err);
+  if (!ok) {
     sc_output_discard(&js);
     return false;
   }
@@ -462,6 +598,7 @@ bool sc_recorder_finish(scRecorder *r, const scRunFacts *f, scError *err) {
 void sc_recorder_destroy(scRecorder *r) {
   if (!r) return;
   sc_output_discard(&r->csv);
+  sc_h5_destroy(r->h5);
   free_columns(r);
   free(r);
 }

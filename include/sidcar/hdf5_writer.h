@@ -1,0 +1,57 @@
+/// @file hdf5_writer.h
+/// A table of named double columns as an HDF5 file (the C API of libhdf5),
+/// written the way sidcar/output_file.h writes: under a temporary name
+/// beside the target, renamed into place when complete, removed otherwise.
+///
+/// Layout, for a column "element.quantity[unit]": the group /element
+/// holding the 1-D dataset `quantity` (exact IEEE doubles, little endian,
+/// chunked and extendible, one value per row) with the attributes `units`
+/// (the text in the brackets), `description` and `column` (the whole
+/// name, as the CSV's header has it). A column without an element ("t[s]")
+/// is a dataset of the root: "t[s]" becomes /time, the time shared by all.
+/// Names are kept as they are except '%' and '/' (written %25, %2F) and a
+/// group named "time" (written %74ime), so each maps back to its column.
+/// The file is byte-identical for the same calls (no object time stamps,
+/// fixed chunk sizes).
+#ifndef SIDCAR_HDF5_WRITER_H
+#define SIDCAR_HDF5_WRITER_H
+
+#include <stdbool.h>
+
+#include "sidcar/error.h"
+
+typedef struct scH5Writer scH5Writer;
+
+/// Rows a chunk holds: rows are buffered and written a chunk at a time.
+enum { SC_H5_CHUNK_ROWS = 256 };
+
+/// Creates the temporary file for `path` with one dataset per column
+/// (`descriptions[c]` may be NULL). `option` names the option in messages,
+/// as sc_output_open's does. NULL with err set on failure.
+scH5Writer *sc_h5_create(const char *path, const char *option, int ncol,
+                         const char *const *names,
+                         const char *const *descriptions, scError *err);
+
+/// Appends one row: `values[c]` for column c.
+bool sc_h5_row(scH5Writer *w, const double *values, scError *err);
+
+/// Attributes, of column `col`'s dataset or of the root group (col = -1):
+/// a text (UTF-8, variable length), texts (a 1-D array of them), a double
+/// or an integer (64-bit).
+bool sc_h5_attr_text(scH5Writer *w, int col, const char *key,
+                     const char *value, scError *err);
+bool sc_h5_attr_texts(scH5Writer *w, int col, const char *key, int n,
+                      char *const *values, scError *err);
+bool sc_h5_attr_double(scH5Writer *w, int col, const char *key, double value,
+                       scError *err);
+bool sc_h5_attr_long(scH5Writer *w, int col, const char *key, long value,
+                     scError *err);
+
+/// Writes the rows still buffered, closes the file and renames it into
+/// place.
+bool sc_h5_commit(scH5Writer *w, scError *err);
+
+/// Frees the writer; removes the temporary file if not committed.
+void sc_h5_destroy(scH5Writer *w);
+
+#endif

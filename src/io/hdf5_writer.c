@@ -1,0 +1,292 @@
+// Columns of doubles as an HDF5 file (see hdf5_writer.h).
+#include "sidcar/hdf5_writer.h"
+
+#include <hdf5.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sidcar/output_file.h"
+
+struct scH5Writer {
+  scOutputFile out; // the temporary name and the rename (output_file.h)
+  hid_t file;
+  int ncol;
+  hid_t *dset;      // one dataset a column
+  double *buf;      // SC_H5_CHUNK_ROWS rows a column, column after column
+  int nbuf;         // rows buffered
+  hsize_t rows;     // rows in the file
+};
+
+static bool h5_failed(scH5Writer *w, const char *call, scError *err) {
+  sc_error_set(err, "cannot write '%s': HDF5's %s failed", w->out.path, call);
+  return false;
+}
+
+// `n` bytes of `name` as an HDF5 link name: '%' and '/' as %25 and %2F, so
+// every name maps back to the one it came from.
+static void link_name(const char *name, size_t n, char *out, size_t size) {
+  size_t k = 0;
+  for (size_t i = 0; i < n && k + 4 < size; ++i) {
+    if (name[i] == '%' || name[i] == '/') k += (size_t)snprintf(
+        out + k, size - k, "%%%02X", (unsigned char)name[i]);
+    else out[k++] = name[i];
+  }
+  out[k] = 0;
+  // "." is the group itself in an HDF5 path.
+  if (strcmp(out, ".") == 0) snprintf(out, size, "%%2E");
+}
+
+// Splits "element.quantity[unit]" into its group (the element, "" for a
+// column of the root), dataset name and unit.
+static void split_column(const char *name, char *group, char *dataset,
+                         char *unit, size_t size) {
+  const char *bracket = strrchr(name, '[');
+  size_t len = strlen(name);
+  size_t stem = len;
+  unit[0] = 0;
+  if (bracket && len > 0 && name[len - 1] == ']') {
+    stem = (size_t)(bracket - name);
+    snprintf(unit, size, "%.*s", (int)(len - stem - 2), bracket + 1);
+  }
+  const char *dot = NULL;
+  for (const char *p = name; p < name + stem; ++p)
+    if (*p == '.') dot = p;
+  if (!dot) {
+    group[0] = 0;
+    link_name(name, stem, dataset, size);
+    if (strcmp(dataset, "t") == 0) snprintf(dataset, size, "time");
+    return;
+  }
+  link_name(name, (size_t)(dot - name), group, size);
+  // The root's `time` is the time: an element of that name is written
+  // %74ime ('t' escaped).
+  if (strcmp(group, "time") == 0) snprintf(group, size, "%%74ime");
+  link_name(dot + 1, (size_t)(name + stem - dot - 1), dataset, size);
+}
+
+// Where column col's attributes go (-1: the root group).
+static hid_t owner(const scH5Writer *w, int col) {
+  return col < 0 ? w->file : w->dset[col];
+}
+
+static bool write_attr(scH5Writer *w, int col, const char *key, hid_t type,
+                       hid_t space, const void *data, scError *err) {
+  hid_t a = H5Acreate2(owner(w, col), key, type, space, H5P_DEFAULT,
+                       H5P_DEFAULT);
+  bool ok = a >= 0 && H5Awrite(a, type, data) >= 0;
+  if (a >= 0) ok = H5Aclose(a) >= 0 && ok;
+  return ok || h5_failed(w, "H5Awrite of an attribute", err);
+}
+
+static hid_t text_type(void) {
+  hid_t t = H5Tcopy(H5T_C_S1);
+  if (t >= 0 && (H5Tset_size(t, H5T_VARIABLE) < 0 ||
+                 H5Tset_cset(t, H5T_CSET_UTF8) < 0)) {
+    H5Tclose(t);
+    return -1;
+  }
+  return t;
+}
+
+bool sc_h5_attr_texts(scH5Writer *w, int col, const char *key, int n,
+                      char *const *values, scError *err) {
+  hsize_t dims[1] = {(hsize_t)n};
+  hid_t t = text_type();
+  hid_t s = H5Screate_simple(1, dims, NULL);
+  bool ok = t >= 0 && s >= 0 && write_attr(w, col, key, t, s, values, err);
+  if (t < 0 || s < 0) h5_failed(w, "H5Tcopy", err);
+  if (s >= 0) H5Sclose(s);
+  if (t >= 0) H5Tclose(t);
+  return ok;
+}
+
+bool sc_h5_attr_text(scH5Writer *w, int col, const char *key,
+                     const char *value, scError *err) {
+  hid_t t = text_type();
+  hid_t s = H5Screate(H5S_SCALAR);
+  bool ok = t >= 0 && s >= 0 && write_attr(w, col, key, t, s, &value, err);
+  if (t < 0 || s < 0) h5_failed(w, "H5Tcopy", err);
+  if (s >= 0) H5Sclose(s);
+  if (t >= 0) H5Tclose(t);
+  return ok;
+}
+
+static bool scalar_attr(scH5Writer *w, int col, const char *key,
+                        hid_t file_type, hid_t mem_type, const void *v,
+                        scError *err) {
+  hid_t s = H5Screate(H5S_SCALAR);
+  if (s < 0) return h5_failed(w, "H5Screate", err);
+  hid_t a = H5Acreate2(owner(w, col), key, file_type, s, H5P_DEFAULT,
+                       H5P_DEFAULT);
+  bool ok = a >= 0 && H5Awrite(a, mem_type, v) >= 0;
+  if (a >= 0) ok = H5Aclose(a) >= 0 && ok;
+  H5Sclose(s);
+  return ok || h5_failed(w, "H5Awrite of an attribute", err);
+}
+
+bool sc_h5_attr_double(scH5Writer *w, int col, const char *key, double value,
+                       scError *err) {
+  return scalar_attr(w, col, key, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &value,
+                     err);
+}
+
+bool sc_h5_attr_long(scH5Writer *w, int col, const char *key, long value,
+                     scError *err) {
+  long long v = value;
+  return scalar_attr(w, col, key, H5T_STD_I64LE, H5T_NATIVE_LLONG, &v, err);
+}
+
+// The group `name` of the file (created the first time; "" the root).
+static hid_t open_group(scH5Writer *w, const char *name, hid_t gcpl) {
+  if (!*name) return H5Gopen2(w->file, "/", H5P_DEFAULT);
+  htri_t exists = H5Lexists(w->file, name, H5P_DEFAULT);
+  if (exists < 0) return -1;
+  if (exists) return H5Gopen2(w->file, name, H5P_DEFAULT);
+  return H5Gcreate2(w->file, name, H5P_DEFAULT, gcpl, H5P_DEFAULT);
+}
+
+// Column c's dataset with its units, description and column name.
+static bool make_dataset(scH5Writer *w, int c, const char *name,
+                         const char *description, hid_t gcpl, hid_t dcpl,
+                         scError *err) {
+  char group[512], dataset[512], unit[512];
+  split_column(name, group, dataset, unit, sizeof group);
+  hid_t g = open_group(w, group, gcpl);
+  if (g < 0) {
+    sc_error_set(err, "cannot write '%s': cannot make the group '%s' of "
+                 "column '%s'", w->out.path, group, name);
+    return false;
+  }
+  hsize_t dims[1] = {0}, maxdims[1] = {H5S_UNLIMITED};
+  hid_t space = H5Screate_simple(1, dims, maxdims);
+  w->dset[c] = space < 0 ? -1 : H5Dcreate2(g, dataset, H5T_IEEE_F64LE, space,
+                                           H5P_DEFAULT, dcpl, H5P_DEFAULT);
+  if (space >= 0) H5Sclose(space);
+  H5Gclose(g);
+  if (w->dset[c] < 0) {
+    sc_error_set(err, "cannot write '%s': cannot make the dataset '%s/%s' of "
+                 "column '%s' (two columns with one name?)", w->out.path,
+                 group, dataset, name);
+    return false;
+  }
+  return sc_h5_attr_text(w, c, "units", unit, err) &&
+         (!description ||
+          sc_h5_attr_text(w, c, "description", description, err)) &&
+         sc_h5_attr_text(w, c, "column", name, err);
+}
+
+scH5Writer *sc_h5_create(const char *path, const char *option, int ncol,
+                         const char *const *names,
+                         const char *const *descriptions, scError *err) {
+  // sidcar reports HDF5's failures in its own words: no error stacks.
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  scH5Writer *w = calloc(1, sizeof *w);
+  if (w) {
+    w->file = -1;
+    w->ncol = ncol;
+    w->dset = malloc((size_t)ncol * sizeof *w->dset);
+    w->buf = malloc((size_t)ncol * SC_H5_CHUNK_ROWS * sizeof *w->buf);
+  }
+  if (!w || !w->dset || !w->buf) {
+    sc_error_set(err, "out of memory");
+    sc_h5_destroy(w);
+    return NULL;
+  }
+  for (int c = 0; c < ncol; ++c) w->dset[c] = -1;
+  // The temporary name (mkstemp, beside the target); HDF5 writes it anew.
+  if (!sc_output_open(&w->out, path, option, err)) {
+    sc_h5_destroy(w);
+    return NULL;
+  }
+  fclose(w->out.fp);
+  w->out.fp = NULL;
+  // No time stamps in object headers (byte-identical files), the file and
+  // every object closed together.
+  hid_t fcpl = H5Pcreate(H5P_FILE_CREATE);
+  hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  hid_t gcpl = H5Pcreate(H5P_GROUP_CREATE);
+  hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+  hsize_t chunk[1] = {SC_H5_CHUNK_ROWS};
+  bool ok = fcpl >= 0 && fapl >= 0 && gcpl >= 0 && dcpl >= 0 &&
+            H5Pset_obj_track_times(fcpl, 0) >= 0 &&
+            H5Pset_obj_track_times(gcpl, 0) >= 0 &&
+            H5Pset_obj_track_times(dcpl, 0) >= 0 &&
+            H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG) >= 0 &&
+            H5Pset_chunk(dcpl, 1, chunk) >= 0;
+  if (!ok) h5_failed(w, "H5Pcreate", err);
+  if (ok && (w->file = H5Fcreate(w->out.tmp_path, H5F_ACC_TRUNC, fcpl,
+                                 fapl)) < 0)
+    ok = h5_failed(w, "H5Fcreate", err);
+  for (int c = 0; ok && c < ncol; ++c)
+    ok = make_dataset(w, c, names[c], descriptions ? descriptions[c] : NULL,
+                      gcpl, dcpl, err);
+  H5Pclose(fcpl);
+  H5Pclose(fapl);
+  H5Pclose(gcpl);
+  H5Pclose(dcpl);
+  if (!ok) {
+    sc_h5_destroy(w);
+    return NULL;
+  }
+  return w;
+}
+
+// The buffered rows to the file: each column's dataset one chunk longer.
+static bool flush_rows(scH5Writer *w, scError *err) {
+  if (w->nbuf == 0) return true;
+  hsize_t n[1] = {(hsize_t)w->nbuf}, start[1] = {w->rows};
+  hsize_t size[1] = {w->rows + n[0]};
+  hid_t mem = H5Screate_simple(1, n, NULL);
+  if (mem < 0) return h5_failed(w, "H5Screate", err);
+  bool ok = true;
+  for (int c = 0; ok && c < w->ncol; ++c) {
+    ok = H5Dset_extent(w->dset[c], size) >= 0;
+    hid_t space = ok ? H5Dget_space(w->dset[c]) : -1;
+    ok = space >= 0 &&
+         H5Sselect_hyperslab(space, H5S_SELECT_SET, start, NULL, n, NULL) >=
+             0 &&
+         H5Dwrite(w->dset[c], H5T_NATIVE_DOUBLE, mem, space, H5P_DEFAULT,
+                  w->buf + (size_t)c * SC_H5_CHUNK_ROWS) >= 0;
+    if (space >= 0) H5Sclose(space);
+  }
+  H5Sclose(mem);
+  if (!ok) return h5_failed(w, "H5Dwrite", err);
+  w->rows += n[0];
+  w->nbuf = 0;
+  return true;
+}
+
+bool sc_h5_row(scH5Writer *w, const double *values, scError *err) {
+  for (int c = 0; c < w->ncol; ++c)
+    w->buf[(size_t)c * SC_H5_CHUNK_ROWS + (size_t)w->nbuf] = values[c];
+  if (++w->nbuf < SC_H5_CHUNK_ROWS) return true;
+  return flush_rows(w, err);
+}
+
+// Closes every dataset and the file (-1 afterwards); false if one fails.
+static bool close_all(scH5Writer *w) {
+  bool ok = true;
+  for (int c = 0; w->dset && c < w->ncol; ++c) {
+    if (w->dset[c] >= 0) ok = H5Dclose(w->dset[c]) >= 0 && ok;
+    w->dset[c] = -1;
+  }
+  if (w->file >= 0) ok = H5Fclose(w->file) >= 0 && ok;
+  w->file = -1;
+  return ok;
+}
+
+bool sc_h5_commit(scH5Writer *w, scError *err) {
+  if (!flush_rows(w, err)) return false;
+  if (!close_all(w)) return h5_failed(w, "H5Fclose", err);
+  return sc_output_commit(&w->out, err);
+}
+
+void sc_h5_destroy(scH5Writer *w) {
+  if (!w) return;
+  close_all(w);
+  sc_output_discard(&w->out);
+  free(w->dset);
+  free(w->buf);
+  free(w);
+}
