@@ -12,13 +12,18 @@
 // cases round robin; the force elements also timed alone at the end state.
 // Also counts the bodies, joints, constraint rows and islands that
 // dWorldStep solves, and times issue 13's baseline in the same run: ODE's
-// dWorldStep on a 30-hinge chain (the car's step in chains). Recorded in
-// docs/benchmarks.md.
+// dWorldStep on a 30-hinge chain (the car's step in chains). Each row is
+// recorded twice, timed apart: channels.csv (the table's `record`; `total`
+// is the run as `sidcar run` makes it, with the CSV) and channels.h5
+// (`--format hdf5`), then both finished (summary.json, the files in
+// place): the cost of each as a share of the step and the files' sizes,
+// issue 13's recording goal. Recorded in docs/benchmarks.md.
 // Usage: global_car_bench [repeats [duration_s [sid|linear]]]
 //   (defaults 3, the scenario's duration, both cases; one case only is
 //   for profiling it, perf record ...)
 #include <math.h>
 #include <stdio.h>
+#include <sys/stat.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -50,7 +55,14 @@ typedef struct Result {
   double settle;     // wall time of sc_sim_settle [s]
   double total;      // wall time of the run after t = 0 [s]
   scSimProfile p;    // inside the steps (and the rows)
-  double record;     // sc_recorder_row
+  double record;     // sc_recorder_row into channels.csv [s]
+  double record_h5;  // ... into channels.h5 [s]
+  double finish_csv; // sc_recorder_finish of each [s]
+  double finish_h5;
+  double bytes_csv;  // the files' sizes at the end [bytes]
+  double bytes_h5;
+  long rows;         // rows recorded
+  int columns;       // columns a row
   double sim_s;      // simulated time [s]
   long steps;        // steps after t = 0
   double frozen;     // one force registry apply at the end state [s]
@@ -186,15 +198,49 @@ static void census(const scSim *s, Census *c) {
 }
 
 // ---------------------------------------------------------------- one run
+// The rows twice: channels.csv in dir_csv, channels.h5 in dir_h5, each
+// timed (the files made at the first row, as `sidcar run` does).
 typedef struct BenchRows {
-  const char *dir;
-  scRecorder *rec;
+  const char *dir_csv, *dir_h5;
+  scRecorder *csv, *h5;
+  double csv_s, h5_s; // wall time of each one's rows [s]
+  long rows;
 } BenchRows;
 
 static bool bench_row(void *user, const scSim *s, scError *err) {
   BenchRows *b = user;
-  if (!b->rec && !(b->rec = sc_recorder_create(s, b->dir, err))) return false;
-  return sc_recorder_row(b->rec, err);
+  double t0 = now();
+  if (!b->csv && !(b->csv = sc_recorder_create(s, b->dir_csv, err)))
+    return false;
+  bool ok = sc_recorder_row(b->csv, err);
+  double t1 = now();
+  if (ok && !b->h5 &&
+      !(b->h5 = sc_recorder_create_format(s, b->dir_h5, NULL, SC_RECORD_HDF5,
+                                          err)))
+    return false;
+  ok = ok && sc_recorder_row(b->h5, err);
+  b->csv_s += t1 - t0;
+  b->h5_s += now() - t1;
+  b->rows++;
+  return ok;
+}
+
+// Finishes rec (summary.json, the file in place): its wall time [s] and
+// the channels file's size [bytes] in *bytes, then removes both files.
+static double finish(scRecorder *rec, const char *dir, scRecordFormat f,
+                     double *bytes, scError *err) {
+  scRunFacts facts = {.status = "ok"};
+  double t0 = now();
+  if (!sc_recorder_finish(rec, &facts, err)) return -1.0;
+  double wall = now() - t0;
+  char path[512];
+  snprintf(path, sizeof path, "%s/%s", dir, sc_recorder_file_name(f));
+  struct stat st;
+  *bytes = stat(path, &st) == 0 ? (double)st.st_size : NAN;
+  unlink(path);
+  snprintf(path, sizeof path, "%s/summary.json", dir);
+  unlink(path);
+  return wall;
 }
 
 static int run(const scModel *m, const scScenario *sc, double duration,
@@ -203,7 +249,8 @@ static int run(const scModel *m, const scScenario *sc, double duration,
   memset(res, 0, sizeof *res);
   scSimOptions o = sc_sim_default_options();
   char dir[] = "/tmp/global_car_bench.XXXXXX";
-  if (!mkdtemp(dir)) {
+  char dir_h5[] = "/tmp/global_car_bench_h5.XXXXXX";
+  if (!mkdtemp(dir) || !mkdtemp(dir_h5)) {
     perror("mkdtemp");
     return 1;
   }
@@ -215,7 +262,7 @@ static int run(const scModel *m, const scScenario *sc, double duration,
   sc_run_couple(&o, &ro); // as `sidcar run --record-every` does
   scSim *s = sc_sim_create(m, &o, &err);
   scSimInputs *in = s ? sc_sim_inputs_create(s, sc, &err) : NULL;
-  BenchRows rows = {dir, NULL};
+  BenchRows rows = {dir, dir_h5, NULL, NULL, 0.0, 0.0, 0};
   if (!in) goto done;
   ro.inputs = in;
   ro.row = bench_row;
@@ -228,8 +275,17 @@ static int run(const scModel *m, const scScenario *sc, double duration,
   }
   sc_sim_set_profile(s, NULL);
   res->settle = rr.settle_wall_s;
-  res->total = rr.run_wall_s;
-  res->record = res->p.record;
+  // The run as `sidcar run` makes it (the CSV's rows, not the HDF5's).
+  res->total = rr.run_wall_s - rows.h5_s;
+  res->record = rows.csv_s;
+  res->record_h5 = rows.h5_s;
+  res->rows = rows.rows;
+  res->columns = sc_recorder_columns(s, NULL, NULL, &err);
+  if ((res->finish_csv = finish(rows.csv, dir, SC_RECORD_CSV, &res->bytes_csv,
+                                &err)) < 0.0 ||
+      (res->finish_h5 = finish(rows.h5, dir_h5, SC_RECORD_HDF5,
+                               &res->bytes_h5, &err)) < 0.0)
+    goto done;
   res->other = res->total - res->p.before - res->p.forces - res->p.step -
                res->p.after - res->record;
   // The force elements alone, at the end state held (the same state for
@@ -251,10 +307,12 @@ static int run(const scModel *m, const scScenario *sc, double duration,
   rc = 0;
 done:
   if (rc) fprintf(stderr, "global_car_bench: %s\n", err.message);
-  sc_recorder_destroy(rows.rec); // not finished: the files are discarded
+  sc_recorder_destroy(rows.csv); // finished or discarded
+  sc_recorder_destroy(rows.h5);
   sc_sim_destroy(s);
   sc_sim_inputs_free(in);
   rmdir(dir);
+  rmdir(dir_h5);
   return rc;
 }
 
@@ -268,6 +326,9 @@ static void keep_min(Result *lo, const Result *r) {
   lo->p.step = fmin(lo->p.step, r->p.step);
   lo->p.after = fmin(lo->p.after, r->p.after);
   lo->record = fmin(lo->record, r->record);
+  lo->record_h5 = fmin(lo->record_h5, r->record_h5);
+  lo->finish_csv = fmin(lo->finish_csv, r->finish_csv);
+  lo->finish_h5 = fmin(lo->finish_h5, r->finish_h5);
   lo->frozen = fmin(lo->frozen, r->frozen);
   lo->other = fmin(lo->other, r->other);
 }
@@ -380,6 +441,24 @@ int main(int argc, char **argv) {
                best[0].total,
            best[0].total * 1e6 / (double)best[0].steps);
   }
+  // Recording in each format: its rows and its finish, as a share of the
+  // step that writes it (the step without recording plus its cost).
+  const Result *rb = best[0].total > 0.0 ? &best[0] : &best[1];
+  double bare = rb->total - rb->record; // the run without recording [s]
+  double csv_s = rb->record + rb->finish_csv, h5_s = rb->record_h5 +
+                                                     rb->finish_h5;
+  printf("recording (%s, each its best): a row of %d columns every %d steps, "
+         "%ld rows\n", rb == &best[0] ? "sid" : "linear", rb->columns,
+         kRecordEvery, rb->rows);
+  printf("  csv  %7.1f us a row, finish %6.3f s: %6.2f us/step = %5.2f %% of "
+         "the step; channels.csv %6.1f MB\n", 1e6 * rb->record / rb->rows,
+         rb->finish_csv, 1e6 * csv_s / rb->steps,
+         100.0 * csv_s / (bare + csv_s), 1e-6 * rb->bytes_csv);
+  printf("  hdf5 %7.1f us a row, finish %6.3f s: %6.2f us/step = %5.2f %% of "
+         "the step; channels.h5  %6.1f MB; hdf5 / csv: time %.3f, size %.3f\n",
+         1e6 * rb->record_h5 / rb->rows, rb->finish_h5,
+         1e6 * h5_s / rb->steps, 100.0 * h5_s / (bare + h5_s),
+         1e-6 * rb->bytes_h5, h5_s / csv_s, rb->bytes_h5 / rb->bytes_csv);
   double sim_s = best[0].total > 0.0 ? best[0].sim_s : best[1].sim_s;
   printf("ODE at t = %g s: %d moving bodies, %d joints (%d hinge, %d slider, "
          "%d ball, %d transmission, %d amotor, %d contact), %d rows, %d "

@@ -12,7 +12,8 @@
 /// Names are kept as they are except '%' and '/' (written %25, %2F) and a
 /// group named "time" (written %74ime), so each maps back to its column.
 /// The file is byte-identical for the same calls (no object time stamps,
-/// fixed chunk sizes).
+/// fixed chunk sizes), in the file format of HDF5 1.10 (h5py, MATLAB and
+/// others read it with an HDF5 of 1.10 or later).
 #ifndef SIDCAR_HDF5_WRITER_H
 #define SIDCAR_HDF5_WRITER_H
 
@@ -22,8 +23,10 @@
 
 typedef struct scH5Writer scH5Writer;
 
-/// Rows a chunk holds: rows are buffered and written a chunk at a time.
-enum { SC_H5_CHUNK_ROWS = 256 };
+/// Rows a chunk of a dataset holds (2 KiB: a run's last chunk, partly
+/// empty, wastes little), and rows buffered before they are written, four
+/// chunks a dataset at a time.
+enum { SC_H5_CHUNK_ROWS = 256, SC_H5_BUFFER_ROWS = 4 * SC_H5_CHUNK_ROWS };
 
 /// Creates the temporary file for `path` with one dataset per column
 /// (`descriptions[c]` may be NULL). `option` names the option in messages,

@@ -8,13 +8,22 @@
 
 #include "sidcar/output_file.h"
 
+// Rows are copied whole (sequential stores) and moved into the columns
+// eight at a time: one cache line a column, so a row does not touch one
+// page a column (948 pages for the car; measured 1.6x the time of the
+// rows in the car's run).
+enum { kStageRows = 8 };
+
+
 struct scH5Writer {
   scOutputFile out; // the temporary name and the rename (output_file.h)
   hid_t file;
   int ncol;
   hid_t *dset;      // one dataset a column
-  double *buf;      // SC_H5_CHUNK_ROWS rows a column, column after column
+  double *buf;      // SC_H5_BUFFER_ROWS rows a column, column after column
   int nbuf;         // rows buffered
+  double *stage;    // kStageRows rows, row after row (sc_h5_row's copy)
+  int nstage;       // rows staged
   hsize_t rows;     // rows in the file
 };
 
@@ -74,7 +83,8 @@ static bool write_attr(scH5Writer *w, int col, const char *key, hid_t type,
                        hid_t space, const void *data, scError *err) {
   hid_t a = H5Acreate2(owner(w, col), key, type, space, H5P_DEFAULT,
                        H5P_DEFAULT);
-  bool ok = a >= 0 && H5Awrite(a, type, data) >= 0;
+  // (no data: an empty array, nothing to write)
+  bool ok = a >= 0 && (!data || H5Awrite(a, type, data) >= 0);
   if (a >= 0) ok = H5Aclose(a) >= 0 && ok;
   return ok || h5_failed(w, "H5Awrite of an attribute", err);
 }
@@ -94,7 +104,8 @@ bool sc_h5_attr_texts(scH5Writer *w, int col, const char *key, int n,
   hsize_t dims[1] = {(hsize_t)n};
   hid_t t = text_type();
   hid_t s = H5Screate_simple(1, dims, NULL);
-  bool ok = t >= 0 && s >= 0 && write_attr(w, col, key, t, s, values, err);
+  bool ok = t >= 0 && s >= 0 &&
+            write_attr(w, col, key, t, s, n > 0 ? values : NULL, err);
   if (t < 0 || s < 0) h5_failed(w, "H5Tcopy", err);
   if (s >= 0) H5Sclose(s);
   if (t >= 0) H5Tclose(t);
@@ -149,7 +160,7 @@ static hid_t open_group(scH5Writer *w, const char *name, hid_t gcpl) {
 // Column c's dataset with its units, description and column name.
 static bool make_dataset(scH5Writer *w, int c, const char *name,
                          const char *description, hid_t gcpl, hid_t dcpl,
-                         scError *err) {
+                         hid_t dapl, scError *err) {
   char group[512], dataset[512], unit[512];
   split_column(name, group, dataset, unit, sizeof group);
   hid_t g = open_group(w, group, gcpl);
@@ -161,7 +172,7 @@ static bool make_dataset(scH5Writer *w, int c, const char *name,
   hsize_t dims[1] = {0}, maxdims[1] = {H5S_UNLIMITED};
   hid_t space = H5Screate_simple(1, dims, maxdims);
   w->dset[c] = space < 0 ? -1 : H5Dcreate2(g, dataset, H5T_IEEE_F64LE, space,
-                                           H5P_DEFAULT, dcpl, H5P_DEFAULT);
+                                           H5P_DEFAULT, dcpl, dapl);
   if (space >= 0) H5Sclose(space);
   H5Gclose(g);
   if (w->dset[c] < 0) {
@@ -186,9 +197,10 @@ scH5Writer *sc_h5_create(const char *path, const char *option, int ncol,
     w->file = -1;
     w->ncol = ncol;
     w->dset = malloc((size_t)ncol * sizeof *w->dset);
-    w->buf = malloc((size_t)ncol * SC_H5_CHUNK_ROWS * sizeof *w->buf);
+    w->buf = malloc((size_t)ncol * SC_H5_BUFFER_ROWS * sizeof *w->buf);
+    w->stage = malloc((size_t)ncol * kStageRows * sizeof *w->stage);
   }
-  if (!w || !w->dset || !w->buf) {
+  if (!w || !w->dset || !w->buf || !w->stage) {
     sc_error_set(err, "out of memory");
     sc_h5_destroy(w);
     return NULL;
@@ -202,29 +214,44 @@ scH5Writer *sc_h5_create(const char *path, const char *option, int ncol,
   fclose(w->out.fp);
   w->out.fp = NULL;
   // No time stamps in object headers (byte-identical files), the file and
-  // every object closed together.
+  // every object closed together, no chunk cache: whole chunks go to the
+  // file as they are written (else HDF5 keeps up to 1 MB a dataset, the
+  // whole car's run, until the close). The file format of HDF5 1.10 (read
+  // by 1.10 and later): its chunk index for an extendible dimension (an
+  // extensible array, not a B-tree); the attributes of a dataset (up to
+  // 16) kept in its header. Measured (948 columns): 1.2x faster than
+  // HDF5's default (1.8) format. (Paged file space would save as much
+  // again, but its superblock extension has time stamps HDF5 1.10.8 does
+  // not let one turn off: files would not be byte-identical.)
   hid_t fcpl = H5Pcreate(H5P_FILE_CREATE);
   hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
   hid_t gcpl = H5Pcreate(H5P_GROUP_CREATE);
   hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+  hid_t dapl = H5Pcreate(H5P_DATASET_ACCESS);
   hsize_t chunk[1] = {SC_H5_CHUNK_ROWS};
-  bool ok = fcpl >= 0 && fapl >= 0 && gcpl >= 0 && dcpl >= 0 &&
+  bool ok = fcpl >= 0 && fapl >= 0 && gcpl >= 0 && dcpl >= 0 && dapl >= 0 &&
             H5Pset_obj_track_times(fcpl, 0) >= 0 &&
             H5Pset_obj_track_times(gcpl, 0) >= 0 &&
             H5Pset_obj_track_times(dcpl, 0) >= 0 &&
             H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG) >= 0 &&
-            H5Pset_chunk(dcpl, 1, chunk) >= 0;
+            H5Pset_chunk(dcpl, 1, chunk) >= 0 &&
+            H5Pset_chunk_cache(dapl, 0, 0, 1.0) >= 0 &&
+            H5Pset_libver_bounds(fapl, H5F_LIBVER_V110, H5F_LIBVER_V110) >=
+                0 &&
+
+            H5Pset_attr_phase_change(dcpl, 16, 14) >= 0;
   if (!ok) h5_failed(w, "H5Pcreate", err);
   if (ok && (w->file = H5Fcreate(w->out.tmp_path, H5F_ACC_TRUNC, fcpl,
                                  fapl)) < 0)
     ok = h5_failed(w, "H5Fcreate", err);
   for (int c = 0; ok && c < ncol; ++c)
     ok = make_dataset(w, c, names[c], descriptions ? descriptions[c] : NULL,
-                      gcpl, dcpl, err);
+                      gcpl, dcpl, dapl, err);
   H5Pclose(fcpl);
   H5Pclose(fapl);
   H5Pclose(gcpl);
   H5Pclose(dcpl);
+  H5Pclose(dapl);
   if (!ok) {
     sc_h5_destroy(w);
     return NULL;
@@ -232,8 +259,20 @@ scH5Writer *sc_h5_create(const char *path, const char *option, int ncol,
   return w;
 }
 
-// The buffered rows to the file: each column's dataset one chunk longer.
+// The staged rows into the columns' buffers.
+static void unstage(scH5Writer *w) {
+  for (int c = 0; c < w->ncol; ++c) {
+    double *to = w->buf + (size_t)c * SC_H5_BUFFER_ROWS + (size_t)w->nbuf;
+    for (int k = 0; k < w->nstage; ++k)
+      to[k] = w->stage[(size_t)k * (size_t)w->ncol + (size_t)c];
+  }
+  w->nbuf += w->nstage;
+  w->nstage = 0;
+}
+
+// The buffered rows to the file: each column's dataset longer by them.
 static bool flush_rows(scH5Writer *w, scError *err) {
+  unstage(w);
   if (w->nbuf == 0) return true;
   hsize_t n[1] = {(hsize_t)w->nbuf}, start[1] = {w->rows};
   hsize_t size[1] = {w->rows + n[0]};
@@ -247,7 +286,7 @@ static bool flush_rows(scH5Writer *w, scError *err) {
          H5Sselect_hyperslab(space, H5S_SELECT_SET, start, NULL, n, NULL) >=
              0 &&
          H5Dwrite(w->dset[c], H5T_NATIVE_DOUBLE, mem, space, H5P_DEFAULT,
-                  w->buf + (size_t)c * SC_H5_CHUNK_ROWS) >= 0;
+                  w->buf + (size_t)c * SC_H5_BUFFER_ROWS) >= 0;
     if (space >= 0) H5Sclose(space);
   }
   H5Sclose(mem);
@@ -258,9 +297,11 @@ static bool flush_rows(scH5Writer *w, scError *err) {
 }
 
 bool sc_h5_row(scH5Writer *w, const double *values, scError *err) {
-  for (int c = 0; c < w->ncol; ++c)
-    w->buf[(size_t)c * SC_H5_CHUNK_ROWS + (size_t)w->nbuf] = values[c];
-  if (++w->nbuf < SC_H5_CHUNK_ROWS) return true;
+  memcpy(w->stage + (size_t)w->nstage * (size_t)w->ncol, values,
+         (size_t)w->ncol * sizeof *values);
+  if (++w->nstage < kStageRows) return true;
+  unstage(w);
+  if (w->nbuf < SC_H5_BUFFER_ROWS) return true;
   return flush_rows(w, err);
 }
 
@@ -288,5 +329,6 @@ void sc_h5_destroy(scH5Writer *w) {
   sc_output_discard(&w->out);
   free(w->dset);
   free(w->buf);
+  free(w->stage);
   free(w);
 }
