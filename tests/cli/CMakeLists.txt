@@ -33,3 +33,12 @@ add_test(NAME cli_interrupt_random
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_random.sh
           $<TARGET_FILE:sidcar> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/interrupt_random)
+# sidcar run --format hdf5 read back with h5py (issue 16): against the CSV
+# of the same run, byte-identical, --channels, interrupted, diverged,
+# special files. h5py is Debian's python3-h5py: the system's python3.
+find_program(SIDCAR_SYSTEM_PYTHON3 python3 PATHS /usr/bin /bin
+             NO_DEFAULT_PATH REQUIRED)
+add_test(NAME cli_hdf5
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hdf5.sh
+          $<TARGET_FILE:sidcar> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/hdf5 ${SIDCAR_SYSTEM_PYTHON3})
