@@ -8,7 +8,7 @@ include(CMakePackageConfigHelpers)
 
 set(_sidcar_parts sidcar_base sidcar_math sidcar_sid sidcar_tire
     sidcar_engine sidcar_io sidcar_ode sidcar_model sidcar_sim)
-set(SIDCAR_PC_MODULES ode urdfdom tinyxml yaml-0.1)
+set(SIDCAR_PC_MODULES ode urdfdom tinyxml yaml-0.1 hdf5)
 set(SIDCAR_PC_LIBS "-lstdc++ -lm")
 set(SIDCAR_HAVE_RENDER_PKG OFF)
 if(TARGET sidcar_render)

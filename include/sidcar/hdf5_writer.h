@@ -23,10 +23,11 @@
 
 typedef struct scH5Writer scH5Writer;
 
-/// Rows a chunk of a dataset holds (2 KiB: a run's last chunk, partly
-/// empty, wastes little), and rows buffered before they are written, four
-/// chunks a dataset at a time.
-enum { SC_H5_CHUNK_ROWS = 256, SC_H5_BUFFER_ROWS = 4 * SC_H5_CHUNK_ROWS };
+/// Rows a chunk of a dataset holds (4 KiB; a run's last chunk, partly
+/// empty, takes the whole), and rows buffered before they are written, two
+/// chunks a dataset at a time. Measured on 948 columns: 1.15x faster than
+/// chunks of 256 rows, for 4 % more file in the car's 6251 rows.
+enum { SC_H5_CHUNK_ROWS = 512, SC_H5_BUFFER_ROWS = 2 * SC_H5_CHUNK_ROWS };
 
 /// Creates the temporary file for `path` with one dataset per column
 /// (`descriptions[c]` may be NULL). `option` names the option in messages,
@@ -39,14 +40,16 @@ scH5Writer *sc_h5_create(const char *path, const char *option, int ncol,
 bool sc_h5_row(scH5Writer *w, const double *values, scError *err);
 
 /// Attributes, of column `col`'s dataset or of the root group (col = -1):
-/// a text (UTF-8, variable length), texts (a 1-D array of them), a double
-/// or an integer (64-bit).
+/// a text (UTF-8, variable length), texts (a 1-D array of them), a double,
+/// doubles (a 1-D array) or an integer (64-bit).
 bool sc_h5_attr_text(scH5Writer *w, int col, const char *key,
                      const char *value, scError *err);
 bool sc_h5_attr_texts(scH5Writer *w, int col, const char *key, int n,
                       char *const *values, scError *err);
 bool sc_h5_attr_double(scH5Writer *w, int col, const char *key, double value,
                        scError *err);
+bool sc_h5_attr_doubles(scH5Writer *w, int col, const char *key, int n,
+                        const double *values, scError *err);
 bool sc_h5_attr_long(scH5Writer *w, int col, const char *key, long value,
                      scError *err);
 

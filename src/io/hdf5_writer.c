@@ -142,6 +142,20 @@ bool sc_h5_attr_double(scH5Writer *w, int col, const char *key, double value,
                      err);
 }
 
+bool sc_h5_attr_doubles(scH5Writer *w, int col, const char *key, int n,
+                        const double *values, scError *err) {
+  hsize_t dims[1] = {(hsize_t)n};
+  hid_t s = H5Screate_simple(1, dims, NULL);
+  if (s < 0) return h5_failed(w, "H5Screate", err);
+  hid_t a = H5Acreate2(owner(w, col), key, H5T_IEEE_F64LE, s, H5P_DEFAULT,
+                       H5P_DEFAULT);
+  bool ok = a >= 0 &&
+            (n == 0 || H5Awrite(a, H5T_NATIVE_DOUBLE, values) >= 0);
+  if (a >= 0) ok = H5Aclose(a) >= 0 && ok;
+  H5Sclose(s);
+  return ok || h5_failed(w, "H5Awrite of an attribute", err);
+}
+
 bool sc_h5_attr_long(scH5Writer *w, int col, const char *key, long value,
                      scError *err) {
   long long v = value;
@@ -218,9 +232,8 @@ scH5Writer *sc_h5_create(const char *path, const char *option, int ncol,
   // file as they are written (else HDF5 keeps up to 1 MB a dataset, the
   // whole car's run, until the close). The file format of HDF5 1.10 (read
   // by 1.10 and later): its chunk index for an extendible dimension (an
-  // extensible array, not a B-tree); the attributes of a dataset (up to
-  // 16) kept in its header. Measured (948 columns): 1.2x faster than
-  // HDF5's default (1.8) format. (Paged file space would save as much
+  // extensible array, not a B-tree). Measured (948 columns): 1.2x faster
+  // than HDF5's default (1.8) format. (Paged file space would save as much
   // again, but its superblock extension has time stamps HDF5 1.10.8 does
   // not let one turn off: files would not be byte-identical.)
   hid_t fcpl = H5Pcreate(H5P_FILE_CREATE);
@@ -237,9 +250,7 @@ scH5Writer *sc_h5_create(const char *path, const char *option, int ncol,
             H5Pset_chunk(dcpl, 1, chunk) >= 0 &&
             H5Pset_chunk_cache(dapl, 0, 0, 1.0) >= 0 &&
             H5Pset_libver_bounds(fapl, H5F_LIBVER_V110, H5F_LIBVER_V110) >=
-                0 &&
-
-            H5Pset_attr_phase_change(dcpl, 16, 14) >= 0;
+                0;
   if (!ok) h5_failed(w, "H5Pcreate", err);
   if (ok && (w->file = H5Fcreate(w->out.tmp_path, H5F_ACC_TRUNC, fcpl,
                                  fapl)) < 0)

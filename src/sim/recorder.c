@@ -14,12 +14,13 @@
 #include "sidcar/output_file.h"
 #include "sidcar/sim_kind.h"
 
+// What a row reads and updates first (one cache line), the names after.
 typedef struct Column {
-  char name[160];     // element.channel[unit]
-  const char *what;   // a description (HDF5's attribute), static text
   const double *src;  // where the value lives (stable during the run)
   double first, peak, sumsq;
   double max, max_t, min, min_t; // signed extremes and when [s]
+  const char *what;   // a description (HDF5's attribute), static text
+  char name[160];     // element.channel[unit]
 } Column;
 
 struct scRecorder {
@@ -464,8 +465,10 @@ static double column_rms(const scRecorder *r, const Column *col) {
 }
 
 // What summary.json says, outside its `measured` object, as attributes of
-// channels.h5: the run's of the root group, each column's statistics of
-// its dataset (exact doubles; byte-identical between runs).
+// channels.h5's root group: the run's, and its `channels` object as arrays
+// beside `channels` (the names): `channel_static`, `channel_peak`, ...
+// (exact doubles; byte-identical between runs). Arrays, not 7 attributes a
+// dataset: 7 x 948 attributes cost the car's file a fifth of its writing.
 static bool h5_summary(scRecorder *r, const scRunFacts *f, scError *err) {
   scH5Writer *w = r->h5;
   const scSim *s = r->sim;
@@ -498,16 +501,32 @@ static bool h5_summary(scRecorder *r, const scRunFacts *f, scError *err) {
        sc_h5_attr_long(w, -1, "steps", sc_sim_steps(s), err) &&
        sc_h5_attr_double(w, -1, "simulated_time_s", sc_sim_time(s), err) &&
        sc_h5_attr_long(w, -1, "rows", r->rows, err);
-  for (int c = 1; ok && c < r->ncol; ++c) {
-    const Column *col = &r->col[c];
-    ok = sc_h5_attr_double(w, c, "static", col->first, err) &&
-         sc_h5_attr_double(w, c, "peak", col->peak, err) &&
-         sc_h5_attr_double(w, c, "rms", column_rms(r, col), err) &&
-         sc_h5_attr_double(w, c, "max", col->max, err) &&
-         sc_h5_attr_double(w, c, "max_t", col->max_t, err) &&
-         sc_h5_attr_double(w, c, "min", col->min, err) &&
-         sc_h5_attr_double(w, c, "min_t", col->min_t, err);
+  int n = r->ncol - 1;
+  char **names = malloc((size_t)(n > 0 ? n : 1) * sizeof *names);
+  double *v = malloc((size_t)(n > 0 ? n : 1) * 7 * sizeof *v);
+  if (!names || !v) {
+    free(names);
+    free(v);
+    sc_error_set(err, "out of memory");
+    return false;
   }
+  for (int c = 1; c <= n; ++c) {
+    const Column *col = &r->col[c];
+    names[c - 1] = r->col[c].name;
+    const double stat[7] = {col->first, col->peak, column_rms(r, col),
+                            col->max, col->max_t, col->min, col->min_t};
+    for (int k = 0; k < 7; ++k) v[(size_t)k * (size_t)n + (size_t)(c - 1)] =
+        stat[k];
+  }
+  static const char *const keys[7] = {
+      "channel_static", "channel_peak", "channel_rms", "channel_max",
+      "channel_max_t", "channel_min", "channel_min_t"};
+  ok = ok && sc_h5_attr_texts(w, -1, "channels", n, names, err);
+  for (int k = 0; ok && k < 7; ++k)
+    ok = sc_h5_attr_doubles(w, -1, keys[k], n, v + (size_t)k * (size_t)n,
+                            err);
+  free(names);
+  free(v);
   return ok;
 }
 

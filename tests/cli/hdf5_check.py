@@ -7,9 +7,10 @@ python3-h5py) and checks it (tests/cli/hdf5.sh runs it):
       name, its `units` the header's brackets), and nothing else is; every
       value equals the CSV's within the CSV's rounding ("%.9g": relative
       5e-9); exact: the time (the run adds dt each step, from t = 0), and
-      each dataset's summary attributes (static, peak, max, min and their
-      times, rms: computed in C on the doubles written) against the values
-      read back; the root's attributes are summary.json's.
+      the root's statistics of each column (channel_static, _peak, _max,
+      _min and their times, _rms: computed in C on the doubles written)
+      against the values read back; the root's other attributes are
+      summary.json's.
   hdf5_check.py complete H5_DIR STATUS   a closed, valid file: its status,
       `rows` attribute = the length of every dataset >= 1, all finite;
       summary.json says the same.
@@ -52,16 +53,14 @@ def sequential_rms(v):
     return math.sqrt(s / len(v))
 
 
-def check_stats(name, d, t):
-    v = d[()]
-    a = d.attrs
+def check_stats(name, v, t, a):
     i_max = int(np.argmax(v))  # the first of equal maxima, as the C's '>'
     i_min = int(np.argmin(v))
     want = {"static": v[0], "peak": float(np.max(np.abs(v))),
             "max": v[i_max], "max_t": t[i_max], "min": v[i_min],
             "min_t": t[i_min], "rms": sequential_rms(v)}
     for k, w in want.items():
-        assert a[k] == w, f"{name}: attribute {k} = {a[k]!r}, read back {w!r}"
+        assert a[k] == w, f"{name}: channel_{k} = {a[k]!r}, read back {w!r}"
 
 
 def compare(csv_dir, h5_dir):
@@ -85,6 +84,9 @@ def compare(csv_dir, h5_dir):
             for _ in range(every):
                 s += dt
         assert list(t) == want, "the time is not the run's sum of dt"
+        assert list(f.attrs["channels"]) == header[1:]
+        keys = ("static", "peak", "rms", "max", "max_t", "min", "min_t")
+        stats = {k: f.attrs["channel_" + k] for k in keys}
         worst = 0.0
         for c, name in enumerate(header):
             d = ds[name]
@@ -102,12 +104,12 @@ def compare(csv_dir, h5_dir):
             if nz.any():
                 worst = max(worst, float(np.max(err[nz] / np.abs(v[nz]))))
             if c > 0:
-                check_stats(name, d, t)
+                a = {k: stats[k][c - 1] for k in keys}
+                check_stats(name, v, t, a)
                 js = summary["channels"][name]
-                for k in ("static", "peak", "rms", "max", "max_t", "min",
-                          "min_t"):
-                    assert abs(js[k] - d.attrs[k]) <= CSV_REL * abs(
-                        d.attrs[k]), (name, k, js[k], d.attrs[k])
+                for k in keys:
+                    assert abs(js[k] - a[k]) <= CSV_REL * abs(a[k]), \
+                        (name, k, js[k], a[k])
         # The root's attributes: summary.json's (but `measured`).
         for k in ("status", "dt_s", "duration_s", "record_every", "steps",
                   "rows"):

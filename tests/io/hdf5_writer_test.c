@@ -72,12 +72,14 @@ static bool write_file(const char *name, long rows, scError *err) {
     ok = sc_h5_row(w, v, err);
   }
   char *opts[] = {"--format", "hdf5"};
+  const double peaks[3] = {-0.0, DBL_MAX, 1.0 / 3.0};
   ok = ok && sc_h5_attr_text(w, -1, "status", "ok", err) &&
        sc_h5_attr_texts(w, -1, "options", 2, opts, err) &&
        sc_h5_attr_texts(w, -1, "none", 0, NULL, err) &&
        sc_h5_attr_double(w, -1, "dt_s", 1e-4, err) &&
        sc_h5_attr_long(w, -1, "rows", rows, err) &&
        sc_h5_attr_double(w, 1, "peak", DBL_MAX, err) &&
+       sc_h5_attr_doubles(w, -1, "peaks", 3, peaks, err) &&
        sc_h5_commit(w, err);
   sc_h5_destroy(w);
   return ok;
@@ -105,10 +107,11 @@ static double read_double_attr(hid_t obj, const char *key) {
   return v;
 }
 
-// Flushes at 1024 and 2048 rows, a partial last chunk of 2100 - 2048.
+// Two flushes of the buffer (SC_H5_BUFFER_ROWS rows each), then a partial
+// last chunk of 52 rows at the commit.
 static void test_values_bit_exact(void) {
   scError err = {{0}};
-  enum { kRows = 2100 };
+  enum { kRows = 2 * SC_H5_BUFFER_ROWS + 52 };
   ENSURE(write_file("exact.h5", kRows, &err));
   ENSURE(temporaries() == 0);
   char path[128];
@@ -154,6 +157,12 @@ static void test_values_bit_exact(void) {
   free(status);
   ENSURE(status_ok);
   ENSURE(read_double_attr(f, "dt_s") == 1e-4);
+  double peaks[3] = {0};
+  hid_t a = H5Aopen(f, "peaks", H5P_DEFAULT);
+  ENSURE(a >= 0 && H5Aread(a, H5T_NATIVE_DOUBLE, peaks) >= 0);
+  H5Aclose(a);
+  ENSURE(same_bits(peaks[0], -0.0) && peaks[1] == DBL_MAX &&
+         peaks[2] == 1.0 / 3.0);
   ENSURE(H5Fclose(f) >= 0);
   ENSURE(bad == 0);
 }

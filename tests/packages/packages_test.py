@@ -46,7 +46,11 @@ import shutil
 import subprocess
 import sys
 
-PKG_MODULES = ["ode", "urdfdom", "tinyxml", "yaml-0.1", "osmesa", "libpng"]
+PKG_MODULES = ["ode", "urdfdom", "tinyxml", "yaml-0.1", "osmesa", "libpng",
+               "hdf5"]
+# Python modules the tests import from the system's python3
+# (tests/cli/hdf5_check.py): each module's files are mapped like the rest.
+PYTHON_MODULES = ["h5py", "numpy"]
 # Programs the build and the tests run (tests/**/*.sh, CMakeLists.txt,
 # src/cli/gnuplot.c, tools/test.sh).
 PROGRAMS = ["bash", "sh", "python3", "gnuplot", "cmp", "diff", "awk", "sed",
@@ -199,6 +203,17 @@ def main():
             use(p, "program " + os.path.basename(prog))
         else:
             problems.append(f"program {prog} is not installed in {system_path}")
+
+    # 7. Python modules, as the system's python3 finds them
+    py = shutil.which("python3", path=system_path)
+    for mod in PYTHON_MODULES:
+        r = run([py or "python3", "-c", f"import {mod}; print({mod}.__file__)"])
+        if r.returncode == 0 and r.stdout.strip():
+            use(r.stdout.strip(), "python module " + mod)
+        else:
+            problems.append(f"python3 module {mod} cannot be imported by "
+                            f"{py}: the package that brings it is not "
+                            "installed")
 
     # map every file to its package (dpkg -S, one call); usrmerge and
     # alternatives: also the real path and the /usr-less or /usr path.
