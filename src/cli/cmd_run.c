@@ -141,9 +141,10 @@ static void make_spec(RunArgs *a, scOption *opt, size_t cap,
       "Loads FILE.urdf, settles it to static equilibrium under gravity (SID\n"
       "states start there), runs it for --duration with the excitation given,\n"
       "and writes DIR/channels.csv (element.channel[unit] columns, time\n"
-      "first) and DIR/summary.json (static, peak and RMS of every column;\n"
-      "steps, wall time, real-time factor). Exit 1 if the run diverges (the\n"
-      "rows recorded so far are kept), 2 on bad input.";
+      "first; channels.h5 with --format hdf5) and DIR/summary.json (static,\n"
+      "peak and RMS of every column; steps, wall time, real-time factor).\n"
+      "Exit 1 if the run diverges (the rows recorded so far are kept), 2 on\n"
+      "bad input.";
   spec->options = opt;
   spec->positional = positional;
   spec->max_positional = 1;
@@ -443,8 +444,8 @@ static void ode_fault(int num, const char *msg, va_list ap) {
     scRunFacts facts = {.status = "diverged", .message = why,
                         .tool_version = SIDCAR_VERSION};
     if (sc_recorder_finish(o->rec, &facts, &err))
-      fprintf(stderr, "sidcar run: %s (rows up to then kept in "
-                      "%s/%s)\n", why, o->dir, sc_recorder_file_name(o->format));
+      fprintf(stderr, "sidcar run: %s (rows up to then kept in %s/%s)\n",
+              why, o->dir, sc_recorder_file_name(o->format));
     else
       fprintf(stderr, "sidcar run: %s; %s\n", why, err.message);
     sc_recorder_destroy(o->rec);

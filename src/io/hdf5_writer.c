@@ -9,9 +9,9 @@
 #include "sidcar/output_file.h"
 
 // Rows are copied whole (sequential stores) and moved into the columns
-// eight at a time: one cache line a column, so a row does not touch one
-// page a column (948 pages for the car; measured 1.6x the time of the
-// rows in the car's run).
+// eight at a time: a cache line a column, so that a row does not touch a
+// page a column (the column buffers are 8 KiB apart: 948 pages a row for
+// the car).
 enum { kStageRows = 8 };
 
 

@@ -54,11 +54,17 @@ rc=$?
   && ok "--format xml: exit 2, $(cat "$work/xml.err")" \
   || bad "--format xml: rc $rc, $(cat "$work/xml.err")"
 
-# 5. SIGINT in the run: a complete, closed file, status interrupted.
-"$exe" run "$rig" "${shake[@]}" --duration 200 --format hdf5 \
-  --output "$work/int" > /dev/null 2> "$work/int.err" &
+# 5. SIGINT in the run: a complete, closed file, status interrupted. The
+# signal once the settle's last progress line is out (a sanitized build
+# settles slower), and a few rows later.
+"$exe" run "$rig" --shake-freq 12 --shake-amp 5e-4 --duration 200 \
+  --format hdf5 --output "$work/int" > /dev/null 2> "$work/int.err" &
 pid=$!
-sleep 1.5
+for _ in $(seq 300); do
+  grep -q "settle: .*, done" "$work/int.err" && break
+  sleep 0.1
+done
+sleep 0.3
 kill -INT $pid
 wait $pid
 rc=$?
