@@ -9,8 +9,10 @@
 /// (the text in the brackets), `description` and `column` (the whole
 /// name, as the CSV's header has it). A column without an element ("t[s]")
 /// is a dataset of the root: "t[s]" becomes /time, the time shared by all.
-/// Names are kept as they are except '%' and '/' (written %25, %2F) and a
-/// group named "time" (written %74ime), so each maps back to its column.
+/// The element is what comes before the last '.' ahead of the brackets.
+/// Names are kept as they are except '%' and '/' (written %25, %2F), a
+/// name "." (%2E) and a group named "time" (written %74ime), so each maps
+/// back to its column.
 /// The file is byte-identical for the same calls (no object time stamps,
 /// fixed chunk sizes), in the file format of HDF5 1.10 (h5py, MATLAB and
 /// others read it with an HDF5 of 1.10 or later).
@@ -40,8 +42,8 @@ scH5Writer *sc_h5_create(const char *path, const char *option, int ncol,
 bool sc_h5_row(scH5Writer *w, const double *values, scError *err);
 
 /// Attributes, of column `col`'s dataset or of the root group (col = -1):
-/// a text (UTF-8, variable length), texts (a 1-D array of them), a double,
-/// doubles (a 1-D array) or an integer (64-bit).
+/// a text (UTF-8, variable length; NULL writes ""), texts (a 1-D array of
+/// them), a double, doubles (a 1-D array) or an integer (64-bit).
 bool sc_h5_attr_text(scH5Writer *w, int col, const char *key,
                      const char *value, scError *err);
 bool sc_h5_attr_texts(scH5Writer *w, int col, const char *key, int n,

@@ -14,7 +14,6 @@
 // the car).
 enum { kStageRows = 8 };
 
-
 struct scH5Writer {
   scOutputFile out; // the temporary name and the rename (output_file.h)
   hid_t file;
@@ -29,6 +28,12 @@ struct scH5Writer {
 
 static bool h5_failed(scH5Writer *w, const char *call, scError *err) {
   sc_error_set(err, "cannot write '%s': HDF5's %s failed", w->out.path, call);
+  return false;
+}
+
+static bool attr_failed(scH5Writer *w, const char *key, scError *err) {
+  sc_error_set(err, "cannot write '%s': HDF5 cannot write the attribute "
+               "'%s'", w->out.path, key);
   return false;
 }
 
@@ -47,7 +52,8 @@ static void link_name(const char *name, size_t n, char *out, size_t size) {
 }
 
 // Splits "element.quantity[unit]" into its group (the element, "" for a
-// column of the root), dataset name and unit.
+// column of the root), dataset name and unit, at the last '.' before the
+// brackets (a link's name may hold dots, a quantity's does not).
 static void split_column(const char *name, char *group, char *dataset,
                          char *unit, size_t size) {
   const char *bracket = strrchr(name, '[');
@@ -86,7 +92,7 @@ static bool write_attr(scH5Writer *w, int col, const char *key, hid_t type,
   // (no data: an empty array, nothing to write)
   bool ok = a >= 0 && (!data || H5Awrite(a, type, data) >= 0);
   if (a >= 0) ok = H5Aclose(a) >= 0 && ok;
-  return ok || h5_failed(w, "H5Awrite of an attribute", err);
+  return ok || attr_failed(w, key, err);
 }
 
 static hid_t text_type(void) {
@@ -114,6 +120,7 @@ bool sc_h5_attr_texts(scH5Writer *w, int col, const char *key, int n,
 
 bool sc_h5_attr_text(scH5Writer *w, int col, const char *key,
                      const char *value, scError *err) {
+  if (!value) value = "";
   hid_t t = text_type();
   hid_t s = H5Screate(H5S_SCALAR);
   bool ok = t >= 0 && s >= 0 && write_attr(w, col, key, t, s, &value, err);
@@ -133,7 +140,7 @@ static bool scalar_attr(scH5Writer *w, int col, const char *key,
   bool ok = a >= 0 && H5Awrite(a, mem_type, v) >= 0;
   if (a >= 0) ok = H5Aclose(a) >= 0 && ok;
   H5Sclose(s);
-  return ok || h5_failed(w, "H5Awrite of an attribute", err);
+  return ok || attr_failed(w, key, err);
 }
 
 bool sc_h5_attr_double(scH5Writer *w, int col, const char *key, double value,
@@ -153,7 +160,7 @@ bool sc_h5_attr_doubles(scH5Writer *w, int col, const char *key, int n,
             (n == 0 || H5Awrite(a, H5T_NATIVE_DOUBLE, values) >= 0);
   if (a >= 0) ok = H5Aclose(a) >= 0 && ok;
   H5Sclose(s);
-  return ok || h5_failed(w, "H5Awrite of an attribute", err);
+  return ok || attr_failed(w, key, err);
 }
 
 bool sc_h5_attr_long(scH5Writer *w, int col, const char *key, long value,

@@ -26,7 +26,6 @@ typedef struct Column {
 struct scRecorder {
   const scSim *sim;
   char dir[4096];
-  scRecordFormat format;
   scOutputFile csv;     // channels.csv (SC_RECORD_CSV)
   scH5Writer *h5;       // channels.h5 (SC_RECORD_HDF5)
   double *values;       // a row's values, for h5
@@ -316,7 +315,6 @@ scRecorder *sc_recorder_create_format(const scSim *sim, const char *dir,
     return NULL;
   }
   r->sim = sim;
-  r->format = format;
   snprintf(r->dir, sizeof r->dir, "%s", dir);
   char path[4200];
   snprintf(path, sizeof path, "%s/%s", dir, sc_recorder_file_name(format));
