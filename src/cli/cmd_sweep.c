@@ -34,7 +34,7 @@ static void make_spec(SweepArgs *a, scOption *opt, scCommandSpec *spec,
   scOption table[] = {
       SC_OPT_STR_AS("output", "DIR", &a->output, "out/<spec name>",
                     "the sweep's folder: points/pNNNN/ (each a sidcar run's "
-                    "output), sweep.csv, sensitivities.csv, plots/ "
+                    "output), sweep.csv, sweep.h5, sensitivities.csv, plots/ "
                     "(created)"),
       {"jobs", SC_OPT_COUNT, &a->jobs, "", "1",
        "points run at once on this machine", NULL, false, NULL},
@@ -76,7 +76,8 @@ static void make_spec(SweepArgs *a, scOption *opt, scCommandSpec *spec,
       "same model, options and values) is not run again; a point that\n"
       "fails is a row with its status (ok, diverged, failed, timeout,\n"
       "interrupted, pending). DIR/sweep.csv: point, parameters, status,\n"
-      "metrics, then the measured wall_s and host; sensitivities.csv: d ln\n"
+      "metrics, then the measured wall_s and host (sweep.h5: the same in\n"
+      "HDF5); sensitivities.csv: d ln\n"
       "metric / d ln parameter by least squares; plots/METRIC.png. Exit 0\n"
       "when every point is ok, 1 when one is not, 2 on bad input.";
   spec->options = opt;
@@ -215,8 +216,8 @@ static int report(const SweepSpec *s, const SweepPlan *p) {
   printf("sidcar sweep: %d points:", s->npoint);
   for (int k = 0; k < 6; ++k)
     if (counts[k]) printf(" %d %s", counts[k], sweep_status_names[k]);
-  printf("\n  %s/sweep.csv\n  %s/sensitivities.csv\n  %s/plots/\n", p->dir,
-         p->dir, p->dir);
+  printf("\n  %s/sweep.csv\n  %s/sweep.h5\n  %s/sensitivities.csv\n"
+         "  %s/plots/\n", p->dir, p->dir, p->dir, p->dir);
   return counts[0] == s->npoint ? SC_EXIT_OK : SC_EXIT_FAILED;
 }
 

@@ -12,6 +12,7 @@
 #include <lapacke.h>
 
 #include "gnuplot.h"
+#include "sidcar/hdf5_writer.h"
 #include "sidcar/output_file.h"
 
 const char *const sweep_status_names[6] = {"ok", "diverged", "failed",
@@ -331,6 +332,72 @@ static bool plot_metric(const SweepSpec *s, const char *data, int m,
   return ok;
 }
 
+// sweep.h5: the same table in HDF5 (sidcar/hdf5_writer.h): the datasets
+// /point, /parameters/<name> (the value, NaN where it is not a number; the
+// texts as the attribute `values`, the --set names it sets as `sets`) and
+// /metrics/<name>; the statuses as the root's attribute `status`, the
+// measured wall times and hosts apart as `measured_wall_s` and
+// `measured_host`. Exact doubles where the CSV has 9 digits.
+static bool write_h5(const SweepSpec *s, const SweepPlan *p,
+                     const double *metric, const PointState *st,
+                     scError *err) {
+  int np = s->npoint, nm = s->nmetric, ncol = 1 + s->nparam + nm;
+  char path[PATH_MAX + 32];
+  snprintf(path, sizeof path, "%s/sweep.h5", p->dir);
+  char **names = calloc((size_t)ncol, sizeof *names);
+  double *row = calloc((size_t)ncol, sizeof *row);
+  char **texts = calloc((size_t)np + 1, sizeof *texts);
+  double *wall = calloc((size_t)np + 1, sizeof *wall);
+  bool good = names && row && texts && wall;
+  for (int c = 0; good && c < ncol; ++c) {
+    const char *base = c == 0 ? "point"
+                       : c <= s->nparam ? s->param[c - 1].name
+                                        : s->metric[c - 1 - s->nparam].name;
+    const char *group = c == 0 ? "" : c <= s->nparam ? "parameters." : "metrics.";
+    size_t len = strlen(group) + strlen(base) + 1;
+    names[c] = malloc(len);
+    if (!names[c]) good = false;
+    else snprintf(names[c], len, "%s%s", group, base);
+  }
+  if (!good) sc_error_set(err, "out of memory");
+  scH5Writer *w = good ? sc_h5_create(path, "output", ncol,
+                                      (const char *const *)names, NULL, err)
+                       : NULL;
+  good = w != NULL;
+  for (int i = 0; good && i < np; ++i) {
+    row[0] = i;
+    for (int j = 0; j < s->nparam; ++j) {
+      char *end;
+      double v = strtod(s->value[i][j], &end);
+      row[1 + j] = end != s->value[i][j] && *end == 0 ? v : NAN;
+    }
+    for (int m = 0; m < nm; ++m)
+      row[1 + s->nparam + m] = metric[(size_t)i * (size_t)nm + (size_t)m];
+    good = sc_h5_row(w, row, err);
+  }
+  for (int j = 0; good && j < s->nparam; ++j) {
+    for (int i = 0; i < np; ++i) texts[i] = s->value[i][j];
+    good = sc_h5_attr_texts(w, 1 + j, "values", np, texts, err) &&
+           sc_h5_attr_texts(w, 1 + j, "sets", s->param[j].nset,
+                            s->param[j].set, err);
+  }
+  for (int i = 0; i < np; ++i) texts[i] = (char *)st[i].status;
+  if (good) good = sc_h5_attr_texts(w, -1, "status", np, texts, err);
+  for (int i = 0; i < np; ++i) texts[i] = (char *)st[i].host;
+  for (int i = 0; i < np; ++i) wall[i] = st[i].wall_s;
+  if (good)
+    good = sc_h5_attr_texts(w, -1, "measured_host", np, texts, err) &&
+           sc_h5_attr_doubles(w, -1, "measured_wall_s", np, wall, err) &&
+           sc_h5_commit(w, err);
+  sc_h5_destroy(w);
+  for (int c = 0; names && c < ncol; ++c) free(names[c]);
+  free(names);
+  free(row);
+  free(texts);
+  free(wall);
+  return good;
+}
+
 bool sweep_table_write(const SweepSpec *s, const SweepPlan *p, bool plots,
                        FILE *out, int counts[6], scError *err) {
   int np = s->npoint, nm = s->nmetric;
@@ -375,6 +442,7 @@ bool sweep_table_write(const SweepSpec *s, const SweepPlan *p, bool plots,
     }
     good = sc_output_commit(&csv, err);
   }
+  if (good) good = write_h5(s, p, metric, st, err);
   // sensitivities.csv: a row per metric, a column per parameter.
   scOutputFile sens;
   snprintf(path, sizeof path, "%s/sensitivities.csv", p->dir);

@@ -2,10 +2,13 @@
 
 # Here: designs, resume, statuses, metrics and sensitivities against
 # their definitions, bad specs and options.
+# sweep.h5 is read with h5py: Debian's python3-h5py, the system's python3.
+find_program(SIDCAR_SYSTEM_PYTHON3 python3 PATHS /usr/bin /bin
+             NO_DEFAULT_PATH REQUIRED)
 add_test(NAME sweep_local
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/local.sh
           $<TARGET_FILE:sidcar> ${PROJECT_SOURCE_DIR}
-          ${CMAKE_CURRENT_BINARY_DIR}/local)
+          ${CMAKE_CURRENT_BINARY_DIR}/local ${SIDCAR_SYSTEM_PYTHON3})
 
 # On a real one-node Slurm cluster the test starts and stops (munged,
 # slurmctld, slurmd; root): the job array's table = --jobs 2's, --collect

@@ -6,9 +6,10 @@
 # the points' own files; resume (nothing rerun, then only the points whose
 # values changed); each status as a row (ok, diverged, failed, timeout);
 # bad specs and options exit 2 with file:line or the option.
-# Usage: local.sh SIDCAR_EXE SOURCE_DIR WORKDIR
+# sweep.h5 holds the same table as sweep.csv (read with h5py).
+# Usage: local.sh SIDCAR_EXE SOURCE_DIR WORKDIR SYSTEM_PYTHON3
 set -u
-exe=$1 src=$2 work=$3
+exe=$1 src=$2 work=$3 py=${4:-/usr/bin/python3}
 . "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
 sc_work_dir "$work"
 work=$(cd "$work" && pwd)
@@ -22,6 +23,28 @@ physics() { sed -E 's/,[^,]*,[^,]*$//' "$1"; }
 rc=$?
 [[ $rc -eq 0 ]] && grep -q "8 points: 8 ok" "$work/a.out" \
   && ok "8 points with --jobs 2: exit 0, all ok" || bad "sweep: rc $rc: $(tail -n 3 "$work/a.out")"
+
+# sweep.h5: the same table, exact doubles where the CSV has 9 digits.
+"$py" - "$work/a" <<'PY' && ok "sweep.h5 = sweep.csv: parameters (values and the --set names), statuses, metrics, measured wall times apart" || bad "sweep.h5 check"
+import csv, math, sys
+import h5py
+d = sys.argv[1]
+rows = list(csv.DictReader(open(d + "/sweep.csv")))
+with h5py.File(d + "/sweep.h5", "r") as f:
+    assert list(f["point"][:]) == list(range(len(rows)))
+    assert [s for s in f.attrs["status"]] == [r["status"] for r in rows]
+    assert list(f["parameters/k_engine"].attrs["sets"]) == ["mount_engine.z.k"]
+    assert list(f["parameters/loss"].attrs["sets"]) == ["mount_engine.z.loss", "mount_gearbox.z.loss"]
+    for name in ("k_engine", "loss"):
+        ds = f["parameters/" + name]
+        assert list(ds.attrs["values"]) == [r[name] for r in rows], name
+        assert all(v == float(r[name]) for v, r in zip(ds[:], rows)), name
+    for m in ("engine_z_rms", "engine_z_std", "engine_z_peak", "block_z_p2p", "settle_s"):
+        for v, r in zip(f["metrics/" + m][:], rows):
+            assert abs(v - float(r[m])) <= 5e-9 * abs(v) + 1e-300, (m, v, r[m])
+    walls = f.attrs["measured_wall_s"]
+    assert all(abs(w - float(r["wall_s"])) <= 5e-4 for w, r in zip(walls, rows))
+PY
 
 # A point is exactly its run: point 5 (k 2.5e5, loss 0.3) by hand.
 "$exe" run "$src/vehicles/mount_rig.urdf" --shake-freq 12 --shake-amp 5e-4 \
