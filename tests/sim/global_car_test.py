@@ -12,7 +12,11 @@ startup_flat again), then checks the physics in their channels.csv:
     the crank axis = engine torque x the ratio chain;
   4 slope preload = m g sin(pitch); SID y bounded;
   5 golden mount forces (tests/sim/golden/startup_flat_mounts.csv: per
-    phase mean and deviation), reruns byte-identical;
+    phase mean and deviation), reruns byte-identical; the idle golden
+    (tests/sim/golden/startup_idle_mounts.csv: each mount force's average
+    and order 2 over 20 engine cycles), with the runs that show what it
+    sees (a 5 % stiffer mount: >= 5 tolerances; a 1e-9 heavier block:
+    <= 0.2);
   6 every value finite.
 Usage: global_car_test.py SIDCAR SOURCE_DIR WORKDIR [--update-golden]
 """
@@ -313,6 +317,7 @@ def main():
 
     # 5: golden run and rerun.
     golden(exe, src, work, flat, update)
+    idle_golden(exe, src, work, root, masses, update)
     print(f"{failures} failure(s)")
     return 1 if failures else 0
 
@@ -648,6 +653,113 @@ def golden(exe, src, work, flat, update):
                 worst, where = e, f"{c} {what} over {ph} s"
     check(worst <= 1.0, f"golden: mount force means and deviations per "
           f"phase within 1 N + 2% (worst {worst:.3f} of it: {where})")
+
+
+# ------------------------------------------------------------ idle golden
+# Issue 14: a golden that a 5 % stiffer mount moves by at least 5 times its
+# tolerance while a 1e-9 heavier block moves it by at most 0.2 of it. The
+# car parked at idle (vehicles/startup_idle.yaml); per mount force
+# component (world axes), the crank-angle average and the order-2
+# amplitude over 20 whole engine cycles (4 pi each) from the first cycle
+# start after 1 s. Whole cycles in crank angle, not a time window: the
+# firing events snap to whole steps, and a perturbation far above
+# round-off shifts them by a step here and there; averaged over whole
+# cycles that moves the results by 3e-3 N (means) and 2e-2 N (order 2),
+# where a 5 % mount moves its own load share by 1.7 to 2.9 N (measured,
+# printed below). Tolerance: 0.1 N + 0.2 % of the value.
+
+IDLE_CYCLES = 20
+IDLE_FROM = 1.0  # [s]: the starter is out at 0.8 s, the governor holds 800 rpm
+IDLE_TOL = (0.1, 0.002)  # [N], relative
+
+
+def idle_run(exe, src, out, sets=()):
+    cmd = [exe, "run", os.path.join(src, "vehicles", "global_car.urdf"),
+           "--scenario", os.path.join(src, "vehicles", "startup_idle.yaml"),
+           "--record-every", "1", "--quiet", "--output", out, "--channels",
+           "t[s],engine.crank_angle[rad]," +
+           ",".join(f"{m}.force_world_?[N]" for m in MOUNTS)]
+    for kv in sets:
+        cmd += ["--set", kv]
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    check(p.returncode == 0, f"startup_idle {' '.join(sets)[:60]} runs (exit "
+          f"{p.returncode}) " + p.stderr.strip()[-300:])
+    return Run(os.path.join(out, "channels.csv")) if p.returncode == 0 else None
+
+
+def idle_stats(r):
+    """[(name, value)]: per mount force component, the crank-angle average
+    and the order-2 amplitude over IDLE_CYCLES whole cycles."""
+    t, th = r["t[s]"], r["engine.crank_angle[rad]"]
+    i0 = next(i for i, x in enumerate(t) if x >= IDLE_FROM)
+    start = math.ceil(th[i0] / (4 * math.pi)) * 4 * math.pi
+    end = start + IDLE_CYCLES * 4 * math.pi
+    idx = [i for i in range(1, len(t) - 1) if start <= th[i] < end]
+    check(th[idx[-1]] > end - 0.1, "idle golden: 20 whole cycles recorded")
+    out = []
+    for m in MOUNTS:
+        for c in "xyz":
+            x = r[f"{m}.force_world_{c}[N]"]
+            s0 = s1 = re = im = 0.0
+            for i in idx:
+                d = 0.5 * (th[i + 1] - th[i - 1])
+                s0 += d
+                s1 += x[i] * d
+                re += x[i] * math.cos(2 * th[i]) * d
+                im += x[i] * math.sin(2 * th[i]) * d
+            out.append((f"{m}.force_world_{c}[N] mean", s1 / s0))
+            out.append((f"{m}.force_world_{c}[N] order2",
+                        2 * math.hypot(re, im) / s0))
+    return out
+
+
+def idle_distance(a, b):
+    """Largest |a - b| over the golden's tolerance, and where."""
+    worst, where = 0.0, ""
+    for (n, va), (_, vb) in zip(a, b):
+        e = abs(va - vb) / (IDLE_TOL[0] + IDLE_TOL[1] * abs(vb))
+        if e > worst:
+            worst, where = e, n
+    return worst, where
+
+
+def idle_golden(exe, src, work, root, masses, update):
+    base = idle_run(exe, src, os.path.join(work, "idle"))
+    if base is None:
+        return
+    stats = idle_stats(base)
+    path = os.path.join(src, "tests", "sim", "golden", "startup_idle_mounts.csv")
+    if update:
+        with open(path, "w") as f:
+            f.write("quantity,value[N]\n")
+            for n, v in stats:
+                f.write(f"{n},{v:.9g}\n")
+        print(f"wrote {path}")
+    with open(path) as f:
+        g = [(row[0], float(row[1])) for row in list(csv.reader(f))[1:]]
+    check([n for n, _ in g] == [n for n, _ in stats],
+          "idle golden: same quantities")
+    d, where = idle_distance(stats, g)
+    check(d <= 1.0, f"idle golden: within 0.1 N + 0.2 % (worst {d:.3f} of "
+          f"it: {where})")
+    # What the golden sees: each mount 5 % stiffer (every channel's k), and
+    # the block 1e-9 heavier.
+    for m in MOUNTS:
+        b = find(root, "bushing", m)
+        sets = [f"{m}.{'+'.join(ch.get('axis').split())}.k="
+                f"{float(ch.get('k')) * 1.05:.9g}" for ch in b.findall("channel")]
+        r = idle_run(exe, src, os.path.join(work, "idle_" + m), sets)
+        if r:
+            d, where = idle_distance(idle_stats(r), stats)
+            check(d >= 5.0, f"idle golden: {m} 5 % stiffer moves it by "
+                  f"{d:.1f} tolerances (at {where}; at least 5)")
+    mass = masses["block"] * (1 + 1e-9)
+    r = idle_run(exe, src, os.path.join(work, "idle_mass"),
+                 [f"link:block.mass={mass:.12g}"])
+    if r:
+        d, where = idle_distance(idle_stats(r), stats)
+        check(d <= 0.2, f"idle golden: the block 1e-9 heavier moves it by "
+              f"{d:.3f} tolerances (at {where}; at most 0.2)")
 
 
 if __name__ == "__main__":
