@@ -61,7 +61,7 @@ endif()
 # not at all, CSV and HDF5 (the C API of libhdf5, Debian libhdf5-dev).
 find_package(HDF5 REQUIRED COMPONENTS C)
 add_library(sidcar_io STATIC src/io/table_file.c src/io/output_file.c
-  src/io/format_g9.c
+  src/io/format_g9.c src/io/file_hash.c
   src/io/mesh_file.c src/io/hdf5_writer.c)
 target_link_libraries(sidcar_io PUBLIC sidcar_base m PRIVATE HDF5::HDF5)
 target_compile_options(sidcar_io PRIVATE ${SIDCAR_WARNINGS})

@@ -80,6 +80,11 @@ bool sc_yaml_decimal(const char *s);
 /// inf, infinity.
 bool sc_yaml_non_finite_word(const char *s);
 
+/// A text of the file fit for a one-line message: at most 40 bytes, a
+/// control character (a quoted "\n") shown as '?', '~' where it is cut.
+typedef struct scYamlShown { char s[48]; } scYamlShown;
+scYamlShown sc_yaml_shown(const char *text);
+
 #ifdef __cplusplus
 }
 #endif

@@ -17,6 +17,7 @@
 #include "commands.h"
 #include "options.h"
 #include "sweep_point.h"
+#include "sidcar/file_hash.h"
 #include "sweep_slurm.h"
 #include "sweep_spec.h"
 #include "sweep_table.h"
@@ -192,7 +193,7 @@ static int load_planned(const char *dir, SweepPlan *p, SweepSpec *s) {
   scError err = {{0}};
   if (!sweep_plan_read(dir, p, &err)) return usage(err.message);
   char hash[17];
-  sweep_file_hash(p->spec, hash);
+  sc_file_hash(p->spec, hash);
   if (strcmp(hash, p->spec_hash) != 0) {
     fprintf(stderr, "sidcar sweep: --collect: %s changed since the sweep in "
             "%s was planned (run sidcar sweep on it again)\n", p->spec, dir);

@@ -17,6 +17,8 @@
 
 #include <json-c/json.h>
 
+#include "sidcar/file_hash.h"
+
 extern char **environ;
 
 static const char kPlanMagic[] = "# sidcar sweep plan 1";
@@ -49,7 +51,7 @@ bool sweep_plan_make(const SweepSpec *s, const char *dir, SweepPlan *p,
     sc_error_set(err, "%s: %s", s->path, strerror(errno));
     return false;
   }
-  sweep_file_hash(spec, p->spec_hash);
+  sc_file_hash(spec, p->spec_hash);
   bool ok = (p->dir = strdup(real)) && (p->spec = strdup(spec)) &&
             (p->model = strdup(s->model)) &&
             (!s->scenario || (p->scenario = strdup(s->scenario))) &&
@@ -358,19 +360,6 @@ void sweep_point_run(const SweepPlan *p, int i) {
   sweep_point_finish(p, i, status, sweep_now() - t0, false);
 }
 
-void sweep_file_hash(const char *path, char out[17]) {
-  out[0] = 0;
-  FILE *fp = path ? fopen(path, "rb") : NULL;
-  if (!fp) return;
-  unsigned long long h = 1469598103934665603ULL;
-  int ch;
-  while ((ch = fgetc(fp)) != EOF) {
-    h ^= (unsigned char)ch;
-    h *= 1099511628211ULL;
-  }
-  fclose(fp);
-  snprintf(out, 17, "%016llx", h);
-}
 
 static const char *json_str(json_object *o, const char *key) {
   json_object *v;
@@ -400,12 +389,12 @@ static bool summary_matches(const SweepPlan *p, int i, json_object *js) {
   json_object *mf, *sf;
   char hash[17];
   if (ok) {
-    sweep_file_hash(p->model, hash);
+    sc_file_hash(p->model, hash);
     ok = json_object_object_get_ex(js, "model_file", &mf) &&
          json_str(mf, "fnv1a64") && strcmp(json_str(mf, "fnv1a64"), hash) == 0;
   }
   if (ok && p->scenario) {
-    sweep_file_hash(p->scenario, hash);
+    sc_file_hash(p->scenario, hash);
     ok = json_object_object_get_ex(js, "scenario_file", &sf) &&
          json_str(sf, "fnv1a64") && strcmp(json_str(sf, "fnv1a64"), hash) == 0;
   }

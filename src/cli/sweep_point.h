@@ -60,8 +60,6 @@ typedef struct PointState {
 // slurm_log: the Slurm task's output file of the point (NULL: none).
 void sweep_point_state(const SweepPlan *p, int i, PointState *st);
 
-// FNV-1a 64 of a file as the recorder writes it ("" unreadable).
-void sweep_file_hash(const char *path, char out[17]);
 // Seconds since an arbitrary start (CLOCK_MONOTONIC).
 double sweep_now(void);
 

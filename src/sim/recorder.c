@@ -9,6 +9,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "sidcar/file_hash.h"
 #include "sidcar/format_g9.h"
 #include "sidcar/hdf5_writer.h"
 #include "sidcar/output_file.h"
@@ -442,21 +443,6 @@ static void json_key_number(FILE *fp, const char *key, double v) {
   json_number(fp, v);
 }
 
-// FNV-1a 64 of a file's bytes as 16 hex digits ("" if unreadable): a
-// content hash that says which model or scenario a result came from.
-static void file_hash(const char *path, char out[17]) {
-  out[0] = 0;
-  FILE *fp = path ? fopen(path, "rb") : NULL;
-  if (!fp) return;
-  unsigned long long h = 1469598103934665603ULL;
-  int ch;
-  while ((ch = fgetc(fp)) != EOF) {
-    h ^= (unsigned char)ch;
-    h *= 1099511628211ULL;
-  }
-  fclose(fp);
-  snprintf(out, 17, "%016llx", h);
-}
 
 static double column_rms(const scRecorder *r, const Column *col) {
   return r->rows ? sqrt(col->sumsq / (double)r->rows) : 0.0;
@@ -478,12 +464,12 @@ static bool h5_summary(scRecorder *r, const scRunFacts *f, scError *err) {
             sc_h5_attr_text(w, -1, "tool_name", "sidcar", err) &&
             sc_h5_attr_text(w, -1, "tool_version",
                             f->tool_version ? f->tool_version : "", err);
-  file_hash(sc_sim_model(s)->path, hash);
+  sc_file_hash(sc_sim_model(s)->path, hash);
   ok = ok &&
        sc_h5_attr_text(w, -1, "model_file", sc_sim_model(s)->path, err) &&
        sc_h5_attr_text(w, -1, "model_file_fnv1a64", hash, err);
   if (ok && f->scenario_path) {
-    file_hash(f->scenario_path, hash);
+    sc_file_hash(f->scenario_path, hash);
     ok = sc_h5_attr_text(w, -1, "scenario_file", f->scenario_path, err) &&
          sc_h5_attr_text(w, -1, "scenario_file_fnv1a64", hash, err);
   }
@@ -530,7 +516,7 @@ static bool h5_summary(scRecorder *r, const scRunFacts *f, scError *err) {
 
 static void json_file(FILE *fp, const char *key, const char *path) {
   char hash[17];
-  file_hash(path, hash);
+  sc_file_hash(path, hash);
   fprintf(fp, ",\n  \"%s\": {\"path\": ", key);
   json_string(fp, path);
   fprintf(fp, ", \"fnv1a64\": ");

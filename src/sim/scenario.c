@@ -47,20 +47,6 @@ static const Node *kid(const Doc *d, const Node *n, size_t i) {
   return sc_yaml_kid(d, n, i);
 }
 
-// Text of the file fit for a one-line message: at most 40 bytes, a
-// control character (a quoted "\n") shown as '?'.
-typedef struct Shown { char s[48]; } Shown;
-static Shown shown(const char *text) {
-  Shown o;
-  size_t n = 0;
-  for (; text && text[n] && n < 40; ++n) {
-    unsigned char ch = (unsigned char)text[n];
-    o.s[n] = ch < 0x20 || ch == 0x7f ? '?' : (char)ch;
-  }
-  if (text && text[n]) o.s[n++] = '~'; // cut
-  o.s[n] = 0;
-  return o;
-}
 
 static bool has_control(const char *text) {
   for (const unsigned char *p = (const unsigned char *)text; *p; ++p)
@@ -95,18 +81,18 @@ static bool number(Ctx *c, const CNode *n, const char *what,
   }
   if (non_finite_word(s)) {
     snprintf(msg, sizeof msg, "%s: '%s' is not a finite number", what,
-             shown(s).s);
+             sc_yaml_shown(s).s);
     return fail(c, n, msg);
   }
   if (!decimal(s)) {
     snprintf(msg, sizeof msg, "%s: '%s' is not a number (a decimal such "
-             "as 0.5 or 1e-4)", what, shown(s).s);
+             "as 0.5 or 1e-4)", what, sc_yaml_shown(s).s);
     return fail(c, n, msg);
   }
   double v = strtod(s, NULL);
   if (!isfinite(v)) {
     snprintf(msg, sizeof msg, "%s: '%s' is not a finite number (beyond "
-             "1.8e308)", what, shown(s).s);
+             "1.8e308)", what, sc_yaml_shown(s).s);
     return fail(c, n, msg);
   }
   *out = v;
@@ -132,7 +118,7 @@ static bool parse_points(Ctx *c, const CNode *seq, scScenarioInput *in) {
     if (i > 0 && !(in->t[i] > in->t[i - 1])) {
       char msg[200];
       snprintf(msg, sizeof msg, "input '%s': t = %g is not after %g (points "
-               "must be in increasing time order)", shown(in->name).s,
+               "must be in increasing time order)", sc_yaml_shown(in->name).s,
                in->t[i], in->t[i - 1]);
       return fail(c, tn, msg);
     }
@@ -151,7 +137,7 @@ static bool parse_input(Ctx *c, const char *name, const CNode *key,
   if (val->type != MAPPING) {
     char msg[200];
     snprintf(msg, sizeof msg, "input '%s': an input is a list of [t, value] "
-             "points or a mapping {interp, points}, not %s", shown(name).s,
+             "points or a mapping {interp, points}, not %s", sc_yaml_shown(name).s,
              node_kind(val));
     return fail(c, val, msg);
   }
@@ -170,7 +156,7 @@ static bool parse_input(Ctx *c, const char *name, const CNode *key,
       char msg[200];
       if (!ks) return fail(c, k, "a key must be text, not a list or mapping");
       snprintf(msg, sizeof msg, "input '%s': unknown key '%s' (expected "
-               "interp, points)", shown(name).s, shown(ks).s);
+               "interp, points)", sc_yaml_shown(name).s, sc_yaml_shown(ks).s);
       return fail(c, k, msg);
     }
   }
@@ -226,13 +212,13 @@ static bool parse_root(Ctx *c, scScenario *s) {
         if (has_control(name)) {
           char msg[200];
           snprintf(msg, sizeof msg, "input name '%s' has a control "
-                   "character", shown(name).s);
+                   "character", sc_yaml_shown(name).s);
           return fail(c, ik, msg);
         }
         if (sc_scenario_find(s, name)) {
           char msg[200];
           snprintf(msg, sizeof msg, "input '%s' is given twice",
-                   shown(name).s);
+                   sc_yaml_shown(name).s);
           return fail(c, ik, msg);
         }
         if (!parse_input(c, name, ik, iv, &s->input[s->ninput++]))
@@ -241,7 +227,7 @@ static bool parse_root(Ctx *c, scScenario *s) {
     } else {
       char msg[200];
       snprintf(msg, sizeof msg, "unknown key '%s' (expected duration, dt, "
-               "slope, inputs)", shown(ks).s);
+               "slope, inputs)", sc_yaml_shown(ks).s);
       return fail(c, k, msg);
     }
   }

@@ -22,11 +22,8 @@ static const Node *kid(const Doc *d, const Node *n, size_t i) {
   return sc_yaml_kid(d, n, i);
 }
 
-// Text of the file fit for a one-line message: at most 40 bytes, a
-// control character shown as '?'.
-typedef struct Shown { char s[48]; } Shown;
-static Shown shown(const char *text) {
-  Shown o;
+scYamlShown sc_yaml_shown(const char *text) {
+  scYamlShown o;
   size_t n = 0;
   for (; text && text[n] && n < 40; ++n) {
     unsigned char ch = (unsigned char)text[n];
@@ -374,7 +371,7 @@ static bool check_duplicates(const char *path, const Doc *d, int lines,
       int at = keys[j].line, first = keys[j - 1].line;
       sc_error_set(err, "%s:%d: key '%s' is given twice (first at line "
                         "%d)", path, at > lines ? lines : at,
-                   shown(keys[j].text).s, first > lines ? lines : first);
+                   sc_yaml_shown(keys[j].text).s, first > lines ? lines : first);
       free(keys);
       return false;
     }
