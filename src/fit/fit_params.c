@@ -49,7 +49,7 @@ int sc_fit_parameters(const scFitProblem *pb, scFitParam *out) {
     if (nodes > SC_FIT_TABLE_MAX) nodes = SC_FIT_TABLE_MAX;
     for (size_t i = 0; i < nodes; ++i) {
       char name[16];
-      snprintf(name, sizeof name, "f%zu", i + 1);
+      snprintf(name, sizeof name, "f%d", (int)i + 1);
       add_param(out, &n, name, "N");
     }
   }
@@ -101,7 +101,7 @@ bool sc_fit_element(const scFitProblem *pb, const scFitParam *p, int n,
     fit_table_nodes(pb, lo, hi, x);
     for (size_t i = 0; i < pb->ntable; ++i) {
       char name[16];
-      snprintf(name, sizeof name, "f%zu", i + 1);
+      snprintf(name, sizeof name, "f%d", (int)i + 1);
       f[i] = param(p, n, name);
     }
     if (!sc_curve_table(&out->curve, x, f, pb->ntable, err)) return false;

@@ -148,7 +148,7 @@ void fit_fill_starts(const scFitProblem *pb, scFitParam *p, int n) {
     fit_table_nodes(pb, s.xmin, s.xmax, x);
     for (size_t i = 0; i < pb->ntable; ++i) {
       char name[16];
-      snprintf(name, sizeof name, "f%zu", i + 1);
+      snprintf(name, sizeof name, "f%d", (int)i + 1);
       set_start(p, n, name, s.k * x[i]);
     }
   }

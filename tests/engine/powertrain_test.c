@@ -526,7 +526,7 @@ static void test_gas_work_through_mechanism(void) {
   dBodyID piston[SC_ENGINE_MAX_CYL], rod[SC_ENGINE_MAX_CYL];
   static dJointFeedback fb[SC_ENGINE_MAX_CYL];
   for (int c = 0; c < ncyl; ++c) {
-    char name[16];
+    char name[32];
     snprintf(name, sizeof name, "crank_pin%d", c + 1);
     pin[c] = joint(s, name);
     snprintf(name, sizeof name, "bore%d", c + 1);
