@@ -4,18 +4,24 @@
 # frames come out black with no GL error (tests/render checks with ldd).
 pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
 pkg_check_modules(LIBPNG IMPORTED_TARGET GLOBAL libpng)  # tests decode PNGs
-if(NOT OSMESA_FOUND OR NOT LIBPNG_FOUND)
-  message(WARNING "sidcar_render is not built: it needs OSMesa and libpng "
-                  "(Debian: libosmesa6-dev libpng-dev)")
+# Mesh files through assimp (its C API), their PNG and JPEG textures.
+pkg_check_modules(ASSIMP IMPORTED_TARGET assimp)
+pkg_check_modules(LIBJPEG IMPORTED_TARGET libjpeg)
+if(NOT OSMESA_FOUND OR NOT LIBPNG_FOUND OR NOT ASSIMP_FOUND OR
+   NOT LIBJPEG_FOUND)
+  message(WARNING "sidcar_render is not built: it needs OSMesa, libpng, "
+                  "assimp and libjpeg (Debian: libosmesa6-dev libpng-dev "
+                  "libassimp-dev libjpeg-dev)")
   return()
 endif()
 find_package(Threads REQUIRED)
 
 add_library(sidcar_render STATIC
   src/renderer.c src/camera.c src/shapes.c src/font.c
-  src/fxaa.c src/png_write.c src/frame_writer.c)
+  src/fxaa.c src/png_write.c src/frame_writer.c src/mesh_assimp.c)
 target_include_directories(sidcar_render PUBLIC include PRIVATE src)
 target_link_libraries(sidcar_render
   PUBLIC sidcar_base sidcar_math sidcar_io
-  PRIVATE PkgConfig::OSMESA PkgConfig::LIBPNG Threads::Threads m)
+  PRIVATE PkgConfig::OSMESA PkgConfig::LIBPNG PkgConfig::ASSIMP
+          PkgConfig::LIBJPEG Threads::Threads m)
 target_compile_options(sidcar_render PRIVATE ${SIDCAR_WARNINGS})

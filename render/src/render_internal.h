@@ -23,6 +23,26 @@ bool sc_render_shape_sphere(scTriMesh *out, int segments, int rings);
 bool sc_render_shape_cone(scTriMesh *out, int segments);
 
 
+// A mesh file read for drawing through assimp (mesh_assimp.c): triangles
+// in the file's frame (its node transforms and unit applied), each vertex
+// SC_RENDER_MESH_STRIDE floats: x y z, nx ny nz (unit), r g b a.
+enum { SC_RENDER_MESH_STRIDE = 10 };
+typedef struct scRenderMesh {
+  float *vert;
+  size_t nvert;        // 3 a triangle
+  size_t ncoloured;    // the first ncoloured vertices have the file's colours;
+                       // the others take the URDF visual's colour
+  double lo[3], hi[3]; // bounding box of the positions
+} scRenderMesh;
+
+// Reads any format assimp reads (Collada, OBJ and its .mtl, STL, glTF,
+// ...). False with "path: not read: why". `note` (cap bytes, may be NULL)
+// receives a warning that does not stop the drawing (a texture not read),
+// or "".
+bool sc_render_mesh_read(const char *path, scRenderMesh *out, char *note,
+                         size_t cap, scError *err);
+void sc_render_mesh_free(scRenderMesh *m);
+
 // --- poses and camera (camera.c) ---------------------------------------------
 
 // Column-major 4x4 (OpenGL's layout) of a pose.

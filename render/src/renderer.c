@@ -51,6 +51,9 @@ static const GLfloat kShadowAlpha = 0.30f;
 typedef struct GpuMesh {
   GLuint vbo;
   GLsizei nvert;
+  GLsizei stride;      // floats a vertex: 6 (position, normal) or
+                       // SC_RENDER_MESH_STRIDE (and a colour)
+  GLsizei ncoloured;   // the first ncoloured vertices have their own colour
   double lo[3], hi[3]; // bounding box in the mesh frame
 } GpuMesh;
 
@@ -75,6 +78,7 @@ struct scRenderer {
   int nmesh, capmesh;
   char **warned; // messages given, so that each is given once
   int nwarned, capwarned;
+  int drawn; // visuals drawn by the last frame
 };
 
 // One visual ready to draw: its mesh, world matrix and colour.
@@ -100,6 +104,7 @@ scRendererDef sc_renderer_default_def(void) {
 }
 
 int sc_renderer_width(const scRenderer *r) { return r->def.width; }
+int sc_renderer_drawn(const scRenderer *r) { return r->drawn; }
 int sc_renderer_height(const scRenderer *r) { return r->def.height; }
 const unsigned char *sc_renderer_pixels(const scRenderer *r) {
   return r->pixels;
@@ -146,6 +151,26 @@ static bool upload(const scTriMesh *m, GpuMesh *g) {
                m->vn, GL_STATIC_DRAW);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   g->nvert = (GLsizei)(m->ntri * 3);
+  g->stride = 6;
+  memcpy(g->lo, m->lo, sizeof g->lo);
+  memcpy(g->hi, m->hi, sizeof g->hi);
+  return glGetError() == GL_NO_ERROR;
+}
+
+// A mesh file's triangles, with their colours.
+static bool upload_file_mesh(const scRenderMesh *m, GpuMesh *g) {
+  memset(g, 0, sizeof *g);
+  if (m->nvert > (size_t)0x7fffffff / SC_RENDER_MESH_STRIDE)
+    return false;
+  glGenBuffers(1, &g->vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, g->vbo);
+  glBufferData(GL_ARRAY_BUFFER,
+               (GLsizeiptr)(m->nvert * SC_RENDER_MESH_STRIDE * sizeof(float)),
+               m->vert, GL_STATIC_DRAW);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  g->nvert = (GLsizei)m->nvert;
+  g->stride = SC_RENDER_MESH_STRIDE;
+  g->ncoloured = (GLsizei)m->ncoloured;
   memcpy(g->lo, m->lo, sizeof g->lo);
   memcpy(g->hi, m->hi, sizeof g->hi);
   return glGetError() == GL_NO_ERROR;
@@ -404,16 +429,21 @@ static const GpuMesh *mesh_of(scRenderer *r, const scModel *m,
     return NULL;
   strcpy(e->path, g->mesh_path);
   r->nmesh++;
-  scTriMesh tm;
+  scRenderMesh rm;
   scError err = {{0}};
-  if (!sc_mesh_load(g->mesh_path, &tm, &err)) {
+  char note[600];
+  if (!sc_render_mesh_read(g->mesh_path, &rm, note, sizeof note, &err)) {
     snprintf(msg, sizeof msg, "link '%s': %s; visual skipped",
              link_name(m, g->link), err.message);
     warn_once(r, msg);
     return NULL;
   }
-  e->ok = upload(&tm, &e->gpu);
-  sc_mesh_free(&tm);
+  if (*note) {
+    snprintf(msg, sizeof msg, "link '%s': %s", link_name(m, g->link), note);
+    warn_once(r, msg);
+  }
+  e->ok = upload_file_mesh(&rm, &e->gpu);
+  sc_render_mesh_free(&rm);
   if (!e->ok) {
     snprintf(msg, sizeof msg,
              "link '%s': mesh '%s' is too large to draw; "
@@ -618,13 +648,30 @@ bool sc_render_view(scRenderer *r, const scRenderScene *s, scRenderView *out,
 
 // --- drawing ----------------------------------------------------------------
 
-static void draw_mesh(const GpuMesh *g) {
+// Draws a mesh in the current colour; `own_colours`: the vertices that
+// have their own colour (a mesh file's) are drawn in it (the current
+// colour is restored after).
+static void draw_mesh_coloured(const GpuMesh *g, bool own_colours) {
+  GLsizei stride = g->stride * (GLsizei)sizeof(float);
   glBindBuffer(GL_ARRAY_BUFFER, g->vbo);
-  glVertexPointer(3, GL_FLOAT, 6 * sizeof(float), (const void *)0);
-  glNormalPointer(GL_FLOAT, 6 * sizeof(float),
-                  (const void *)(3 * sizeof(float)));
-  glDrawArrays(GL_TRIANGLES, 0, g->nvert);
+  glVertexPointer(3, GL_FLOAT, stride, (const void *)0);
+  glNormalPointer(GL_FLOAT, stride, (const void *)(3 * sizeof(float)));
+  GLsizei first = 0;
+  if (own_colours && g->ncoloured > 0) {
+    GLfloat current[4];
+    glGetFloatv(GL_CURRENT_COLOR, current);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glColorPointer(4, GL_FLOAT, stride, (const void *)(6 * sizeof(float)));
+    glDrawArrays(GL_TRIANGLES, 0, g->ncoloured);
+    glDisableClientState(GL_COLOR_ARRAY);
+    glColor4fv(current);
+    first = g->ncoloured;
+  }
+  if (first < g->nvert)
+    glDrawArrays(GL_TRIANGLES, first, g->nvert - first);
 }
+
+static void draw_mesh(const GpuMesh *g) { draw_mesh_coloured(g, false); }
 
 static double det3(const double m[16]) {
   return m[0] * (m[5] * m[10] - m[9] * m[6]) -
@@ -633,7 +680,8 @@ static double det3(const double m[16]) {
 }
 
 // Draws an item; `cull`: closed primitives lose their back faces (a
-// mirroring scale turns the winding over).
+// mirroring scale turns the winding over), and the pass is the lit one (a
+// mesh file's own colours apply; the shadow's pass has none).
 static void draw_item(const Item *it, bool cull) {
   if (cull && it->closed) {
     glEnable(GL_CULL_FACE);
@@ -643,7 +691,7 @@ static void draw_item(const Item *it, bool cull) {
   }
   glPushMatrix();
   glMultMatrixd(it->m);
-  draw_mesh(it->mesh);
+  draw_mesh_coloured(it->mesh, cull);
   glPopMatrix();
 }
 
@@ -987,6 +1035,7 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
     sc_error_set(err, "render: out of memory");
     return false;
   }
+  r->drawn = count;
   if (count == 0)
     bounds_of(r, s->model, s->link_pose, s->nlink, lo, hi);
   scRenderView v;

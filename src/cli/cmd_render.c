@@ -21,7 +21,7 @@ typedef struct RenderArgs {
   int camera, aa;
   double azimuth, elevation, distance, fov, slope_pct, ground_z, grid;
   double duration, fps, orbit_rate;
-  bool no_ground, no_shadow, no_text;
+  bool no_ground, no_shadow, no_text, collision;
 } RenderArgs;
 
 static const char *const kCameras[] = {"frame", "fixed", "follow", "orbit",
@@ -78,6 +78,8 @@ static void make_spec(RenderArgs *a, scOption *opt, size_t cap,
       FLAG("no-ground", no_ground, "draw no ground"),
       FLAG("no-shadow", no_shadow, "draw no shadow"),
       FLAG("no-text", no_text, "draw no text (the title)"),
+      FLAG("collision", collision,
+           "draw the collision shapes instead of the visuals"),
       STR_AS("title", "TEXT", title, "the robot's name", "the text shown top left"),
       STR_AS("frames", "DIR", frames, "none",
           "turntable animation: PNG frames DIR/frame_000000.png, ..."),
@@ -98,11 +100,13 @@ static void make_spec(RenderArgs *a, scOption *opt, size_t cap,
   spec->usage = "sidcar render FILE.urdf (--output STILL.png | --frames DIR "
                 "| --video FILE.mp4) [options]";
   spec->summary =
-      "Draws the model's URDF visuals (boxes, cylinders, spheres, STL and\n"
-      "OBJ meshes, material colours) at rest, every joint at 0, off-screen\n"
-      "(OSMesa: no display, no GPU), over a ground with a grid and the\n"
-      "model's shadow. Meshes that are missing or of another format are\n"
-      "skipped with a warning. --frames/--video make a turntable: the\n"
+      "Draws the model's URDF visuals (boxes, cylinders, spheres, meshes:\n"
+      "Collada, STL, OBJ, glTF through assimp, with their colours; URDF\n"
+      "material colours) at rest, every joint at 0, off-screen (OSMesa: no\n"
+      "display, no GPU), over a ground with a grid and the model's shadow;\n"
+      "--collision draws the collision shapes instead. Meshes that are\n"
+      "missing or unreadable are skipped with a warning, and so is a still\n"
+      "where nothing could be drawn. --frames/--video make a turntable: the\n"
       "camera orbits the model. The same inputs give the same bytes.\n"
       "  sidcar render vehicles/car.urdf --output car.png\n"
       "Exit status: 0 done, 1 rendering or writing failed, 2 bad input,\n"
@@ -399,12 +403,13 @@ int sc_cmd_render(int argc, char **argv) {
   scError err = {{0}};
   scModel *m = sc_cli_load_model(&spec, a.package_path);
   if (!m) return SC_EXIT_USAGE;
-  // The loader's warnings about visuals (a mesh not found, a visual
-  // dropped): what is not drawn. The others (masses, collision shapes)
+  // The loader's warnings about what is drawn (a mesh not found, a visual
+  // dropped; with --collision, the collision shapes'). The others (masses)
   // concern a run; sidcar check lists them.
+  const char *drawn_tag = a.collision ? "<collision>" : "<visual>";
   int other = 0;
   for (int i = 0; i < m->ndiag; ++i) {
-    if (strstr(m->diag[i].message, "<visual>"))
+    if (strstr(m->diag[i].message, drawn_tag))
       fprintf(stderr, "sidcar render: warning: %s\n", m->diag[i].message);
     else
       ++other;
@@ -424,11 +429,18 @@ int sc_cmd_render(int argc, char **argv) {
     goto done;
   }
   sc_model_link_poses_zero(m, pose);
-  scRenderScene s = sc_render_scene_default(m, pose);
+  // --collision: the renderer draws the collision shapes as the visuals
+  // (the same links, origins, sizes and meshes; no material colours).
+  scModel shown = *m;
+  if (a.collision) {
+    shown.visual = m->collision;
+    shown.nvisual = m->ncollision;
+  }
+  scRenderScene s = sc_render_scene_default(&shown, pose);
   scRendererDef def = sc_renderer_default_def();
   def.warn = print_warning;
   def.warn_unresolved = false; // the loader has said so
-  if (!make_scene(&spec, &a, m, &s, &def, &err))
+  if (!make_scene(&spec, &a, &shown, &s, &def, &err))
     goto done;
   rc = SC_EXIT_FAILED;
   r = sc_renderer_create(&def, &err);
@@ -436,7 +448,7 @@ int sc_cmd_render(int argc, char **argv) {
     goto done;
   bool anim = a.frames || a.video;
   rc = SC_EXIT_USAGE;
-  if (!settle_view(r, &spec, &a, m, anim, &s, &err))
+  if (!settle_view(r, &spec, &a, &shown, anim, &s, &err))
     goto done;
   rc = SC_EXIT_FAILED;
   if (a.output) {
@@ -445,6 +457,19 @@ int sc_cmd_render(int argc, char **argv) {
         !sc_png_write(a.output, sc_renderer_pixels(r), def.width, def.height,
                       (size_t)def.width * 3, &st, &err))
       goto done;
+  } else if (!sc_render_frame(r, &s, &err)) { // the frames' first, to count
+    goto done;
+  }
+  if (sc_renderer_drawn(r) == 0) {
+    const char *what = a.collision ? "collision shapes" : "visuals";
+    if (shown.nvisual == 0)
+      fprintf(stderr, "sidcar render: warning: nothing drawn: the model has "
+                      "no %s%s\n", what,
+              a.collision ? "" : " (--collision draws the collision shapes)");
+    else
+      fprintf(stderr, "sidcar render: warning: nothing drawn: none of the "
+                      "model's %d %s could be drawn (the warnings above say "
+                      "why)\n", shown.nvisual, what);
   }
   rc = anim ? animate(&a, &spec, r, &s, &err) : SC_EXIT_OK;
 

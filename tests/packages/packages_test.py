@@ -47,7 +47,7 @@ import subprocess
 import sys
 
 PKG_MODULES = ["ode", "urdfdom", "tinyxml", "yaml-0.1", "osmesa", "libpng",
-               "json-c", "lapacke"]
+               "assimp", "libjpeg", "json-c", "lapacke"]
 # Programs the build and the tests run (tests/**/*.sh, CMakeLists.txt,
 # src/cli/gnuplot.c, tools/test.sh).
 PROGRAMS = ["bash", "sh", "python3", "gnuplot", "cmp", "diff", "awk", "sed",

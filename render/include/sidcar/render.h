@@ -79,6 +79,8 @@ void sc_renderer_free(scRenderer *r);
 
 /// Image size [px].
 int sc_renderer_width(const scRenderer *r);
+/// The visuals the last sc_render_frame drew (0: none could be drawn).
+int sc_renderer_drawn(const scRenderer *r);
 int sc_renderer_height(const scRenderer *r);
 
 /// The last frame: width * height * 3 bytes, RGB, top row first. Valid
