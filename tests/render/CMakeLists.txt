@@ -55,6 +55,20 @@ if(TARGET sidcar_model)
   set_tests_properties(render_cli render_zoo PROPERTIES
     ENVIRONMENT_MODIFICATION "DISPLAY=unset:" LABELS render
     ENVIRONMENT "${SIDCAR_RENDER_ENV}")
+  # Real ROS robots with Collada meshes (assimp): the Kobuki of
+  # shared/urdf-dae and the urdf_tutorial's R2D2 (data/urdf_tutorial):
+  # sizes and silhouettes against the URDFs' collision shapes and joints.
+  add_executable(render_dae_test render_dae_test.c)
+  target_link_libraries(render_dae_test PRIVATE sidcar_render sidcar_model)
+  target_include_directories(render_dae_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_options(render_dae_test PRIVATE ${SIDCAR_WARNINGS})
+  add_test(NAME render_dae_test
+    COMMAND render_dae_test
+            ${SIDCAR_SHARED_DIR}/urdf-dae/micro-ROS__micro-ROS_kobuki_demo
+            ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  set_tests_properties(render_dae_test PROPERTIES
+    ENVIRONMENT_MODIFICATION "DISPLAY=unset:" LABELS render
+    ENVIRONMENT "${SIDCAR_RENDER_ENV}")
   # The program links libOSMesa and not libGL too.
   add_test(NAME render_no_libgl_sidcar
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/no_libgl.sh
