@@ -66,7 +66,13 @@ if(TARGET sidcar_model)
     COMMAND render_dae_test
             ${SIDCAR_SHARED_DIR}/urdf-dae/micro-ROS__micro-ROS_kobuki_demo
             ${CMAKE_CURRENT_SOURCE_DIR}/data)
-  set_tests_properties(render_dae_test PROPERTIES
+  # sidcar render on the Kobuki: byte-identical, --collision, "nothing drawn".
+  add_test(NAME render_dae_cli
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_dae_cli.sh
+            $<TARGET_FILE:sidcar>
+            ${SIDCAR_SHARED_DIR}/urdf-dae/micro-ROS__micro-ROS_kobuki_demo
+            ${CMAKE_CURRENT_BINARY_DIR}/render_dae_cli)
+  set_tests_properties(render_dae_test render_dae_cli PROPERTIES
     ENVIRONMENT_MODIFICATION "DISPLAY=unset:" LABELS render
     ENVIRONMENT "${SIDCAR_RENDER_ENV}")
   # The program links libOSMesa and not libGL too.

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # sidcar render on a small URDF written here (box, cylinder, sphere, an STL
-# and an OBJ mesh, materials; one mesh missing, one .dae): a still, with
+# and an OBJ mesh, materials; one mesh missing, one unreadable .dae): a still, with
 # DISPLAY unset; byte-identical twice; the warnings; bad usage (exit 2, the
 # option named, no file left); --frames; --video without ffmpeg (a clear
 # message, exit 2).
@@ -137,8 +137,8 @@ if expect "still" 0 "$W/robot.urdf" --output "$W/a.png" --size 480x270; then
   is_png "$W/a.png" && ok "still is a PNG" || bad "still is not a PNG"
   grep -q "gone.stl" "$W/err" && ok "missing mesh: warning" ||
     bad "no warning for the missing mesh: $(cat "$W/err")"
-  grep -q "'.dae' is not supported" "$W/err" && ok ".dae: warning" ||
-    bad "no warning for the .dae mesh: $(cat "$W/err")"
+  grep -q "part.dae: not read: " "$W/err" && ok "unreadable .dae: warning" ||
+    bad "no warning for the unreadable .dae mesh: $(cat "$W/err")"
   [ "$(grep -c "warning:" "$W/err")" -eq 2 ] && ok "two warnings, once each" ||
     bad "expected 2 warnings: $(cat "$W/err")"
 fi
