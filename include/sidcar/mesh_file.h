@@ -1,6 +1,7 @@
 /// @file mesh_file.h
-/// Triangle meshes from STL (binary or ASCII) and OBJ files, for drawing
-/// (render/) and for collision (src/sim/contact.c).
+/// Triangle meshes from STL (binary or ASCII) and OBJ files, for collision
+/// (src/sim/contact.c); the renderer reads mesh files through assimp
+/// (render/src/mesh_assimp.c, docs/render.md).
 #ifndef SIDCAR_MESH_FILE_H
 #define SIDCAR_MESH_FILE_H
 

@@ -1,6 +1,7 @@
 // Mesh files: STL (binary and ASCII) and Wavefront OBJ, into triangle
-// soups with normals. Small loaders written for sidcar rather than assimp
-// (docs/render.md says why). Where a file has no usable normals (STL's are
+// soups with normals, for the simulation's collision meshes: small loaders
+// that keep the core free of C++ dependencies (the renderer reads meshes
+// through assimp: docs/render.md). Where a file has no usable normals (STL's are
 // often zero or wrong; OBJ may have none) they are computed: faces that
 // meet at less than kCreaseDeg share smoothed vertex normals, sharper
 // edges stay sharp.
