@@ -195,8 +195,8 @@ static void read_materials(const struct aiScene *s, const char *path,
                              NULL, NULL, NULL, NULL) == AI_SUCCESS &&
         !read_texture(path, tex.data, &out->texture) && note && !*note)
       snprintf(note, cap,
-               "%s: texture '%s' not read (a PNG or JPEG next to the mesh "
-               "is); drawn in its material colour",
+               "%s: texture '%s' not read (not found, or not a readable "
+               "PNG or JPEG); drawn in its material colour",
                path, tex.data);
   }
 }

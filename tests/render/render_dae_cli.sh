@@ -4,7 +4,8 @@
 # --collision draws the collision cylinders instead (another image, also
 # byte-identical twice); a still where nothing could be drawn is a warning
 # naming why (exit 0): the meshes not found (no --package-path), or
-# --collision on a model without collision shapes.
+# --collision on a model without collision shapes; bad mesh files and
+# textures are warnings naming them.
 #
 # usage: render_dae_cli.sh SIDCAR_EXE KOBUKI_PACKAGE_DIR WORK_DIR
 set -u
@@ -72,6 +73,38 @@ run "--collision, none" "$W/nocol.urdf" --size 160x90 --collision \
   --output "$W/nocol.png"
 grep -q "nothing drawn: the model has no collision shapes" "$W/err" &&
   ok "no collision shapes: named" || bad "no warning: $(cat "$W/err")"
+
+# Bad mesh files: each a warning naming the file and what assimp says,
+# never a crash (the sanitizer round runs this too); the box beside them
+# is drawn. A texture that is not an image: a warning, the mesh drawn.
+B=$W/bad
+mkdir -p "$B"
+: >"$B/empty.stl"
+printf 'solid x\n' >"$B/ascii.stl"
+head -c 80 /dev/zero >"$B/count.stl"
+printf '\377\377\377\177' >>"$B/count.stl" # 2^31 triangles in 84 bytes
+printf '<COLLADA><library_geometries><geometry' >"$B/cut.dae"
+printf 'v 0 0 0\nv 1 0 0\nf 1 2 9\n' >"$B/index.obj"
+printf '{"asset":{"version":"2.0"},"meshes":[{"primitives":[{"attributes":{"POSITION":5}}]}]}' >"$B/accessor.gltf"
+cp "$PKG/micro-ros_kobuki_demo_robot-description/meshes/olimex_board.dae" "$B/board.dae"
+echo "not a JPEG" >"$B/olimex_board.jpg"
+{
+  echo '<?xml version="1.0"?><robot name="bad_meshes"><link name="base">'
+  for f in empty.stl ascii.stl count.stl cut.dae index.obj accessor.gltf board.dae; do
+    echo "<visual><geometry><mesh filename=\"$f\"/></geometry></visual>"
+  done
+  echo '<visual><geometry><box size="0.1 0.1 0.1"/></geometry></visual>'
+  echo '</link></robot>'
+} >"$B/bad.urdf"
+run "bad meshes" "$B/bad.urdf" --size 160x90 --output "$B/bad.png"
+for f in empty.stl ascii.stl count.stl cut.dae index.obj accessor.gltf; do
+  grep -q "$f: not read: .*; visual skipped" "$W/err" && ok "$f: warning" ||
+    bad "$f: no warning: $(cat "$W/err")"
+done
+grep -q "texture 'olimex_board.jpg' not read" "$W/err" &&
+  ok "unreadable texture: warning" || bad "texture: $(cat "$W/err")"
+grep -q "nothing drawn" "$W/err" && bad "the box was not drawn" ||
+  ok "the rest is drawn"
 
 echo "$passed passed, $failed failed"
 [ $failed -eq 0 ]
