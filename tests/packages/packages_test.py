@@ -47,7 +47,7 @@ import subprocess
 import sys
 
 PKG_MODULES = ["ode", "urdfdom", "tinyxml", "yaml-0.1", "osmesa", "libpng",
-               "json-c", "lapacke", "hdf5"]
+               "assimp", "libjpeg", "json-c", "lapacke", "hdf5"]
 # Python modules the tests import from the system's python3
 # (tests/cli/hdf5_check.py): each module's files are mapped like the rest.
 PYTHON_MODULES = ["h5py", "numpy"]
