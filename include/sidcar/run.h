@@ -40,6 +40,10 @@ typedef struct scRunOptions {
   /// A row at t = 0 and every record_every steps (NULL: none). False
   /// (message in err) ends the run with SC_RUN_FAILED.
   bool (*row)(void *user, const scSim *s, scError *err);
+  /// Once, after the settle (or at once without one), before the spins
+  /// and the row at t = 0: where the settled state is saved
+  /// (sidcar/sim_state.h). NULL: none. False ends the run (SC_RUN_FAILED).
+  bool (*settled)(void *user, scSim *s, scError *err);
   /// After every step, and once at t = 0 (frames decide themselves).
   bool (*step)(void *user, const scSim *s, scError *err);
   /// About every progress_every_s of wall time, and at the end.

@@ -22,6 +22,7 @@
 #include "sidcar/force_registry.h"
 #include "sidcar/model.h"
 #include "sidcar/sim.h"
+#include "sidcar/sim_state.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -50,6 +51,16 @@ typedef struct scSimKind {
   void (*restart)(scSim *s, void *data);
   /// Frees what build made (in reverse table order, before the world).
   void (*destroy)(scSim *s, void *data);
+  /// The kind's run state (what a step carries to the next and what a
+  /// row records: SID states, relaxation states, last forces ...), written
+  /// with sc_state_put (sidcar/sim_state.h) for --save-state. NULL: the
+  /// kind has none.
+  void (*save)(const scSim *s, void *data, scStateWriter *w);
+  /// Reads back what `save` wrote, in its order, after the bodies were
+  /// placed, and redoes what depends on them (a gear mesh's geometry).
+  /// False, or reading past or short of the kind's bytes, refuses the
+  /// state.
+  bool (*load)(scSim *s, void *data, scStateReader *r);
 } scSimKind;
 
 /// Appends a kind after the built-in ones, for every sc_sim_create from

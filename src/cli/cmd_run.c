@@ -25,6 +25,7 @@
 #include "sidcar/scenario.h"
 #include "sidcar/sim.h"
 #include "sidcar/sim_inputs.h"
+#include "sidcar/sim_state.h"
 #include "sidcar/table_file.h"
 #ifdef SIDCAR_HAVE_RENDER
 #include "run_frames.h"
@@ -43,6 +44,7 @@ typedef struct RunArgs {
   double slope, fps;
   const char *frames, *video, *size, *follow;
   const char *channels; // --channels globs, or NULL: every column
+  const char *save_state, *initial_state; // --save-state, --initial-state
   scOptList sets;       // --set NAME=VALUE
 } RunArgs;
 
@@ -95,6 +97,13 @@ static void make_spec(RunArgs *a, scOption *opt, size_t cap,
       {"no-settle", SC_OPT_FLAG, &a->no_settle, "", "off",
        "start from the assembled pose instead of the static equilibrium",
        NULL, false, NULL},
+      STR_AS("save-state", "FILE", save_state, "none",
+          "write the state at t = 0 (after the settle, before the start "
+          "spins) to FILE, for --initial-state (docs/run.md)"),
+      STR_AS("initial-state", "FILE", initial_state, "none (settle)",
+          "start from the state --save-state wrote instead of settling; "
+          "refused unless made from the same model file, --set list, "
+          "options and start inputs (docs/run.md)"),
       {"ground", SC_OPT_FLAG, &a->ground, "", "off",
        "a ground plane through the world origin (collision shapes touch it)",
        NULL, false, NULL},
@@ -358,6 +367,9 @@ typedef struct RunOutput {
   scRecordFormat format; // --format
   scRecorder *rec;
   const struct Progress *progress; // NULL: --quiet
+  const char *save_state;          // --save-state FILE, or NULL
+  const scSimStateKey *state_key;  // what the state is made from
+  bool state_settled;              // the state at t = 0 is settled
 #ifdef SIDCAR_HAVE_RENDER
   scRunFrames *frames; // made before the settle
 #endif
@@ -377,6 +389,37 @@ static bool on_row(void *user, const scSim *s, scError *err) {
                                            err)))
     return false;
   return sc_recorder_row(o->rec, err);
+}
+
+// After the settle: --save-state.
+static bool on_settled(void *user, scSim *s, scError *err) {
+  RunOutput *o = user;
+  return sc_sim_state_write(s, o->state_key, o->state_settled, o->save_state,
+                           "save-state", err);
+}
+
+// What a state of this run is made from: the model file's bytes and the
+// --set list as "NAME=VALUE" lines (text holds them).
+static bool state_key(const RunArgs *a, const scCliOverrides *sets,
+                      char *text, size_t size, scSimStateKey *key,
+                      scError *err) {
+  memset(key, 0, sizeof *key);
+  key->tool_version = SIDCAR_VERSION;
+  key->model_path = a->file;
+  key->overrides = text;
+  text[0] = '\0';
+  for (int i = 0, at = 0; i < sets->n; ++i) {
+    int n = snprintf(text + at, size - (size_t)at, "%s=%s\n",
+                     sets->ov[i].name, sets->ov[i].value);
+    if (n < 0 || (size_t)(at + n) >= size) {
+      sc_error_set(err, "option --set: the list is too long for a state");
+      return false;
+    }
+    at += n;
+  }
+  return sc_state_hash_file(a->file, a->initial_state ? "initial-state"
+                                                      : "save-state",
+                            &key->model_hash, err);
 }
 
 #ifdef SIDCAR_HAVE_RENDER
@@ -596,6 +639,10 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen,
     so.slope_rad = atan(a.slope / 100.0);
   }
   if (a.ground) so.ground = true;
+  if (a.initial_state && a.no_settle)
+    return fail(SC_EXIT_USAGE, "options --initial-state and --no-settle "
+                               "exclude each other (the state says whether "
+                               "it settled)");
   sc_run_couple(&so, &ro);
 
   scCliOverrides sets;
@@ -628,6 +675,32 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen,
   out.format = a.format == 1 ? SC_RECORD_HDF5 : SC_RECORD_CSV;
   const char *channels_file = sc_recorder_file_name(out.format);
   if (!sc_recorder_check_patterns(sim, a.channels, &err)) goto done;
+  // The saved state (sidcar/sim_state.h): refused before any folder is
+  // made; loaded with the inputs at their t = 0 values, as a settle starts.
+  scSimStateKey key;
+  char key_text[SC_MAX_REPEATS * 300];
+  bool state_settled = ro.settle;
+  double load_state_s = 0.0;
+  if ((a.save_state || a.initial_state) &&
+      !state_key(&a, &sets, key_text, sizeof key_text, &key, &err))
+    goto done;
+  if (a.save_state && !sc_output_check(a.save_state, "save-state", &err))
+    goto done;
+  if (a.initial_state) {
+    double t0 = now_s();
+    sc_sim_inputs_apply(ex.in, sim, 0.0);
+    if (!sc_sim_state_read(sim, &key, a.initial_state, "initial-state",
+                           &state_settled, &err))
+      goto done;
+    ro.settle = false;
+    load_state_s = now_s() - t0;
+  }
+  if (a.save_state) {
+    out.save_state = a.save_state;
+    out.state_key = &key;
+    out.state_settled = state_settled;
+    ro.settled = on_settled;
+  }
   // Folders this run makes are taken away again if it stops on bad input
   // before running (rmdir: only empty ones), so exit 2 leaves nothing.
   struct stat st_before;
@@ -686,6 +759,10 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen,
     goto done;
   }
   bool diverged = !ran && !interrupted;
+  if (a.initial_state) { // the settle's facts are the state's
+    res.settle_wall_s = load_state_s;
+    sc_sim_settle_result(sim, &res.settle_s, &res.settle_speed);
+  }
 #ifdef SIDCAR_HAVE_RENDER
   long nframes = sc_run_frames_count(out.frames);
   bool frames_ok = sc_run_frames_close(out.frames, &err);
@@ -701,7 +778,7 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen,
                       ran ? NULL : res.error.message, res.run_wall_s,
                       res.settle_wall_s, load_wall_s, SIDCAR_VERSION,
                       a.scenario, argc, argv, a.dt, a.duration,
-                      a.record_every, ro.settle, res.settle_s,
+                      a.record_every, state_settled, res.settle_s,
                       res.settle_speed, sets.ov, sets.n};
   if (!sc_recorder_finish(out.rec, &facts, &err)) goto done;
   // An earlier run's channels in the other format are not this run's.

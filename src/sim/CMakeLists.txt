@@ -4,7 +4,8 @@ add_library(sidcar_sim STATIC sim.c world.c structure.c kinds.c contact.c
   bushing.c
   joint_damping.c drive.c link_torque.c run.c
   gear.c crank_torque.c spin.c engine_element.c tire.c
-  clutch.c damper.c vehicle.c shaft.c brake.c inputs.c linearise.c)
+  clutch.c damper.c vehicle.c shaft.c brake.c inputs.c linearise.c
+  state.c)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 target_link_libraries(sidcar_sim PUBLIC sidcar_ode sidcar_model sidcar_io
   sidcar_engine

@@ -94,10 +94,38 @@ static void destroy(scSim *s, void *data) {
   free(k);
 }
 
+// The run state (sidcar/sim_state.h): SID states, the last channel values,
+// the continuous joint position and the damping cap's bound.
+static void save_state(const scSim *s, void *data, scStateWriter *w) {
+  AxisSids *k = data;
+  for (int i = 0; i < s->model->nsid; ++i) {
+    const scOdeAxisSid *e = &k->e[i];
+    SC_STATE_PUT(w, e->offset);
+    SC_STATE_PUT(w, e->state);
+    SC_STATE_PUT(w, e->channel);
+    SC_STATE_PUT(w, e->raw_last);
+    SC_STATE_PUT(w, e->position);
+    SC_STATE_PUT(w, e->mobility);
+  }
+}
+
+static bool load_state(scSim *s, void *data, scStateReader *r) {
+  AxisSids *k = data;
+  bool ok = true;
+  for (int i = 0; i < s->model->nsid; ++i) {
+    scOdeAxisSid *e = &k->e[i];
+    ok = ok && SC_STATE_GET(r, e->offset) && SC_STATE_GET(r, e->state) &&
+         SC_STATE_GET(r, e->channel) && SC_STATE_GET(r, e->raw_last) &&
+         SC_STATE_GET(r, e->position) && SC_STATE_GET(r, e->mobility);
+  }
+  return ok;
+}
+
 const scSimKind sc_kind_axis_sid = {.name = "sid", .build = build,
                                     .before = before, .settle = settle,
                                     .settled = settled,
-                                    .destroy = destroy};
+                                    .destroy = destroy,
+    .save = save_state, .load = load_state};
 
 int sc_sim_sid_index(const scSim *s, const char *name) {
   for (int i = 0; i < s->model->nsid; ++i)

@@ -106,9 +106,35 @@ static void refresh(scSim *s, void *data) {
   }
 }
 
+// The run state (sidcar/sim_state.h): as a clutch's, and the recorded
+// values.
+static void save_state(const scSim *s, void *data, scStateWriter *w) {
+  BrakeElement *e = data;
+  for (int i = 0; i < s->model->nbrake; ++i) {
+    SC_STATE_PUT(w, e[i].ode.fb);
+    SC_STATE_PUT(w, e[i].ode.slip_begin);
+    SC_STATE_PUT(w, e[i].ode.state);
+    SC_STATE_PUT(w, e[i].slip);
+    SC_STATE_PUT(w, e[i].torque);
+    SC_STATE_PUT(w, e[i].locked);
+  }
+}
+
+static bool load_state(scSim *s, void *data, scStateReader *r) {
+  BrakeElement *e = data;
+  bool ok = true;
+  for (int i = 0; i < s->model->nbrake; ++i)
+    ok = ok && SC_STATE_GET(r, e[i].ode.fb) &&
+         SC_STATE_GET(r, e[i].ode.slip_begin) &&
+         SC_STATE_GET(r, e[i].ode.state) && SC_STATE_GET(r, e[i].slip) &&
+         SC_STATE_GET(r, e[i].torque) && SC_STATE_GET(r, e[i].locked);
+  return ok;
+}
+
 const scSimKind sc_kind_brake = {.name = "brake", .build = build,
                                  .after = after, .settled = refresh,
-                                 .restart = refresh, .destroy = scs_kind_free};
+                                 .restart = refresh, .destroy = scs_kind_free,
+    .save = save_state, .load = load_state};
 
 int sc_sim_brake_index(const scSim *s, const char *name) {
   for (int i = 0; i < s->model->nbrake; ++i)

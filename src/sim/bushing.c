@@ -124,8 +124,34 @@ static void settled(scSim *s, void *data) {
   }
 }
 
+// The run state (sidcar/sim_state.h): SID states, the last channel values,
+// forces and the damping cap's bounds.
+static void save_state(const scSim *s, void *data, scStateWriter *w) {
+  scOdeBushing *e = data;
+  for (int i = 0; i < s->model->nbushing; ++i) {
+    SC_STATE_PUT(w, e[i].state);
+    SC_STATE_PUT(w, e[i].channel);
+    SC_STATE_PUT(w, e[i].force_world);
+    SC_STATE_PUT(w, e[i].torque_world);
+    SC_STATE_PUT(w, e[i].mobility);
+    SC_STATE_PUT(w, e[i].point_world);
+  }
+}
+
+static bool load_state(scSim *s, void *data, scStateReader *r) {
+  scOdeBushing *e = data;
+  bool ok = true;
+  for (int i = 0; i < s->model->nbushing; ++i)
+    ok = ok && SC_STATE_GET(r, e[i].state) && SC_STATE_GET(r, e[i].channel) &&
+         SC_STATE_GET(r, e[i].force_world) &&
+         SC_STATE_GET(r, e[i].torque_world) &&
+         SC_STATE_GET(r, e[i].mobility) && SC_STATE_GET(r, e[i].point_world);
+  return ok;
+}
+
 const scSimKind sc_kind_bushing = {.name = "bushing", .build = build,
-                                   .settle = settle, .settled = settled, .destroy = scs_kind_free};
+                                   .settle = settle, .settled = settled, .destroy = scs_kind_free,
+    .save = save_state, .load = load_state};
 
 const scOdeBushing *sc_sim_bushing(const scSim *s, int i) {
   const scOdeBushing *e = sc_sim_kind_data(s, &sc_kind_bushing);

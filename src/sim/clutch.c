@@ -95,9 +95,31 @@ static void refresh(scSim *s, void *data) {
   }
 }
 
+// The run state (sidcar/sim_state.h): the ODE constraint force read, the
+// slip at the step's start and the recorded state.
+static void save_state(const scSim *s, void *data, scStateWriter *w) {
+  ClutchElement *e = data;
+  for (int i = 0; i < s->model->nclutch; ++i) {
+    SC_STATE_PUT(w, e[i].ode.fb);
+    SC_STATE_PUT(w, e[i].ode.slip_begin);
+    SC_STATE_PUT(w, e[i].ode.state);
+  }
+}
+
+static bool load_state(scSim *s, void *data, scStateReader *r) {
+  ClutchElement *e = data;
+  bool ok = true;
+  for (int i = 0; i < s->model->nclutch; ++i)
+    ok = ok && SC_STATE_GET(r, e[i].ode.fb) &&
+         SC_STATE_GET(r, e[i].ode.slip_begin) &&
+         SC_STATE_GET(r, e[i].ode.state);
+  return ok;
+}
+
 const scSimKind sc_kind_clutch = {.name = "clutch", .build = build,
                                   .after = after, .settled = refresh,
-                                  .restart = refresh, .destroy = scs_kind_free};
+                                  .restart = refresh, .destroy = scs_kind_free,
+    .save = save_state, .load = load_state};
 
 bool scs_clutch_engaged(const scSim *s, int i) {
   const ClutchElement *e = sc_sim_kind_data(s, &sc_kind_clutch);

@@ -214,9 +214,24 @@ static void destroy(scSim *s, void *data) {
   free(c);
 }
 
+// The run state (sidcar/sim_state.h): the last step's contact count (the
+// contact joints themselves live one step).
+static void save_state(const scSim *s, void *data, scStateWriter *w) {
+  (void)s;
+  Collision *c = data;
+  SC_STATE_PUT(w, c->ncontact_last);
+}
+
+static bool load_state(scSim *s, void *data, scStateReader *r) {
+  (void)s;
+  Collision *c = data;
+  return SC_STATE_GET(r, c->ncontact_last);
+}
+
 const scSimKind sc_kind_collision = {.name = "collision", .build = build,
                                      .before = before, .after = after,
-                                     .destroy = destroy};
+                                     .destroy = destroy,
+    .save = save_state, .load = load_state};
 
 dSpaceID scs_collision_road(const scSim *s) {
   const Collision *c = sc_sim_kind_data(s, &sc_kind_collision);

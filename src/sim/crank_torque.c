@@ -79,6 +79,30 @@ static void restart(scSim *s, void *data) {
     e[i].rpm = dJointGetHingeAngleRate(e[i].joint) * 30.0 / M_PI;
 }
 
+// The run state (sidcar/sim_state.h): the continuous crank angle and what
+// the last step applied.
+static void save_state(const scSim *s, void *data, scStateWriter *w) {
+  CrankTorque *e = data;
+  for (int i = 0; i < s->model->ncrank_torque; ++i) {
+    SC_STATE_PUT(w, e[i].mean);
+    SC_STATE_PUT(w, e[i].raw_last);
+    SC_STATE_PUT(w, e[i].angle);
+    SC_STATE_PUT(w, e[i].rpm);
+    SC_STATE_PUT(w, e[i].torque);
+  }
+}
+
+static bool load_state(scSim *s, void *data, scStateReader *r) {
+  CrankTorque *e = data;
+  bool ok = true;
+  for (int i = 0; i < s->model->ncrank_torque; ++i)
+    ok = ok && SC_STATE_GET(r, e[i].mean) && SC_STATE_GET(r, e[i].raw_last) &&
+         SC_STATE_GET(r, e[i].angle) && SC_STATE_GET(r, e[i].rpm) &&
+         SC_STATE_GET(r, e[i].torque);
+  return ok;
+}
+
 const scSimKind sc_kind_crank_torque = {.name = "crank_torque",
                                         .build = build, .restart = restart,
-                                        .destroy = scs_kind_free};
+                                        .destroy = scs_kind_free,
+    .save = save_state, .load = load_state};

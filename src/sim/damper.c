@@ -57,5 +57,26 @@ static bool build(scSim *s, void **data, scError *err) {
   return true;
 }
 
+// The run state (sidcar/sim_state.h): the curve's search start and the
+// last rate and force.
+static void save_state(const scSim *s, void *data, scStateWriter *w) {
+  scOdeDamper *e = data;
+  for (int i = 0; i < s->model->ndamper; ++i) {
+    SC_STATE_PUT(w, e[i].hint);
+    SC_STATE_PUT(w, e[i].rate);
+    SC_STATE_PUT(w, e[i].force);
+  }
+}
+
+static bool load_state(scSim *s, void *data, scStateReader *r) {
+  scOdeDamper *e = data;
+  bool ok = true;
+  for (int i = 0; i < s->model->ndamper; ++i)
+    ok = ok && SC_STATE_GET(r, e[i].hint) && SC_STATE_GET(r, e[i].rate) &&
+         SC_STATE_GET(r, e[i].force);
+  return ok;
+}
+
 const scSimKind sc_kind_damper = {.name = "damper", .build = build,
-                                  .destroy = scs_kind_free};
+                                  .destroy = scs_kind_free,
+    .save = save_state, .load = load_state};

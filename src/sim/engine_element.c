@@ -159,8 +159,51 @@ static void destroy(scSim *s, void *data) {
   free(k);
 }
 
+// The run state (sidcar/sim_state.h): the cycle's state (trapped charges,
+// governor, firings), the inputs read, what the last step applied, and
+// the recorded values.
+static void save_state(const scSim *s, void *data, scStateWriter *w) {
+  (void)s;
+  Engines *k = data;
+  for (int i = 0; i < k->n; ++i) {
+    const EngineElement *e = &k->e[i];
+    SC_STATE_PUT(w, e->ode.st);
+    SC_STATE_PUT(w, e->ode.in);
+    SC_STATE_PUT(w, e->ode.dyno);
+    SC_STATE_PUT(w, e->ode.holding);
+    SC_STATE_PUT(w, e->ode.have_last);
+    SC_STATE_PUT(w, e->ode.raw_last);
+    SC_STATE_PUT(w, e->ode.theta_applied);
+    SC_STATE_PUT(w, e->ode.slider_applied);
+    SC_STATE_PUT(w, e->ode.crank_torque_applied);
+    SC_STATE_PUT(w, e->ode.info);
+    SC_STATE_PUT(w, e->rpm);
+    SC_STATE_PUT(w, e->p_bar);
+  }
+}
+
+static bool load_state(scSim *s, void *data, scStateReader *r) {
+  (void)s;
+  Engines *k = data;
+  bool ok = true;
+  for (int i = 0; i < k->n; ++i) {
+    EngineElement *e = &k->e[i];
+    ok = ok && SC_STATE_GET(r, e->ode.st) && SC_STATE_GET(r, e->ode.in) &&
+         SC_STATE_GET(r, e->ode.dyno) && SC_STATE_GET(r, e->ode.holding) &&
+         SC_STATE_GET(r, e->ode.have_last) &&
+         SC_STATE_GET(r, e->ode.raw_last) &&
+         SC_STATE_GET(r, e->ode.theta_applied) &&
+         SC_STATE_GET(r, e->ode.slider_applied) &&
+         SC_STATE_GET(r, e->ode.crank_torque_applied) &&
+         SC_STATE_GET(r, e->ode.info) && SC_STATE_GET(r, e->rpm) &&
+         SC_STATE_GET(r, e->p_bar);
+  }
+  return ok;
+}
+
 const scSimKind sc_kind_engine = {.name = "engine", .build = build,
-                                  .settle = settle, .destroy = destroy};
+                                  .settle = settle, .destroy = destroy,
+    .save = save_state, .load = load_state};
 
 static EngineElement *engine(const scSim *s, int i) {
   Engines *k = sc_sim_kind_data(s, &sc_kind_engine);

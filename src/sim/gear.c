@@ -350,6 +350,35 @@ static void destroy(scSim *s, void *data) {
   free(k);
 }
 
+// The run state (sidcar/sim_state.h): which meshes are engaged, the ODE
+// constraint force read and the recorded torque. A mesh's anchors are
+// set again on the loaded pose, as at the settle's end.
+static void save_state(const scSim *s, void *data, scStateWriter *w) {
+  Gears *k = data;
+  for (int i = 0; i < s->model->ngear; ++i) {
+    SC_STATE_PUT(w, k->e[i].engaged);
+    SC_STATE_PUT(w, k->e[i].fb);
+    SC_STATE_PUT(w, k->e[i].torque);
+    SC_STATE_PUT(w, k->e[i].engaged_rec);
+  }
+}
+
+static bool load_state(scSim *s, void *data, scStateReader *r) {
+  Gears *k = data;
+  for (int i = 0; i < s->model->ngear; ++i) {
+    GearElement *ge = &k->e[i];
+    if (!SC_STATE_GET(r, ge->engaged) || !SC_STATE_GET(r, ge->fb) ||
+        !SC_STATE_GET(r, ge->torque) || !SC_STATE_GET(r, ge->engaged_rec))
+      return false;
+    if (ge->engaged) dJointEnable(ge->joint);
+    else dJointDisable(ge->joint);
+    const char *why = "";
+    place(s, k, i, &why); // checked when built
+  }
+  return true;
+}
+
 const scSimKind sc_kind_gear = {.name = "gear", .build = build,
                                 .after = after, .settle = settle,
-                                .destroy = destroy};
+                                .destroy = destroy,
+    .save = save_state, .load = load_state};

@@ -82,8 +82,20 @@ static void destroy(scSim *s, void *data) {
   free(k);
 }
 
+// The run state (sidcar/sim_state.h): the last step's torque on each body.
+static void save_state(const scSim *s, void *data, scStateWriter *w) {
+  LinkTorques *k = data;
+  sc_state_put(w, k->sum, (size_t)s->model->nbody * sizeof *k->sum);
+}
+
+static bool load_state(scSim *s, void *data, scStateReader *r) {
+  LinkTorques *k = data;
+  return sc_state_get(r, k->sum, (size_t)s->model->nbody * sizeof *k->sum);
+}
+
 const scSimKind sc_kind_link_torque = {.name = "link torque", .build = build,
-                                       .destroy = destroy};
+                                       .destroy = destroy,
+    .save = save_state, .load = load_state};
 
 void sc_sim_add_link_torque(scSim *s, int link, const double torque[3]) {
   if (!sc_sim_link_body(s, link)) return;

@@ -91,6 +91,7 @@ bool sc_run(scSim *s, const scRunOptions *o, scRunResult *r) {
       return false;
     }
   }
+  if (o->settled && !o->settled(o->user, s, &r->error)) return false;
   if (s->prof) memset(s->prof, 0, sizeof *s->prof); // the run's steps only
   double t1 = now_s();
   if (o->inputs && !sc_sim_inputs_spin(o->inputs, s, &r->error)) return false;

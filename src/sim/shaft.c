@@ -77,9 +77,36 @@ static void restart(scSim *s, void *data) {
   for (int i = 0; i < s->model->nshaft; ++i) sc_ode_shaft_restart(&e[i]);
 }
 
+// The run state (sidcar/sim_state.h): the SID state, the last channel
+// values, axis, work, and the last step's rate and dt.
+static void save_state(const scSim *s, void *data, scStateWriter *w) {
+  scOdeShaft *e = data;
+  for (int i = 0; i < s->model->nshaft; ++i) {
+    SC_STATE_PUT(w, e[i].state);
+    SC_STATE_PUT(w, e[i].channel);
+    SC_STATE_PUT(w, e[i].axis);
+    SC_STATE_PUT(w, e[i].dissipated);
+    SC_STATE_PUT(w, e[i].dt_last);
+    SC_STATE_PUT(w, e[i].rate_last);
+    SC_STATE_PUT(w, e[i].mobility);
+  }
+}
+
+static bool load_state(scSim *s, void *data, scStateReader *r) {
+  scOdeShaft *e = data;
+  bool ok = true;
+  for (int i = 0; i < s->model->nshaft; ++i)
+    ok = ok && SC_STATE_GET(r, e[i].state) && SC_STATE_GET(r, e[i].channel) &&
+         SC_STATE_GET(r, e[i].axis) && SC_STATE_GET(r, e[i].dissipated) &&
+         SC_STATE_GET(r, e[i].dt_last) && SC_STATE_GET(r, e[i].rate_last) &&
+         SC_STATE_GET(r, e[i].mobility);
+  return ok;
+}
+
 const scSimKind sc_kind_shaft = {.name = "shaft", .build = build,
                                  .settle = settle, .settled = settled, .restart = restart,
-                                 .destroy = scs_kind_free};
+                                 .destroy = scs_kind_free,
+    .save = save_state, .load = load_state};
 
 const scOdeShaft *sc_sim_shaft(const scSim *s, int i) {
   const scOdeShaft *e = sc_sim_kind_data(s, &sc_kind_shaft);

@@ -151,8 +151,35 @@ static void destroy(scSim *s, void *data) {
   free(e);
 }
 
+// The run state (sidcar/sim_state.h): the relaxation states and the last
+// step's road, forces and speeds.
+static void save_state(const scSim *s, void *data, scStateWriter *w) {
+  TireElement *e = data;
+  for (int i = 0; i < s->model->ntire; ++i) {
+    SC_STATE_PUT(w, e[i].ode.normal);
+    SC_STATE_PUT(w, e[i].ode.offset);
+    SC_STATE_PUT(w, e[i].ode.state);
+    SC_STATE_PUT(w, e[i].ode.contact);
+    SC_STATE_PUT(w, e[i].ode.rolling_torque);
+    SC_STATE_PUT(w, e[i].wheel_speed);
+  }
+}
+
+static bool load_state(scSim *s, void *data, scStateReader *r) {
+  TireElement *e = data;
+  bool ok = true;
+  for (int i = 0; i < s->model->ntire; ++i)
+    ok = ok && SC_STATE_GET(r, e[i].ode.normal) &&
+         SC_STATE_GET(r, e[i].ode.offset) && SC_STATE_GET(r, e[i].ode.state) &&
+         SC_STATE_GET(r, e[i].ode.contact) &&
+         SC_STATE_GET(r, e[i].ode.rolling_torque) &&
+         SC_STATE_GET(r, e[i].wheel_speed);
+  return ok;
+}
+
 const scSimKind sc_kind_tire = {.name = "tire", .build = build,
-                                .destroy = destroy};
+                                .destroy = destroy,
+    .save = save_state, .load = load_state};
 
 const scTireState *sc_sim_tire_state(const scSim *s, int i) {
   const TireElement *e = sc_sim_kind_data(s, &sc_kind_tire);

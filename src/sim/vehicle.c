@@ -63,6 +63,27 @@ static bool build(scSim *s, void **data, scError *err) {
 
 // After each step (the accelerations are the core's, computed before the
 // kinds' after-step work) and once the model is at rest.
+// The run state (sidcar/sim_state.h): the recorded values (none without a
+// vehicle body).
+static void save_state(const scSim *s, void *data, scStateWriter *w) {
+  (void)s;
+  VehicleProbes *v = data;
+  if (!v) return;
+  SC_STATE_PUT(w, v->speed);
+  SC_STATE_PUT(w, v->accel);
+  SC_STATE_PUT(w, v->pitch);
+  SC_STATE_PUT(w, v->yaw_rate);
+}
+
+static bool load_state(scSim *s, void *data, scStateReader *r) {
+  (void)s;
+  VehicleProbes *v = data;
+  if (!v) return true;
+  return SC_STATE_GET(r, v->speed) && SC_STATE_GET(r, v->accel) &&
+         SC_STATE_GET(r, v->pitch) && SC_STATE_GET(r, v->yaw_rate);
+}
+
 const scSimKind sc_kind_vehicle = {.name = "vehicle", .build = build,
                                    .after = update, .settled = update,
-                                   .destroy = scs_kind_free};
+                                   .destroy = scs_kind_free,
+    .save = save_state, .load = load_state};

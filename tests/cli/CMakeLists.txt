@@ -48,3 +48,10 @@ add_test(NAME cli_hdf5
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hdf5.sh
           $<TARGET_FILE:sidcar> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/hdf5 ${SIDCAR_SYSTEM_PYTHON3})
+# --save-state / --initial-state (issues 13, 17): a run from a saved state
+# is byte-identical to one that settled itself; foreign, truncated and
+# corrupt states exit 2 naming --initial-state.
+add_test(NAME cli_state
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/state.sh
+          $<TARGET_FILE:sidcar> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/state)
