@@ -277,6 +277,16 @@ bool sc_state_hash_file(const char *path, const char *option, uint64_t *hash,
   return true;
 }
 
+// Two numbers that differ, as short as shows the difference (%g, else
+// all 17 digits).
+static void number_pair(double x, double y, char a[40], char b[40]) {
+  snprintf(a, 40, "%g", x);
+  snprintf(b, 40, "%g", y);
+  if (strcmp(a, b) != 0) return;
+  snprintf(a, 40, "%.17g", x);
+  snprintf(b, 40, "%.17g", y);
+}
+
 // Compares what the state was made from with this run; false with the
 // first difference in err.
 static bool check_key(scStateReader *r, const scSim *s,
@@ -316,8 +326,10 @@ static bool check_key(scStateReader *r, const scSim *s,
     double saved = get_f64(r), now = option_value(&s->opt, &kOptions[i]);
     if (r->failed) goto done;
     if (memcmp(&saved, &now, sizeof saved) != 0) {
-      sc_error_set(err, "%s: made with %s = %.17g %s, this run has %.17g",
-                   what, kOptions[i].name, saved, kOptions[i].unit, now);
+      char a[40], b[40];
+      number_pair(saved, now, a, b);
+      sc_error_set(err, "%s: made with %s = %s %s, this run has %s", what,
+                   kOptions[i].name, a, kOptions[i].unit, b);
       goto done;
     }
   }
@@ -346,10 +358,12 @@ static bool check_inputs(scStateReader *r, const scSim *s, const char *what,
     double v = get_f64(r);
     bool same_name = strcmp(name, s->input_slot[i].def.name) == 0;
     if (!r->failed && (!same_name || memcmp(&v, &s->input[i], sizeof v))) {
+      char a[40], b[40];
+      number_pair(v, s->input[i], a, b);
       if (same_name)
-        sc_error_set(err, "%s: made with input %s = %.17g at t = 0, this "
-                          "run sets %.17g (the scenario's or options' start "
-                          "values differ)", what, name, v, s->input[i]);
+        sc_error_set(err, "%s: made with input %s = %s at t = 0, this run "
+                          "sets %s (the scenario's or options' start values "
+                          "differ)", what, name, a, b);
       else
         sc_error_set(err, "%s: input %d is '%s', this model's is '%s'",
                      what, i, name, s->input_slot[i].def.name);
@@ -448,6 +462,12 @@ bool sc_sim_state_read(scSim *s, const scSimStateKey *key, const char *path,
   bool ok = false;
   scStateReader r = {buf, n, 0, false};
   char magic[sizeof kMagic];
+  bool checked = false; // the checksum matched
+  if (n < sizeof kMagic + sizeof(uint32_t) + sizeof(uint64_t)) {
+    sc_error_set(err, "%s is truncated or not a sidcar state (%zu bytes)",
+                 what, n);
+    goto done;
+  }
   if (!sc_state_get(&r, magic, sizeof magic) ||
       memcmp(magic, kMagic, sizeof kMagic) != 0) {
     sc_error_set(err, "%s is not a sidcar state (no SIDCARST magic)", what);
@@ -460,10 +480,6 @@ bool sc_sim_state_read(scSim *s, const scSimStateKey *key, const char *path,
     goto done;
   }
   uint64_t sum;
-  if (n < r.at + sizeof sum) {
-    sc_error_set(err, "%s is truncated", what);
-    goto done;
-  }
   memcpy(&sum, buf + n - sizeof sum, sizeof sum);
   if (sum != sc_state_hash(SC_STATE_HASH_START, buf, n - sizeof sum)) {
     sc_error_set(err, "%s is truncated or corrupt (its checksum does not "
@@ -471,6 +487,7 @@ bool sc_sim_state_read(scSim *s, const scSimStateKey *key, const char *path,
     goto done;
   }
   r.n = n - sizeof sum;
+  checked = true;
   if (!check_key(&r, s, key, what, err)) goto done;
   uint32_t was_settled = get_u32(&r);
   s->settle_s = get_f64(&r);
@@ -488,7 +505,7 @@ bool sc_sim_state_read(scSim *s, const scSimStateKey *key, const char *path,
   }
   ok = true;
 done:
-  if (!ok && r.failed)
+  if (!ok && checked && r.failed)
     sc_error_set(err, "%s does not fit this model (it ends early)", what);
   free(buf);
   return ok;

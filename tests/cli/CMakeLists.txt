@@ -50,8 +50,14 @@ add_test(NAME cli_hdf5
           ${CMAKE_CURRENT_BINARY_DIR}/hdf5 ${SIDCAR_SYSTEM_PYTHON3})
 # --save-state / --initial-state (issues 13, 17): a run from a saved state
 # is byte-identical to one that settled itself; foreign, truncated and
-# corrupt states exit 2 naming --initial-state.
+# corrupt states exit 2 naming --initial-state. The global car's case (5 s
+# here, far more under the sanitizers) goes with its full acceptance.
+if(NOT DEFINED SIDCAR_FULL_ACCEPTANCE OR SIDCAR_FULL_ACCEPTANCE)
+  set(state_car car)
+else()
+  set(state_car no-car)
+endif()
 add_test(NAME cli_state
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/state.sh
           $<TARGET_FILE:sidcar> ${PROJECT_SOURCE_DIR}
-          ${CMAKE_CURRENT_BINARY_DIR}/state)
+          ${CMAKE_CURRENT_BINARY_DIR}/state ${state_car})

@@ -7,9 +7,10 @@
 # from another model, other overrides or options, and a truncated, random,
 # corrupt or foreign file are refused: exit 2 naming --initial-state and
 # what differs, no output folder made.
-# Usage: state.sh SIDCAR_EXE SOURCE_DIR WORKDIR
+# Usage: state.sh SIDCAR_EXE SOURCE_DIR WORKDIR [car|no-car]
+# (no-car: without the global car, for the sanitizers' round)
 set -u
-exe=$1 src=$2 work=$3
+exe=$1 src=$2 work=$3 car=${4:-car}
 . "$(dirname "${BASH_SOURCE[0]}")/../lib.sh"
 sc_work_dir "$work"
 veh="$src/vehicles"
@@ -55,8 +56,10 @@ grep -q '"done": true' "$work/rig.B/summary.json" \
   || bad "rig: the loaded run's settle facts"
 same powertrain "$veh/powertrain.urdf" --scenario "$veh/engine_start.yaml" \
   --duration 0.5
-same global_car "$veh/global_car.urdf" --scenario "$veh/startup_flat.yaml" \
-  --duration 0.1 --record-every 20
+if [[ $car == car ]]; then
+  same global_car "$veh/global_car.urdf" --scenario "$veh/startup_flat.yaml" \
+    --duration 0.1 --record-every 20
+fi
 # A state of an unsettled start (--no-settle) serves the same way, and
 # the loaded run's summary says it did not settle.
 "$exe" run "$rig" "${shake[@]}" --no-settle --quiet --output "$work/nos.A" \
@@ -130,7 +133,7 @@ refused "cannot read" "$rig" "${shake[@]}" "${sets[@]}" \
 size=$(stat -c %s "$state")
 for n in 0 5 8 12 40 $((size / 2)) $((size - 9)) $((size - 1)); do
   head -c "$n" "$state" > "$work/cut.state"
-  refused "state" "$rig" "${shake[@]}" "${sets[@]}" \
+  refused "truncated" "$rig" "${shake[@]}" "${sets[@]}" \
     --initial-state "$work/cut.state"
 done
 python3 - "$state" "$work" <<'PY'
@@ -151,7 +154,7 @@ refused "not a sidcar state" "$rig" "${shake[@]}" "${sets[@]}" \
 refused "not a sidcar state" "$rig" "${shake[@]}" "${sets[@]}" \
   --initial-state "$work/magic.state"
 for k in 0 1 2 3 4 5; do
-  refused "state" "$rig" "${shake[@]}" "${sets[@]}" \
+  refused "corrupt" "$rig" "${shake[@]}" "${sets[@]}" \
     --initial-state "$work/flip$k.state"
 done
 
