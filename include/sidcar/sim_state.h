@@ -20,6 +20,7 @@
 #include <stdint.h>
 
 #include "sidcar/error.h"
+#include "sidcar/sid.h"
 #include "sidcar/sim.h"
 
 #ifdef __cplusplus
@@ -39,6 +40,11 @@ bool sc_state_get(scStateReader *r, void *p, size_t n);
 /// One variable or struct member, by its size.
 #define SC_STATE_PUT(w, x) sc_state_put((w), &(x), sizeof(x))
 #define SC_STATE_GET(r, x) sc_state_get((r), &(x), sizeof(x))
+
+/// A SID channel's state, member by member (no padding bytes in the file:
+/// the file is byte-identical between runs).
+void sc_state_put_sid(scStateWriter *w, const scSidState *st);
+bool sc_state_get_sid(scStateReader *r, scSidState *st);
 
 /// What a state is made from and checked against.
 typedef struct scSimStateKey {

@@ -101,7 +101,7 @@ static void save_state(const scSim *s, void *data, scStateWriter *w) {
   for (int i = 0; i < s->model->nsid; ++i) {
     const scOdeAxisSid *e = &k->e[i];
     SC_STATE_PUT(w, e->offset);
-    SC_STATE_PUT(w, e->state);
+    sc_state_put_sid(w, &e->state);
     SC_STATE_PUT(w, e->channel);
     SC_STATE_PUT(w, e->raw_last);
     SC_STATE_PUT(w, e->position);
@@ -114,7 +114,7 @@ static bool load_state(scSim *s, void *data, scStateReader *r) {
   bool ok = true;
   for (int i = 0; i < s->model->nsid; ++i) {
     scOdeAxisSid *e = &k->e[i];
-    ok = ok && SC_STATE_GET(r, e->offset) && SC_STATE_GET(r, e->state) &&
+    ok = ok && SC_STATE_GET(r, e->offset) && sc_state_get_sid(r, &e->state) &&
          SC_STATE_GET(r, e->channel) && SC_STATE_GET(r, e->raw_last) &&
          SC_STATE_GET(r, e->position) && SC_STATE_GET(r, e->mobility);
   }

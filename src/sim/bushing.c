@@ -129,7 +129,7 @@ static void settled(scSim *s, void *data) {
 static void save_state(const scSim *s, void *data, scStateWriter *w) {
   scOdeBushing *e = data;
   for (int i = 0; i < s->model->nbushing; ++i) {
-    SC_STATE_PUT(w, e[i].state);
+    for (int c = 0; c < 6; ++c) sc_state_put_sid(w, &e[i].state[c]);
     SC_STATE_PUT(w, e[i].channel);
     SC_STATE_PUT(w, e[i].force_world);
     SC_STATE_PUT(w, e[i].torque_world);
@@ -141,11 +141,14 @@ static void save_state(const scSim *s, void *data, scStateWriter *w) {
 static bool load_state(scSim *s, void *data, scStateReader *r) {
   scOdeBushing *e = data;
   bool ok = true;
-  for (int i = 0; i < s->model->nbushing; ++i)
-    ok = ok && SC_STATE_GET(r, e[i].state) && SC_STATE_GET(r, e[i].channel) &&
+  for (int i = 0; i < s->model->nbushing; ++i) {
+    for (int c = 0; c < 6; ++c)
+      ok = ok && sc_state_get_sid(r, &e[i].state[c]);
+    ok = ok && SC_STATE_GET(r, e[i].channel) &&
          SC_STATE_GET(r, e[i].force_world) &&
          SC_STATE_GET(r, e[i].torque_world) &&
          SC_STATE_GET(r, e[i].mobility) && SC_STATE_GET(r, e[i].point_world);
+  }
   return ok;
 }
 

@@ -159,6 +159,18 @@ static void destroy(scSim *s, void *data) {
   free(k);
 }
 
+// Every member of scEngineState and scEngineInputs (sidcar/engine.h), one
+// by one: no padding bytes in the file.
+#define ENGINE_STATE_FIELDS(X)                                              \
+  X(st.q) X(st.phase_prev) X(st.started) X(st.gov_int) X(st.fuel)          \
+  X(st.firings) X(st.first_firing_theta) X(st.fired) X(in.starter)         \
+  X(in.fuel) X(in.throttle) X(in.governor) X(in.fuel_cmd)
+#if defined(__LP64__) // the sizes on 64-bit Linux: a member added fails
+_Static_assert(sizeof(scEngineState) == 176 && sizeof(scEngineInputs) == 32,
+               "scEngineState or scEngineInputs changed: update "
+               "ENGINE_STATE_FIELDS");
+#endif
+
 // The run state (sidcar/sim_state.h): the cycle's state (trapped charges,
 // governor, firings), the inputs read, what the last step applied, and
 // the recorded values.
@@ -167,8 +179,9 @@ static void save_state(const scSim *s, void *data, scStateWriter *w) {
   Engines *k = data;
   for (int i = 0; i < k->n; ++i) {
     const EngineElement *e = &k->e[i];
-    SC_STATE_PUT(w, e->ode.st);
-    SC_STATE_PUT(w, e->ode.in);
+#define PUT_FIELD(f) SC_STATE_PUT(w, e->ode.f);
+    ENGINE_STATE_FIELDS(PUT_FIELD)
+#undef PUT_FIELD
     SC_STATE_PUT(w, e->ode.dyno);
     SC_STATE_PUT(w, e->ode.holding);
     SC_STATE_PUT(w, e->ode.have_last);
@@ -188,8 +201,10 @@ static bool load_state(scSim *s, void *data, scStateReader *r) {
   bool ok = true;
   for (int i = 0; i < k->n; ++i) {
     EngineElement *e = &k->e[i];
-    ok = ok && SC_STATE_GET(r, e->ode.st) && SC_STATE_GET(r, e->ode.in) &&
-         SC_STATE_GET(r, e->ode.dyno) && SC_STATE_GET(r, e->ode.holding) &&
+#define GET_FIELD(f) ok = ok && SC_STATE_GET(r, e->ode.f);
+    ENGINE_STATE_FIELDS(GET_FIELD)
+#undef GET_FIELD
+    ok = ok && SC_STATE_GET(r, e->ode.dyno) && SC_STATE_GET(r, e->ode.holding) &&
          SC_STATE_GET(r, e->ode.have_last) &&
          SC_STATE_GET(r, e->ode.raw_last) &&
          SC_STATE_GET(r, e->ode.theta_applied) &&

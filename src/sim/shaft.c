@@ -82,7 +82,7 @@ static void restart(scSim *s, void *data) {
 static void save_state(const scSim *s, void *data, scStateWriter *w) {
   scOdeShaft *e = data;
   for (int i = 0; i < s->model->nshaft; ++i) {
-    SC_STATE_PUT(w, e[i].state);
+    sc_state_put_sid(w, &e[i].state);
     SC_STATE_PUT(w, e[i].channel);
     SC_STATE_PUT(w, e[i].axis);
     SC_STATE_PUT(w, e[i].dissipated);
@@ -96,7 +96,7 @@ static bool load_state(scSim *s, void *data, scStateReader *r) {
   scOdeShaft *e = data;
   bool ok = true;
   for (int i = 0; i < s->model->nshaft; ++i)
-    ok = ok && SC_STATE_GET(r, e[i].state) && SC_STATE_GET(r, e[i].channel) &&
+    ok = ok && sc_state_get_sid(r, &e[i].state) && SC_STATE_GET(r, e[i].channel) &&
          SC_STATE_GET(r, e[i].axis) && SC_STATE_GET(r, e[i].dissipated) &&
          SC_STATE_GET(r, e[i].dt_last) && SC_STATE_GET(r, e[i].rate_last) &&
          SC_STATE_GET(r, e[i].mobility);

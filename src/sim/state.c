@@ -69,6 +69,31 @@ bool sc_state_get(scStateReader *r, void *p, size_t n) {
   return true;
 }
 
+// Every member of scSidState (sidcar/sid.h), in file order.
+#define SID_FIELDS(X)                                                       \
+  X(y) X(z) X(t) X(decay2) X(c_dt) X(c_omega1) X(c_omega2) X(c_e1)          \
+  X(c_phi1) X(c_e2) X(c_phi2) X(c_visc) X(c_table_hint) X(started) X(rev)    \
+  X(rest) X(ext) X(y_ext) X(dir) X(nrev) X(t_rev) X(half) X(arm)            \
+  X(c_states) X(c_rate) X(c_weight) X(c_ladder_e) X(c_ladder_g)
+#if defined(__LP64__) // the sizes on 64-bit Linux: a member added fails
+_Static_assert(sizeof(scSidState) == 832,
+               "scSidState changed: update SID_FIELDS (state.c)");
+#endif
+
+void sc_state_put_sid(scStateWriter *w, const scSidState *st) {
+#define PUT_FIELD(f) SC_STATE_PUT(w, st->f);
+  SID_FIELDS(PUT_FIELD)
+#undef PUT_FIELD
+}
+
+bool sc_state_get_sid(scStateReader *r, scSidState *st) {
+  bool ok = true;
+#define GET_FIELD(f) ok = ok && SC_STATE_GET(r, st->f);
+  SID_FIELDS(GET_FIELD)
+#undef GET_FIELD
+  return ok;
+}
+
 static void put_u32(scStateWriter *w, uint32_t v) { SC_STATE_PUT(w, v); }
 static void put_u64(scStateWriter *w, uint64_t v) { SC_STATE_PUT(w, v); }
 static void put_f64(scStateWriter *w, double v) { SC_STATE_PUT(w, v); }
