@@ -80,6 +80,14 @@ cmp -s "$work/rig.state" "$work/again.state" \
   && ok "the state file is byte-identical between runs" \
   || bad "the state file differs between runs"
 
+# A run from a state saves that state again, byte for byte.
+"$exe" run "$rig" "${shake[@]}" "${sets[@]}" --quiet --output "$work/resave" \
+  --initial-state "$work/rig.state" --save-state "$work/resaved.state" \
+  > /dev/null 2>&1
+cmp -s "$work/rig.state" "$work/resaved.state" \
+  && ok "a loaded state saved again is the same file" \
+  || bad "a loaded state saved again differs"
+
 # refused WHY ARGS...: exit 2, the message names --initial-state and WHY,
 # and the output folder is not made.
 refused() {
