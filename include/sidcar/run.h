@@ -35,6 +35,10 @@ typedef struct scRunOptions {
   double duration_s;         ///< simulated time after t = 0 [s], > 0
   long record_every;         ///< a row every N steps (and at t = 0), >= 1
   bool settle;               ///< static equilibrium before t = 0
+  /// The sim was set from a saved state (sidcar/sim_state.h) after its
+  /// inputs at t = 0 were applied: the state holds what they and the
+  /// settle did, so neither is done again (settle is ignored).
+  bool from_state;
   const scSimInputs *inputs; ///< set before the settle and each step, or NULL
   void *user;                ///< handed to the callbacks
   /// A row at t = 0 and every record_every steps (NULL: none). False

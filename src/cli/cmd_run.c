@@ -692,7 +692,7 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen,
     if (!sc_sim_state_read(sim, &key, a.initial_state, "initial-state",
                            &state_settled, &err))
       goto done;
-    ro.settle = false;
+    ro.from_state = true;
     load_state_s = now_s() - t0;
   }
   if (a.save_state) {

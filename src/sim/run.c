@@ -76,8 +76,8 @@ bool sc_run(scSim *s, const scRunOptions *o, scRunResult *r) {
   }
   double t0 = now_s();
   double every = o->progress_every_s > 0.0 ? o->progress_every_s : 0.5;
-  if (o->inputs) sc_sim_inputs_apply(o->inputs, s, 0.0);
-  if (o->settle) {
+  if (o->inputs && !o->from_state) sc_sim_inputs_apply(o->inputs, s, 0.0);
+  if (o->settle && !o->from_state) {
     SettleWatch watch = {o, t0, every, every};
     if (o->progress || o->cancel)
       sc_sim_set_settle_monitor(s, settle_report, &watch);

@@ -60,6 +60,10 @@ if [[ $car == car ]]; then
   same global_car "$veh/global_car.urdf" --scenario "$veh/startup_flat.yaml" \
     --duration 0.1 --record-every 20
 fi
+# ODE contacts (three boxes on a 10 % slope) and an external torque due
+# at t = 0 (it acts through the settle and the first step).
+same boxes "$src/tests/cli/state_boxes.urdf" --slope 10 --dt 5e-4 \
+  --duration 0.5 --torque-link b --torque-mean 3 --torque-axis 0,0,1
 # A state of an unsettled start (--no-settle) serves the same way, and
 # the loaded run's summary says it did not settle.
 "$exe" run "$rig" "${shake[@]}" --no-settle --quiet --output "$work/nos.A" \
