@@ -400,6 +400,33 @@ static bool check_inputs(scStateReader *r, const scSim *s, const char *what,
   return !r->failed;
 }
 
+// The quaternion q set exactly: dBodySetQuaternion normalises what it is
+// given, and q, normalised by the step that made it, may move by an ulp
+// when normalised again (then the run is no longer byte-identical). So
+// when q itself does not come back, the quaternions within 2 ulps of it
+// per component are tried for one that normalises to q. False when none
+// does (the nearest, q normalised, is then set).
+static bool set_quaternion_exact(dBodyID b, const double q[4]) {
+  dQuaternion t = {q[0], q[1], q[2], q[3]};
+  dBodySetQuaternion(b, t);
+  if (memcmp(dBodyGetQuaternion(b), t, sizeof t) == 0) return true;
+  for (int code = 0; code < 625; ++code) { // 5^4 offsets in -2..2 ulps
+    int c = code;
+    for (int i = 0; i < 4; ++i, c /= 5) {
+      t[i] = q[i];
+      for (int k = c % 5 - 2; k != 0; k += k > 0 ? -1 : 1)
+        t[i] = nextafter(t[i], k > 0 ? HUGE_VAL : -HUGE_VAL);
+    }
+    dBodySetQuaternion(b, t);
+    const dReal *got = dBodyGetQuaternion(b);
+    if (got[0] == q[0] && got[1] == q[1] && got[2] == q[2] && got[3] == q[3])
+      return true;
+  }
+  dQuaternion back = {q[0], q[1], q[2], q[3]};
+  dBodySetQuaternion(b, back);
+  return false;
+}
+
 static bool load_bodies(scStateReader *r, scSim *s, const char *what,
                         scError *err) {
   uint32_t n = get_u32(r);
@@ -428,8 +455,12 @@ static bool load_bodies(scStateReader *r, scSim *s, const char *what,
       }
     dBodyID id = s->body[b];
     dBodySetPosition(id, v[0], v[1], v[2]);
-    dQuaternion q = {v[3], v[4], v[5], v[6]};
-    dBodySetQuaternion(id, q);
+    if (!set_quaternion_exact(id, v + 3)) { // not seen: the run would
+      sc_error_set(err, "%s: body '%s': ODE does not take its quaternion "
+                        "exactly (the run would not be the saved one's)",
+                   what, s->model->link[s->model->body[b].root_link].name);
+      return false;
+    }
     dBodySetLinearVel(id, v[7], v[8], v[9]);
     dBodySetAngularVel(id, v[10], v[11], v[12]);
   }

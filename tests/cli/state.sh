@@ -59,6 +59,9 @@ same powertrain "$veh/powertrain.urdf" --scenario "$veh/engine_start.yaml" \
 if [[ $car == car ]]; then
   same global_car "$veh/global_car.urdf" --scenario "$veh/startup_flat.yaml" \
     --duration 0.1 --record-every 20
+  # On a grade: quaternions that ODE's normalisation would move by an ulp.
+  same global_car_downhill "$veh/global_car.urdf" \
+    --scenario "$veh/startup_downhill.yaml" --duration 0.05 --record-every 20
 fi
 # ODE contacts (three boxes on a 10 % slope) and an external torque due
 # at t = 0 (it acts through the settle and the first step).
