@@ -205,6 +205,8 @@ static void write_state(const scSim *s, const scSimStateKey *key,
   }
   // External torques added before the settle act on until the first step.
   sc_state_put(w, s->ext_torque, (size_t)s->model->nbody * sizeof *s->ext_torque);
+  // ODE's random numbers (QuickStep reorders its constraints with them).
+  put_u64(w, (uint64_t)dRandGetSeed());
   int nsaved = 0;
   for (int k = 0; k < s->nkind; ++k) nsaved += s->kind[k].kind->save != NULL;
   put_u32(w, (uint32_t)nsaved);
@@ -464,8 +466,13 @@ static bool load_bodies(scStateReader *r, scSim *s, const char *what,
     dBodySetLinearVel(id, v[7], v[8], v[9]);
     dBodySetAngularVel(id, v[10], v[11], v[12]);
   }
-  return sc_state_get(r, s->ext_torque,
-                      (size_t)s->model->nbody * sizeof *s->ext_torque);
+  if (!sc_state_get(r, s->ext_torque,
+                    (size_t)s->model->nbody * sizeof *s->ext_torque))
+    return false;
+  uint64_t seed = get_u64(r);
+  if (r->failed) return false;
+  dRandSetSeed((unsigned long)seed);
+  return true;
 }
 
 static bool load_kinds(scStateReader *r, scSim *s, const char *what,

@@ -67,6 +67,10 @@ fi
 # at t = 0 (it acts through the settle and the first step).
 same boxes "$src/tests/cli/state_boxes.urdf" --slope 10 --dt 5e-4 \
   --duration 0.5 --torque-link b --torque-mean 3 --torque-axis 0,0,1
+# ODE's QuickStep reorders its constraints with ODE's random numbers.
+same boxes_quickstep "$src/tests/cli/state_boxes.urdf" --slope 10 \
+  --dt 5e-4 --duration 0.5 --torque-link b --torque-mean 3 \
+  --torque-axis 0,0,1 --stepper quickstep
 # A state of an unsettled start (--no-settle) serves the same way, and
 # the loaded run's summary says it did not settle.
 "$exe" run "$rig" "${shake[@]}" --no-settle --quiet --output "$work/nos.A" \
