@@ -49,21 +49,12 @@ bool sc_state_get_sid(scStateReader *r, scSidState *st);
 /// What a state is made from and checked against.
 typedef struct scSimStateKey {
   const char *tool_version; ///< e.g. "0.1.0"
-  uint64_t model_hash;      ///< sc_state_hash of the model file's bytes
+  const char *model_hash;   ///< the model file's sc_file_hash
+                            ///< (sidcar/file_hash.h), 16 hex digits
   const char *model_path;   ///< for messages
   const char *overrides;    ///< the overrides as "NAME=VALUE\n" lines, in
                             ///< the order given ("" none)
 } scSimStateKey;
-
-/// 64-bit FNV-1a of n bytes, continuing from h (start with
-/// SC_STATE_HASH_START).
-#define SC_STATE_HASH_START UINT64_C(14695981039346656037)
-uint64_t sc_state_hash(uint64_t h, const void *p, size_t n);
-
-/// sc_state_hash of a whole file; false with "option --<option>: cannot
-/// read FILE: why" in err.
-bool sc_state_hash_file(const char *path, const char *option, uint64_t *hash,
-                        scError *err);
 
 /// Writes the state of `s` now (its settle's facts: `settled` tells
 /// whether it settled) to `path`, whole or not at all (a temporary file

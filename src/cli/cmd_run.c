@@ -18,6 +18,7 @@
 #include "options.h"
 #include "overrides.h"
 #include "sidcar/excitation.h"
+#include "sidcar/file_hash.h"
 #include "sidcar/pose.h"
 #include "sidcar/output_file.h"
 #include "sidcar/recorder.h"
@@ -398,11 +399,11 @@ static bool on_settled(void *user, scSim *s, scError *err) {
                            "save-state", err);
 }
 
-// What a state of this run is made from: the model file's bytes and the
-// --set list as "NAME=VALUE" lines (text holds them).
+// What a state of this run is made from: the model file's bytes (their
+// hash in hash) and the --set list as "NAME=VALUE" lines (in text).
 static bool state_key(const RunArgs *a, const scCliOverrides *sets,
-                      char *text, size_t size, scSimStateKey *key,
-                      scError *err) {
+                      char hash[17], char *text, size_t size,
+                      scSimStateKey *key, scError *err) {
   memset(key, 0, sizeof *key);
   key->tool_version = SIDCAR_VERSION;
   key->model_path = a->file;
@@ -417,9 +418,13 @@ static bool state_key(const RunArgs *a, const scCliOverrides *sets,
     }
     at += n;
   }
-  return sc_state_hash_file(a->file, a->initial_state ? "initial-state"
-                                                      : "save-state",
-                            &key->model_hash, err);
+  sc_file_hash(a->file, hash);
+  key->model_hash = hash;
+  if (hash[0]) return true;
+  sc_error_set(err, "option --%s: cannot read the model file '%s' again "
+                    "for its hash", a->initial_state ? "initial-state"
+                                                     : "save-state", a->file);
+  return false;
 }
 
 #ifdef SIDCAR_HAVE_RENDER
@@ -678,11 +683,11 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen,
   // The saved state (sidcar/sim_state.h): refused before any folder is
   // made; loaded with the inputs at their t = 0 values, as a settle starts.
   scSimStateKey key;
-  char key_text[SC_MAX_REPEATS * 300];
+  char key_text[SC_MAX_REPEATS * 300], key_hash[17];
   bool state_settled = ro.settle;
   double load_state_s = 0.0;
   if ((a.save_state || a.initial_state) &&
-      !state_key(&a, &sets, key_text, sizeof key_text, &key, &err))
+      !state_key(&a, &sets, key_hash, key_text, sizeof key_text, &key, &err))
     goto done;
   if (a.save_state && !sc_output_check(a.save_state, "save-state", &err))
     goto done;

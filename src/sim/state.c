@@ -32,7 +32,9 @@ struct scStateReader {
   bool failed; // read past the end
 };
 
-uint64_t sc_state_hash(uint64_t h, const void *p, size_t n) {
+// The file's checksum: 64-bit FNV-1a of n bytes.
+static uint64_t checksum(const void *p, size_t n) {
+  uint64_t h = UINT64_C(14695981039346656037);
   const unsigned char *b = p;
   for (size_t i = 0; i < n; ++i) {
     h ^= b[i];
@@ -182,7 +184,7 @@ static void write_state(const scSim *s, const scSimStateKey *key,
   sc_state_put(w, kMagic, sizeof kMagic);
   put_u32(w, kFormat);
   put_text(w, key->tool_version);
-  put_u64(w, key->model_hash);
+  put_text(w, key->model_hash);
   put_text(w, key->model_path);
   put_text(w, key->overrides);
   put_u32(w, kNumOptions);
@@ -228,7 +230,7 @@ bool sc_sim_state_write(const scSim *s, const scSimStateKey *key, bool settled,
                        const char *path, const char *option, scError *err) {
   scStateWriter w = {NULL, 0, 0, false};
   write_state(s, key, settled, &w);
-  uint64_t sum = sc_state_hash(SC_STATE_HASH_START, w.buf, w.n);
+  uint64_t sum = checksum(w.buf, w.n);
   put_u64(&w, sum);
   if (w.failed) {
     free(w.buf);
@@ -294,16 +296,6 @@ static bool read_file(const char *path, const char *option,
   return false;
 }
 
-bool sc_state_hash_file(const char *path, const char *option, uint64_t *hash,
-                        scError *err) {
-  unsigned char *buf;
-  size_t n;
-  if (!read_file(path, option, &buf, &n, err)) return false;
-  *hash = sc_state_hash(SC_STATE_HASH_START, buf, n);
-  free(buf);
-  return true;
-}
-
 // Two numbers that differ, as short as shows the difference (%g, else
 // all 17 digits).
 static void number_pair(double x, double y, char a[40], char b[40]) {
@@ -319,22 +311,22 @@ static void number_pair(double x, double y, char a[40], char b[40]) {
 static bool check_key(scStateReader *r, const scSim *s,
                       const scSimStateKey *key, const char *what,
                       scError *err) {
-  char *version = NULL, *model = NULL, *overrides = NULL;
+  char *version = NULL, *hash = NULL, *model = NULL, *overrides = NULL;
   bool ok = false;
-  if (!get_text(r, &version)) goto done;
-  uint64_t hash = get_u64(r);
-  if (!get_text(r, &model) || !get_text(r, &overrides)) goto done;
+  if (!get_text(r, &version) || !get_text(r, &hash) ||
+      !get_text(r, &model) || !get_text(r, &overrides))
+    goto done;
   const char *want_version = key->tool_version ? key->tool_version : "";
   if (strcmp(version, want_version) != 0) {
     sc_error_set(err, "%s: made by sidcar %s, this is sidcar %s", what,
                  version, want_version);
     goto done;
   }
-  if (hash != key->model_hash) {
+  const char *want_hash = key->model_hash ? key->model_hash : "";
+  if (strcmp(hash, want_hash) != 0) {
     sc_error_set(err, "%s: made from another model ('%s', content hash "
-                      "%016llx; %s has %016llx)", what, model,
-                 (unsigned long long)hash, key->model_path,
-                 (unsigned long long)key->model_hash);
+                      "%s; %s has %s)", what, model, hash, key->model_path,
+                 want_hash);
     goto done;
   }
   const char *want_ov = key->overrides ? key->overrides : "";
@@ -363,6 +355,7 @@ static bool check_key(scStateReader *r, const scSim *s,
   ok = true;
 done:
   free(version);
+  free(hash);
   free(model);
   free(overrides);
   return ok && !r->failed;
@@ -544,7 +537,7 @@ bool sc_sim_state_read(scSim *s, const scSimStateKey *key, const char *path,
   }
   uint64_t sum;
   memcpy(&sum, buf + n - sizeof sum, sizeof sum);
-  if (sum != sc_state_hash(SC_STATE_HASH_START, buf, n - sizeof sum)) {
+  if (sum != checksum(buf, n - sizeof sum)) {
     sc_error_set(err, "%s is truncated or corrupt (its checksum does not "
                       "match)", what);
     goto done;
