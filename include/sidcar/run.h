@@ -35,11 +35,19 @@ typedef struct scRunOptions {
   double duration_s;         ///< simulated time after t = 0 [s], > 0
   long record_every;         ///< a row every N steps (and at t = 0), >= 1
   bool settle;               ///< static equilibrium before t = 0
+  /// The sim was set from a saved state (sidcar/sim_state.h) after its
+  /// inputs at t = 0 were applied: the state holds what they and the
+  /// settle did, so neither is done again (settle is ignored).
+  bool from_state;
   const scSimInputs *inputs; ///< set before the settle and each step, or NULL
   void *user;                ///< handed to the callbacks
   /// A row at t = 0 and every record_every steps (NULL: none). False
   /// (message in err) ends the run with SC_RUN_FAILED.
   bool (*row)(void *user, const scSim *s, scError *err);
+  /// Once, after the settle (or at once without one), before the spins
+  /// and the row at t = 0: where the settled state is saved
+  /// (sidcar/sim_state.h). NULL: none. False ends the run (SC_RUN_FAILED).
+  bool (*settled)(void *user, scSim *s, scError *err);
   /// After every step, and once at t = 0 (frames decide themselves).
   bool (*step)(void *user, const scSim *s, scError *err);
   /// About every progress_every_s of wall time, and at the end.

@@ -159,8 +159,66 @@ static void destroy(scSim *s, void *data) {
   free(k);
 }
 
+// Every member of scEngineState and scEngineInputs (sidcar/engine.h), one
+// by one: no padding bytes in the file.
+#define ENGINE_STATE_FIELDS(X)                                              \
+  X(st.q) X(st.phase_prev) X(st.started) X(st.gov_int) X(st.fuel)          \
+  X(st.firings) X(st.first_firing_theta) X(st.fired) X(in.starter)         \
+  X(in.fuel) X(in.throttle) X(in.governor) X(in.fuel_cmd)
+#if defined(__LP64__) // the sizes on 64-bit Linux: a member added fails
+_Static_assert(sizeof(scEngineState) == 176 && sizeof(scEngineInputs) == 32,
+               "scEngineState or scEngineInputs changed: update "
+               "ENGINE_STATE_FIELDS");
+#endif
+
+// The run state (sidcar/sim_state.h): the cycle's state (trapped charges,
+// governor, firings), the inputs read, what the last step applied, and
+// the recorded values.
+static void save_state(const scSim *s, void *data, scStateWriter *w) {
+  (void)s;
+  Engines *k = data;
+  for (int i = 0; i < k->n; ++i) {
+    const EngineElement *e = &k->e[i];
+#define PUT_FIELD(f) SC_STATE_PUT(w, e->ode.f);
+    ENGINE_STATE_FIELDS(PUT_FIELD)
+#undef PUT_FIELD
+    SC_STATE_PUT(w, e->ode.dyno);
+    SC_STATE_PUT(w, e->ode.holding);
+    SC_STATE_PUT(w, e->ode.have_last);
+    SC_STATE_PUT(w, e->ode.raw_last);
+    SC_STATE_PUT(w, e->ode.theta_applied);
+    SC_STATE_PUT(w, e->ode.slider_applied);
+    SC_STATE_PUT(w, e->ode.crank_torque_applied);
+    SC_STATE_PUT(w, e->ode.info);
+    SC_STATE_PUT(w, e->rpm);
+    SC_STATE_PUT(w, e->p_bar);
+  }
+}
+
+static bool load_state(scSim *s, void *data, scStateReader *r) {
+  (void)s;
+  Engines *k = data;
+  bool ok = true;
+  for (int i = 0; i < k->n; ++i) {
+    EngineElement *e = &k->e[i];
+#define GET_FIELD(f) ok = ok && SC_STATE_GET(r, e->ode.f);
+    ENGINE_STATE_FIELDS(GET_FIELD)
+#undef GET_FIELD
+    ok = ok && SC_STATE_GET(r, e->ode.dyno) && SC_STATE_GET(r, e->ode.holding) &&
+         SC_STATE_GET(r, e->ode.have_last) &&
+         SC_STATE_GET(r, e->ode.raw_last) &&
+         SC_STATE_GET(r, e->ode.theta_applied) &&
+         SC_STATE_GET(r, e->ode.slider_applied) &&
+         SC_STATE_GET(r, e->ode.crank_torque_applied) &&
+         SC_STATE_GET(r, e->ode.info) && SC_STATE_GET(r, e->rpm) &&
+         SC_STATE_GET(r, e->p_bar);
+  }
+  return ok;
+}
+
 const scSimKind sc_kind_engine = {.name = "engine", .build = build,
-                                  .settle = settle, .destroy = destroy};
+                                  .settle = settle, .destroy = destroy,
+    .save = save_state, .load = load_state};
 
 static EngineElement *engine(const scSim *s, int i) {
   Engines *k = sc_sim_kind_data(s, &sc_kind_engine);
