@@ -284,6 +284,72 @@ static void point_file(const SweepPlan *p, int i, const char *name,
   snprintf(out, cap, "%s/%s", dir, name);
 }
 
+// The point's settled state (issue 17): its run saves the state right
+// after the settle (sidcar run --save-state); a run of the point again (it
+// did not finish: failed, timeout, interrupted, or its summary lost)
+// starts from it, but only when the state was made for exactly this point.
+// settled.key beside it holds what it was made from (the point's arguments
+// and the model's and scenario's bytes, by hash), written before the run
+// that saves the state; the state file checks the model, the overrides
+// and the options again itself (sidcar/sim_state.h).
+static char *state_key(const SweepPlan *p, int i) {
+  char **argv = NULL, *buf = NULL;
+  int argc = sweep_point_argv(p, i, &argv, &buf);
+  size_t len = 64;
+  for (int k = 0; k < argc; ++k) len += strlen(argv[k]) + 1;
+  char *key = argc >= 0 ? malloc(len) : NULL;
+  if (key) {
+    size_t o = 0;
+    char model[17], scenario[17] = "";
+    sc_file_hash(p->model, model);
+    if (p->scenario) sc_file_hash(p->scenario, scenario);
+    o += (size_t)snprintf(key + o, len - o, "model %s\nscenario %s\n", model,
+                          scenario);
+    for (int k = 0; k < argc; ++k)
+      o += (size_t)snprintf(key + o, len - o, "%s\n", argv[k]);
+  }
+  free(argv);
+  free(buf);
+  return key;
+}
+
+// True if the file holds exactly `text`.
+static bool file_holds(const char *path, const char *text) {
+  FILE *fp = fopen(path, "rb");
+  if (!fp) return false;
+  size_t n = strlen(text), k = 0;
+  int ch;
+  bool same = true;
+  while (same && (ch = fgetc(fp)) != EOF) same = k < n && (char)ch == text[k++];
+  fclose(fp);
+  return same && k == n;
+}
+
+// The state option for point i's run: --initial-state when its saved state
+// was made for it, else --save-state (an old state and key removed first,
+// the new key written: a run that dies before its settle leaves no state).
+static bool state_option(const SweepPlan *p, int i, const char **option,
+                         char *state, size_t cap) {
+  char key_path[PATH_MAX + 32];
+  point_file(p, i, "settled.state", state, cap);
+  point_file(p, i, "settled.key", key_path, sizeof key_path);
+  char *key = state_key(p, i);
+  if (!key) return false;
+  struct stat st;
+  if (stat(state, &st) == 0 && S_ISREG(st.st_mode) && file_holds(key_path, key)) {
+    *option = "--initial-state";
+    free(key);
+    return true;
+  }
+  unlink(state);
+  FILE *fp = fopen(key_path, "wb");
+  bool ok = fp && fputs(key, fp) >= 0;
+  if (fp) ok = fclose(fp) == 0 && ok;
+  free(key);
+  *option = "--save-state";
+  return ok;
+}
+
 pid_t sweep_point_start(const SweepPlan *p, int i, scError *err) {
   char dir[PATH_MAX], file[PATH_MAX + 32];
   sweep_point_dir(p, i, dir, sizeof dir);
@@ -294,9 +360,19 @@ pid_t sweep_point_start(const SweepPlan *p, int i, scError *err) {
   point_file(p, i, "point.txt", file, sizeof file);
   unlink(file);
   point_file(p, i, "run.log", file, sizeof file);
+  // A run without a settle has no settled state to keep.
+  bool settles = true;
+  for (int a = 0; a < p->nargs; ++a)
+    settles = settles && strcmp(p->args[a], "--no-settle") != 0;
+  char state[PATH_MAX + 32];
+  const char *state_opt = NULL;
+  if (settles && !state_option(p, i, &state_opt, state, sizeof state)) {
+    sc_error_set(err, "cannot write point %d's settled.key", i);
+    return -1;
+  }
   char **argv = NULL, *buf = NULL;
   int argc = sweep_point_argv(p, i, &argv, &buf);
-  char **full = argc >= 0 ? calloc((size_t)argc + 3, sizeof *full) : NULL;
+  char **full = argc >= 0 ? calloc((size_t)argc + 5, sizeof *full) : NULL;
   if (!full) {
     free(argv);
     free(buf);
@@ -307,6 +383,10 @@ pid_t sweep_point_start(const SweepPlan *p, int i, scError *err) {
   full[0] = "sidcar";
   full[1] = "run";
   memcpy(full + 2, argv, (size_t)argc * sizeof *full);
+  if (state_opt) {
+    full[2 + argc] = (char *)state_opt;
+    full[3 + argc] = state;
+  }
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, file,
@@ -378,12 +458,24 @@ static bool summary_matches(const SweepPlan *p, int i, json_object *js) {
     return false;
   char **argv = NULL, *buf = NULL;
   int argc = sweep_point_argv(p, i, &argv, &buf);
-  bool ok = argc >= 0 && (int)json_object_array_length(opts) == argc;
-  for (int k = 0; ok && k < argc; ++k) {
-    json_object *e = json_object_array_get_idx(opts, (size_t)k);
-    ok = json_object_is_type(e, json_type_string) &&
-         strcmp(json_object_get_string(e), argv[k]) == 0;
+  // The recorded options less the state option and its file (where the
+  // run started from is not what it computed: a run from its own saved
+  // state is byte-identical to one that settled).
+  int nrec = (int)json_object_array_length(opts), k = 0;
+  bool ok = argc >= 0;
+  for (int r = 0; ok && r < nrec; ++r) {
+    json_object *e = json_object_array_get_idx(opts, (size_t)r);
+    const char *v = json_object_is_type(e, json_type_string)
+                        ? json_object_get_string(e) : NULL;
+    if (v && (strcmp(v, "--save-state") == 0 ||
+              strcmp(v, "--initial-state") == 0)) {
+      ++r;
+      continue;
+    }
+    ok = v && k < argc && strcmp(v, argv[k]) == 0;
+    ++k;
   }
+  ok = ok && k == argc;
   free(argv);
   free(buf);
   json_object *mf, *sf;

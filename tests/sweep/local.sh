@@ -6,7 +6,8 @@
 # the points' own files; resume (nothing rerun, then only the points whose
 # values changed); each status as a row (ok, diverged, failed, timeout);
 # bad specs and options exit 2 with file:line or the option.
-# sweep.h5 holds the same table as sweep.csv (read with h5py).
+# sweep.h5 holds the same table as sweep.csv (read with h5py); a point run
+# again starts from its own settled state, only when it was made for it.
 # Usage: local.sh SIDCAR_EXE SOURCE_DIR WORKDIR SYSTEM_PYTHON3
 set -u
 exe=$1 src=$2 work=$3 py=${4:-/usr/bin/python3}
@@ -124,6 +125,29 @@ rc=$?
 [[ $rc -eq 0 ]] && grep -q "8 points, 4 done before, 4 to run" "$work/a3.out" \
   && [[ $(grep -c ',0.35,ok,' "$work/a/sweep.csv") -eq 4 ]] \
   && ok "one level changed: only its 4 points run again" || bad "changed level: rc $rc: $(head -n 1 "$work/a3.out")"
+
+# The points' settled states (issue 17): each run saved its state after the
+# settle; a point run again starts from it only when the state was made for
+# exactly that point (settled.key: its arguments, the model's and the
+# scenario's hashes), and its result is byte-identical to the settled run.
+opts() { "$py" -c 'import json,sys; print(" ".join(json.load(open(sys.argv[1]))["options"]))' "$1"; }
+[[ -s $work/a/points/p0001/settled.state ]] && opts "$work/a/points/p0001/summary.json" | grep -q -- "--save-state" \
+  && ok "a changed point settled again and saved its state" || bad "no settled.state or --save-state for p0001"
+cp "$work/a/points/p0000/channels.csv" "$work/p0000_settled.csv"
+cp "$work/a/points/p0002/channels.csv" "$work/p0002_settled.csv"
+rm "$work/a/points/p0000/summary.json" "$work/a/points/p0002/summary.json"
+echo "something else" >> "$work/a/points/p0002/settled.key"
+"$exe" sweep "$changed" --output "$work/a" > "$work/a4.out" 2>&1
+rc=$?
+[[ $rc -eq 0 ]] && grep -q "8 points, 6 done before, 2 to run" "$work/a4.out" \
+  && opts "$work/a/points/p0000/summary.json" | grep -q -- "--initial-state" \
+  && cmp -s "$work/a/points/p0000/channels.csv" "$work/p0000_settled.csv" \
+  && ok "a point run again starts from its own settled state: channels.csv byte-identical" \
+  || bad "state reuse: rc $rc: $(head -n 1 "$work/a4.out")"
+opts "$work/a/points/p0002/summary.json" | grep -q -- "--save-state" \
+  && cmp -s "$work/a/points/p0002/channels.csv" "$work/p0002_settled.csv" \
+  && ok "a state whose key differs is not used: the point settles again (same result)" \
+  || bad "a state with another key was used"
 
 # --collect merges again (exit 0, the same table); not once the spec has
 # changed since the plan.
