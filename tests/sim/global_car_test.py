@@ -491,8 +491,9 @@ def shuffle_estimate(root, masses, r):
 
 def engagement_peak(r, t_lock):
     """The mounts' torque reaction about the crank axis: its excursion from
-    the idle mean is largest around the clutch engagement in 1st (2.6 s to
-    0.5 s after lock-up), well above the idle shake."""
+    the idle mean around the clutch engagement in 1st (3.0 s to 0.5 s after
+    lock-up) is well above the idle shake. (It is not the run's largest:
+    the 5.0 s tip-in's is, docs/global_car.md.)"""
     m = []
     for i in range(len(r.t)):
         p, ax = crank_axis(r, i)
