@@ -308,6 +308,7 @@ def main():
 
     # 3: mount forces at engagement; quasi-static moment = T_e i.
     engagement_peak(flat, t_lock)
+    mount_peaks(flat, root, t_lock)
     quasi_static_moment(up, root)
 
     # 4: slope preload and SID y.
@@ -506,6 +507,67 @@ def engagement_peak(r, t_lock):
     check(eng_peak > 2 * idle_peak,
           f"flat: mount moment about the crank axis at engagement "
           f"{eng_peak:.1f} N m from idle, idle shake {idle_peak:.1f} N m")
+
+
+def firing_average(r, x, i):
+    """x averaged over the firing interval (half a crank turn) centred on
+    row i, in crank angle: the quasi-static part of an engine torque."""
+    ang = r["engine.crank_angle[rad]"]
+    n = len(ang)
+    j0 = j1 = i
+    while j0 > 0 and ang[j0] > ang[i] - math.pi / 2:
+        j0 -= 1
+    while j1 < n - 1 and ang[j1] < ang[i] + math.pi / 2:
+        j1 += 1
+    s = w = 0.0
+    for j in range(j0 + 1, j1 + 1):
+        d = ang[j] - ang[j - 1]
+        s += 0.5 * (x[j] + x[j - 1]) * d
+        w += d
+    return s / w if w > 0 else x[i]
+
+
+def mount_peaks(r, root, t_lock):
+    """Issue 14 item 2: where the mounts' moment about the crank axis
+    peaks, against its quasi-static reference q = T i_1 i_f, T the clutch
+    torque while it slips and the engine's (gas + friction, averaged over a
+    firing interval) once it is locked. The largest excursion from the idle
+    mean of the whole run is at the 5.0 s tip-in, not at the engagement.
+    Bound on the dynamic amplification from the mounts' damping: the
+    powertrain's roll on its mounts is a mode with zeta = tg(phi) / 2 (the
+    mounts' loss; docs/modes.md measures 0.074-0.075), and a response to
+    a torque that rises to a plateau overshoots the quasi-static value by
+    at most a step's exp(-pi zeta / sqrt(1 - zeta^2)); so in each event
+    the moment's peak is at most (1 + that) times q's."""
+    loss = float(find(root, "bushing", "mount_engine").find("channel")
+                 .get("loss"))
+    zeta = loss / 2
+    bound = 1 + math.exp(-math.pi * zeta / math.sqrt(1 - zeta * zeta))
+    m = [mount_moment(r, i, *crank_axis(r, i)) for i in range(len(r.t))]
+    i0, i1 = r.index(1.0), r.index(1.8)
+    idle = mean(m[i0:i1])
+    te = [a + b for a, b in zip(r["engine.gas_torque[N*m]"],
+                                r["engine.friction_torque[N*m]"])]
+    ct, lk = r["clutch.torque[N*m]"], r["clutch.locked[-]"]
+    chain = I_GEAR[1] * I_FINAL
+    events = {"engagement": (3.0, t_lock + 0.5), "tip-in": (5.0, 5.6)}
+    peak = {}
+    for name, (a, b) in events.items():
+        j0, j1 = r.index(a), r.index(b)
+        pm = max(abs(m[i] - idle) for i in range(j0, j1))
+        pq = max(abs((ct[i] if lk[i] < 0.5 else firing_average(r, te, i))
+                     * chain) for i in range(j0, j1))
+        peak[name] = pm
+        check(pm <= bound * pq, f"flat: {name}: mount moment peak "
+              f"{pm:.0f} N m = {pm / pq:.2f} of its quasi-static "
+              f"{pq:.0f} N m (T i_1 i_f); at most {bound:.2f} (a step's "
+              f"overshoot at zeta {zeta:.3f})")
+    j0, j1 = r.index(0.8), r.index(10.5)
+    jmax = max(range(j0, j1), key=lambda i: abs(m[i] - idle))
+    check(5.0 <= r.t[jmax] < 5.6 and peak["tip-in"] > peak["engagement"],
+          f"flat: the mount moment's largest excursion {abs(m[jmax] - idle):.0f}"
+          f" N m is at the tip-in ({r.t[jmax]:.3f} s), above the "
+          f"engagement's {peak['engagement']:.0f} N m")
 
 
 def quasi_static_moment(r, root):
