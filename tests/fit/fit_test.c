@@ -87,6 +87,21 @@ static void print_params(const scFitResult *r) {
          r->evaluations, r->converged);
 }
 
+// Fits pb with its default parameters: true when the fit ran and
+// converged (r then holds it: sc_fit_result_free), the parameters printed.
+static bool fit(const scFitProblem *pb, scFitResult *r) {
+  scFitParam params[SC_FIT_MAX_PARAMS];
+  int np = sc_fit_parameters(pb, params);
+  scError err = {{0}};
+  if (!sc_fit_run(pb, params, np, r, &err)) {
+    fprintf(stderr, "%s\n", err.message);
+    return false;
+  }
+  print_params(r);
+  if (!r->converged) sc_fit_result_free(pb, r);
+  return r->converged;
+}
+
 // The reported 95 % intervals of omega_1 are checked over every noise
 // realisation of the round trips together (test_interval_coverage): one
 // interval misses the truth 1 time in 20 by design, so a single one is no
@@ -134,15 +149,8 @@ static void test_round_trip_linear(void) {
     scFitProblem pb = {.backbone = SC_FIT_LINEAR, .scheme = SC_SID_EXACT,
                        .stiffness = SC_SID_SECANT, .points = pts,
                        .npoints = n, .samples_per_cycle = 256};
-    scFitParam params[SC_FIT_MAX_PARAMS];
-    int np = sc_fit_parameters(&pb, params);
     scFitResult r;
-    scError err = {{0}};
-    bool ok = sc_fit_run(&pb, params, np, &r, &err);
-    if (!ok) fprintf(stderr, "%s\n", err.message);
-    ENSURE(ok);
-    print_params(&r);
-    ENSURE(r.converged);
+    ENSURE(fit(&pb, &r));
     ENSURE_REL(value(&r, "k"), 2e5, 0.02);
     ENSURE_REL(value(&r, "loss"), 0.25, 0.02);
     count_interval(&r, "omega1", truth.omega1);
@@ -179,15 +187,8 @@ static void test_round_trip_stop(void) {
     scFitProblem pb = {.backbone = SC_FIT_STOP, .scheme = SC_SID_EXACT,
                        .stiffness = SC_SID_SECANT, .points = pts,
                        .npoints = n, .samples_per_cycle = 256};
-    scFitParam params[SC_FIT_MAX_PARAMS];
-    int np = sc_fit_parameters(&pb, params);
     scFitResult r;
-    scError err = {{0}};
-    bool ok = sc_fit_run(&pb, params, np, &r, &err);
-    if (!ok) fprintf(stderr, "%s\n", err.message);
-    ENSURE(ok);
-    print_params(&r);
-    ENSURE(r.converged);
+    ENSURE(fit(&pb, &r));
     double e = backbone_error(&r.params.curve, &truth.curve, -4e-3, 5.5e-3);
     printf("  backbone error %.4g\n", e);
     ENSURE(e < 0.02);
@@ -240,14 +241,9 @@ static void test_round_trip_table(void) {
                        .stiffness = SC_SID_SECANT, .histories = h,
                        .nhistories = 3, .ntable = 7};
     for (int i = 0; i < 7; ++i) pb.table_x[i] = xs[i];
-    scFitParam params[SC_FIT_MAX_PARAMS];
-    int np = sc_fit_parameters(&pb, params);
     scFitResult r;
-    bool ok = sc_fit_run(&pb, params, np, &r, &err);
-    if (!ok) fprintf(stderr, "%s\n", err.message);
-    all = ok && r.converged;
-    if (!ok) break;
-    print_params(&r);
+    all = fit(&pb, &r);
+    if (!all) break;
     double e = backbone_error(&r.params.curve, &truth.curve, -6e-3, 6e-3);
     printf("  backbone error %.4g\n", e);
     all = all && e < 0.02 && fabs(value(&r, "loss") / 0.15 - 1) < 0.02;
@@ -285,18 +281,13 @@ static void test_appendix_loops(void) {
   scFitProblem pb = {.backbone = SC_FIT_STOP, .scheme = SC_SID_EXACT,
                      .stiffness = SC_SID_SECANT, .omega2_free = true,
                      .histories = h, .nhistories = 3};
-  scFitParam params[SC_FIT_MAX_PARAMS];
-  int np = sc_fit_parameters(&pb, params);
   scFitResult r;
-  bool ok = sc_fit_run(&pb, params, np, &r, &err);
-  if (!ok) fprintf(stderr, "%s\n", err.message);
+  bool ok = fit(&pb, &r);
   for (int k = 0; k < 3; ++k) {
     for (int c = 0; c < 3; ++c) free(col[k][c]);
     sc_table_free(&tab[k]);
   }
   ENSURE(ok);
-  print_params(&r);
-  ENSURE(r.converged);
   // The script's k1 = (2 pi 2)^2 400, stop 2 (x - 0.03)^2 1e6, csi1 0.4.
   ENSURE_REL(value(&r, "k"), pow(2.0 * M_PI * 2.0, 2) * 400.0, 0.01);
   ENSURE_REL(value(&r, "loss"), 0.4, 0.01);
@@ -325,14 +316,8 @@ static void test_viscous_misfit(void) {
     }
   scFitProblem pb = {.backbone = SC_FIT_LINEAR, .scheme = SC_SID_EXACT,
                      .stiffness = SC_SID_SECANT, .points = pts, .npoints = n};
-  scFitParam params[SC_FIT_MAX_PARAMS];
-  int np = sc_fit_parameters(&pb, params);
   scFitResult r;
-  scError err = {{0}};
-  bool ok = sc_fit_run(&pb, params, np, &r, &err);
-  if (!ok) fprintf(stderr, "%s\n", err.message);
-  ENSURE(ok);
-  print_params(&r);
+  ENSURE(fit(&pb, &r));
   printf("  rms %.4g against SID data's %.4g: %.1fx; loss slope %.3f\n",
          r.rms, sid_rms, r.rms / sid_rms, r.loss_slope);
   ENSURE(r.rms >= 10.0 * sid_rms);
