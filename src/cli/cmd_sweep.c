@@ -94,18 +94,6 @@ static int usage(const char *msg) {
 static volatile sig_atomic_t cancel_signal;
 static void on_signal(int sig) { cancel_signal = sig; }
 
-static bool make_dirs(const char *path) {
-  char buf[PATH_MAX];
-  snprintf(buf, sizeof buf, "%s", path);
-  for (char *s = buf + 1; *s; ++s) {
-    if (*s != '/') continue;
-    *s = 0;
-    if (mkdir(buf, 0777) != 0 && errno != EEXIST) return false;
-    *s = '/';
-  }
-  return mkdir(buf, 0777) == 0 || errno == EEXIST;
-}
-
 static void remove_point_file(const SweepPlan *p, int i, const char *name) {
   char dir[PATH_MAX], file[PATH_MAX + 32];
   sweep_point_dir(p, i, dir, sizeof dir);
@@ -287,7 +275,7 @@ int sc_cmd_sweep(int argc, char **argv) {
     size_t n = strcspn(base, ".");
     snprintf(dir, sizeof dir, "out/%.*s", (int)n, base);
   }
-  if (!make_dirs(dir)) {
+  if (!sweep_make_dirs(dir)) {
     fprintf(stderr, "sidcar sweep: option --output: cannot create '%s': "
             "%s\n", dir, strerror(errno));
     sweep_spec_free(&s);

@@ -265,7 +265,7 @@ int sweep_point_argv(const SweepPlan *p, int i, char ***argv, char **buf) {
   return k;
 }
 
-static bool make_dirs(const char *path) {
+bool sweep_make_dirs(const char *path) {
   char buf[PATH_MAX];
   snprintf(buf, sizeof buf, "%s", path);
   for (char *s = buf + 1; *s; ++s) {
@@ -353,7 +353,7 @@ static bool state_option(const SweepPlan *p, int i, const char **option,
 pid_t sweep_point_start(const SweepPlan *p, int i, scError *err) {
   char dir[PATH_MAX], file[PATH_MAX + 32];
   sweep_point_dir(p, i, dir, sizeof dir);
-  if (!make_dirs(dir)) {
+  if (!sweep_make_dirs(dir)) {
     sc_error_set(err, "cannot create %s: %s", dir, strerror(errno));
     return -1;
   }

@@ -60,6 +60,8 @@ typedef struct PointState {
 // slurm_log: the Slurm task's output file of the point (NULL: none).
 void sweep_point_state(const SweepPlan *p, int i, PointState *st);
 
+// mkdir -p: the folder and those above it (0777, the umask applies).
+bool sweep_make_dirs(const char *path);
 // Seconds since an arbitrary start (CLOCK_MONOTONIC).
 double sweep_now(void);
 

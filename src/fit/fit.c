@@ -162,7 +162,6 @@ bool sc_fit_run(const scFitProblem *pb, const scFitParam *params, int nparam,
     F.history_scale[h] = c > 0 && s > 0 ? sqrt(s / c) : 1.0;
     if (d->n > maxn) maxn = d->n;
   }
-  F.work_n = maxn;
   F.work_f = malloc((maxn + 1) * sizeof(double));
   F.work_v = malloc((maxn + 1) * sizeof(double));
   int m = (int)fit_count_residuals(pb), n = F.nfree;
@@ -217,12 +216,11 @@ bool sc_fit_run(const scFitProblem *pb, const scFitParam *params, int nparam,
     ok = false;
   }
   double best_ssr = INFINITY;
-  int best_info = 0;
+  bool best_converged = false;
   // Each start has its own budget (an LM iteration costs a Jacobian, n
   // evaluations, and one or two more).
   int budget = pb->max_evaluations > 0 ? pb->max_evaluations : 200 * (n + 2);
   int total = 0;
-  bool any_converged = false;
   F.jacobian_step = SC_FIT_STEP;
   for (int start = 0; ok && start < nstarts; ++start) {
     F.budget = budget;
@@ -253,8 +251,7 @@ bool sc_fit_run(const scFitProblem *pb, const scFitParam *params, int nparam,
     bool converged = !F.out_of_budget && ((info >= 1 && info <= 4) || info >= 6);
     if (ok && isfinite(ssr) && ssr < best_ssr) {
       best_ssr = ssr;
-      best_info = converged ? 1 : 5;
-      any_converged = any_converged || converged;
+      best_converged = converged;
       memcpy(best_u, u, (size_t)n * sizeof *u);
     }
   }
@@ -262,19 +259,17 @@ bool sc_fit_run(const scFitProblem *pb, const scFitParam *params, int nparam,
     sc_error_set(err, "no start gave finite residuals");
     ok = false;
   }
-  (void)any_converged;
   if (ok) {
     out->evaluations = total;
     // The best start's verdict: 1-4 a tolerance met, 6-8 no progress
     // possible at round-off (converged as far as it can), 5 or a stop: its
     // evaluations ran out.
-    out->converged = best_info == 1;
+    out->converged = best_converged;
     memcpy(u, best_u, (size_t)n * sizeof *u);
     // A bounded parameter's u may have left [-pi/2, pi/2] (sin is
     // periodic): the same value there, for the intervals' walks.
     for (int j = 0; j < n; ++j)
       if (p[F.free_index[j]].lo > -INFINITY) u[j] = asin(sin(u[j]));
-    for (int i = 0; i < m; ++i) res[i] = 0;
     if (ok) {
       fit_apply_u(&F, u);
       double fsumsq = best_ssr;

@@ -46,7 +46,6 @@ typedef struct Fit {
   double *history_scale; // RMS of each history's force [N]
   double *work_f;        // a history's simulated forces
   double *work_v;
-  size_t work_n;
   double *work_res; // 2 m: the Jacobian's base and stepped residuals
   double *work_u;   // n: the stepped parameters
   scError err;
