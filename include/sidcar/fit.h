@@ -93,7 +93,8 @@ typedef struct scFitProblem {
   const scFitHistory *histories;
   size_t nhistories;
   int samples_per_cycle;    ///< sine tests' simulation (0: 512)
-  int max_evaluations;      ///< of the residuals (0: 200 (free + 1))
+  int max_evaluations;      ///< of the residuals a start, the Jacobian's
+                            ///< differences included (0: 200 (free + 2))
 } scFitProblem;
 
 /// The result of sc_fit_run.

@@ -66,8 +66,9 @@ static void make_spec(FitArgs *a, scOption *opt, scCommandSpec *spec) {
                     "keep parameters within bounds"),
       NUM("samples-per-cycle", samples, "-", "512",
           "sine tests: the simulation's samples a cycle, 16..65536"),
-      NUM("max-evals", max_evals, "-", "200 (free parameters + 1)",
-          "residual evaluations at most; exit 1 when they run out"),
+      NUM("max-evals", max_evals, "-", "200 (free parameters + 2) a start",
+          "residual evaluations at most a start (the Jacobian's "
+          "differences count); exit 1 when they run out"),
       SC_OPT_STR_AS("joint", "JOINT", &a->joint, "JOINT",
                     "the joint named in the printed sidcar:sid element"),
       SC_OPT_STR("json", &a->json, "none",
