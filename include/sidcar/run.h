@@ -40,6 +40,10 @@ typedef struct scRunOptions {
   /// settle did, so neither is done again (settle is ignored).
   bool from_state;
   const scSimInputs *inputs; ///< set before the settle and each step, or NULL
+  /// After the settle (or the saved state), before the spins: the vehicle
+  /// set rolling at roll_speed [m/s] (sc_sim_roll).
+  bool roll;
+  double roll_speed;
   void *user;                ///< handed to the callbacks
   /// A row at t = 0 and every record_every steps (NULL: none). False
   /// (message in err) ends the run with SC_RUN_FAILED.
@@ -79,8 +83,8 @@ typedef struct scRunResult {
 } scRunResult;
 
 /// A run's defaults: record_every 10, settle on, duration the scenario's
-/// (else 1 s); dt the scenario's (else 1e-4 s) and its road slope (a
-/// ground plane) in *so. sc = NULL: no scenario.
+/// (else 1 s), its initial speed (roll); dt the scenario's (else 1e-4 s)
+/// and its road slope (a ground plane) in *so. sc = NULL: no scenario.
 void sc_run_defaults(const scScenario *sc, scSimOptions *so,
                      scRunOptions *ro);
 

@@ -38,6 +38,9 @@ typedef struct scScenarioInput {
   double *v;       ///< value, in the unit the input's consumer defines
 } scScenarioInput;
 
+/// The largest |initial_speed| a scenario or --initial-speed takes [m/s].
+#define SC_MAX_INITIAL_SPEED 100.0
+
 typedef struct scScenario {
   char *path;
   double duration;   ///< [s], 0 if not given
@@ -47,6 +50,11 @@ typedef struct scScenario {
   double slope_pct;  ///< road grade [%] (rise per run x 100), if has_slope
   bool has_slope;    ///< `slope:` given: the run has a ground plane at that
                      ///< grade (the command line's --slope overrides)
+  double initial_speed;    ///< vehicle speed at t = 0 [m/s], if
+                           ///< has_initial_speed (sc_sim_roll)
+  bool has_initial_speed;  ///< `initial_speed:` given (--initial-speed
+                           ///< overrides)
+  int initial_speed_line;  ///< source line of its value, 0 if not given
   size_t ninput;
   scScenarioInput *input;
 } scScenario;

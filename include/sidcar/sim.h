@@ -167,6 +167,23 @@ double sc_sim_input_value(const scSim *s, int id);
 /// simulated hinge on the world.
 bool sc_sim_spin(scSim *s, int joint, double rate, scError *err);
 
+/// Sets a vehicle rolling at `speed` [m/s] (negative: backwards) along its
+/// own x axis in the road's plane: every moving body translates with it,
+/// and the tree joints take the smallest relative rates that keep every
+/// loaded tire rolling without slip at its contact point and satisfy every
+/// loop joint, engaged gear mesh and clutch, and half-shaft (no twist
+/// rate): the wheels roll, the driveline turns through the differential
+/// and, in gear with the clutch engaged, the crank at the matching speed;
+/// a gearbox input in neutral stays at rest on its housing. Deflections
+/// and SID states are not touched. Call it after sc_sim_settle. Fails
+/// (message in err) without a vehicle (sc_sim_roll_check), beyond
+/// |speed| 100 m/s, with no tire on the road, or when the constraints
+/// contradict each other.
+bool sc_sim_roll(scSim *s, double speed, scError *err);
+/// Whether the model can be set rolling: a free root link with
+/// sidcar:tire wheels, no sidcar:drive.
+bool sc_sim_roll_check(const scSim *s, scError *err);
+
 /// Adds a torque [N m] in world axes on the body of `link` for the next
 /// step only (with its reaction nowhere: an external torque). Added before
 /// sc_sim_settle, it acts throughout the settling: the static equilibrium

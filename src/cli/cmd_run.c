@@ -43,6 +43,7 @@ typedef struct RunArgs {
   int format; // scRecordFormat: 0 csv, 1 hdf5
   bool no_settle, ground, arrows, quiet;
   double slope, fps;
+  double initial_speed; // [m/s], --initial-speed
   const char *frames, *video, *size, *follow;
   const char *channels; // --channels globs, or NULL: every column
   const char *save_state, *initial_state; // --save-state, --initial-state
@@ -111,6 +112,10 @@ static void make_spec(RunArgs *a, scOption *opt, size_t cap,
       NUM("slope", slope, "%", "0",
           "road grade: the ground rises towards +x by this (tan(angle) * "
           "100; negative = descent); implies --ground"),
+      NUM("initial-speed", initial_speed, "m/s", "the scenario's, else at "
+          "rest", "start the vehicle rolling at this speed after the "
+          "settle: wheels rolling, the driveline in gear at the matching "
+          "speed (negative: backwards; docs/scenarios.md)"),
       STR_AS("frames", "DIR", frames, "none",
           "write animation frames DIR/frame_000000.png ... (needs the "
           "renderer)"),
@@ -676,6 +681,27 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen,
   dSetMessageHandler(ode_message);
   sim = sc_sim_create(m, &so, &err);
   if (!sim || !make_excitation(&spec, &a, sim, scen, &ex, &err)) goto done;
+  // The initial speed: --initial-speed, else the scenario's; refused now,
+  // before the settle, where the model cannot roll.
+  if (sc_options_given(&spec, "initial-speed")) {
+    if (!(fabs(a.initial_speed) <= SC_MAX_INITIAL_SPEED)) {
+      sc_error_set(&err, "option --initial-speed must be within -100..100 "
+                         "m/s (got %g)", a.initial_speed);
+      goto done;
+    }
+    ro.roll = true;
+    ro.roll_speed = a.initial_speed;
+  }
+  if (ro.roll && !sc_sim_roll_check(sim, &err)) {
+    char where[4200];
+    if (sc_options_given(&spec, "initial-speed"))
+      snprintf(where, sizeof where, "option --initial-speed");
+    else
+      snprintf(where, sizeof where, "%s:%d: initial_speed", scen->path,
+               scen->initial_speed_line);
+    sc_error_prefix(&err, where);
+    goto done;
+  }
   out.channels = a.channels;
   out.format = a.format == 1 ? SC_RECORD_HDF5 : SC_RECORD_CSV;
   const char *channels_file = sc_recorder_file_name(out.format);

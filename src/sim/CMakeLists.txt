@@ -3,7 +3,7 @@ add_library(sidcar_sim STATIC sim.c world.c structure.c kinds.c contact.c
   recorder.c excitation.c scenario.c yaml_doc.c time_table.c axis_sid.c
   bushing.c
   joint_damping.c drive.c link_torque.c run.c
-  gear.c crank_torque.c spin.c engine_element.c tire.c
+  gear.c crank_torque.c spin.c roll.c engine_element.c tire.c
   clutch.c damper.c vehicle.c shaft.c brake.c inputs.c linearise.c
   state.c)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)

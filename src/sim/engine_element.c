@@ -216,8 +216,20 @@ static bool load_state(scSim *s, void *data, scStateReader *r) {
   return ok;
 }
 
+// Velocities were set (sc_sim_roll, sc_sim_spin): the recorded engine
+// speed follows at once, for the row at t = 0.
+static void restart(scSim *s, void *data) {
+  Engines *k = data;
+  for (int i = 0; i < k->n; ++i) {
+    dJointID crank = s->joint_id[k->e[i].def->crank];
+    if (crank && dJointGetType(crank) == dJointTypeHinge)
+      k->e[i].rpm = dJointGetHingeAngleRate(crank) * 30.0 / M_PI;
+  }
+}
+
 const scSimKind sc_kind_engine = {.name = "engine", .build = build,
-                                  .settle = settle, .destroy = destroy,
+                                  .settle = settle, .restart = restart,
+                                  .destroy = destroy,
     .save = save_state, .load = load_state};
 
 static EngineElement *engine(const scSim *s, int i) {

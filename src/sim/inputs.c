@@ -62,9 +62,10 @@ static void list_inputs(const scSim *s, char *out, size_t cap) {
     if (!sc_sim_input_listed(d)) continue;
     used += (size_t)snprintf(out + used, cap - used, "%s, ", d->name);
   }
-  if (used < cap)
-    snprintf(out + used, cap - used, "%s", "brake, torque.<link>.x|y|z, "
-                                           "spin.<joint>");
+  if (used < cap) // `brake` only where it binds (a sidcar:brake)
+    snprintf(out + used, cap - used, "%s%s",
+             sc_sim_model(s)->nbrake > 0 ? "brake, " : "",
+             "torque.<link>.x|y|z, spin.<joint>");
 }
 
 // Binds input id to the table `in`; an input the scenario gives twice,

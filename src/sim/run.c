@@ -1,4 +1,4 @@
-// sc_run: settle, spin, step, record, watch (sidcar/run.h).
+// sc_run: settle, roll and spin, step, record, watch (sidcar/run.h).
 #include "sidcar/run.h"
 
 #include <math.h>
@@ -19,6 +19,10 @@ void sc_run_defaults(const scScenario *sc, scSimOptions *so,
   ro->duration_s = sc && sc->duration > 0.0 ? sc->duration : 1.0;
   ro->record_every = 10;
   ro->settle = true;
+  if (sc && sc->has_initial_speed) {
+    ro->roll = true;
+    ro->roll_speed = sc->initial_speed;
+  }
   so->dt = sc && sc->dt > 0.0 ? sc->dt : 1e-4;
   if (sc && sc->has_slope) {
     so->ground = true;
@@ -94,6 +98,7 @@ bool sc_run(scSim *s, const scRunOptions *o, scRunResult *r) {
   if (o->settled && !o->settled(o->user, s, &r->error)) return false;
   if (s->prof) memset(s->prof, 0, sizeof *s->prof); // the run's steps only
   double t1 = now_s();
+  if (o->roll && !sc_sim_roll(s, o->roll_speed, &r->error)) return false;
   if (o->inputs && !sc_sim_inputs_spin(o->inputs, s, &r->error)) return false;
   if (!row(o, s, &r->rows, &r->error)) return false;
   if (o->step && !o->step(o->user, s, &r->error)) return false;

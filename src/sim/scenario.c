@@ -174,7 +174,7 @@ static bool parse_root(Ctx *c, scScenario *s) {
   }
   if (root->type != MAPPING)
     return fail(c, root, "a scenario is a mapping (duration, dt, slope, "
-                         "inputs)");
+                         "initial_speed, inputs)");
   for (size_t p = 0; p < root->b; ++p) {
     CNode *k = kid(c->doc, root, 2 * p);
     CNode *v = kid(c->doc, root, 2 * p + 1);
@@ -194,6 +194,13 @@ static bool parse_root(Ctx *c, scScenario *s) {
       if (!(fabs(s->slope_pct) <= 100.0))
         return fail(c, v, "slope must be within -100..100 % (45 degrees)");
       s->has_slope = true;
+    } else if (strcmp(ks, "initial_speed") == 0) {
+      // A coast-down or a brake stop starts rolling, not from a drive-up.
+      if (!number(c, v, "initial_speed", &s->initial_speed)) return false;
+      if (!(fabs(s->initial_speed) <= SC_MAX_INITIAL_SPEED))
+        return fail(c, v, "initial_speed must be within -100..100 m/s");
+      s->has_initial_speed = true;
+      s->initial_speed_line = line_of(v);
     } else if (strcmp(ks, "inputs") == 0) {
       if (v->type != MAPPING) {
         char msg[200];
@@ -227,7 +234,7 @@ static bool parse_root(Ctx *c, scScenario *s) {
     } else {
       char msg[200];
       snprintf(msg, sizeof msg, "unknown key '%s' (expected duration, dt, "
-               "slope, inputs)", sc_yaml_shown(ks).s);
+               "slope, initial_speed, inputs)", sc_yaml_shown(ks).s);
       return fail(c, k, msg);
     }
   }

@@ -101,6 +101,11 @@ int scs_gear_housing(const scSim *s, int g);
 bool scs_clutch_engaged(const scSim *s, int i);
 // The road geoms tires collide with (contact.c): the static space.
 dSpaceID scs_collision_road(const scSim *s);
+// tire.c: tire i's contact point of the last step, its rolling direction
+// (the law's l: axle x road normal, unit) and the road normal, world;
+// false when it carries no load.
+bool scs_tire_contact(const scSim *s, int i, double contact[3],
+                      double forward[3], double normal[3]);
 
 // Every kind's restart hook (sc_sim_spin set the velocities).
 void scs_restart_kinds(scSim *s);

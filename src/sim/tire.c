@@ -177,8 +177,21 @@ static bool load_state(scSim *s, void *data, scStateReader *r) {
   return ok;
 }
 
+// Velocities were set (sc_sim_roll): the recorded wheel speed follows.
+static void restart(scSim *s, void *data) {
+  TireElement *e = data;
+  for (int i = 0; i < s->model->ntire; ++i) {
+    dVector3 aw;
+    const scOdeTire *t = &e[i].ode;
+    dBodyVectorToWorld(t->wheel, t->axle_body[0], t->axle_body[1],
+                       t->axle_body[2], aw);
+    double a[3] = {aw[0], aw[1], aw[2]};
+    e[i].wheel_speed = wheel_speed(&e[i], a);
+  }
+}
+
 const scSimKind sc_kind_tire = {.name = "tire", .build = build,
-                                .destroy = destroy,
+                                .restart = restart, .destroy = destroy,
     .save = save_state, .load = load_state};
 
 const scTireState *sc_sim_tire_state(const scSim *s, int i) {
@@ -191,4 +204,20 @@ int sc_sim_tire_index(const scSim *s, const char *name) {
   for (int i = 0; i < s->model->ntire; ++i)
     if (strcmp(s->model->tire[i].name, name) == 0) return i;
   return -1;
+}
+
+bool scs_tire_contact(const scSim *s, int i, double contact[3],
+                      double forward[3], double normal[3]) {
+  const TireElement *e = sc_sim_kind_data(s, &sc_kind_tire);
+  if (!e || i < 0 || i >= s->model->ntire || !(e[i].ode.state.load > 0.0))
+    return false;
+  const scOdeTire *t = &e[i].ode;
+  dVector3 aw;
+  dBodyVectorToWorld(t->wheel, t->axle_body[0], t->axle_body[1],
+                     t->axle_body[2], aw);
+  double a[3] = {aw[0], aw[1], aw[2]};
+  sc_vec3_cross(a, t->normal, forward); // as the law's l (sc_ode_tire_apply)
+  memcpy(contact, t->contact, 3 * sizeof *contact);
+  memcpy(normal, t->normal, 3 * sizeof *normal);
+  return sc_vec3_unit(forward);
 }

@@ -85,5 +85,6 @@ static bool load_state(scSim *s, void *data, scStateReader *r) {
 
 const scSimKind sc_kind_vehicle = {.name = "vehicle", .build = build,
                                    .after = update, .settled = update,
+                                   .restart = update,
                                    .destroy = scs_kind_free,
     .save = save_state, .load = load_state};

@@ -60,6 +60,13 @@ if(TARGET sidcar_sim)
               $<TARGET_FILE:sidcar> ${CMAKE_SOURCE_DIR}
               ${CMAKE_CURRENT_BINARY_DIR}/global_car)
     set_tests_properties(global_car_test PROPERTIES TIMEOUT 1800)
+    # A scenario's initial vehicle speed on the car (two settles, ~10 s;
+    # under the sanitizers the settles would take minutes).
+    add_test(NAME initial_speed
+      COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/initial_speed.py
+              $<TARGET_FILE:sidcar> ${CMAKE_SOURCE_DIR}
+              ${CMAKE_CURRENT_BINARY_DIR}/initial_speed)
+    set_tests_properties(initial_speed PROPERTIES TIMEOUT 600)
   endif()
   # Its first second (settle, engine start): static loads, finite values,
   # the engine idling; in every build, the sanitizers' stand-in for the
