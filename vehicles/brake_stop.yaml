@@ -1,7 +1,7 @@
 # brake_stop: vehicles/global_car.urdf from 50 km/h to a stop, without the
 # drive-up: the run starts rolling (initial_speed, sc_sim_roll: wheels
 # rolling, the driveline and the crank turning in 2nd at the matching
-# 3740 rpm).
+# 3700 rpm).
 #   Parked while it settles (brakes on), the brakes released at the first
 #     step; fuel on with the idle governor: the engine fires at once and
 #     the car coasts on the overrun, throttle closed.
