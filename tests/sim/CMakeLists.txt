@@ -60,14 +60,14 @@ if(TARGET sidcar_sim)
               $<TARGET_FILE:sidcar> ${CMAKE_SOURCE_DIR}
               ${CMAKE_CURRENT_BINARY_DIR}/global_car)
     set_tests_properties(global_car_test PROPERTIES TIMEOUT 1800)
-    # A scenario's initial vehicle speed on the car (two settles, ~10 s;
-    # under the sanitizers the settles would take minutes).
-    add_test(NAME initial_speed
-      COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/initial_speed.py
-              $<TARGET_FILE:sidcar> ${CMAKE_SOURCE_DIR}
-              ${CMAKE_CURRENT_BINARY_DIR}/initial_speed)
-    set_tests_properties(initial_speed PROPERTIES TIMEOUT 600)
   endif()
+  # A scenario's initial vehicle speed on the car (two settles: ~10 s, ~40 s
+  # under the sanitizers, where sc_sim_roll's memory is checked too).
+  add_test(NAME initial_speed
+    COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/initial_speed.py
+            $<TARGET_FILE:sidcar> ${CMAKE_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/initial_speed)
+  set_tests_properties(initial_speed PROPERTIES TIMEOUT 900)
   # Its first second (settle, engine start): static loads, finite values,
   # the engine idling; in every build, the sanitizers' stand-in for the
   # full acceptance.
