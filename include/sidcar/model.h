@@ -97,6 +97,11 @@ typedef struct scBody {
   int parent_joint;    ///< moving joint (or -1 root) that holds the body
   bool is_world;       ///< the fixed ground (root link named "world" and
                        ///< the links fixed to it): no ODE body is made
+  bool reduced;        ///< a piston or con-rod of a reduced sidcar:engine
+                       ///< (model="reduced"): a reduced coordinate of the
+                       ///< crank angle, its mass carried by the block's
+                       ///< ODE body; its own ODE body is kinematic, placed
+                       ///< by the engine (drawn, recorded), in no island
 } scBody;
 
 /// sidcar:sid on a joint axis (hinge: torsion; slider: axial).
@@ -187,6 +192,15 @@ typedef struct scEngineDef {
   int crank;                       ///< the crank's hinge joint (parent: block)
   int npiston;                     ///< = params.ncyl
   int piston[SC_ENGINE_MAX_CYL];   ///< prismatic joints, cylinder 1 first
+  /// model="reduced": the pistons and con-rods are not dynamic bodies but
+  /// reduced coordinates of the crank angle (exact slider-crank
+  /// kinematics, their inertia and gas forces applied to crank and block;
+  /// docs/engine.md); false: "multibody", the mechanism in ODE.
+  bool reduced;
+  int rod_joint[SC_ENGINE_MAX_CYL]; ///< reduced: each con-rod's crank-pin
+                                    ///< hinge (parent in the crankshaft)
+  int pin_loop[SC_ENGINE_MAX_CYL];  ///< reduced: the sidcar:loop joining
+                                    ///< con-rod and piston (piston pin)
   scEngineParams params;
 } scEngineDef;
 
@@ -370,8 +384,13 @@ bool sc_model_blocks_run(const scModel *m, scError *err);
 /// "world" (then it is the fixed ground, as in Gazebo and Drake), plus
 /// each joint's (revolute/continuous/prismatic 1, planar 3, floating 6),
 /// minus the constraints of the loop joints (revolute 5, spherical 3,
-/// prismatic 5, fixed 6). Bushings add no constraint.
+/// prismatic 5, fixed 6). Bushings add no constraint. The joints and
+/// loops of a reduced engine's pistons and con-rods count for nothing.
 int sc_model_dof(const scModel *m);
+
+/// True if loop i joins a reduced engine's piston or con-rod (scBody
+/// .reduced): a run makes no ODE joint for it.
+bool sc_model_loop_reduced(const scModel *m, int i);
 
 /// True if the root link is the world (named "world").
 bool sc_model_root_is_world(const scModel *m);

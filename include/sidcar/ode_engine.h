@@ -78,6 +78,13 @@ bool sc_ode_engine_init(scOdeEngine *e, const scEngineParams *params,
                         dJointID crank, const dJointID bore[],
                         scError *err);
 
+/// As sc_ode_engine_init without piston sliders: the pistons are no ODE
+/// bodies (a reduced engine, sidcar/ode_engine_reduced.h) and the caller
+/// applies the gas forces (info.out.force) and books their work; apply
+/// adds only the crank's torques.
+bool sc_ode_engine_init_crank(scOdeEngine *e, const scEngineParams *params,
+                              dJointID crank, scError *err);
+
 /// Reads the crank, books the work of the last step's forces, advances the
 /// engine layer over dt [s] and adds this step's forces and torques. Call
 /// before every dWorldStep; `time` [s] is the time at the step's start

@@ -87,10 +87,90 @@ static bool read_firing_order(scLoader *ld, const scXmlElem *e,
   return true;
 }
 
+// The body a joint's child link belongs to.
+static int child_body(const scModel *m, int j) {
+  return m->link[m->joint[j].child].body;
+}
+
+// model="reduced": for each cylinder the piston (the bore's child), the
+// loop that pins it to a con-rod and the con-rod's crank-pin hinge on the
+// crankshaft; piston and con-rod are then marked reduced (scBody).
+// Nothing else may hang on them: the engine gives their motion.
+static bool resolve_reduced(scLoader *ld, const scXmlElem *e, const char *ctx,
+                            scEngineDef *d) {
+  scModel *m = ld->m;
+  int crank_body = child_body(m, d->crank);
+  for (int c = 0; c < d->npiston; ++c) {
+    const scJoint *bore = &m->joint[d->piston[c]];
+    int pb = child_body(m, d->piston[c]);
+    int loop = -1, rb = -1;
+    for (int i = 0; i < m->nloop; ++i) {
+      const scLoopJoint *lp = &m->loop[i];
+      if (lp->link1 < 0 || lp->link2 < 0) continue;
+      int b1 = m->link[lp->link1].body, b2 = m->link[lp->link2].body;
+      if (b1 != pb && b2 != pb) continue;
+      if (loop >= 0)
+        return sc_ld_error(ld, e->line, "%s: model=\"reduced\": piston "
+                           "'%s' is in two sidcar:loop (%s, %s); it must be "
+                           "pinned to one con-rod", ctx,
+                           m->link[bore->child].name, m->loop[loop].name,
+                           lp->name);
+      loop = i;
+      rb = b1 == pb ? b2 : b1;
+    }
+    if (loop < 0)
+      return sc_ld_error(ld, e->line, "%s: model=\"reduced\": no "
+                         "sidcar:loop (before this element) pins piston '%s' "
+                         "to a con-rod", ctx, m->link[bore->child].name);
+    int rj = m->body[rb].parent_joint;
+    if (rj < 0 ||
+        (m->joint[rj].type != SC_JOINT_REVOLUTE &&
+         m->joint[rj].type != SC_JOINT_CONTINUOUS) ||
+        m->link[m->joint[rj].parent].body != crank_body)
+      return sc_ld_error(ld, e->line, "%s: model=\"reduced\": the con-rod "
+                         "'%s' (loop '%s') does not turn on a crank pin: its "
+                         "joint must be a hinge on the crank '%s''s child",
+                         ctx, m->link[m->body[rb].root_link].name,
+                         m->loop[loop].name, m->joint[d->crank].name);
+    if (m->loop[loop].type != SC_LOOP_REVOLUTE &&
+        m->loop[loop].type != SC_LOOP_SPHERICAL)
+      return sc_ld_error(ld, e->line, "%s: model=\"reduced\": loop '%s' "
+                         "is not revolute or spherical, as a piston pin is",
+                         ctx, m->loop[loop].name);
+    d->rod_joint[c] = rj;
+    d->pin_loop[c] = loop;
+    m->body[pb].reduced = m->body[rb].reduced = true;
+  }
+  // Nothing hangs on a reduced part: no joint has its parent in one.
+  for (int j = 0; j < m->njoint; ++j) {
+    const scJoint *J = &m->joint[j];
+    if (m->body[m->link[J->parent].body].reduced &&
+        !m->body[child_body(m, j)].reduced)
+      return sc_ld_error(ld, e->line, "%s: model=\"reduced\": joint '%s' "
+                         "hangs on the piston or con-rod '%s'; nothing may "
+                         "(their motion is the crank angle's)", ctx, J->name,
+                         m->link[J->parent].name);
+  }
+  return true;
+}
+
+static bool read_model(scLoader *ld, const scXmlElem *e, const char *ctx,
+                       scEngineDef *d) {
+  const char *v = sc_xml_attr(e, "model");
+  if (!v || strcmp(v, "multibody") == 0) return true;
+  if (strcmp(v, "reduced") != 0)
+    return sc_ld_error(ld, e->line, "%s: 'model' is '%.40s'; it must be "
+                       "'multibody' (the mechanism in ODE) or 'reduced' "
+                       "(pistons and con-rods as reduced coordinates)", ctx,
+                       v);
+  d->reduced = true;
+  return resolve_reduced(ld, e, ctx, d);
+}
+
 bool sc_ext_engine(scLoader *ld, const scXmlElem *e) {
   scModel *m = ld->m;
   static const char *const attrs[] = {"name", "crank", "pistons",
-                                      "firing_order", NULL};
+                                      "firing_order", "model", NULL};
   const char *names[kAttrCount + 1];
   for (int i = 0; i < kAttrCount; ++i) names[i] = kAttr[i].name;
   names[kAttrCount] = NULL;
@@ -145,13 +225,17 @@ bool sc_ext_engine(scLoader *ld, const scXmlElem *e) {
                          m->joint[d->piston[k]].name,
                          m->joint[d->crank].name);
   }
-  return true;
+  return read_model(ld, e, ctx, d);
 }
 
 void sc_ext_engine_describe(const scModel *m, FILE *out) {
   if (m->nengine > 0) fprintf(out, "engines         %d\n", m->nengine);
   for (int i = 0; i < m->nengine; ++i)
-    fprintf(out, "  engine '%s': crank '%s', %d cylinders\n",
+    fprintf(out, "  engine '%s': crank '%s', %d cylinders, model %s\n",
             m->engine[i].name, m->joint[m->engine[i].crank].name,
-            m->engine[i].npiston);
+            m->engine[i].npiston,
+            m->engine[i].reduced
+                ? "reduced (pistons and con-rods: reduced coordinates of "
+                  "the crank angle)"
+                : "multibody (pistons and con-rods: ODE bodies)");
 }

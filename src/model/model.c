@@ -97,9 +97,18 @@ bool sc_model_blocks_run(const scModel *m, scError *err) {
   return false;
 }
 
+bool sc_model_loop_reduced(const scModel *m, int i) {
+  const scLoopJoint *lp = &m->loop[i];
+  return (lp->link1 >= 0 && m->body[m->link[lp->link1].body].reduced) ||
+         (lp->link2 >= 0 && m->body[m->link[lp->link2].body].reduced);
+}
+
 int sc_model_dof(const scModel *m) {
   int dof = sc_model_root_is_world(m) || m->nlink == 0 ? 0 : 6;
+  // A reduced engine's pistons and con-rods are no degrees of freedom:
+  // their joints and loops count for nothing (the crank angle gives them).
   for (int j = 0; j < m->njoint; ++j) {
+    if (m->body[m->link[m->joint[j].child].body].reduced) continue;
     switch (m->joint[j].type) {
     case SC_JOINT_FIXED: break;
     case SC_JOINT_REVOLUTE:
@@ -110,6 +119,7 @@ int sc_model_dof(const scModel *m) {
     }
   }
   for (int i = 0; i < m->nloop; ++i) {
+    if (sc_model_loop_reduced(m, i)) continue;
     switch (m->loop[i].type) {
     case SC_LOOP_REVOLUTE:
     case SC_LOOP_PRISMATIC: dof -= 5; break;

@@ -14,6 +14,7 @@ add_library(sidcar_ode STATIC
   damper.c
   shaft.c
   engine.c
+  engine_reduced.c
   damping_cap.c)
 target_link_libraries(sidcar_ode PUBLIC sidcar_math sidcar_sid sidcar_tire
   sidcar_engine PkgConfig::ODE)

@@ -10,8 +10,8 @@
 
 #include "sidcar/ode_engine.h"
 
-bool sc_ode_engine_init(scOdeEngine *e, const scEngineParams *params,
-                        dJointID crank, const dJointID bore[],
+static bool engine_init(scOdeEngine *e, const scEngineParams *params,
+                        dJointID crank, const dJointID bore[], bool sliders,
                         scError *err) {
   memset(e, 0, sizeof *e);
   const char *why = "";
@@ -35,11 +35,11 @@ bool sc_ode_engine_init(scOdeEngine *e, const scEngineParams *params,
                       "crankshaft)");
     return false;
   }
-  if (!bore && e->eng.p.ncyl > 0) {
+  if (sliders && !bore && e->eng.p.ncyl > 0) {
     sc_error_set(err, "engine: no piston sliders given");
     return false;
   }
-  for (int c = 0; c < e->eng.p.ncyl; ++c) {
+  for (int c = 0; sliders && c < e->eng.p.ncyl; ++c) {
     dJointID j = bore[c];
     if (!j || dJointGetType(j) != dJointTypeSlider) {
       sc_error_set(err, "engine: cylinder %d: its joint is not a slider",
@@ -65,6 +65,17 @@ bool sc_ode_engine_init(scOdeEngine *e, const scEngineParams *params,
   e->info.first_firing_t = -1.0;
   e->raw_last = dJointGetHingeAngle(e->crank);
   return true;
+}
+
+bool sc_ode_engine_init(scOdeEngine *e, const scEngineParams *params,
+                        dJointID crank, const dJointID bore[],
+                        scError *err) {
+  return engine_init(e, params, crank, bore, true, err);
+}
+
+bool sc_ode_engine_init_crank(scOdeEngine *e, const scEngineParams *params,
+                              dJointID crank, scError *err) {
+  return engine_init(e, params, crank, NULL, false, err);
 }
 
 void sc_ode_engine_hold(scOdeEngine *e, bool hold) {
@@ -109,7 +120,7 @@ void sc_ode_engine_apply(scOdeEngine *e, double dt, double time) {
     e->info.starter_work += e->crank_torque_applied[0] * dth;
     e->info.friction_work += e->crank_torque_applied[1] * dth;
     e->info.dyno_work += e->crank_torque_applied[2] * dth;
-    for (int c = 0; c < e->eng.p.ncyl; ++c) {
+    for (int c = 0; c < e->eng.p.ncyl && e->bore[c]; ++c) {
       double x = dJointGetSliderPosition(e->bore[c]);
       // the gas pushes the piston towards the crank (-axis)
       e->info.gas_work += -e->info.out.force[c] * (x - e->slider_applied[c]);
@@ -126,7 +137,7 @@ void sc_ode_engine_apply(scOdeEngine *e, double dt, double time) {
   // Gas forces: on the piston along -axis (the joint axis points from the
   // crank to the head), on the block along +axis through the piston's
   // centre, so the pair has no moment.
-  for (int c = 0; c < e->eng.p.ncyl; ++c) {
+  for (int c = 0; c < e->eng.p.ncyl && e->bore[c]; ++c) {
     dVector3 a;
     dJointGetSliderAxis(e->bore[c], a);
     const dReal *pos = dBodyGetPosition(e->piston[c]);

@@ -9,6 +9,8 @@
 #include <string.h>
 
 #include "sidcar/alloc.h"
+#include "sidcar/pose.h"
+#include "sidcar/ode_engine_reduced.h"
 #include "sidcar/sim_engine.h"
 #include "sim_internal.h"
 
@@ -21,6 +23,8 @@ typedef struct EngineElement {
   scSim *sim;
   const scEngineDef *def;
   scOdeEngine ode;           // the element on the ODE bodies (ode_engine.h)
+  bool reduced;              // model="reduced": red carries the pistons
+  scOdeEngineReduced red;    // and con-rods (ode_engine_reduced.h)
   int input0;                // id of its first input (kInputs order)
   // recorded values in the units of their columns
   double rpm, p_bar[SC_ENGINE_MAX_CYL];
@@ -47,6 +51,11 @@ static void engine_apply(void *element, double dt) {
   EngineElement *e = element;
   read_inputs(e);
   sc_ode_engine_apply(&e->ode, dt, e->sim->time);
+  if (e->reduced) {
+    sc_ode_engine_reduced_apply(&e->red, e->ode.info.out.force, dt,
+                                !e->ode.holding);
+    e->ode.info.gas_work = e->red.gas_work;
+  }
   if (e->ode.holding) return; // the model settles: nothing applied
   for (int c = 0; c < e->def->npiston; ++c)
     e->p_bar[c] = e->ode.info.out.p[c] * 1e-5;
@@ -94,6 +103,102 @@ static bool add_inputs(scSim *s, EngineElement *e, bool first, scError *err) {
   return true;
 }
 
+// World point or vector to the block body's frame.
+static void point_in(dBodyID b, const double w[3], double out[3]) {
+  dVector3 v;
+  dBodyGetPosRelPoint(b, w[0], w[1], w[2], v);
+  for (int i = 0; i < 3; ++i) out[i] = v[i];
+}
+static void vector_in(dBodyID b, const double w[3], double out[3]) {
+  dVector3 v;
+  dBodyVectorFromWorld(b, w[0], w[1], w[2], v);
+  for (int i = 0; i < 3; ++i) out[i] = v[i];
+}
+
+// An ODE body's orientation and its rotation matrix as doubles.
+static void body_q(dBodyID b, double q[4]) {
+  const dReal *dq = dBodyGetQuaternion(b);
+  for (int i = 0; i < 4; ++i) q[i] = dq[i];
+}
+
+// model="reduced": each cylinder's slider-crank in the block body's frame,
+// read from the model at the zero configuration (the bodies are there at
+// build): crank axis, crank pin (the con-rod's hinge), piston pin (the
+// loop), bore (the slider's axis), the parts' centres of mass, masses and
+// the con-rod's inertia in the block's axes.
+static bool build_reduced(scSim *s, EngineElement *e, dJointID crank,
+                          scError *err) {
+  const scModel *m = s->model;
+  const scEngineDef *d = e->def;
+  dBodyID block = dJointGetBody(crank, 1);
+  if (!block) {
+    sc_error_set(err, "%s:%d: sidcar:engine '%s' model=\"reduced\": the "
+                      "crank turns in the world; the block must be a body",
+                 m->path, d->line, d->name);
+    return false;
+  }
+  scReducedCylinder cyl[SC_ENGINE_MAX_CYL];
+  memset(cyl, 0, sizeof cyl);
+  double qb[4], qbc[4];
+  body_q(block, qb);
+  sc_quat_conj(qb, qbc);
+  dVector3 anchor, axis;
+  dJointGetHingeAnchor(crank, anchor);
+  dJointGetHingeAxis(crank, axis);
+  for (int c = 0; c < d->npiston; ++c) {
+    scReducedCylinder *cy = &cyl[c];
+    scSliderCrank *g = &cy->geom;
+    point_in(block, (double[3]){anchor[0], anchor[1], anchor[2]},
+             g->axis_point);
+    vector_in(block, (double[3]){axis[0], axis[1], axis[2]}, g->axis);
+    const scJoint *rj = &m->joint[d->rod_joint[c]];
+    point_in(block, s->link_zero[rj->child].p, g->pin0);
+    const scLoopJoint *lp = &m->loop[d->pin_loop[c]];
+    scPose pin = sc_pose_mul(&s->link_zero[lp->link1], &lp->frame1);
+    point_in(block, pin.p, g->gudgeon0);
+    const scJoint *bj = &m->joint[d->piston[c]];
+    double bore[3];
+    sc_quat_rotate(s->link_zero[bj->child].q, bj->axis, bore);
+    vector_in(block, bore, g->bore);
+    int pb = m->link[bj->child].body, rb = m->link[rj->child].body;
+    cy->piston_body = s->body[pb];
+    cy->rod_body = s->body[rb];
+    const dReal *pp = dBodyGetPosition(s->body[pb]);
+    const dReal *rp = dBodyGetPosition(s->body[rb]);
+    point_in(block, (double[3]){pp[0], pp[1], pp[2]}, g->piston_com0);
+    point_in(block, (double[3]){rp[0], rp[1], rp[2]}, g->rod_com0);
+    cy->piston_mass = m->body[pb].mass;
+    cy->rod_mass = m->body[rb].mass;
+    double q[4];
+    body_q(s->body[pb], q);
+    sc_quat_mul(qbc, q, cy->piston_q0);
+    body_q(s->body[rb], q);
+    sc_quat_mul(qbc, q, cy->rod_q0);
+    // I in the block's axes: Q I Q^T, Q the rod's axes in the block's
+    double Q[9];
+    sc_quat_to_matrix(cy->rod_q0, Q);
+    const double *v = m->body[rb].inertia;
+    double I[9] = {v[0], v[1], v[2], v[1], v[3], v[4], v[2], v[4], v[5]};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        double sum = 0.0;
+        for (int k = 0; k < 3; ++k)
+          for (int l = 0; l < 3; ++l)
+            sum += Q[3 * i + k] * I[3 * k + l] * Q[3 * j + l];
+        cy->rod_inertia[3 * i + j] = sum;
+      }
+  }
+  if (!sc_ode_engine_reduced_init(&e->red, crank, cyl, d->npiston, err)) {
+    char where[512];
+    snprintf(where, sizeof where, "%s:%d: sidcar:engine '%s'", m->path,
+             d->line, d->name);
+    sc_error_prefix(err, where);
+    return false;
+  }
+  e->reduced = true;
+  return true;
+}
+
 static bool build(scSim *s, void **data, scError *err) {
   const scModel *m = s->model;
   Engines *k = sc_calloc(1, sizeof *k);
@@ -118,7 +223,7 @@ static bool build(scSim *s, void **data, scError *err) {
       return false;
     }
     dJointID bore[SC_ENGINE_MAX_CYL];
-    for (int c = 0; c < d->npiston; ++c) {
+    for (int c = 0; !d->reduced && c < d->npiston; ++c) {
       bore[c] = s->joint_id[d->piston[c]];
       if (!bore[c] || !sc_sim_link_body(s, m->joint[d->piston[c]].child)) {
         sc_error_set(err, "%s:%d: sidcar:engine '%s': piston joint '%s' is "
@@ -127,13 +232,17 @@ static bool build(scSim *s, void **data, scError *err) {
         return false;
       }
     }
-    if (!sc_ode_engine_init(&e->ode, &d->params, crank, bore, err)) {
+    bool ok = d->reduced
+                  ? sc_ode_engine_init_crank(&e->ode, &d->params, crank, err)
+                  : sc_ode_engine_init(&e->ode, &d->params, crank, bore, err);
+    if (!ok) {
       char where[512];
       snprintf(where, sizeof where, "%s:%d: sidcar:engine '%s'", m->path,
                d->line, d->name);
       sc_error_prefix(err, where);
       return false;
     }
+    if (d->reduced && !build_reduced(s, e, crank, err)) return false;
     if (!add_inputs(s, e, i == 0, err) ||
         !sc_sim_add_force(s, d->name, engine_apply, e, NULL, 0, NULL, NULL,
                           err) ||
@@ -192,6 +301,14 @@ static void save_state(const scSim *s, void *data, scStateWriter *w) {
     SC_STATE_PUT(w, e->ode.info);
     SC_STATE_PUT(w, e->rpm);
     SC_STATE_PUT(w, e->p_bar);
+    if (e->reduced) {
+      SC_STATE_PUT(w, e->red.have_last);
+      SC_STATE_PUT(w, e->red.omega_last);
+      SC_STATE_PUT(w, e->red.w_last);
+      SC_STATE_PUT(w, e->red.slide);
+      SC_STATE_PUT(w, e->red.gas_applied);
+      SC_STATE_PUT(w, e->red.gas_work);
+    }
   }
 }
 
@@ -212,6 +329,12 @@ static bool load_state(scSim *s, void *data, scStateReader *r) {
          SC_STATE_GET(r, e->ode.crank_torque_applied) &&
          SC_STATE_GET(r, e->ode.info) && SC_STATE_GET(r, e->rpm) &&
          SC_STATE_GET(r, e->p_bar);
+    if (e->reduced)
+      ok = ok && SC_STATE_GET(r, e->red.have_last) &&
+           SC_STATE_GET(r, e->red.omega_last) &&
+           SC_STATE_GET(r, e->red.w_last) && SC_STATE_GET(r, e->red.slide) &&
+           SC_STATE_GET(r, e->red.gas_applied) &&
+           SC_STATE_GET(r, e->red.gas_work);
   }
   return ok;
 }

@@ -20,6 +20,8 @@ if(TARGET sidcar_sim)
     endif()
   endfunction()
   sidcar_engine_sim_test(powertrain_test)
+  # issue 13: the reduced engine equals the multibody one
+  sidcar_engine_sim_test(reduced_engine_test)
   # acceptance 7: the golden engine_start run, reruns byte-identical
   add_test(NAME engine_golden
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/engine_golden.sh
