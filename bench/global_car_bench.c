@@ -378,6 +378,43 @@ static double chain_step_s(int repeats, long steps) {
   return best;
 }
 
+// The file's model with its sidcar:engine's model attribute set to `which`
+// ("reduced" or "multibody"), the rest as written.
+static scModel *load_engine_model(const char *urdf, const char *which,
+                                  scError *err) {
+  FILE *f = fopen(urdf, "rb");
+  if (!f) return NULL;
+  static char buf[1 << 18], out[(1 << 18) + 64];
+  size_t n = fread(buf, 1, sizeof buf - 1, f);
+  fclose(f);
+  buf[n] = 0;
+  const char *tag = "<sidcar:engine name=\"engine\"";
+  char *p = strstr(buf, tag);
+  if (!p) return NULL;
+  char *q = p + strlen(tag);
+  // drop a model="..." the file gives right after the name
+  const char *rest = q;
+  if (strncmp(q, " model=\"", 8) == 0) rest = strchr(q + 8, '"') + 1;
+  snprintf(out, sizeof out, "%.*s model=\"%s\"%s", (int)(q - buf), buf, which,
+           rest);
+  return sc_model_load_urdf_string(out, strlen(out), urdf,
+                                   SIDCAR_SOURCE_DIR "/vehicles", NULL, err);
+}
+
+static void print_census(const char *name, const Census *c) {
+  printf("%s: %d moving bodies, %d joints (%d hinge, %d slider, %d ball, %d "
+         "transmission, %d amotor, %d contact), %d rows, %d islands "
+         "(rows/bodies/joints, a body's root link):", name, c->bodies,
+         c->joints, c->by_type[dJointTypeHinge], c->by_type[dJointTypeSlider],
+         c->by_type[dJointTypeBall], c->by_type[dJointTypeTransmission],
+         c->by_type[dJointTypeAMotor], c->by_type[dJointTypeContact], c->rows,
+         c->islands);
+  for (int i = 0; i < c->islands; ++i)
+    printf("%s %d/%d/%d %s", i ? "," : "", c->island[i].rows,
+           c->island[i].bodies, c->island[i].joints, c->island[i].link);
+  printf("\n");
+}
+
 int main(int argc, char **argv) {
   int repeats = argc > 1 ? atoi(argv[1]) : 3;
   double duration = argc > 2 ? atof(argv[2]) : 0.0;
@@ -387,7 +424,11 @@ int main(int argc, char **argv) {
   const char *urdf = SIDCAR_SOURCE_DIR "/vehicles/global_car.urdf";
   scModel *m = sc_model_load_urdf(urdf, NULL, &err);
   scModel *mv = m ? sc_model_load_urdf(urdf, NULL, &err) : NULL;
-  scScenario *sc = mv ? sc_scenario_load(
+  // issue 13: the file's engine model against the other one
+  bool file_reduced = m && m->nengine > 0 && m->engine[0].reduced;
+  const char *other = file_reduced ? "multibody" : "reduced";
+  scModel *mo = mv ? load_engine_model(urdf, other, &err) : NULL;
+  scScenario *sc = mo ? sc_scenario_load(
       SIDCAR_SOURCE_DIR "/vehicles/startup_flat.yaml", &err) : NULL;
   if (!sc) {
     fprintf(stderr, "global_car_bench: %s\n", err.message);
@@ -400,20 +441,26 @@ int main(int argc, char **argv) {
          "best of %d; %d SID channels (%d sidcar:sid, %d bushings, %d "
          "shafts); times in s\n", duration, sc->dt > 0 ? sc->dt : 1e-4,
          kRecordEvery, repeats, nchan, m->nsid, m->nbushing, m->nshaft);
+  char other_name[32];
+  snprintf(other_name, sizeof other_name, "sid, %.9s", other);
   const struct { const char *name; const scModel *m; } cases[] = {
       {"sid", m},
       {"linear (base)", mv},
+      {other_name, mo},
   };
-  enum { kCases = 2 };
+  enum { kCases = 3 };
   Result best[kCases];
   memset(best, 0, sizeof best);
-  Census cen;
+  Census cen, cen_other;
+  memset(&cen_other, 0, sizeof cen_other);
   for (int k = 0; k < repeats; ++k) {
     for (int c = 0; c < kCases; ++c) {
       if (only && strncmp(cases[c].name, only, strlen(only)) != 0) continue;
       Result r;
-      if (run(cases[c].m, sc, duration, &r,
-              k == 0 && (c == 0 || only) ? &cen : NULL))
+      Census *want = NULL;
+      if (k == 0 && (c == 0 || only)) want = &cen;
+      if (k == 0 && c == 2 && !only) want = &cen_other;
+      if (run(cases[c].m, sc, duration, &r, want))
         return 1;
       if (k == 0) best[c] = r;
       else keep_min(&best[c], &r);
@@ -460,17 +507,17 @@ int main(int argc, char **argv) {
          1e6 * h5_s / rb->steps, 100.0 * h5_s / (bare + h5_s),
          1e-6 * rb->bytes_h5, h5_s / csv_s, rb->bytes_h5 / rb->bytes_csv);
   double sim_s = best[0].total > 0.0 ? best[0].sim_s : best[1].sim_s;
-  printf("ODE at t = %g s: %d moving bodies, %d joints (%d hinge, %d slider, "
-         "%d ball, %d transmission, %d amotor, %d contact), %d rows, %d "
-         "islands (rows/bodies/joints, a body's root link):",
-         sim_s, cen.bodies, cen.joints, cen.by_type[dJointTypeHinge],
-         cen.by_type[dJointTypeSlider], cen.by_type[dJointTypeBall],
-         cen.by_type[dJointTypeTransmission], cen.by_type[dJointTypeAMotor],
-         cen.by_type[dJointTypeContact], cen.rows, cen.islands);
-  for (int i = 0; i < cen.islands; ++i)
-    printf("%s %d/%d/%d %s", i ? "," : "", cen.island[i].rows,
-           cen.island[i].bodies, cen.island[i].joints, cen.island[i].link);
-  printf("\n");
+  char what[64];
+  snprintf(what, sizeof what, "ODE at t = %g s, %s engine", sim_s,
+           file_reduced ? "reduced" : "multibody");
+  print_census(what, &cen);
+  if (best[2].total > 0.0) {
+    snprintf(what, sizeof what, "ODE at t = %g s, %s engine", sim_s, other);
+    print_census(what, &cen_other);
+    printf("engine models: %s / file's (%s) whole step %.3f, dWorldStep "
+           "%.3f\n", other, file_reduced ? "reduced" : "multibody",
+           best[2].total / best[0].total, best[2].p.step / best[0].p.step);
+  }
   double chain = chain_step_s(repeats, 5000);
   double car_step = best[0].total > 0.0 ? best[0].total / (double)best[0].steps
                                         : best[1].total / (double)best[1].steps;
@@ -480,5 +527,6 @@ int main(int argc, char **argv) {
   sc_scenario_free(sc);
   sc_model_free(m);
   sc_model_free(mv);
+  sc_model_free(mo);
   return 0;
 }

@@ -29,7 +29,11 @@
     crank centre is 0.175 m ahead of the front axle and 0.50 m over the road.
     The piston pins are spherical loops here (3 rows instead of 5: the
     revolute's two extra rows are redundant in the planar loop, and the
-    engine issue measured the same piston accuracy, docs/engine.md). The
+    engine issue measured the same piston accuracy, docs/engine.md), and
+    the engine is model="reduced": pistons and con-rods are reduced
+    coordinates of the crank angle, not ODE bodies (99 constraint rows
+    instead of 151, the step a third; equal to the multibody engine within
+    0.1 % crank speed and 1 % mount forces, docs/engine.md). The
     gearbox internals (14.1 kg: disc, shafts, differential) are bodies of
     their own; the block keeps the rest (112.4 kg).
   - Clutch: single plate, 2 surfaces, mu 0.3, clamp 4000 N, mean radius
@@ -356,7 +360,7 @@
   <sidcar:loop name="piston_pin4" type="spherical" link1="rod4" link2="piston4">
     <origin xyz="0 0 0.136"/>
   </sidcar:loop>
-  <sidcar:engine name="engine" crank="crank" pistons="bore1 bore2 bore3 bore4"
+  <sidcar:engine name="engine" model="reduced" crank="crank" pistons="bore1 bore2 bore3 bore4"
                  firing_order="1 3 4 2"
                  bore="0.0765" stroke="0.0756" conrod="0.136"
                  compression_ratio="10.5"

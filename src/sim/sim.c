@@ -62,6 +62,7 @@ scSim *sc_sim_create(const scModel *m, const scSimOptions *o, scError *err) {
   s->link_in_body = sc_calloc((size_t)m->nlink, sizeof *s->link_in_body);
   s->link_zero = sc_calloc((size_t)m->nlink, sizeof *s->link_zero);
   s->joint_id = sc_calloc((size_t)m->njoint, sizeof *s->joint_id);
+  s->com_shift = sc_calloc((size_t)m->nbody, sizeof *s->com_shift);
   s->vel_prev = sc_calloc((size_t)m->nbody * (size_t)s->opt.accel_steps,
                           sizeof *s->vel_prev);
   s->acc = sc_calloc((size_t)m->nbody, sizeof *s->acc);
@@ -70,6 +71,7 @@ scSim *sc_sim_create(const scModel *m, const scSimOptions *o, scError *err) {
   s->kind = sc_calloc((size_t)nkind, sizeof *s->kind);
   s->forces = sc_force_registry_create();
   if (!s->body || !s->link_in_body || !s->link_zero || !s->joint_id ||
+      !s->com_shift ||
       !s->vel_prev || !s->acc || !s->step_bound || !s->ext_torque ||
       !s->kind || !s->forces) {
     sc_error_set(err, "out of memory");
@@ -112,6 +114,7 @@ void sc_sim_destroy(scSim *s) {
   free(s->link_in_body);
   free(s->link_zero);
   free(s->joint_id);
+  free(s->com_shift);
   free(s->vel_prev);
   free(s->step_bound);
   free(s->acc);
@@ -194,7 +197,8 @@ static void update_accelerations(scSim *s, long step) {
   int n = s->opt.accel_steps;
   for (int b = 0; b < s->model->nbody; ++b) {
     if (!s->body[b]) continue;
-    const dReal *v = dBodyGetLinearVel(s->body[b]);
+    double v[3];
+    scs_body_com(s, b, NULL, v);
     double *old = s->vel_prev[(size_t)b * n + (size_t)(step % n)];
     for (int i = 0; i < 3; ++i) {
       s->acc[b][i] = (v[i] - old[i]) / (n * s->opt.dt);
@@ -478,8 +482,10 @@ void sc_sim_body_motion(const scSim *s, int b, double pos[3], double vel[3],
   for (int i = 0; i < 3; ++i) {
     double p = 0.0, v = 0.0;
     if (s->body[b]) {
-      p = dBodyGetPosition(s->body[b])[i];
-      v = dBodyGetLinearVel(s->body[b])[i];
+      double pp[3], vv[3];
+      scs_body_com(s, b, pp, vv);
+      p = pp[i];
+      v = vv[i];
     } else {
       p = scs_body_zero_pose(s, b).p[i];
     }

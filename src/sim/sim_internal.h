@@ -39,6 +39,9 @@ struct scSim {
   scPose *link_in_body;     // nlink: link frame in its ODE body frame
   scPose *link_zero;        // nlink: world pose at the zero configuration
   dJointID *joint_id;       // njoint; 0 for fixed/floating/driven joints
+  double (*com_shift)[3];   // nbody: the ODE body's COM from the model
+                            // body's, root-link axes: a reduced engine's
+                            // block carries its parts' mass; else 0
   scForceRegistry *forces;
   KindData *kind;           // nkind, in table order
   int nkind;
@@ -76,6 +79,10 @@ void scs_kind_free(scSim *s, void *data);
 
 // True for a registry index >= 0; else "out of memory" in err.
 bool scs_registered(int registry_index, scError *err);
+
+// The model body's own COM position and velocity (the ODE body's, less
+// its com_shift): what the recorder and the accelerations report.
+void scs_body_com(const scSim *s, int b, double pos[3], double vel[3]);
 
 scPose scs_pose_from_ode(dBodyID b);
 void scs_pose_to_ode(const scPose *p, dBodyID b);

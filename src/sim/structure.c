@@ -103,7 +103,11 @@ static bool build_bodies(scSim *s, scError *err) {
       double shift[3];
       merge_reduced(s, b, &mass, shift);
       scPose sh = sc_pose_identity();
-      for (int i = 0; i < 3; ++i) sh.p[i] = shift[i], com[b][i] += shift[i];
+      for (int i = 0; i < 3; ++i) {
+        sh.p[i] = shift[i];
+        com[b][i] += shift[i];
+        s->com_shift[b][i] = shift[i];
+      }
       p = sc_pose_mul(&p, &sh);
     }
     s->body[b] = dBodyCreate(s->world);

@@ -16,6 +16,21 @@ void scs_pose_to_ode(const scPose *p, dBodyID b) {
   dBodySetQuaternion(b, q);
 }
 
+void scs_body_com(const scSim *s, int b, double pos[3], double vel[3]) {
+  dBodyID id = s->body[b];
+  const dReal *p = dBodyGetPosition(id), *v = dBodyGetLinearVel(id);
+  const dReal *w = dBodyGetAngularVel(id);
+  const double *d = s->com_shift[b];
+  dVector3 dw;
+  dBodyVectorToWorld(id, -d[0], -d[1], -d[2], dw);
+  double wx[3] = {w[1] * dw[2] - w[2] * dw[1], w[2] * dw[0] - w[0] * dw[2],
+                  w[0] * dw[1] - w[1] * dw[0]};
+  for (int i = 0; i < 3; ++i) {
+    if (pos) pos[i] = p[i] + dw[i];
+    if (vel) vel[i] = v[i] + wx[i];
+  }
+}
+
 scPose scs_pose_from_ode(dBodyID b) {
   scPose p;
   const dReal *pos = dBodyGetPosition(b);
