@@ -77,7 +77,8 @@ static int run(const scModel *m, int quick, int iters, Result *res) {
     if (k % 10 == 0 && !sc_recorder_row(rec, &err)) return 1;
     r.record += now() - t2;
     double th = dJointGetHingeAngle(crank);
-    for (int c = 0; c < 4; ++c) {
+    // (a reduced engine has no sliders: its pistons are exact)
+    for (int c = 0; c < 4 && bore[c]; ++c) {
       double x = dJointGetSliderPosition(bore[c]);
       double x0 = pin_height(e, sc_engine_cyl_alpha(e, c, 0.0));
       double err_c = fabs(x - (pin_height(e, sc_engine_cyl_alpha(e, c, th)) - x0));
@@ -101,17 +102,31 @@ static int run(const scModel *m, int quick, int iters, Result *res) {
 
 // The model with its piston pins as spherical loops (3 rows instead of 5,
 // 1 redundant row a slider-crank instead of 3).
-static scModel *load_spherical(void) {
+// reduced: the same file with the engine model="reduced" (issue 13): the
+// pistons and con-rods reduced coordinates of the crank angle.
+static scModel *load_variant(bool reduced) {
   FILE *f = fopen(SIDCAR_SOURCE_DIR "/vehicles/powertrain.urdf", "rb");
   if (!f) return NULL;
   static char buf[1 << 16];
   size_t n = fread(buf, 1, sizeof buf - 1, f);
   fclose(f);
   buf[n] = 0;
-  for (char *p = buf; (p = strstr(p, "type=\"revolute\" link1=\"rod")); )
-    memcpy(p, "type=\"spherical\"link1=\"rod", 26);
+  static char out[(1 << 16) + 32];
+  if (reduced) {
+    const char *tag = "<sidcar:engine name=\"engine\"";
+    char *p = strstr(buf, tag);
+    if (!p) return NULL;
+    size_t head = (size_t)(p - buf) + strlen(tag);
+    snprintf(out, sizeof out, "%.*s model=\"reduced\"%s", (int)head, buf,
+             buf + head);
+  } else {
+    for (char *p = buf; (p = strstr(p, "type=\"revolute\" link1=\"rod")); )
+      memcpy(p, "type=\"spherical\"link1=\"rod", 26);
+    snprintf(out, sizeof out, "%s", buf);
+  }
+  n = strlen(out);
   scError err = {{0}};
-  scModel *m = sc_model_load_urdf_string(buf, n, "powertrain-spherical",
+  scModel *m = sc_model_load_urdf_string(out, n, "powertrain-variant",
                                          SIDCAR_SOURCE_DIR "/vehicles", NULL,
                                          &err);
   if (!m) fprintf(stderr, "%s\n", err.message);
@@ -123,16 +138,18 @@ int main(int argc, char **argv) {
   scError err = {{0}};
   scModel *m = sc_model_load_urdf(SIDCAR_SOURCE_DIR "/vehicles/powertrain.urdf",
                                   NULL, &err);
-  scModel *ms = load_spherical();
-  if (!m || !ms) {
+  scModel *ms = load_variant(false), *mr = load_variant(true);
+  if (!m || !ms || !mr) {
     fprintf(stderr, "%s\n", err.message);
     return 1;
   }
-  const struct { const char *name; int quick, iters, sph; } cases[] = {
+  const scModel *models[3] = {m, ms, mr};
+  const struct { const char *name; int quick, iters, which; } cases[] = {
       {"dWorldStep", 0, 0, 0},
       {"dWorldQuickStep 50", 1, 50, 0},
       {"dWorldQuickStep 20", 1, 20, 0},
       {"dWorldStep, ball pin", 0, 0, 1},
+      {"dWorldStep, reduced", 0, 0, 2},
   };
   printf("engine_start (2.5 s at dt = 1e-4 s), best of %d; times in s\n",
          repeats);
@@ -142,7 +159,7 @@ int main(int argc, char **argv) {
     Result best = {0};
     for (int k = 0; k < repeats; ++k) {
       Result r;
-      int rc = run(cases[c].sph ? ms : m, cases[c].quick, cases[c].iters,
+      int rc = run(models[cases[c].which], cases[c].quick, cases[c].iters,
                    &r);
       if (rc == 2) break;
       if (rc) return 1;
@@ -159,5 +176,6 @@ int main(int argc, char **argv) {
   }
   sc_model_free(m);
   sc_model_free(ms);
+  sc_model_free(mr);
   return 0;
 }

@@ -145,6 +145,8 @@ static void test_equivalence(void) {
   for (int w = 0; w < kSpeedWindows; ++w) {
     double a = um.omega[w] / (double)um.n_speed[w];
     double b = ur.omega[w] / (double)ur.n_speed[w];
+    // 0.1 % of the speed (issue 13); below 1 rad/s (at rest, before the
+    // starter engages at 0.1 s) 1e-3 rad/s: a crank that has not moved
     double e = fabs(b - a) / fmax(fabs(a), 1.0);
     if (e > worst_speed) worst_speed = e, worst_speed_w = w;
   }
