@@ -5,6 +5,7 @@
 #include <stdio.h>
 
 #include "sidcar/engine.h"
+#include "sidcar/slider_crank.h"
 #include "../test.h"
 
 static scEngine eng;
@@ -42,6 +43,48 @@ static void test_geometry(void) {
   ENSURE_NEAR(eng.fire_angle[3], 2 * M_PI, 1e-15);
   ENSURE_NEAR(eng.fire_angle[1], 3 * M_PI, 1e-15);
   ENSURE_NEAR(sc_engine_cyl_phase(&eng, 2, M_PI), 0.0, 1e-12);
+}
+
+// The reduced engine's slider-crank (slider_crank.h) on cylinder 1 of
+// vehicles/powertrain.urdf: its piston travel is the engine layer's
+// -s(alpha) (both exact, so to round-off: 1e-15 m), and every derivative
+// is the central difference of the value it differentiates (h = 1e-5
+// rad: truncation h^2/6 |f'''| ~ 1e-12 m, round-off 1e-16 / h ~ 1e-11:
+// 1e-9 m/rad, 1e-9 /rad for the angles).
+static void test_slider_crank(void) {
+  scSliderCrank g = {.axis_point = {0, 0, 0}, .axis = {0, 1, 0},
+                     .pin0 = {0, 0.123, 0.0378},
+                     .gudgeon0 = {0, 0.123, 0.1738}, .bore = {0, 0, 1},
+                     .piston_com0 = {0, 0.123, 0.1738},
+                     .rod_com0 = {0, 0.123, 0.0788}};
+  const char *why = "";
+  ENSURE(sc_slider_crank_init(&g, &why));
+  ENSURE_NEAR(g.rod_length, eng.p.conrod, 1e-15);
+  const double h = 1e-5;
+  for (double th = -3.0; th < 3.5; th += 0.29) {
+    scSliderCrankPose k, kp, km;
+    sc_slider_crank_eval(&g, th, &k);
+    sc_slider_crank_eval(&g, th + h, &kp);
+    sc_slider_crank_eval(&g, th - h, &km);
+    double s, ds;
+    sc_engine_piston(&eng, sc_engine_cyl_alpha(&eng, 0, th), &s, &ds);
+    ENSURE_NEAR(k.slide, -s, 1e-15);
+    ENSURE_NEAR(k.slide_d, -ds, 1e-12);
+    ENSURE_NEAR(k.beta_d, (kp.beta - km.beta) / (2 * h), 1e-9);
+    ENSURE_NEAR(k.beta_dd, (kp.beta_d - km.beta_d) / (2 * h), 1e-9);
+    for (int i = 0; i < 3; ++i) {
+      ENSURE_NEAR(k.piston_d[i], (kp.piston[i] - km.piston[i]) / (2 * h),
+                  1e-9);
+      ENSURE_NEAR(k.piston_dd[i],
+                  (kp.piston_d[i] - km.piston_d[i]) / (2 * h), 1e-9);
+      ENSURE_NEAR(k.rod_d[i], (kp.rod[i] - km.rod[i]) / (2 * h), 1e-9);
+      ENSURE_NEAR(k.rod_dd[i], (kp.rod_d[i] - km.rod_d[i]) / (2 * h), 1e-9);
+    }
+  }
+  // a bore along the crank axis is no planar mechanism
+  scSliderCrank bad = g;
+  bad.bore[0] = 0, bad.bore[1] = 1, bad.bore[2] = 0;
+  ENSURE(!sc_slider_crank_init(&bad, &why));
 }
 
 // Motored: compression to p_man * eps^n at TDC, symmetric about TDC.
@@ -158,6 +201,7 @@ int main(int argc, char **argv) {
   const char *filter = argc > 1 ? argv[1] : NULL;
   init();
   RUN_TEST(test_geometry, filter);
+  RUN_TEST(test_slider_crank, filter);
   RUN_TEST(test_motored_pressure, filter);
   RUN_TEST(test_indicated_work_equals_torque_integral, filter);
   RUN_TEST(test_friction_and_starter, filter);
