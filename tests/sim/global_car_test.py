@@ -821,15 +821,15 @@ def idle_golden(exe, src, work, root, masses, update):
                  [f"link:block.mass={mass:.12g}"])
     if r:
         d, where = idle_distance(idle_stats(r), stats)
-        # At most 0.5: the engine's run-up (governor saturated, the
-        # combustion latched at each spark) carries a tiny perturbation
-        # to a finite shift of the idle's fore-aft (roll) response, the
-        # same size whatever the perturbation's: the reduced engine (the
-        # car's, model="reduced", issue 13) measured 0.42, 0.26, 0.27
-        # tolerances for +1e-9, -1e-9, +1e-8 of the block mass (the
-        # multibody engine 0.105, 0.111, 0.069: its loop joints'
-        # constraint stabilisation damps the shift). Still 19 times below
-        # what a 5 % stiffer mount does (>= 9.7).
+        # At most 0.5: the engine's run-up carries a tiny perturbation to
+        # a finite one, the same size whatever its start: pointwise the
+        # torque rod's fore-aft force of the two runs parts by 3-5 N (of
+        # its 23 N order 2) with either engine model, the reduced one (the
+        # car's, issue 13) by 0.9 s, the multibody one by 1.5 s, so the
+        # reduced one's window (from 1 s) sees all of it: 0.42, 0.26, 0.27
+        # tolerances for +1e-9, -1e-9, +1e-8 of the block mass (multibody:
+        # 0.105, 0.111, 0.069). Still 19 times below what a 5 % stiffer
+        # mount does (>= 9.7).
         check(d <= 0.5, f"idle golden: the block 1e-9 heavier moves it by "
               f"{d:.3f} tolerances (at {where}; at most 0.5)")
 
