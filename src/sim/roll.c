@@ -131,6 +131,12 @@ static bool loop_rows(Roll *r, const scLoopJoint *lp) {
   sc_quat_rotate(fw.q, lp->axis, axis);
   normals(axis, e1, e2);
   int b1 = body_of_link(m, lp->link1), b2 = body_of_link(m, lp->link2);
+  // A loop on a kinematic body is no ODE joint (the reduced engine's
+  // piston pins: its parts are placed, not simulated).
+  for (int k = 0; k < 2; ++k) {
+    int b = k ? b2 : b1;
+    if (b >= 0 && r->s->body[b] && dBodyIsKinematic(r->s->body[b])) return true;
+  }
   static const double ex[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   const double *en[2] = {e1, e2};
   bool ok = true;
