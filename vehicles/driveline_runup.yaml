@@ -10,6 +10,11 @@
 #   sidcar run vehicles/driveline.urdf --scenario vehicles/driveline_runup.yaml
 duration: 4.0
 dt: 1.0e-4
+# ODE's error reduction: the pendulum pivots turn with the flywheel, and
+# ODE's step leaves each R (W dt)^2 / 2 off its arc (0.1 mm at 4000 rpm);
+# at ODE's 0.2 the correction detunes the pendulums by -0.38% at 4000 rpm
+# and drains the run (docs/driveline.md); at 0.8 -0.10%.
+erp: 0.8
 inputs:
   spin.crank_bearing: [[0, 94.2477796]]    # 900 rpm [rad/s]
   crank_torque.engine: [[0, 0], [0.5, 40]]

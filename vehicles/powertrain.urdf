@@ -189,7 +189,7 @@
     <axis xyz="0 0 1"/>
     <limit lower="-0.1" upper="0.1" effort="1e5" velocity="50"/>
   </joint>
-  <sidcar:loop name="piston_pin1" type="revolute" link1="rod1" link2="piston1">
+  <sidcar:loop name="piston_pin1" type="revolute" link1="rod1" link2="piston1" project="true">
     <origin xyz="0 0 0.136"/>
     <axis xyz="0 1 0"/>
   </sidcar:loop>
@@ -230,7 +230,7 @@
     <axis xyz="0 0 1"/>
     <limit lower="-0.1" upper="0.1" effort="1e5" velocity="50"/>
   </joint>
-  <sidcar:loop name="piston_pin2" type="revolute" link1="rod2" link2="piston2">
+  <sidcar:loop name="piston_pin2" type="revolute" link1="rod2" link2="piston2" project="true">
     <origin xyz="0 0 0.136"/>
     <axis xyz="0 1 0"/>
   </sidcar:loop>
@@ -271,7 +271,7 @@
     <axis xyz="0 0 1"/>
     <limit lower="-0.1" upper="0.1" effort="1e5" velocity="50"/>
   </joint>
-  <sidcar:loop name="piston_pin3" type="revolute" link1="rod3" link2="piston3">
+  <sidcar:loop name="piston_pin3" type="revolute" link1="rod3" link2="piston3" project="true">
     <origin xyz="0 0 0.136"/>
     <axis xyz="0 1 0"/>
   </sidcar:loop>
@@ -312,7 +312,7 @@
     <axis xyz="0 0 1"/>
     <limit lower="-0.1" upper="0.1" effort="1e5" velocity="50"/>
   </joint>
-  <sidcar:loop name="piston_pin4" type="revolute" link1="rod4" link2="piston4">
+  <sidcar:loop name="piston_pin4" type="revolute" link1="rod4" link2="piston4" project="true">
     <origin xyz="0 0 0.136"/>
     <axis xyz="0 1 0"/>
   </sidcar:loop>

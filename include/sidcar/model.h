@@ -137,6 +137,9 @@ typedef struct scLoopJoint {
   scPose frame1, frame2;  ///< joint frame in each link's frame; they
                           ///< coincide when the loop is closed
   double axis[3];         ///< unit axis in frame 1 (revolute, prismatic)
+  bool project;           ///< project="true": after every step the bodies
+                          ///< joined to it are moved onto their joints
+                          ///< (src/sim/loop_projection.c)
 } scLoopJoint;
 
 /// sidcar:gear: joint2's rate = ratio * joint1's rate, with backlash. The

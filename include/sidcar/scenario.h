@@ -42,6 +42,7 @@ typedef struct scScenario {
   char *path;
   double duration;   ///< [s], 0 if not given
   double dt;         ///< [s], 0 if not given
+  double erp;        ///< ODE's error reduction (0, 1], 0 if not given
   int duration_line; ///< source line of duration's value, 0 if not given
   int dt_line;       ///< source line of dt's value, 0 if not given
   double slope_pct;  ///< road grade [%] (rise per run x 100), if has_slope

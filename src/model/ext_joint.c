@@ -13,7 +13,8 @@ static const unsigned kHinge =
 
 bool sc_ext_loop(scLoader *ld, const scXmlElem *e) {
   scModel *m = ld->m;
-  static const char *const attrs[] = {"name", "type", "link1", "link2", NULL};
+  static const char *const attrs[] = {"name", "type", "link1", "link2",
+                                      "project", NULL};
   static const char *const kids[] = {"origin?", "axis?", NULL};
   static const char *const types[] = {"revolute", "spherical", "prismatic",
                                       "fixed", NULL};
@@ -45,6 +46,11 @@ bool sc_ext_loop(scLoader *ld, const scXmlElem *e) {
       !sc_ext_link(ld, e, ctx, "link2", false, &L->link2))
     return false;
   L->type = (scLoopType)type;
+  static const char *const flags[] = {"false", "true", NULL};
+  int project = 0;
+  if (!sc_ld_choice(ld, e, ctx, "project", flags, false, &project))
+    return false;
+  L->project = project == 1;
   if (L->link1 == L->link2)
     return sc_ld_error(ld, e->line, "%s: link1 and link2 are the same link "
                        "'%s'", ctx, sc_ext_link_name(ld, L->link2));
@@ -179,9 +185,10 @@ void sc_ext_loop_describe(const scModel *m, FILE *out) {
   fprintf(out, "loops           %d\n", m->nloop);
   for (int i = 0; i < m->nloop; ++i) {
     const scLoopJoint *l = &m->loop[i];
-    fprintf(out, "  loop '%s' (%s) between '%s' and '%s'\n", l->name,
+    fprintf(out, "  loop '%s' (%s) between '%s' and '%s'%s\n", l->name,
             loops[l->type % 4], l->link1 < 0 ? "world" : m->link[l->link1].name,
-            l->link2 < 0 ? "world" : m->link[l->link2].name);
+            l->link2 < 0 ? "world" : m->link[l->link2].name,
+            l->project ? ", projected" : "");
   }
 }
 

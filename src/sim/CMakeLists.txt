@@ -1,5 +1,6 @@
 # The simulation layer: ODE world from a model, step loop, recorder.
-add_library(sidcar_sim STATIC sim.c world.c structure.c kinds.c contact.c
+add_library(sidcar_sim STATIC sim.c world.c structure.c loop_projection.c kinds.c
+  contact.c
   recorder.c excitation.c scenario.c yaml_doc.c time_table.c axis_sid.c
   bushing.c
   joint_damping.c drive.c link_torque.c run.c

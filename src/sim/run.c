@@ -20,6 +20,7 @@ void sc_run_defaults(const scScenario *sc, scSimOptions *so,
   ro->record_every = 10;
   ro->settle = true;
   so->dt = sc && sc->dt > 0.0 ? sc->dt : 1e-4;
+  if (sc && sc->erp > 0.0) so->erp = sc->erp;
   if (sc && sc->has_slope) {
     so->ground = true;
     so->slope_rad = atan(sc->slope_pct / 100.0);

@@ -173,8 +173,8 @@ static bool parse_root(Ctx *c, scScenario *s) {
     return false;
   }
   if (root->type != MAPPING)
-    return fail(c, root, "a scenario is a mapping (duration, dt, slope, "
-                         "inputs)");
+    return fail(c, root, "a scenario is a mapping (duration, dt, erp, "
+                         "slope, inputs)");
   for (size_t p = 0; p < root->b; ++p) {
     CNode *k = kid(c->doc, root, 2 * p);
     CNode *v = kid(c->doc, root, 2 * p + 1);
@@ -188,6 +188,12 @@ static bool parse_root(Ctx *c, scScenario *s) {
       if (!number(c, v, "dt", &s->dt)) return false;
       if (!(s->dt > 0.0)) return fail(c, v, "dt must be > 0");
       s->dt_line = line_of(v);
+    } else if (strcmp(ks, "erp") == 0) {
+      // ODE's error reduction for the model's joints (a model with joints
+      // on fast-turning bodies needs more than ODE's 0.2).
+      if (!number(c, v, "erp", &s->erp)) return false;
+      if (!(s->erp > 0.0 && s->erp <= 1.0))
+        return fail(c, v, "erp must be in (0, 1]");
     } else if (strcmp(ks, "slope") == 0) {
       // Road grade [%]: a scenario of a hill start carries its hill.
       if (!number(c, v, "slope", &s->slope_pct)) return false;
@@ -227,7 +233,7 @@ static bool parse_root(Ctx *c, scScenario *s) {
     } else {
       char msg[200];
       snprintf(msg, sizeof msg, "unknown key '%s' (expected duration, dt, "
-               "slope, inputs)", sc_yaml_shown(ks).s);
+               "erp, slope, inputs)", sc_yaml_shown(ks).s);
       return fail(c, k, msg);
     }
   }

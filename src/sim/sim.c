@@ -77,7 +77,7 @@ scSim *sc_sim_create(const scModel *m, const scSimOptions *o, scError *err) {
     return NULL;
   }
   sc_model_link_poses_zero(m, s->link_zero);
-  if (!scs_build_structure(s, err)) {
+  if (!scs_build_structure(s, err) || !scs_projection_build(s, err)) {
     sc_sim_destroy(s);
     return NULL;
   }
@@ -107,6 +107,7 @@ void sc_sim_destroy(scSim *s) {
     dWorldDestroy(s->world);
     dCloseODE();
   }
+  scs_projection_free(s->projection);
   free(s->kind);
   free(s->body);
   free(s->link_in_body);
@@ -297,6 +298,10 @@ static bool world_step(scSim *s, scError *err) {
     dWorldQuickStep(s->world, s->opt.dt);
   } else {
     dWorldStep(s->world, s->opt.dt);
+  }
+  if (!scs_projection_step(s)) {
+    sc_error_set(err, "t = %.6g s: out of memory", s->time);
+    return false;
   }
   if (p) prof_lap(&p->step, &t0);
   if (!s->settling) update_accelerations(s, s->steps + 1);

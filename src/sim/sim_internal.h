@@ -30,6 +30,8 @@ typedef struct KindData {
   bool built; // build was called (destroy is then due)
 } KindData;
 
+typedef struct scsProjection scsProjection;
+
 struct scSim {
   const scModel *model;
   scSimOptions opt;
@@ -63,6 +65,7 @@ struct scSim {
   double time;
   long steps;
   scSimProfile *prof;       // NULL unless the caller times the steps
+  scsProjection *projection; // NULL unless a loop is projected
 };
 
 // Value of input `id` now (ids come from sc_sim_add_input).
@@ -89,6 +92,13 @@ void scs_joint_line(const scSim *s, int joint, double p[3], double a[3]);
 
 // structure.c: the ODE bodies, joints and loop joints of the model.
 bool scs_build_structure(scSim *s, scError *err);
+
+// loop_projection.c: sidcar:loop project="true", after each dWorldStep
+// (its file says how). Build: false with "out of memory"; step: false
+// when out of memory.
+bool scs_projection_build(scSim *s, scError *err);
+bool scs_projection_step(scSim *s);
+void scs_projection_free(scsProjection *p);
 
 // Kinds other kinds ask about (the kind files).
 extern const scSimKind sc_kind_gear, sc_kind_clutch, sc_kind_collision;

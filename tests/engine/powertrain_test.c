@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include <ode/ode.h>
 
@@ -15,7 +16,9 @@
 
 static const char *kFile = SIDCAR_SOURCE_DIR "/vehicles/powertrain.urdf";
 
-static scModel *load(bool block_fixed) {
+// The file's text; with project false its loops' project="true" cleared
+// (ODE's step alone, the file's state before issue 14).
+static scModel *load_text(bool block_fixed, bool project) {
   scError err = {{0}};
   FILE *f = fopen(kFile, "rb");
   if (!f) return NULL;
@@ -32,12 +35,16 @@ static scModel *load(bool block_fixed) {
     while (b1 && (q = strstr(b1, "</sidcar:bushing>")) != NULL) b1 = q + 17;
     if (b0 && b1 > b0) memset(b0, ' ', (size_t)(b1 - b0));
   }
+  for (char *q = buf; !project && (q = strstr(q, " project=\"true\"")); )
+    memset(q, ' ', 15);
   scModel *m = sc_model_load_urdf_string(buf, strlen(buf), kFile,
                                          SIDCAR_SOURCE_DIR "/vehicles", NULL,
                                          &err);
   if (!m) fprintf(stderr, "%s\n", err.message);
   return m;
 }
+
+static scModel *load(bool block_fixed) { return load_text(block_fixed, true); }
 
 static scSim *make_with(scModel *m, bool settle, double dt, double erp) {
   scError err = {{0}};
@@ -90,11 +97,13 @@ static double pin_height(const scEngine *e, double alpha) {
 
 // Acceptance 1: every piston's position against the crank angle follows
 // the slider-crank formula within 1e-6 m over a revolution (after half a
-// revolution of run-in), the crank turned at cranking speed (200 rpm) by a
-// velocity motor, the block on its mounts. Also printed: 800 rpm.
+// revolution of run-in), the crank turned by a velocity motor, the block
+// on its mounts: at cranking speed, idle and 3000 rpm with the file's
+// settings (its loops projected after each step), and without the
+// projection for comparison. *step_s gets the mean wall time of a step.
 static double kinematics_error(double rpm, double dt, double erp,
-                               double *turned) {
-  scModel *m = load(false);
+                               bool project, double *turned, double *step_s) {
+  scModel *m = load_text(false, project);
   scSim *s = m ? make_with(m, true, dt, erp) : NULL;
   if (!s) return INFINITY;
   const scEngine *e = sc_sim_engine_model(s, 0);
@@ -104,8 +113,11 @@ static double kinematics_error(double rpm, double dt, double erp,
   dJointSetHingeParam(crank, dParamVel, w);
   dJointSetHingeParam(crank, dParamFMax, 1e5);
   long per_rev = (long)ceil(2 * M_PI / w / sc_sim_options(s)->dt);
+  long revs = 3 * per_rev / 2 > 2000 ? 3 * per_rev / 2 : 2000; // for timing
   double worst = 0.0;
-  for (long i = 0; i < per_rev * 3 / 2; ++i) {
+  struct timespec t0, t1;
+  clock_gettime(CLOCK_MONOTONIC, &t0);
+  for (long i = 0; i < revs; ++i) {
     if (!step(s)) return INFINITY;
     if (i < per_rev / 2) continue;
     double th = dJointGetHingeAngle(crank);
@@ -118,6 +130,9 @@ static double kinematics_error(double rpm, double dt, double erp,
       worst = fmax(worst, fabs(x - (pin_height(e, alpha) - x0)));
     }
   }
+  clock_gettime(CLOCK_MONOTONIC, &t1);
+  *step_s = ((double)(t1.tv_sec - t0.tv_sec) +
+             1e-9 * (double)(t1.tv_nsec - t0.tv_nsec)) / (double)revs;
   *turned = sc_sim_engine_info(s, 0)->theta;
   sc_sim_destroy(s);
   sc_model_free(m);
@@ -125,18 +140,28 @@ static double kinematics_error(double rpm, double dt, double erp,
 }
 
 static void test_kinematics_loops_closed(void) {
-  double turned, e200 = kinematics_error(200, 1e-4, 0.0, &turned);
-  printf("  200 rpm, dt 1e-4 s, ERP 0.2: worst piston error %.2e m over a "
-         "revolution\n", e200);
-  ENSURE(turned > 2 * M_PI);
-  ENSURE(e200 < 1e-6);
-  double e800 = kinematics_error(800, 1e-4, 0.0, &turned);
-  printf("  800 rpm, dt 1e-4 s, ERP 0.2: %.2e m (ODE's constraint drift, "
-         "~ (omega dt)^2)\n", e800);
-  ENSURE(e800 < 2e-5);
-  double e800b = kinematics_error(800, 5e-5, 0.8, &turned);
-  printf("  800 rpm, dt 5e-5 s, ERP 0.8: %.2e m\n", e800b);
-  ENSURE(e800b < 1e-6);
+  // Without the projection the loop settles at the step's drift over ERP,
+  // r (w dt)^2 / 2 / ERP, with r the crank radius 37.8 mm: 1.3e-6 m at
+  // 800 rpm and 1.9e-5 m at 3000 rpm, times 5 at ODE's ERP 0.2; the
+  // projection leaves second order in the gap it closes, (gap)^2 / r:
+  // 1e-8 m at 3000 rpm. The file's settings must give 1e-6 m (the issue's
+  // figure) at every speed; without them it is over that above cranking.
+  const double rpms[] = {200, 800, 3000};
+  double t_on = 0.0, t_off = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    double turned, ton, toff;
+    double e = kinematics_error(rpms[k], 1e-4, 0.0, true, &turned, &ton);
+    double e0 = kinematics_error(rpms[k], 1e-4, 0.0, false, &turned, &toff);
+    printf("  %4.0f rpm, dt 1e-4 s, ERP 0.2: worst piston error %.2e m "
+           "projected (the file's), %.2e m without; a step %.1f / %.1f us\n",
+           rpms[k], e, e0, 1e6 * ton, 1e6 * toff);
+    ENSURE(turned > 2 * M_PI);
+    ENSURE(e < 1e-6);
+    if (rpms[k] > 500) ENSURE(e0 > 1e-6);
+    t_on += ton;
+    t_off += toff;
+  }
+  printf("  step time with the projection / without: %.2f\n", t_on / t_off);
 }
 
 // Mount force sums and moments on the block.

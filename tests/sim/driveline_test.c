@@ -14,6 +14,7 @@
 #include "sidcar/scenario.h"
 #include "sidcar/sim.h"
 #include "sidcar/sim_inputs.h"
+#include "sidcar/sim_kind.h"
 #include "../test.h"
 // After ODE's headers: its dMass has a member named I.
 #include <complex.h>
@@ -87,6 +88,7 @@ static scModel *load_variant(int variant) {
       n += c;
     }
     if (n != 4) fprintf(stderr, "driveline.urdf: %d pendulum pivots\n", n);
+
   } else if (variant == kNoMovingAverage) {
     t = replace_all(t, "omega2=\"8\"", "omega2=\"0\"", &n);
   } else if (variant == kDrivenCarrier) { // the crank driven at a set speed
@@ -140,6 +142,7 @@ static bool run_start(Run *r, int variant, const char *scenario) {
   }
   scSimOptions o = sc_sim_default_options();
   if (r->sc->dt > 0) o.dt = r->sc->dt;
+  if (r->sc->erp > 0) o.erp = r->sc->erp;
   r->s = sc_sim_create(r->m, &o, &err);
   r->in = r->s ? sc_sim_inputs_create(r->s, r->sc, &err) : NULL;
   if (r->in) sc_sim_inputs_apply(r->in, r->s, 0.0);
@@ -253,41 +256,9 @@ static double pend_j0(const Numbers *n) {
   return n->ic + n->mp * (n->R + n->L) * (n->R + n->L);
 }
 
-static double complex series(double complex k, double complex d) {
-  return k * d / (k + d);
-}
-
-// Dynamic stiffness [N m/rad] of the driveline behind the clutch damper,
-// seen at the flywheel, at angular frequency w (linear, with k (1 + j loss)).
-static double complex driveline_stiffness(const Numbers *n, double w) {
-  double r2 = n->rr * n->rr, w2 = w * w;
-  double complex dv = -w2 * 2.0 * n->jv * r2;
-  double complex dw = -w2 * 2.0 * n->jw * r2 +
-                      series((n->kt * (1.0 + I * n->lt) + I * w * n->ct) * 2.0 * r2, dv);
-  double complex dg = -w2 * n->j_g + series(n->kh * (1.0 + I * n->lh) * 2.0 * r2, dw);
-  return series(n->kc * (1.0 + I * n->lc), dg);
-}
-
 // Order-2 excitation amplitude at crank rate W for mean torque tm [N m].
 static double order2_torque(const Numbers *n, double tm, double W) {
   return n->gas2 * tm - 2.0 * n->mosc * n->rcrank * n->rcrank * W * W;
-}
-
-// The absorber's linear theory at crank rate W: the flywheel's order-2
-// amplitude with the pendulums locked over that with them free, for the
-// excitation `t2` (its size sets the pendulum amplitude and so the
-// detuning of the circular path, w_a^2 (1 - Phi^2 / 8)).
-static double absorber_ratio(const Numbers *n, double W, double t2) {
-  double w = 2.0 * W, a = pend_a(n), b = a + n->mp * n->R * n->L;
-  double mrl = n->mp * n->R * n->L, ord = pend_order(n);
-  double phi = fabs(t2) / (n->npend * mrl * (1.0 + ord * ord) * W * W);
-  double c = n->cp;
-  double complex jabs = pend_j0(n) + b * b * w * w /
-      (mrl * W * W * (1.0 - phi * phi / 8.0) - a * w * w + I * c * w);
-  double complex dd = driveline_stiffness(n, w);
-  double complex lock = dd - w * w * (n->j_rotor + n->npend * pend_j0(n));
-  double complex free_ = dd - w * w * (n->j_rotor + n->npend * jabs);
-  return cabs(free_) / cabs(lock); // amplitudes go as 1 / |stiffness|
 }
 
 // ---------------------------------------------------------------------------
@@ -350,10 +321,51 @@ static int order_track(const Series *s, double order, double *rpm,
 // pendulum's small oscillation is at n x the speed, n from the model's
 // pendulum (sqrt(R L / (L^2 + rho^2)), designed for 2).
 
+// The driveline scenarios' ERP (their pendulum pivots need more than
+// ODE's 0.2: docs/driveline.md).
+static double scenario_erp(void) {
+  scScenario *sc = sc_scenario_load(kRunup, NULL);
+  double erp = sc ? sc->erp : 0.0;
+  sc_scenario_free(sc);
+  return erp;
+}
+
 static double rot_z(const scSim *s, int link) {
   scPose p = sc_sim_link_pose(s, link);
   return 2.0 * atan2(p.q[3], p.q[0]);
 }
+
+// Turns every pendulum about its pivot to the swing angle phi [rad]
+// (relative to the flywheel; 0 is its centrifugal equilibrium).
+static void set_pendulums(scSim *s, double phi) {
+  const scModel *m = sc_sim_model(s);
+  for (int j = 0; j < m->njoint; ++j) {
+    if (strncmp(m->joint[j].name, "cpva_pivot_", 11) != 0) continue;
+    dJointID h = sc_sim_joint(s, j);
+    if (!h) continue; // locked: welded
+    dBodyID b = dJointGetBody(h, 0); // the pendulum (the joint's child)
+    dVector3 p, ax;
+    dJointGetHingeAnchor(h, p);
+    dJointGetHingeAxis(h, ax);
+    dMatrix3 R, Rb;
+    dRFromAxisAndAngle(R, ax[0], ax[1], ax[2], phi - dJointGetHingeAngle(h));
+    const dReal *c = dBodyGetPosition(b), *R0 = dBodyGetRotation(b);
+    double d[3] = {c[0] - p[0], c[1] - p[1], c[2] - p[2]}, nc[3];
+    for (int i = 0; i < 3; ++i) {
+      nc[i] = p[i];
+      for (int k = 0; k < 3; ++k) nc[i] += R[4 * i + k] * d[k];
+    }
+    dMultiply0_333(Rb, R, R0);
+    dBodySetPosition(b, nc[0], nc[1], nc[2]);
+    dBodySetRotation(b, Rb);
+  }
+}
+
+// The pendulum's frequency error as the step realises it (test 1 measures
+// it at these speeds; test 2 uses it as the pendulum's tuning).
+static const double kTuneRpm[4] = {1000, 2000, 3000, 4000};
+static double tune_err[4];
+static bool tune_measured;
 
 static void test_absorber_follows_the_order(void) {
   scModel *m0 = load_variant(kAbsorber);
@@ -364,11 +376,12 @@ static void test_absorber_follows_the_order(void) {
   printf("  pendulum: R %.4f m, L %.4f m, rho %.4f m: order %.4f\n", n.R, n.L,
          sqrt(n.ic / n.mp), ord);
   ENSURE_NEAR(ord, 2.0, 1e-3); // tuned to the 4-cylinder's firing order
-  const double rpms[] = {1000, 2000, 3000, 4000};
+  const double *rpms = kTuneRpm;
   for (int k = 0; k < 4; ++k) {
     scModel *m = load_variant(kDrivenCarrier);
     ENSURE(m);
     scSimOptions o = sc_sim_default_options();
+    o.erp = scenario_erp(); // the run-up's, as test 2 runs
     scError err = {{0}};
     scSim *s = sc_sim_create(m, &o, &err);
     if (!s) fprintf(stderr, "%s\n", err.message);
@@ -376,10 +389,9 @@ static void test_absorber_follows_the_order(void) {
     int lf = sc_model_link_index(m, "flywheel"), lp = sc_model_link_index(m, "pendulum_1");
     int drive = sc_sim_input_id(s, "drive.crank_bearing");
     ENSURE(drive >= 0);
-    // Run up over T, then hold for 1.5 s: the swing the pendulum caught at
-    // low speed (where the centrifugal field is weak) decays at
-    // c / (2 a) = 2 1/s, and the end of the ramp adds only about
-    // (1 + 1/n^2) / (W T) rad.
+    // Run up over T, give the pendulums a swing of 0.02 rad and hold for
+    // 1.5 s: the swing decays at c / (2 a) = 2 1/s (to 2e-3 rad over the
+    // last 0.4 s, where its frequency is taken).
     const double W = rpms[k] * M_PI / 30.0, T = 0.5, dt = o.dt, hold = 1.5;
     enum { kWin = 4000 };
     static double win[kWin];
@@ -391,6 +403,7 @@ static void test_absorber_follows_the_order(void) {
       sc_sim_set_input(s, drive, pos);
       sc_sim_set_input(s, drive + 1, rate);
       ENSURE(sc_sim_step(s, &err));
+      if (i == (long)(T / dt)) set_pendulums(s, 0.02);
       double rel = rot_z(s, lp) - rot_z(s, lf);
       rel -= 2.0 * M_PI * floor((rel + M_PI) / (2.0 * M_PI));
       if (t + dt > T + hold - 0.4 && nwin < kWin) win[nwin++] = rel;
@@ -417,95 +430,282 @@ static void test_absorber_follows_the_order(void) {
     ENSURE(crossings >= 10);
     ENSURE(phi_max < 0.1); // a small oscillation
     ENSURE_REL(f, expect, 0.02);
+    tune_err[k] = f / expect - 1.0;
     sc_sim_destroy(s);
     sc_model_free(m);
   }
+  tune_measured = true;
+}
+
+// The pendulum's relative frequency error at crank rate W: test 1's,
+// linear between its speeds and beyond them.
+static double tune_error(double W) {
+  double rpm = W * 30.0 / M_PI;
+  int k = rpm < kTuneRpm[1] ? 0 : rpm < kTuneRpm[2] ? 1 : 2;
+  double u = (rpm - kTuneRpm[k]) / (kTuneRpm[k + 1] - kTuneRpm[k]);
+  return tune_err[k] + u * (tune_err[k + 1] - tune_err[k]);
 }
 
 // ---------------------------------------------------------------------------
-// 2. The run-up: the gearbox input's order 2 (the clutch damper's torque)
-// with the absorber against the same model with the pendulums locked.
+// 2. The 2nd order at the gearbox input (the clutch damper's torque), speed
+// by speed, with the absorber and with the pendulums locked, against the
+// model's harmonic response.
+//
+// The run: each speed held. The mean torque is on from the start, and the
+// vehicle flywheels carry the reaction T_m / (2 rr) each, so the settle
+// finds the loaded driveline at rest and the SID elements start at their
+// preloaded deflections: their strain integrals carry no preload (in the
+// run-up the preload puts Delta x / omega_2 into y, 10^2 to 10^3 times the
+// vibration's own part, and makes the clutch damper a square-root damper
+// of its vibration: docs/driveline.md). What y keeps, the integral of the
+// start of the vibration, is measured and goes into the estimate (below).
+// The speed is then steady (no sweep), and the window (8 revolutions,
+// Hann, after kSettle s) holds 16 whole cycles of order 2.
 
-enum { kMaxWin = 2000 };
+// [s]: the slowest transient, the pendulums' own swing, decays at
+// c / (2 a) = 2 1/s: to e^-8 = 3.4e-4 of its start.
+static const double kSettle = 4.0;
 
-typedef struct Order2 {
-  double rpm[kMaxWin], amp[kMaxWin], fly[kMaxWin];
-  int n;
-} Order2;
+// SID's damping term k tg sign(v) sqrt(|y v|) for x = X sin(p), v = w X
+// cos(p) and y = y_m - (X / w) cos(p) (a mean part y_m and the vibration's
+// integral): its fundamental is k tg X g(u) in phase with v, u = y_m w / X
+// (g(0) = 1: the loss factor; g ~ 1.113 sqrt(u) for large u, the square-
+// root damper). g is even in u; tabulated in s = u / (1 + u).
+enum { kGTable = 2001 };
+static double g_table[kGTable];
 
-static bool runup(int variant, Order2 *o) {
+static double sid_g_exact(double u) {
+  const int np = 4000;
+  double sum = 0.0;
+  for (int i = 0; i < np; ++i) {
+    double p = 2.0 * M_PI * (i + 0.5) / np, c = cos(p);
+    sum += (c < 0 ? -1.0 : 1.0) * sqrt(fabs(u - c) * fabs(c)) * c;
+  }
+  return sum * 2.0 / np; // (1 / pi) int ... dp
+}
+
+static double sid_g(double u) {
+  if (g_table[0] == 0.0)
+    for (int i = 0; i < kGTable; ++i) {
+      double sv = (double)i / (kGTable - 1) * 0.9999;
+      g_table[i] = sid_g_exact(sv / (1.0 - sv)) / sqrt(1.0 + sv / (1.0 - sv));
+    }
+  u = fabs(u);
+  double sv = fmin(u / (1.0 + u), 0.9999) / 0.9999 * (kGTable - 1);
+  int i = (int)sv;
+  if (i >= kGTable - 1) return g_table[kGTable - 1] * sqrt(1.0 + u);
+  return (g_table[i] + (sv - i) * (g_table[i + 1] - g_table[i])) * sqrt(1.0 + u);
+}
+
+typedef struct Response {
+  double clutch;  // the clutch damper's order-2 torque amplitude [N m]
+  double phi;     // one pendulum's swing [rad] (absorber)
+  double g[3];    // SID's describing factor: clutch, half-shafts, tires
+} Response;
+
+// The chain's steady response at frequency w = 2 W to T2 sin(2 theta):
+// engine side (rotor and pendulums: locked, their inertia J_0; free, the
+// dynamic inertia J_0 + b^2 w^2 / (m R L W^2 (1 + e)^2 (1 - Phi^2 / 8) -
+// a w^2 + j c w) with the step's tuning error e and the circular path's
+// detuning at the swing Phi) | clutch damper | gearbox | half-shafts |
+// wheels | tires (+ their viscous slip damping) | vehicle, reflected to the
+// crank; every SID element as k (1 + j loss g(u)) with its measured mean
+// strain integral y_m (ym: clutch, half-shaft, tire). Phi and the g's are
+// found by fixed-point iteration.
+static Response chain_response(const Numbers *n, double W, double T2,
+                               bool locked, const double ym[3], double e) {
+  double w = 2.0 * W, w2 = w * w, r2 = n->rr * n->rr;
+  double a = pend_a(n), mrl = n->mp * n->R * n->L, b = a + mrl;
+  Response out = {0.0, 0.0, {1.0, 1.0, 1.0}};
+  double M[4] = {0.0, n->j_g, 2.0 * n->jw * r2, 2.0 * n->jv * r2};
+  double kk[3] = {n->kc, 2.0 * r2 * n->kh, 2.0 * r2 * n->kt};
+  double loss[3] = {n->lc, n->lh, n->lt}, own[3] = {1.0, n->rr, n->rr};
+  double complex q[4] = {0};
+  for (int it = 0; it < 200; ++it) {
+    double complex pend = mrl * W * W * (1.0 + e) * (1.0 + e) *
+                              (1.0 - out.phi * out.phi / 8.0) -
+                          a * w2 + I * n->cp * w;
+    double complex je = n->j_rotor + n->npend * pend_j0(n);
+    if (!locked) je += n->npend * b * b * w2 / pend;
+    double complex K[3];
+    for (int i = 0; i < 3; ++i) K[i] = kk[i] * (1.0 + I * loss[i] * out.g[i]);
+    K[2] += I * w * 2.0 * r2 * n->ct;
+    // (K - w^2 M) q = (T2, 0, 0, 0), tridiagonal (Thomas).
+    double complex d[4], up[3], rhs[4] = {T2, 0, 0, 0};
+    for (int i = 0; i < 4; ++i)
+      d[i] = (i > 0 ? K[i - 1] : 0.0) + (i < 3 ? K[i] : 0.0) -
+             w2 * (i == 0 ? je : M[i]);
+    for (int i = 0; i < 3; ++i) up[i] = -K[i];
+    for (int i = 1; i < 4; ++i) {
+      double complex f = up[i - 1] / d[i - 1];
+      d[i] -= f * up[i - 1];
+      rhs[i] -= f * rhs[i - 1];
+    }
+    q[3] = rhs[3] / d[3];
+    for (int i = 2; i >= 0; --i) q[i] = (rhs[i] - up[i] * q[i + 1]) / d[i];
+    double change = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      double x = fabs(own[i]) * cabs(q[i] - q[i + 1]);
+      double g = x > 0.0 ? sid_g(ym[i] * w / x) : 1.0;
+      change = fmax(change, fabs(g / out.g[i] - 1.0));
+      out.g[i] = sqrt(out.g[i] * g); // relaxed: g falls as X grows
+    }
+    double phi = locked ? 0.0 : cabs(b * w2 * q[0] / pend);
+    change = fmax(change, fabs(phi - out.phi));
+    out.phi = 0.5 * (out.phi + phi);
+    out.clutch = cabs(K[0] * (q[0] - q[1]));
+    if (change < 1e-9) break;
+  }
+  return out;
+}
+
+typedef struct Held {
+  double rpm, amp, ym[3], drift; // drift: speed change over the window [-]
+} Held;
+
+// One speed held: the order-2 amplitude of the clutch damper's torque
+// over 8 revolutions after kSettle, and the mean strain integrals there.
+static bool held_speed(int variant, double rpm, double tm, double tv,
+                       Held *h) {
+  char yaml[512];
+  double W = rpm * M_PI / 30.0, window = 8 * 60.0 / rpm;
+  snprintf(yaml, sizeof yaml,
+           "duration: %.4f\ndt: 1.0e-4\nerp: %.9g\ninputs:\n"
+           "  spin.crank_bearing: [[0, %.9g]]\n"
+           "  crank_torque.engine: [[0, %.9g]]\n"
+           "  torque.vehicle_l.z: [[0, %.9g]]\n"
+           "  torque.vehicle_r.z: [[0, %.9g]]\n",
+           kSettle + 1.1 * window, scenario_erp(), W, tm, tv, tv);
   Run r;
-  if (!run_start(&r, variant, kRunup)) return false;
+  memset(&r, 0, sizeof r);
+  scError err = {{0}};
+  r.m = load_variant(variant);
+  r.sc = sc_scenario_load_string(yaml, strlen(yaml), "held.yaml", &err);
+  if (!r.m || !r.sc) return false;
+  scSimOptions o = sc_sim_default_options();
+  o.dt = r.sc->dt;
+  // Under the preload the settle ends in a chatter of the light gearbox
+  // input (0.006 kg m^2) on the clutch damper's sqrt(|y v|), at about
+  // 2e-3 rad/s: 2e-7 rad a step, 1e-5 of the preload's 0.035 rad.
+  o.settle_speed = 1e-2;
+  o.erp = r.sc->erp;
+  r.s = sc_sim_create(r.m, &o, &err);
+  r.in = r.s ? sc_sim_inputs_create(r.s, r.sc, &err) : NULL;
+  if (r.in) sc_sim_inputs_apply(r.in, r.s, 0.0);
+  bool ok = r.in && sc_sim_settle(r.s, &err);
+  // The settle under the preload winds the crank up by about 1 rad while
+  // the pendulums, free on their pivots with no centrifugal field at rest,
+  // stay behind: they are turned back to their centrifugal equilibrium.
+  if (ok) set_pendulums(r.s, 0.0);
+  ok = ok && sc_sim_inputs_spin(r.in, r.s, &err);
+  r.angle = probe(r.s, "engine.angle[rad]");
+  r.rpm = probe(r.s, "engine.speed[rpm]");
   const scChannel *clutch = sid_channel(r.s, "clutch_damper");
-  Series gb = {0}, fw = {0};
-  long steps = run_steps(&r);
-  bool ok = clutch != NULL;
+  int sid[3] = {sid_index(r.m, "clutch_damper"), sid_index(r.m, "halfshaft_l"),
+                sid_index(r.m, "tire_l")};
+  ok = ok && r.angle && r.rpm && clutch && sid[0] >= 0 && sid[1] >= 0 &&
+       sid[2] >= 0;
+  if (!ok) fprintf(stderr, "%s\n", err.message);
+  Series x = {0};
+  double ysum[3] = {0}, a0 = 0.0, rpm0 = 0.0;
+  long ny = 0, steps = (long)llround(r.sc->duration / o.dt);
   for (long i = 0; ok && i < steps; ++i) {
     ok = run_step(&r);
-    series_push(&gb, *r.angle, clutch->total, *r.rpm);
-    series_push(&fw, *r.angle, *r.rpm * M_PI / 30.0, *r.rpm);
+    if (sc_sim_time(r.s) < kSettle) continue;
+    if (x.n == 0) a0 = *r.angle, rpm0 = *r.rpm;
+    if (*r.angle > a0 + 8.1 * 2.0 * M_PI) break;
+    series_push(&x, *r.angle, clutch->total, *r.rpm);
+    for (int k = 0; k < 3; ++k) ysum[k] += sc_sim_axis_sid(r.s, sid[k])->state.y;
+    ++ny;
   }
-  o->n = order_track(&gb, 2.0, o->rpm, o->amp, kMaxWin);
-  double rpm2[kMaxWin];
-  order_track(&fw, 2.0, rpm2, o->fly, kMaxWin);
-  series_free(&gb);
-  series_free(&fw);
+  double rr[1], amp[1];
+  ok = ok && x.n > 100 && order_track(&x, 2.0, rr, amp, 1) == 1;
+  if (ok) {
+    h->rpm = rr[0];
+    h->amp = amp[0];
+    h->drift = x.rpm[x.n - 1] / rpm0 - 1.0;
+    for (int k = 0; k < 3; ++k) h->ym[k] = ysum[k] / (double)ny;
+  }
+  series_free(&x);
   run_free(&r);
   return ok;
 }
 
-static void test_absorber_takes_out_order_2(void) {
-  static Order2 lock, abs_;
-  ENSURE(runup(kLocked, &lock));
-  ENSURE(runup(kAbsorber, &abs_));
-  ENSURE(lock.n == abs_.n && lock.n > 20);
+static void test_absorber_order2_speed_by_speed(void) {
+  if (!tune_measured) test_absorber_follows_the_order();
   scModel *m = load_variant(kAbsorber);
   scScenario *sc = sc_scenario_load(kRunup, NULL);
   ENSURE(m && sc);
   Numbers n = numbers(m);
+  // The run-up's mean torque; its reaction on the two vehicle flywheels.
   double tm = sc_scenario_value(sc_scenario_find(sc, "crank_torque.engine"),
                                 1e9, NULL);
-  // Evaluated from 1200 rpm (after the 0.5 s ramp-in) to 4000 rpm.
-  const double lo = 1200.0, hi = 4000.0;
-  double peak_lock = 0, peak_abs = 0, rmin = 1e300, fly_lock = 0, fly_abs = 0;
+  double tv = -tm / (2.0 * n.rr);
   const char *dir = getenv("SIDCAR_DRIVELINE_DATA");
   FILE *dat = NULL;
   if (dir) {
     char path[4096];
     snprintf(path, sizeof path, "%s/driveline_order2.dat", dir);
     dat = fopen(path, "w");
-    if (dat) fprintf(dat, "# rpm, clutch-damper order-2 torque [N m] locked, "
-                          "absorber; linear-theory ratio of the flywheel's "
-                          "order 2 locked/absorber; flywheel order-2 speed "
-                          "[rad/s] locked, absorber\n");
+    if (dat) fprintf(dat, "# rpm, clutch-damper order-2 torque [N m]: locked "
+                          "measured, estimate; absorber measured, estimate, "
+                          "tolerance\n");
   }
-  for (int k = 0; k < lock.n; ++k) {
-    double W = lock.rpm[k] * M_PI / 30.0;
-    double ratio = absorber_ratio(&n, W, order2_torque(&n, tm, W));
-    if (dat) fprintf(dat, "%.1f %.6g %.6g %.6g %.6g %.6g\n", lock.rpm[k],
-                     lock.amp[k], abs_.amp[k], ratio, lock.fly[k], abs_.fly[k]);
-    if (lock.rpm[k] < lo || lock.rpm[k] > hi) continue;
-    peak_lock = fmax(peak_lock, lock.amp[k]);
-    peak_abs = fmax(peak_abs, abs_.amp[k]);
-    fly_lock = fmax(fly_lock, lock.fly[k]);
-    fly_abs = fmax(fly_abs, abs_.fly[k]);
-    rmin = fmin(rmin, ratio);
+  double worst = 0.0, red_lo = 1e300;
+  for (double rpm = 1200; rpm <= 4000; rpm += 400) {
+    Held lk, ab;
+    ENSURE(held_speed(kLocked, rpm, tm, tv, &lk));
+    ENSURE(held_speed(kAbsorber, rpm, tm, tv, &ab));
+    double Wl = lk.rpm * M_PI / 30.0, Wa = ab.rpm * M_PI / 30.0;
+    double t2l = order2_torque(&n, tm, Wl), t2a = order2_torque(&n, tm, Wa);
+    Response pl = chain_response(&n, Wl, t2l, true, lk.ym, 0.0);
+    Response pa = chain_response(&n, Wa, t2a, false, ab.ym, tune_error(Wa));
+    Response p0 = chain_response(&n, Wa, t2a, false, ab.ym, 0.0);
+    Response pal = chain_response(&n, Wa, t2a, true, ab.ym, 0.0);
+    const double no_y[3] = {0.0, 0.0, 0.0};
+    Response py = chain_response(&n, Wa, t2a, false, no_y, tune_error(Wa));
+    // The tolerance, twice the sum of what the estimate leaves out (each
+    // an estimate of its order):
+    // - the step's detuning of the pendulum in forced motion, known from
+    //   test 1's free swing to its own size: the whole change it makes;
+    // - the pendulum's nonlinearity beyond the circular path's Phi^2 / 8:
+    //   the coupling a + m R L cos(phi) falls by about Phi^2 / 4 over the
+    //   swing, the dynamic inertia (its square) by Phi^2 / 2;
+    // - what is left of the start: the flywheel starts as if locked, and
+    //   the pendulums' swing decays at c / (2 a): (locked / absorber)
+    //   e^(-c / (2 a) kSettle);
+    // - the harmonics of SID's damping force (the describing function
+    //   keeps its fundamental): a square-root damper's 3rd is 1/7 of it;
+    //   it comes back into the fundamental through the same nonlinearity,
+    //   (1/7)^2 of the part of the estimate the strain integrals' mean
+    //   makes.
+    double e_step = fabs(pa.clutch - p0.clutch) / pa.clutch;
+    double e_sid = fabs(pa.clutch - py.clutch) / pa.clutch / 49.0;
+    double e_nl = pa.phi * pa.phi / 2.0;
+    double e_tr = pal.clutch / pa.clutch *
+                  exp(-n.cp / (2.0 * pend_a(&n)) * kSettle);
+    double tol = 2.0 * (e_step + e_nl + e_tr + e_sid);
+    double err = ab.amp / pa.clutch - 1.0;
+    printf("  %4.0f rpm: absorber %.5f N m, estimate %.5f N m (%+.1f%%, "
+           "tolerance %.1f%%: step %.1f%%, swing %.3f rad %.1f%%, start "
+           "%.1f%%, SID %.1f%%); locked %.4f N m, estimate %.4f (%+.1f%%); reduction "
+           "%.1fx; g %.1f %.1f / %.1f %.1f\n", rpm, ab.amp, pa.clutch,
+           100.0 * err, 100.0 * tol, 100.0 * e_step, pa.phi, 100.0 * e_nl,
+           100.0 * e_tr, 100.0 * e_sid, lk.amp, pl.clutch, 100.0 * (lk.amp / pl.clutch - 1.0),
+           lk.amp / ab.amp, pl.g[0], pl.g[1], pa.g[0], pa.g[1]);
+    ENSURE(fabs(err) <= tol);
+    ENSURE(fabs(ab.drift) < 1e-3); // the speed held (the estimate's W)
+    worst = fmax(worst, fabs(err) / tol);
+    red_lo = fmin(red_lo, lk.amp / ab.amp);
+    if (dat) fprintf(dat, "%.1f %.6g %.6g %.6g %.6g %.6g\n", rpm, lk.amp,
+                     pl.clutch, ab.amp, pa.clutch, tol);
   }
+  printf("  worst |error| / tolerance %.2f; smallest reduction %.1fx\n",
+         worst, red_lo);
   if (dat) fclose(dat);
-  for (int k = 0; k < lock.n; k += lock.n / 12)
-    printf("  %5.0f rpm: order 2 at the gearbox input %.3f N m locked, "
-           "%.4f N m with the absorber (flywheel %.4f / %.4f rad/s)\n",
-           lock.rpm[k], lock.amp[k], abs_.amp[k], lock.fly[k], abs_.fly[k]);
-  double need = sqrt(rmin);
-  printf("  %g-%g rpm peaks: %.3f / %.4f N m = %.1fx (flywheel %.1fx); "
-         "linear theory min %.1fx, required sqrt of it %.2fx\n", lo, hi,
-         peak_lock, peak_abs, peak_lock / peak_abs, fly_lock / fly_abs,
-         rmin, need);
-  ENSURE(peak_lock / peak_abs >= need);
   sc_scenario_free(sc);
   sc_model_free(m);
 }
-
 
 // ---------------------------------------------------------------------------
 // 3. Shuffle (SHR): the tip-in of the startup rings the mode in which the
@@ -671,7 +871,7 @@ static void test_moving_average_keeps_y_bounded(void) {
 int main(int argc, char **argv) {
   const char *filter = argc > 1 ? argv[1] : NULL;
   RUN_TEST(test_absorber_follows_the_order, filter);
-  RUN_TEST(test_absorber_takes_out_order_2, filter);
+  RUN_TEST(test_absorber_order2_speed_by_speed, filter);
   RUN_TEST(test_shuffle_frequency, filter);
   RUN_TEST(test_moving_average_keeps_y_bounded, filter);
   TEST_MAIN_END();

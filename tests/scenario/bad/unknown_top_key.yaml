@@ -1,6 +1,6 @@
 # bad: a misspelt top-level key
 # line: 5
-# expect: unknown key 'inptus' (expected duration, dt, slope, inputs)
+# expect: unknown key 'inptus' (expected duration, dt, erp, slope, inputs)
 duration: 1
 inptus:
   fuel: [[0, 1]]
