@@ -1,12 +1,14 @@
 // vehicles/driveline.urdf, the SID paper's driveline model (section 4.2)
 // with a centrifugal pendulum absorber on the flywheel: the absorber
-// follows its order, it takes the 2nd order out of the gearbox input in a
-// run-up, the shuffle frequency is the model's, and SID's moving average
-// keeps y bounded in a fast run-up. Every expected number is derived here
-// from the model's own parameters (docs/driveline.md explains each).
+// follows its order, the 2nd order at the gearbox input follows the
+// model's harmonic response speed by speed with and without it, the
+// shuffle frequency is the model's, and SID's moving average keeps y
+// bounded in a fast run-up. Every expected number is derived here from
+// the model's own parameters (docs/driveline.md explains each).
 //
-// With SIDCAR_DRIVELINE_DATA=DIR set, the order-2 curves of the run-up go
-// to DIR/driveline_order2.dat (tools/plot_driveline.sh draws them).
+// With SIDCAR_DRIVELINE_DATA=DIR set, the order-2 amplitudes at the held
+// speeds go to DIR/driveline_order2.dat (tools/plot_driveline.sh draws
+// them).
 #include <stdio.h>
 #include <stdlib.h>
 
