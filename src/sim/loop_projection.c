@@ -20,7 +20,14 @@
 // step's own velocity is tangent to the joints at the step's start, a
 // step behind the positions). The joints' feedback, the world's settings
 // and every other body are as before. No force element is called:
-// forces, SID states and probes see only the result.
+// forces, SID states and probes see only the result. The projection is a
+// dWorldStep also when the run steps with QuickStep (an exact solve).
+//
+// Its move is the mass metric's smallest, so on a body with a coordinate
+// the joints leave free it turns that coordinate too: a pendulum on a
+// turning flywheel is turned about its centre by (m L / a) gap sin(phi)
+// each step and its swing relaxes (docs/driveline.md). Meant for
+// mechanisms the joints fix, like a slider-crank.
 #include <stdlib.h>
 #include <string.h>
 
