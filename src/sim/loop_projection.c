@@ -85,6 +85,10 @@ bool scs_projection_build(scSim *s, scError *err) {
     if (!m->loop[i].project) continue;
     dBodyID b[2] = {sc_sim_link_body(s, m->loop[i].link1),
                     sc_sim_link_body(s, m->loop[i].link2)};
+    // A loop on a kinematic body is no ODE joint (the reduced engine's
+    // piston pins: the parts are placed from the crank angle).
+    if ((b[0] && dBodyIsKinematic(b[0])) || (b[1] && dBodyIsKinematic(b[1])))
+      continue;
     for (int k = 0; k < 2; ++k)
       if (b[k]) p->seed[p->nseed++] = b[k];
   }

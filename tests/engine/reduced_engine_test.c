@@ -32,6 +32,14 @@ static scModel *load(bool reduced) {
   snprintf(out, sizeof out, "%.*s%s%s", (int)head, buf,
            reduced ? " model=\"reduced\"" : " model=\"multibody\"",
            buf + head);
+  // The reference without the piston pins' post-step projection (the
+  // file's default, issue 14 item 6): its position moves feed the block a
+  // velocity no force explains, which moves the gearbox mount's fore-aft
+  // mean by 1.8 % of its RMS (measured); the comparison is between the two
+  // dynamics, the mechanism closed by ODE's ERP as before.
+  for (char *q = strstr(out, " project=\"true\""); q;
+       q = strstr(q, " project=\"true\""))
+    memmove(q, q + 15, strlen(q + 15) + 1);
   scModel *m = sc_model_load_urdf_string(out, strlen(out), kFile,
                                          SIDCAR_SOURCE_DIR "/vehicles", NULL,
                                          &err);
