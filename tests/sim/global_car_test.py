@@ -27,6 +27,8 @@ import subprocess
 import sys
 import xml.etree.ElementTree as ET
 
+import car_slope
+
 G = 9.81
 RECORD_EVERY = 20           # rows every 2 ms at dt = 1e-4 s
 I_GEAR = {1: 3.455, 2: 1.944}
@@ -312,7 +314,8 @@ def main():
     quasi_static_moment(up, root)
 
     # 4: slope preload and SID y.
-    slope_preload(flat, up, down, m_pt)
+    slope_checks(flat, ((up, "uphill", 15), (down, "downhill", -20)), root,
+                 masses, m_pt)
     for n, r in runs.items():
         sid_y_bounded(r, n, root)
 
@@ -618,24 +621,71 @@ def quasi_static_moment(r, root):
           "reaction")
 
 
-def slope_preload(flat, up, down, m_pt):
-    """At rest the mounts carry the powertrain's weight, so along the body's
-    x axis they carry m_pt g sin(pitch): compare the three slopes."""
-    def fx_body(r):
-        th = r["vehicle.pitch[rad]"][0]
-        fx = sum(r[f"{m}.force_world_x[N]"][0] for m in MOUNTS)
-        fz = sum(r[f"{m}.force_world_z[N]"][0] for m in MOUNTS)
-        # body x axis = (cos th, 0, -sin th) for a pitch th nose-down
-        # positive (rotation about +y).
-        return fx * math.cos(th) - fz * math.sin(th), th
-    for r, name in ((up, "uphill"), (down, "downhill")):
-        got, th = fx_body(r)
-        base, th0 = fx_body(flat)
-        want = -m_pt * G * (math.sin(th) - math.sin(th0))
-        check(abs((got - base) - want) < 0.01 * abs(want),
-              f"{name}: mount preload along the body x moved by "
-              f"{got - base:.1f} N, m g (sin pitch - sin pitch_flat) = "
-              f"{want:.1f} N (within 1%)")
+def slope_checks(flat, slopes, root, masses, m_pt):
+    """Issue 14 item 1: what a slope changes in the parked car that statics
+    does not fix (tests/sim/car_slope.py has the models and the
+    tolerances' reasons). (a) The body's height over the road above each
+    axle and its pitch relative to the road, from each corner's linkage,
+    springs and tire (the loads are the tires': statics fixes the load
+    transfer M g sin(a) h / L, the run says how the brakes split the
+    holding force); (b) each mount's share of the preload along the body's
+    x, from the powertrain's static solution on the mounts' stiffness
+    matrices, gravity in the body's axes (its pitch included). The sum of
+    (b) is statics, m_pt g (sin(a + pitch) - sin(pitch_flat)): against
+    m_pt g sin(a) it differs by exactly the body's pitch change (printed)."""
+    bodies = [b for b in set(masses) - {"flywheel", "ring_gear"}
+              if f"{b}.com_x[m]" in flat.col]
+    bm = {b: body_mass(masses, b) for b in bodies}
+    for r, name, grade in slopes:
+        a = math.atan(grade / 100.0)
+        out, travel, wb = car_slope.body_heights(flat, r, grade, root, bm,
+                                                 bodies)
+        for axle in ("front", "rear"):
+            got, want, tol = out[axle]
+            check(abs(got - want) <= tol,
+                  f"{name}: the body over the {axle} axle moved "
+                  f"{got * 1000:+.3f} mm over the road, the corners' model "
+                  f"{want * 1000:+.3f} mm (within {tol * 1000:.3f} mm: "
+                  + ("the strut's rubber" if axle == "front" else
+                     "the twist beam's second order") + ")")
+        got, want, tol = out["pitch"]
+        check(abs(got - want) <= tol,
+              f"{name}: the body's pitch relative to the road moved "
+              f"{got * 1000:+.3f} mrad (nose down), the model "
+              f"{want * 1000:+.3f} mrad (within {tol * 1000:.3f})")
+        print("     " + name + ": spring travel measured / model: " + ", ".join(
+            f"{c} {g_ * 1000:+.2f} / {w * 1000:+.2f} m{'m' if c[0] == 'f' else 'rad'}"
+            for c, (g_, w) in travel.items()) + " (the rear's differ by the"
+            " twist beam, which the mean does not see)")
+        worst = 0.0
+        for mount, got, want, tol in car_slope.mount_shares(flat, r, root, bm,
+                                                            POWERTRAIN):
+            worst = max(worst, abs(got - want) / tol)
+            print(f"     {name}: {mount}: preload along the body's x moved "
+                  f"{got:+.2f} N, static solution {want:+.2f} N (tolerance "
+                  f"{tol:.2f} N)")
+        check(worst <= 1.0, f"{name}: each mount's share of the preload "
+              f"along the body's x as the static solution gives (worst "
+              f"{worst:.2f} of its tolerance: the preload's second-order "
+              "moment)")
+        th0 = flat["vehicle.pitch[rad]"][0]  # nose down, on the flat road
+        dth = r["vehicle.pitch[rad]"][0] + a - th0  # its change on the slope
+        pose0 = car_slope.body_pose(flat, root)
+        pose1 = car_slope.body_pose(r, root)
+        total = sum(car_slope.vec_to_body(pose1, [r[f"{m}.force_world_{c}[N]"][0]
+                                                  for c in "xyz"])[0]
+                    - car_slope.vec_to_body(pose0, [flat[f"{m}.force_world_{c}[N]"][0]
+                                                    for c in "xyz"])[0]
+                    for m in MOUNTS)
+        plain = m_pt * G * math.sin(a)
+        pitched = m_pt * G * (math.sin(a - th0 - dth) + math.sin(th0))
+        print(f"     {name}: the mounts' preload along the body's x moved "
+              f"{total:+.1f} N: against m_pt g sin(a) = {plain:+.1f} N "
+              f"{total / plain - 1:+.1%}; m_pt g (sin(a - pitch_flat - "
+              f"dpitch) + sin(pitch_flat)) = {pitched:+.1f} N with the "
+              f"flat's {th0 * 1000:.2f} mrad and the slope's "
+              f"{dth * 1000:+.2f} mrad (nose down): "
+              "the body's pitch is all of the difference")
 
 
 def sid_y_bounded(r, name, root):
