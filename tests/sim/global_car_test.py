@@ -1,16 +1,21 @@
 #!/usr/bin/env python3
 """Acceptance tests of issue 6 on vehicles/global_car.urdf (docs/global_car.md).
 
-Runs `sidcar run` on startup_flat, startup_uphill and startup_downhill (and
-startup_flat again), then checks the physics in their channels.csv:
+Runs `sidcar run` on startup_flat (saving its settle), startup_uphill,
+startup_downhill, startup_shuffle (from startup_flat's settle) and
+startup_flat again, then checks the physics in their channels.csv:
   1 static equilibrium: tire loads = weight, mounts = powertrain weight,
     axle split = centre of mass;
-  2 pull-away: lock-up, speed = engine speed / ratios x rolling radius,
-    shuffle frequency = the estimate from the model's stiffnesses and
-    inertias;
-  3 mount forces peak at clutch engagement; quasi-static mount moment about
-    the crank axis = engine torque x the ratio chain;
-  4 slope preload = m g sin(pitch); SID y bounded;
+  2 pull-away: lock-up, speed = engine speed / ratios x rolling radius;
+    the shuffle at startup_shuffle's quick engagement: its frequency
+    against the estimate from the model file's inertias and stiffnesses
+    (car_shuffle.py), its damping at least the chain's own;
+  3 mount forces at clutch engagement and the tip-in; quasi-static mount
+    moment about the crank axis = engine torque x the ratio chain;
+  4 slopes (car_slope.py): the body's height over the road above each axle
+    and its pitch against the corners' linkages, springs and tires; each
+    mount's share of the preload along the body's x against the
+    powertrain's static solution on the mounts; SID y bounded;
   5 golden mount forces (tests/sim/golden/startup_flat_mounts.csv: per
     phase mean and deviation), reruns byte-identical; the idle golden
     (tests/sim/golden/startup_idle_mounts.csv: each mount force's average
@@ -27,6 +32,7 @@ import subprocess
 import sys
 import xml.etree.ElementTree as ET
 
+import car_shuffle
 import car_slope
 
 G = 9.81
@@ -88,10 +94,10 @@ def model_masses(urdf):
     return root, out
 
 
-def run(exe, src, scenario, out):
+def run(exe, src, scenario, out, extra=()):
     cmd = [exe, "run", os.path.join(src, "vehicles", "global_car.urdf"),
            "--scenario", os.path.join(src, "vehicles", scenario + ".yaml"),
-           "--record-every", str(RECORD_EVERY), "--output", out]
+           "--record-every", str(RECORD_EVERY), "--output", out] + list(extra)
     p = subprocess.run(cmd, capture_output=True, text=True)
     check(p.returncode == 0, f"{scenario} runs (exit {p.returncode}) "
           + p.stderr.strip()[-300:])
@@ -274,8 +280,12 @@ def main():
     root, masses = model_masses(urdf)
     os.makedirs(work, exist_ok=True)
     runs = {}
-    for sc in ("startup_flat", "startup_uphill", "startup_downhill"):
-        if not run(exe, src, sc, os.path.join(work, sc)):
+    # startup_flat's settle saved: startup_shuffle starts from it.
+    state = os.path.join(work, "startup_flat.state")
+    for sc, extra in (("startup_flat", ["--save-state", state]),
+                      ("startup_uphill", []), ("startup_downhill", []),
+                      ("startup_shuffle", ["--initial-state", state])):
+        if not run(exe, src, sc, os.path.join(work, sc), extra):
             return 1
         runs[sc] = Run(os.path.join(work, sc, "channels.csv"))
     flat, up, down = (runs["startup_flat"], runs["startup_uphill"],
@@ -297,14 +307,15 @@ def main():
           f"(at {t_lock} s)")
     if t_lock is None:
         return 1
-    span = 2 / shuffle_estimate(root, masses, flat)
+    f_shuffle = shuffle_engagement(runs["startup_shuffle"], flat, root,
+                                   masses)
+    span = 2 / f_shuffle
     speed_check(flat, t_lock + 0.3, 7.35, 1, "flat", span)
     t_lock2 = lock_time(flat, 7.8, 10.2)
     check(t_lock2 is not None, f"flat: the clutch locks up in 2nd "
           f"(at {t_lock2} s)")
     if t_lock2:
         speed_check(flat, t_lock2 + 0.3, 10.5, 2, "flat", span)
-    shuffle(flat, root, masses, t_lock)
     free_rolling(flat)
     steady_turn(flat, root)
 
@@ -328,33 +339,41 @@ def main():
 
 def fit_damped(t, x, f_guess):
     """Least-squares fit of x = e^(-s t') (A sin(w t') + B cos(w t')) + C,
-    t' = t - t[0], over a grid of w (0.5 to 2 f_guess) and s (0 to 8 1/s),
-    A, B, C linear for each: the damped frequency w / 2 pi [Hz], the decay
-    rate s [1/s] and the fit's residual RMS over the signal's RMS."""
+    t' = t - t[0], A, B, C linear for each (w, s): a grid of w (0.5 to 2
+    f_guess, 151 points) and s (0 to 8 1/s, 41), then a grid ten times
+    finer about the best point. Returns the damped frequency w / 2 pi
+    [Hz], the decay rate s [1/s], the fit's residual RMS over the signal's
+    RMS, and the grid's final half steps (dw / 2 pi [Hz], ds [1/s])."""
     t0 = t[0]
     tt = [ti - t0 for ti in t]
-    best = None
-    for iw in range(151):
-        w = 2 * math.pi * f_guess * (0.5 + 1.5 * iw / 150)
-        for isg in range(41):
-            sg = 8.0 * isg / 40
-            cols = [[math.exp(-sg * u) * math.sin(w * u) for u in tt],
-                    [math.exp(-sg * u) * math.cos(w * u) for u in tt],
-                    [1.0] * len(tt)]
-            # normal equations 3x3
-            m = [[sum(ci * cj for ci, cj in zip(cols[i], cols[j]))
-                  for j in range(3)] for i in range(3)]
-            v = [sum(ci * xi for ci, xi in zip(cols[i], x)) for i in range(3)]
-            sol = solve3(m, v)
-            if sol is None:
-                continue
-            res = sum((xi - sum(sol[k] * cols[k][n] for k in range(3))) ** 2
-                      for n, xi in enumerate(x))
-            if best is None or res < best[0]:
+
+    def residual(w, sg):
+        cols = [[math.exp(-sg * u) * math.sin(w * u) for u in tt],
+                [math.exp(-sg * u) * math.cos(w * u) for u in tt],
+                [1.0] * len(tt)]
+        m = [[sum(ci * cj for ci, cj in zip(cols[i], cols[j]))
+              for j in range(3)] for i in range(3)]
+        v = [sum(ci * xi for ci, xi in zip(cols[i], x)) for i in range(3)]
+        sol = solve3(m, v)
+        if sol is None:
+            return None
+        return sum((xi - sum(sol[k] * cols[k][n] for k in range(3))) ** 2
+                   for n, xi in enumerate(x))
+    dw, ds = 2 * math.pi * f_guess * 1.5 / 150, 8.0 / 40
+    grid = [(2 * math.pi * f_guess * 0.5 + iw * dw, isg * ds)
+            for iw in range(151) for isg in range(41)]
+    for _ in range(2):
+        best = None
+        for w, sg in grid:
+            res = residual(w, sg)
+            if res is not None and (best is None or res < best[0]):
                 best = (res, w, sg)
+        dw, ds = dw / 10, ds / 10
+        grid = [(best[1] + iw * dw, max(0.0, best[2] + isg * ds))
+                for iw in range(-10, 11) for isg in range(-10, 11)]
     rms = math.sqrt(mean([xi * xi for xi in x]))
     return (best[1] / (2 * math.pi), best[2],
-            math.sqrt(best[0] / len(x)) / rms)
+            math.sqrt(best[0] / len(x)) / rms, 5 * dw / (2 * math.pi), 5 * ds)
 
 
 def solve3(m, v):
@@ -374,33 +393,122 @@ def solve3(m, v):
     return out
 
 
-def shuffle(r, root, masses, t_lock):
-    """Driveline shuffle after the tip-in at 5.0 s: a damped sinusoid fitted
-    to the car's acceleration (5.1-6.6 s); its natural frequency
-    sqrt(w_d^2 + s^2) / 2 pi against the two-inertia estimate
-    (shuffle_estimate), and it decays."""
-    est = shuffle_estimate(root, masses, r)
+def shuffle_engagement(r, flat, root, masses):
+    """Issue 14 item 3: the shuffle at a clutch engagement that rings it
+    (vehicles/startup_shuffle.yaml: the clutch locks with the transmitted
+    torque stepping from the clutch's 80 N m to what the engine gives the
+    car). A damped sinusoid fitted to the car's acceleration from 0.1 s
+    after the lock-up to the end: its natural frequency sqrt(w_d^2 +
+    s^2) / 2 pi and damping ratio s / sqrt(w_d^2 + s^2) against the
+    estimate from the model file (tests/sim/car_shuffle.py), at the run's
+    operating point over the window. Returns the measured frequency."""
+    t_lock = lock_time(r, 1.6, 3.5)
+    check(t_lock is not None, f"shuffle: the clutch locks up (at {t_lock} s)")
+    if t_lock is None:
+        return 2.5
+    t0, t1 = t_lock + 0.1, r.t[-1]
     # The acceleration from the recorded speed (central differences over
-    # 4 ms): vehicle.accel_x is the velocity change of a single step, so a
-    # row every 20 steps samples the gear rattle's and the bushings'
-    # kilohertz content into it (aliased); the speed is smooth. Then the
-    # firing ripple (30-45 Hz) out with a 60 ms moving average, and every
-    # 4th sample kept (the fit needs no more).
-    i0, i1 = r.index(5.1), r.index(6.6)
+    # 4 ms), the firing ripple (37-67 Hz at 1100-2000 rpm) out with a 60 ms
+    # moving average (symmetric: no phase shift; 2 % less of the 2.4 Hz
+    # shuffle's amplitude, none of its frequency), every 4th sample kept.
+    i0, i1 = r.index(t0), r.index(t1)
     v, tt = r["vehicle.speed[m/s]"], r.t
     t = tt[i0:i1]
-    a = [(v[i + 1] - v[i - 1]) / (tt[i + 1] - tt[i - 1])
-         for i in range(i0, i1)]
+    a = [(v[i + 1] - v[i - 1]) / (tt[i + 1] - tt[i - 1]) for i in range(i0, i1)]
     a = smooth(t, a, 0.06)
     t, a = t[::4], a[::4]
-    fd, sg, rel = fit_damped(t, a, est)
-    fn = math.sqrt(fd ** 2 + (sg / (2 * math.pi)) ** 2)
-    check(abs(fn / est - 1) < 0.10 and rel < 0.3,
-          f"flat: shuffle after the tip-in {fn:.3f} Hz (damped {fd:.3f} Hz, "
-          f"decay {sg:.2f} 1/s, fit residual {rel:.0%} of the signal) "
-          f"against the estimate {est:.3f} Hz (within 10%)")
-    check(sg > 0.5, f"flat: the shuffle decays (e^(-{sg:.2f} t): "
-          f"{math.exp(-sg * 1.5):.2f} of it left after 1.5 s)")
+
+    def w(name):
+        return mean(r.window(name, t0, t1))
+    op = {"rho": w("wheel_fl.com_z[m]"), "speed": w("vehicle.speed[m/s]"),
+          "load": w("tire_fl.load[N]") + w("tire_fr.load[N]"),
+          "kappa": 0.5 * (w("tire_fl.slip_ratio[-]")
+                          + w("tire_fr.slip_ratio[-]"))}
+    bodies = [b for b in set(masses) - {"flywheel", "ring_gear"}
+              if f"{b}.com_x[m]" in flat.col]
+    bm = {b: body_mass(masses, b) for b in bodies}
+    pose = car_slope.body_pose(flat, root)
+    m_pt, com = car_slope.powertrain_com(flat, pose, bm, POWERTRAIN)
+    k6, _ = car_slope.mount_stiffness(root, flat, pose, com)
+    mm = car_shuffle.powertrain_mass_matrix(root, flat, pose, POWERTRAIN, bm,
+                                            com)
+    loss = float(find(root, "bushing", "mount_engine").find("channel")
+                 .get("loss"))
+    k_mount = car_shuffle.mount_dynamic_stiffness(k6, mm, loss)
+    k_hub = sum(car_shuffle.hub_fore_aft_stiffness(root, c)
+                for c in ("fl", "fr"))
+    ratio = I_GEAR[1] * I_FINAL
+    total = sum(masses.values())
+    est = car_shuffle.estimate(root, ratio, I_FINAL, total, op, k_mount,
+                               k_hub)
+    fd, sg, rel, half_f, half_s = fit_damped(t, a, est["f"])
+    wn = math.hypot(2 * math.pi * fd, sg)
+    fn, zeta = wn / (2 * math.pi), sg / wn
+    k = est["k"]
+    print(f"     shuffle estimate: J_e {est['J_e']:.2f} kg m^2 (con-rods and "
+          f"pistons {est['J_recip'] * 1e3:.2f} g m^2 at the crank), J_v "
+          f"{est['J_v']:.1f}; at the wheels, N m/rad: damper "
+          f"{abs(est['k_d']):.0f}, half-shafts {abs(est['k_s']):.0f}, tires "
+          f"with the hubs {abs(est['k_t']):.0f} (at {op['speed']:.2f} m/s, "
+          f"slip {op['kappa']:.4f}, front load {op['load']:.0f} N), mounts "
+          f"{abs(est['k_m']):.0f}: k = {k.real:.0f} + {k.imag:.0f} j")
+    # What the estimate leaves out, each as a bound on |df / f|:
+    # - the body's pitch on its suspension (car_shuffle.pitch_compliance):
+    #   its series compliance c_p against the chain's 1 / |k|, half of it
+    #   (f ~ k^(1/2)); at the shuffle, above the pitch mode, c_p < 0: it
+    #   raises the frequency;
+    c_p, k_p, i_p, h_cg, _ = car_shuffle.pitch_compliance(
+        root, flat, bm, bodies, ratio, op["rho"], wn)
+    b_pitch = 0.5 * abs(c_p) * abs(k)
+    # - the front axle's load transfer under the oscillating drive force
+    #   (dF_z = -(h / L) dF_x: the tire's force mu(kappa) F_z gives back
+    #   F_x / F_z of it), which softens the tires by F_x/F_z h / L, their
+    #   share of the compliance, half of it;
+    fx = w("tire_fl.fx[N]") + w("tire_fr.fx[N]")
+    wb = 0.5 * (flat["wheel_fl.com_x[m]"][0] + flat["wheel_fr.com_x[m]"][0]
+                - flat["wheel_rl.com_x[m]"][0] - flat["wheel_rr.com_x[m]"][0])
+    b_load = 0.5 * fx / op["load"] * h_cg / wb * abs(k / est["k_t"])
+    # - the inertias between the springs lumped at the ends: the input
+    #   shaft (past the clutch damper, counted in J_e) and the front wheels
+    #   (past the half-shafts and the mounts' turn, before the tires,
+    #   counted in J_v). In the mode the chain's twist is spread along it
+    #   as its compliances are, with the node where J_v / (J_e + J_v) of the
+    #   compliance lies on the engine's side: an inertia J at s of it moves
+    #   with 1 - s / s_node of the engine's amplitude, where its end gives
+    #   it 1 or -J_e / J_v; the modal mass J_e + J_v (J_e / J_v)^2 changes
+    #   by J times the difference of the squares, the frequency by half of
+    #   that, relative;
+    comp = [1 / abs(est[n]) for n in ("k_d", "k_s", "k_m", "k_t")]
+    node = sum(comp) * est["J_v"] / (est["J_e"] + est["J_v"])
+    phi_v = -est["J_e"] / est["J_v"]
+    modal = est["J_e"] + est["J_v"] * phi_v ** 2
+    b_lumped = 0.5 * (est["input"] * abs(1 - (1 - comp[0] / node) ** 2)
+                      + est["wheels_front"]
+                      * abs(phi_v ** 2 - (1 - sum(comp[:3]) / node) ** 2)) \
+        / modal
+    # - the fit's grid: half its last step.
+    b_fit = math.hypot(half_f, half_s / (2 * math.pi)) / fn
+    tol = b_pitch + b_load + b_lumped + b_fit
+    check(abs(fn / est["f"] - 1) <= tol and rel < 0.1,
+          f"shuffle at the engagement (lock-up {t_lock:.3f} s): "
+          f"{fn:.3f} Hz (damped {fd:.3f} Hz, decay {sg:.2f} 1/s, fit "
+          f"residual {rel:.1%} of the signal) against the estimate "
+          f"{est['f']:.3f} Hz ({fn / est['f'] - 1:+.1%}; within {tol:.1%}: "
+          f"the body's pitch {b_pitch:.1%} (K_p {k_p:.0f} N m/rad, I_p "
+          f"{i_p:.0f} kg m^2), the tires' load transfer {b_load:.1%}, "
+          f"the lumped wheels and input shaft {b_lumped:.1%}, the fit's "
+          f"grid {b_fit:.2%})")
+    # Damping: the estimate has the chain's own losses (the SID elements'
+    # loss factors, the tires' relaxation and standstill damping); the run
+    # has more (the shock absorbers through the body's pitch, the engine's
+    # friction rising with speed, the gearbox's drag), so it damps at least
+    # as much, less what the neglected couplings may take from the
+    # estimate's (the same relative bound).
+    check(zeta >= est["zeta"] * (1 - 2 * tol),
+          f"shuffle damping ratio {zeta:.3f} (e^(-{sg:.2f} t)) against the "
+          f"chain's own {est['zeta']:.3f}: at least that, less "
+          f"{2 * tol:.0%}")
+    return fn
 
 
 def smooth(t, x, span):
@@ -413,84 +521,6 @@ def find(root, tag, name):
         if e.tag.endswith(tag) and e.get("name") == name:
             return e
     raise KeyError(name)
-
-
-def channel_k(bushing, axis):
-    for ch in bushing.findall("channel"):
-        if axis in ch.get("axis").split():
-            return float(ch.get("k"))
-    return 0.0
-
-
-def mount_pitch_stiffness(root):
-    """Stiffness of the powertrain's rotation about the crank axis (y) on
-    its mounts [N m/rad]: sum of k_x dz^2 + k_z dx^2 + k_ry (the top mounts'
-    frames are turned about x only, so their x and z stay world x, z)."""
-    crank = [float(v) for v in
-             [j for j in root.findall("joint") if j.get("name") ==
-              "block_free"][0].find("origin").get("xyz").split()]
-    k = 0.0
-    for name in MOUNTS:
-        b = find(root, "bushing", name)
-        p = [float(v) for v in b.find("origin").get("xyz").split()]
-        dx, dz = p[0] - crank[0], p[2] - crank[2]
-        k += (channel_k(b, "x") * dz * dz + channel_k(b, "z") * dx * dx
-              + channel_k(b, "ry"))
-    return k
-
-
-def shuffle_estimate(root, masses, r):
-    """f = sqrt(k (1/J_e + 1/J_v)) / (2 pi), all at the wheels in 1st:
-    J_e the engine side (crank, flywheel, disc, shafts through their
-    ratios), J_v the car's mass at the rolling radius; k the springs in
-    series: the clutch damper (k_d i^2), the half-shafts through the open
-    differential (equal torques: 4 k_l k_r / (k_l + k_r)), the two driven
-    tires' longitudinal springs (C_kappa / sigma_x at rho^2, C_kappa =
-    cx Fz; rolling at V the relaxation puts the damper C_kappa / V in
-    series with it, which at the shuffle's w leaves k_t (w tau)^2 /
-    (1 + (w tau)^2), tau = sigma_x / V: solved with w by fixed point, V the
-    mean speed after the tip-in), and the powertrain's rotation on its
-    mounts (its rotation phi turns the side gears by phi (1 - 1/i):
-    k_m / (1 - 1/i)^2)."""
-    k_damper = float(find(root, "sid", "clutch_damper").get("k"))
-    k_l = float(find(root, "shaft", "halfshaft_l").get("k"))
-    k_r = float(find(root, "shaft", "halfshaft_r").get("k"))
-    ratio = I_GEAR[1] * I_FINAL
-    k_shafts = 4 * k_l * k_r / (k_l + k_r)
-    tire = find(root, "tire", "tire_fl")
-    cx, sigma = float(tire.get("cx")), float(tire.get("sigma_x"))
-    fz = r["tire_fl.load[N]"][0] + r["tire_fr.load[N]"][0]
-    rho = r["wheel_fl.com_z[m]"][0]
-    k_tire = cx * fz / sigma * rho ** 2
-    k_mount = mount_pitch_stiffness(root) / (1 - 1 / ratio) ** 2
-    speed = mean(r.window("vehicle.speed[m/s]", 5.1, 6.6))
-    tau = sigma / speed
-
-    def iyy(link):
-        for l in root.findall("link"):
-            if l.get("name") == link:
-                return float(l.find("inertial/inertia").get("iyy"))
-    j_engine = (iyy("crankshaft") + iyy("flywheel") + iyy("ring_gear")
-                + iyy("disc") + iyy("input_shaft")) * ratio ** 2
-    j_engine += iyy("output_shaft") * I_FINAL ** 2 + iyy("diff_carrier")
-    # Con-rods: the rotating share (big-end mass m_rod b / l) at the crank
-    # radius.
-    j_engine += 4 * 0.45 * (0.095 / 0.136) * 0.0378 ** 2 * ratio ** 2
-    total = sum(masses.values())
-    j_vehicle = total * rho ** 2 + 2 * iyy("wheel_rl")
-    w = 0.0
-    k_t = k_tire
-    for _ in range(50):
-        k = 1 / (1 / (k_damper * ratio ** 2) + 1 / k_shafts + 1 / k_t
-                 + 1 / k_mount)
-        w = math.sqrt(k * (1 / j_engine + 1 / j_vehicle))
-        k_t = k_tire * (w * tau) ** 2 / (1 + (w * tau) ** 2)
-    print(f"     shuffle estimate: k = {k:.0f} N m/rad at the wheels "
-          f"(damper {k_damper * ratio ** 2:.0f}, shafts {k_shafts:.0f}, "
-          f"tires {k_tire:.0f} standing, {k_t:.0f} at {speed:.2f} m/s, "
-          f"mounts {k_mount:.0f}), J_e {j_engine:.2f}, "
-          f"J_v {j_vehicle:.1f} kg m^2")
-    return w / (2 * math.pi)
 
 
 def engagement_peak(r, t_lock):
