@@ -14,8 +14,10 @@ Stiffnesses in series, complex (k (1 + j tg phi) for the SID elements, whose
 loop is that of the complex stiffness at any frequency, docs/modes.md): the
 clutch damper k_d i^2, the half-shafts through the open differential (equal
 torques: 4 k_l k_r / (k_l + k_r)), the two driven tires' longitudinal
-springs at rho^2 and the powertrain's rotation on its mounts (it turns the
-side gears by phi (1 - 1/i) against the wheels: k_m / (1 - 1/i)^2). A
+springs with the hubs' fore-aft give (the McPherson corners' rubber) at
+rho^2, and the powertrain's turn phi on its mounts (it turns the side
+gears by phi (1 - 1/i) against the wheels: k_m / (1 - 1/i)^2, k_m its
+6 x 6 dynamic stiffness against a pure torque about the crank axis). A
 rolling tire's spring k_t = C_kappa / sigma_x (C_kappa the Magic Formula's
 slope at the operating slip) with its standstill damper c_x in parallel,
 in series with the relaxation's damper C_kappa / V (docs/tire.md):
@@ -26,6 +28,8 @@ Im(w_c) / |w_c|.
 """
 import cmath
 import math
+
+import car_slope as cs
 
 
 def find(root, tag, name):
@@ -200,7 +204,6 @@ def hub_fore_aft_stiffness(root, c):
     them, the tie rod along the rack. Two rigid bodies, 12 degrees of
     freedom, the ball joint a stiff penalty spring (1e11 N/m, 1e-5 of the
     compliance)."""
-    import car_slope as cs
     top = find(root, "bushing", f"top_mount_{c}")
     arm = find(root, "bushing", f"arm_bushing_{c}")
     tie = find(root, "bushing", f"tie_rod_{c}")
@@ -262,7 +265,6 @@ def powertrain_mass_matrix(root, r, pose, bodies, masses, com):
     the body's at the settled pose: the crank's turn at rest is 0), each
     link at its recorded centre of mass (the crankshaft's fixed links at
     their joints' offsets from it)."""
-    import car_slope as cs
     m_tot = sum(masses[b] for b in bodies)
     inertia = [[0.0] * 3 for _ in range(3)]
     parts = []
@@ -310,7 +312,6 @@ def mount_dynamic_stiffness(k6, mm, loss):
     the crank axis (y): 1 / ((K (1 + j tg) - w^2 M)^-1)_yy: its rotation
     under the torque with every coupled translation and rotation free (the
     mounts' elastic centre is off the crank axis) and its inertia."""
-    import car_slope as cs
 
     def k_of(w):
         a = [[k6[i][j] * (1 + 1j * loss) - w * w * mm[i][j] for j in range(6)]
@@ -334,7 +335,6 @@ def pitch_compliance(root, flat, masses, bodies, ratio, rho, w):
     K_p: the axles' rates (each corner's spring at the wheel, from its
     linkage, in series with its tire) times their distance from the centre
     of mass squared; I_p: the sprung bodies' pitch inertia about it."""
-    import car_slope as cs
     pose = cs.body_pose(flat, root)
     m, com = cs.car_com(flat, masses, bodies)
     k_p = 0.0

@@ -187,6 +187,21 @@ def powertrain_com(r, pose, masses, bodies, i=0):
     return m, [x / m for x in s]
 
 
+def stops_clear(r, root):
+    """The largest static deflection of a mount channel with stops over its
+    smallest gap (< 1: every backbone is on its linear part)."""
+    worst = 0.0
+    for name in MOUNTS:
+        for ch in find(root, "bushing", name).findall("channel"):
+            gaps = [float(st.get("gap")) for st in ch.findall("stop")]
+            if not gaps:
+                continue
+            for ax in ch.get("axis").split():
+                unit = "rad" if ax.startswith("r") else "m"
+                worst = max(worst, abs(r[f"{name}.{ax}[{unit}]"][0]) / min(gaps))
+    return worst
+
+
 def mount_shares(flat, slope, root, masses, bodies):
     """Per mount: its force's change along the body's x (on the block, N),
     measured and from the static solution, and the tolerance, for the
@@ -201,10 +216,9 @@ def mount_shares(flat, slope, root, masses, bodies):
     into mount forces through the same K; the settle's residual (it stops
     with every body slower than 1e-6 m/s under ODE's 10 ms velocity
     damping: m v / tau = 0.015 N on the 150 kg powertrain) below 0.05 N.
-    The backbones are linear with the stops' gaps above the static
-    deflections (asserted by the caller's numbers: the largest channel
-    deflection here is 4.6 mm against a 6 mm gap) and the SID damping is 0
-    at the settled state (the settle ends with y = 0), so neither enters."""
+    The backbones are linear inside their stops' gaps (stops_clear: the
+    caller checks the static deflections are) and the SID damping is 0 at
+    the settled state (the settle ends with y = 0), so neither enters."""
     pose0, pose1 = body_pose(flat, root), body_pose(slope, root)
     m, com = powertrain_com(flat, pose0, masses, bodies)
     k, parts = mount_stiffness(root, flat, pose0, com)

@@ -687,6 +687,10 @@ def slope_checks(flat, slopes, root, masses, m_pt):
             f"{c} {g_ * 1000:+.2f} / {w * 1000:+.2f} m{'m' if c[0] == 'f' else 'rad'}"
             for c, (g_, w) in travel.items()) + " (the rear's differ by the"
             " twist beam, which the mean does not see)")
+        clear = max(car_slope.stops_clear(x, root) for x in (flat, r))
+        check(clear < 1.0, f"{name}: the mounts' static deflections inside "
+              f"their stops' gaps (at most {clear:.2f} of a gap): the "
+              "static solution's linear backbones")
         worst = 0.0
         for mount, got, want, tol in car_slope.mount_shares(flat, r, root, bm,
                                                             POWERTRAIN):
