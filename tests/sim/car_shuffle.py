@@ -87,13 +87,21 @@ def reciprocating_inertia(root):
     eng = [e for e in root.iter() if e.tag.endswith("engine")][0]
     r, l = float(eng.get("stroke")) / 2, float(eng.get("conrod"))
     loops = [e for e in root.iter() if e.tag.endswith("loop")]
+    crank = joint(root, eng.get("crank")).find("child").get("link")
+    # The rods: on the crank's pins, in the file's order (paired with the
+    # pistons by their piston-pin loops where the file has them).
+    pins = [j.find("child").get("link") for j in root.findall("joint")
+            if j.get("type") in ("continuous", "revolute")
+            and j.find("parent").get("link") == crank]
     total = 0.0
-    for bore in eng.get("pistons").split():
+    for n_cyl, bore in enumerate(eng.get("pistons").split()):
         piston = joint(root, bore).find("child").get("link")
-        loop = [e for e in loops if e.get("link2") == piston][0]
-        rod = loop.get("link1")
-        pin = xyz(loop.find("origin"))
+        loop = [e for e in loops if e.get("link2") == piston]
+        rod = loop[0].get("link1") if loop else pins[n_cyl]
         com = xyz(link(root, rod).find("inertial/origin"))
+        # the centre of mass's distance from the big end along the rod
+        # (towards the piston pin, the loop's origin in the rod's frame)
+        pin = xyz(loop[0].find("origin")) if loop else com
         a = sum(p * c for p, c in zip(pin, com)) / math.sqrt(
             sum(p * p for p in pin))
         m_rod, m_p, i_rod = mass(root, rod), mass(root, piston), iyy(root, rod)

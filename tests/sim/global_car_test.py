@@ -428,10 +428,10 @@ def shuffle_engagement(r, flat, root, masses):
               if f"{b}.com_x[m]" in flat.col]
     bm = {b: body_mass(masses, b) for b in bodies}
     pose = car_slope.body_pose(flat, root)
-    m_pt, com = car_slope.powertrain_com(flat, pose, bm, POWERTRAIN)
+    pt = [b for b in POWERTRAIN if b in bm]  # its ODE bodies
+    m_pt, com = car_slope.powertrain_com(flat, pose, bm, pt)
     k6, _ = car_slope.mount_stiffness(root, flat, pose, com)
-    mm = car_shuffle.powertrain_mass_matrix(root, flat, pose, POWERTRAIN, bm,
-                                            com)
+    mm = car_shuffle.powertrain_mass_matrix(root, flat, pose, pt, bm, com)
     loss = float(find(root, "bushing", "mount_engine").find("channel")
                  .get("loss"))
     k_mount = car_shuffle.mount_dynamic_stiffness(k6, mm, loss)
@@ -692,8 +692,8 @@ def slope_checks(flat, slopes, root, masses, m_pt):
               f"their stops' gaps (at most {clear:.2f} of a gap): the "
               "static solution's linear backbones")
         worst = 0.0
-        for mount, got, want, tol in car_slope.mount_shares(flat, r, root, bm,
-                                                            POWERTRAIN):
+        for mount, got, want, tol in car_slope.mount_shares(
+                flat, r, root, bm, [b for b in POWERTRAIN if b in bm]):
             worst = max(worst, abs(got - want) / tol)
             print(f"     {name}: {mount}: preload along the body's x moved "
                   f"{got:+.2f} N, static solution {want:+.2f} N (tolerance "
