@@ -272,7 +272,11 @@ def powertrain_mass_matrix(root, r, pose, bodies, masses, com):
     axes, the links' inertia tensors as the file gives them, their frames
     the body's at the settled pose: the crank's turn at rest is 0), each
     link at its recorded centre of mass (the crankshaft's fixed links at
-    their joints' offsets from it)."""
+    their joints' offsets from it). The parts that turn about the crank's
+    axis in the housing (crankshaft, shafts, differential: everything but
+    the block) keep their mass but not their own iyy: the driveline's
+    coordinates carry their spin (J_e), the housing's turn leaves them
+    where they are."""
     m_tot = sum(masses[b] for b in bodies)
     inertia = [[0.0] * 3 for _ in range(3)]
     parts = []
@@ -295,8 +299,12 @@ def powertrain_mass_matrix(root, r, pose, bodies, masses, com):
               for k in range(3)]
         for n in names:
             parts.append((n, [base[k] + offs[n][k] - mc[k] for k in range(3)]))
+    housing = joint(root, [e for e in root.iter() if e.tag.endswith("engine")][0]
+                    .get("crank")).find("parent").get("link")
     for n, p in parts:
         e = link(root, n).find("inertial/inertia")
+        if n != housing:
+            e = dict(e.attrib, iyy="0")
         t = [[float(e.get("ixx")), float(e.get("ixy")), float(e.get("ixz"))],
              [float(e.get("ixy")), float(e.get("iyy")), float(e.get("iyz"))],
              [float(e.get("ixz")), float(e.get("iyz")), float(e.get("izz"))]]
