@@ -455,12 +455,13 @@ def car_com(r, masses, bodies):
     return m, [x / m for x in s]
 
 
-def body_heights(flat, slope, grade_pct, root, masses, bodies):
+def body_heights(flat, slope, grade_pct, root, masses):
     """The body's height change over the road above each axle's contact
     points [m] (the mean of the two corners) and its pitch change relative
     to the road [rad] (nose down > 0), the slope run against the flat
-    one: {"front": (measured, from the corners), "rear": ..., "pitch":
-    ...}; and per corner the spring's travel (measured, from the model).
+    one: {"front": (measured, from the corners, tolerance), "rear": ...,
+    "pitch": ...}; per corner the spring's travel (measured, from the
+    model); the wheelbase [m].
 
     The loads are the tires' (statics gives their normal loads, the load
     transfer M g sin(a) h / L, but leaves open how the brakes and the

@@ -668,8 +668,7 @@ def slope_checks(flat, slopes, root, masses, m_pt):
     bm = {b: body_mass(masses, b) for b in bodies}
     for r, name, grade in slopes:
         a = math.atan(grade / 100.0)
-        out, travel, wb = car_slope.body_heights(flat, r, grade, root, bm,
-                                                 bodies)
+        out, travel, wb = car_slope.body_heights(flat, r, grade, root, bm)
         for axle in ("front", "rear"):
             got, want, tol = out[axle]
             check(abs(got - want) <= tol,
