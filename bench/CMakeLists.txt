@@ -50,13 +50,32 @@ if(TARGET sidcar_sim)
 endif()
 
 # startup_flat on vehicles/global_car.urdf: real-time factor, the split of
-# time, SID against linear spring-dampers (needs sidcar_sim).
+# time, SID against linear spring-dampers, the CLI's job spawned (the
+# built sidcar), issue 13's baselines (needs sidcar_sim). MuJoCo (Debian
+# libmujoco-dev) is a benchmark-only dependency: found here by its header
+# and library (its CMake package wants OpenGL and libqhull's headers it
+# does not use); without it the bench says its baseline is missing.
+option(SIDCAR_BENCH_MUJOCO "time MuJoCo's baseline in global_car_bench" ON)
 if(TARGET sidcar_sim)
-  add_executable(global_car_bench global_car_bench.c)
+  add_executable(global_car_bench global_car_bench.c baselines.c cli_job.c)
   target_link_libraries(global_car_bench PRIVATE sidcar_sim)
   target_include_directories(global_car_bench PRIVATE
     ${PROJECT_SOURCE_DIR}/src/sim)
   target_compile_options(global_car_bench PRIVATE ${SIDCAR_WARNINGS})
   target_compile_definitions(global_car_bench PRIVATE
-    SIDCAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    SIDCAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SIDCAR_CLI="$<TARGET_FILE:sidcar>")
+  add_dependencies(global_car_bench sidcar)
+  if(SIDCAR_BENCH_MUJOCO)
+    find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+    find_library(MUJOCO_LIBRARY mujoco)
+  endif()
+  if(SIDCAR_BENCH_MUJOCO AND MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
+    target_include_directories(global_car_bench SYSTEM PRIVATE
+      ${MUJOCO_INCLUDE_DIR})
+    target_link_libraries(global_car_bench PRIVATE ${MUJOCO_LIBRARY})
+    target_compile_definitions(global_car_bench PRIVATE SIDCAR_HAVE_MUJOCO=1)
+  else()
+    message(STATUS "global_car_bench: no MuJoCo (libmujoco-dev): its "
+                   "baseline is left out")
+  endif()
 endif()

@@ -11,8 +11,13 @@
 // a burst of load on this shared machine hits one column of one run), the
 // cases round robin; the force elements also timed alone at the end state.
 // Also counts the bodies, joints, constraint rows and islands that
-// dWorldStep solves, and times issue 13's baseline in the same run: ODE's
-// dWorldStep on a 30-hinge chain (the car's step in chains). Each row is
+// dWorldStep solves, and times issue 13's baselines in the same run
+// (baselines.h): ODE's dWorldStep on a 30-hinge chain and MuJoCo's mj_step
+// on the same 30 bodies as a hinge tree (when the build has MuJoCo). Then
+// the CLI's job as a user runs it (cli_job.h): the built `sidcar` spawned
+// on the car with the scenario, with and without frames, its process wall
+// and the load, settle and run walls of its summary.json. Last, issue
+// 13's goals as the ratios of this run. Each row is
 // recorded twice, timed apart: channels.csv (the table's `record`; `total`
 // is the run as `sidcar run` makes it, with the CSV) and channels.h5
 // (`--format hdf5`), then both finished (summary.json, the files in
@@ -20,7 +25,8 @@
 // issue 13's recording goal. Recorded in docs/benchmarks.md.
 // Usage: global_car_bench [repeats [duration_s [sid|linear]]]
 //   (defaults 3, the scenario's duration, both cases; one case only is
-//   for profiling it, perf record ...)
+//   for profiling it, perf record ..., and runs no CLI job; a short
+//   duration is a smoke run of everything, the CLI jobs included)
 #include <math.h>
 #include <stdio.h>
 #include <sys/stat.h>
@@ -38,6 +44,9 @@
 #include "sidcar/run.h"
 #include "sidcar/sim_kind.h"
 
+#include "baselines.h"
+#include "cli_job.h"
+
 // The ODE body of model body b (0 for the world's).
 static dBodyID ode_body(const scSim *s, int b) {
   return sc_sim_link_body(s, sc_sim_model(s)->body[b].root_link);
@@ -53,6 +62,8 @@ static double now(void) {
 
 typedef struct Result {
   double settle;     // wall time of sc_sim_settle [s]
+  double settle_sim; // simulated time it relaxed [s]
+  double settle_speed; // the fastest body at its end [m/s or rad/s]
   double total;      // wall time of the run after t = 0 [s]
   scSimProfile p;    // inside the steps (and the rows)
   double record;     // sc_recorder_row into channels.csv [s]
@@ -275,6 +286,7 @@ static int run(const scModel *m, const scScenario *sc, double duration,
   }
   sc_sim_set_profile(s, NULL);
   res->settle = rr.settle_wall_s;
+  sc_sim_settle_result(s, &res->settle_sim, &res->settle_speed);
   // The run as `sidcar run` makes it (the CSV's rows, not the HDF5's).
   res->total = rr.run_wall_s - rows.h5_s;
   res->record = rows.csv_s;
@@ -344,38 +356,6 @@ static void print_row(const char *name, const Result *r) {
   printf("%-14s %6s %7.1f %7.2f %7.2f %7.2f %7.2f %7.2f %7.2f   (us/step)\n",
          "", "", r->total * us, (p->before) * us, p->forces * us,
          p->step * us, p->after * us, r->record * us, other * us);
-}
-
-// The baseline of issue 13, in the same run: ODE's dWorldStep on a chain
-// of 30 boxes (0.3 kg, 0.1 m) on hinges about y, hanging from the world and
-// swinging under gravity (150 rows in one island, as dense as the car's
-// biggest is not). Best of `repeats` runs of `steps` steps [s a step].
-static double chain_step_s(int repeats, long steps) {
-  dInitODE2(0); // its own use of ODE (the sims' may have closed it)
-  double best = INFINITY;
-  for (int r = 0; r < repeats; ++r) {
-    dWorldID w = dWorldCreate();
-    dWorldSetGravity(w, 0, 0, -9.81);
-    dBodyID prev = 0;
-    for (int i = 0; i < 30; ++i) {
-      dBodyID b = dBodyCreate(w);
-      dMass m;
-      dMassSetBoxTotal(&m, 0.3, 0.1, 0.02, 0.02);
-      dBodySetMass(b, &m);
-      dBodySetPosition(b, 0.1 * i + 0.05, 0, 0);
-      dJointID j = dJointCreateHinge(w, 0);
-      dJointAttach(j, b, prev);
-      dJointSetHingeAnchor(j, 0.1 * i, 0, 0);
-      dJointSetHingeAxis(j, 0, 1, 0);
-      prev = b;
-    }
-    double t0 = now();
-    for (long k = 0; k < steps; ++k) dWorldStep(w, 1e-4);
-    best = fmin(best, (now() - t0) / (double)steps);
-    dWorldDestroy(w);
-  }
-  dCloseODE();
-  return best;
 }
 
 int main(int argc, char **argv) {
@@ -471,12 +451,93 @@ int main(int argc, char **argv) {
     printf("%s %d/%d/%d %s", i ? "," : "", cen.island[i].rows,
            cen.island[i].bodies, cen.island[i].joints, cen.island[i].link);
   printf("\n");
-  double chain = chain_step_s(repeats, 5000);
-  double car_step = best[0].total > 0.0 ? best[0].total / (double)best[0].steps
-                                        : best[1].total / (double)best[1].steps;
-  printf("baseline: ODE dWorldStep on a 30-hinge chain %.1f us/step; the "
-         "car's whole step %.1f us = %.2f chains\n", chain * 1e6,
-         car_step * 1e6, car_step / chain);
+  double chain = bench_ode_chain_step_s(repeats, 5000);
+  char mj_what[256];
+  double tree = bench_mujoco_tree_step_s(repeats, 20000, mj_what,
+                                         sizeof mj_what);
+  double car_step = rb->total / (double)rb->steps;
+  printf("baselines (the same 30 bodies on 30 hinges, dt = 1e-4 s): ODE "
+         "dWorldStep chain %.1f us/step; ", chain * 1e6);
+  if (isfinite(tree))
+    printf("%s hinge tree (mj_step) %.2f us/step\n", mj_what, tree * 1e6);
+  else
+    printf("MuJoCo hinge tree %s\n", mj_what);
+  const Result *rs = best[0].total > 0.0 ? &best[0] : &best[1];
+  printf("settle (%s): %.2f s wall for %.3g s simulated (%.3g s wall a "
+         "simulated s); the fastest body at its end %.2g m/s or rad/s\n",
+         rs == &best[0] ? "sid" : "linear", rs->settle, rs->settle_sim,
+         rs->settle / rs->settle_sim, rs->settle_speed);
+  // The CLI's job as a user times it (only with both cases: one case is
+  // for profiling it), with and without frames, round robin, each figure
+  // the best of the repeats.
+  CliJob plain = {0}, framed = {0};
+  bool have_cli = false;
+  if (!only) {
+    for (int k = 0; k < repeats; ++k) {
+      CliJob a, b;
+      if (!bench_cli_job(SIDCAR_CLI, SIDCAR_SOURCE_DIR, duration, false, &a) ||
+          !bench_cli_job(SIDCAR_CLI, SIDCAR_SOURCE_DIR, duration, true, &b))
+        return 1;
+      if (k == 0) {
+        plain = a, framed = b;
+        continue;
+      }
+      plain.process_s = fmin(plain.process_s, a.process_s);
+      plain.load_s = fmin(plain.load_s, a.load_s);
+      plain.settle_s = fmin(plain.settle_s, a.settle_s);
+      plain.run_s = fmin(plain.run_s, a.run_s);
+      framed.process_s = fmin(framed.process_s, b.process_s);
+      framed.load_s = fmin(framed.load_s, b.load_s);
+      framed.settle_s = fmin(framed.settle_s, b.settle_s);
+      framed.run_s = fmin(framed.run_s, b.run_s);
+    }
+    have_cli = true;
+    printf("sidcar run (%s, --record-every 20, %g s), process wall / load / "
+           "settle / run after t = 0 [s]:\n", SIDCAR_CLI, duration);
+    printf("  without frames %7.2f %7.3f %7.2f %7.2f\n", plain.process_s,
+           plain.load_s, plain.settle_s, plain.run_s);
+    printf("  with frames    %7.2f %7.3f %7.2f %7.2f  (%d frames, --follow "
+           "body --arrows)\n", framed.process_s, framed.load_s,
+           framed.settle_s, framed.run_s, framed.frames);
+  }
+  // Issue 13's goals, each a ratio read from this run (the issue's own
+  // figures, its machine, in brackets).
+  printf("issue 13's goals, this run:\n");
+  if (isfinite(tree))
+    printf("  whole-car step / MuJoCo tree step  %6.2f  (goal <= 2; issue "
+           "285 / 40 us = 7.1)\n", car_step / tree);
+  else
+    printf("  whole-car step / MuJoCo tree step     n/a  (baseline %s)\n",
+           mj_what);
+  printf("  whole-car step / ODE chain step    %6.3f  (issue 285 / 610 us "
+         "= 0.47)\n", car_step / chain);
+  if (have_cli)
+    printf("  load + settle / run wall (CLI)     %6.3f  (goal <= 0.10; "
+           "issue 26 / 30.8 s = 0.84)\n",
+           (plain.load_s + plain.settle_s) / plain.run_s);
+  printf("  settle / run wall (in process)     %6.3f  (sc_run, no load)\n",
+         rs->settle / rs->total);
+  printf("  recording, a row every 20 steps    %5.2f %% CSV (goal <= 6 %%), "
+         "%5.2f %% HDF5 (goal <= 3 %%); issue: 13 %% CSV\n",
+         100.0 * csv_s / (bare + csv_s), 100.0 * h5_s / (bare + h5_s));
+  if (have_cli) {
+    printf("  frames / no frames (process wall)  %6.2f  (goal <= 1.2)\n",
+           framed.process_s / plain.process_s);
+    // End to end against the issue's 56.7 s, machine-free: in steps of the
+    // baselines timed here (the issue's machine: 56.7 s = 1.42e6 MuJoCo
+    // tree steps of 40 us, 9.3e4 ODE chain steps of 610 us). Only the
+    // scenario's whole 12.5 s is the issue's job.
+    bool whole = fabs(duration - 12.5) < 1e-9;
+    double ode_steps = plain.process_s / chain;
+    printf("  end to end %.2f s%s: %.3g ODE chain steps (issue 56.7 s = "
+           "9.30e4: %.2fx faster)", plain.process_s,
+           whole ? "" : " (not the issue's 12.5 s job)", ode_steps,
+           56.7 / 610e-6 / ode_steps);
+    if (isfinite(tree))
+      printf(", %.3g MuJoCo tree steps (issue 1.42e6: %.2fx faster)",
+             plain.process_s / tree, 56.7 / 40e-6 / (plain.process_s / tree));
+    printf("; goal >= 5x\n");
+  }
   sc_scenario_free(sc);
   sc_model_free(m);
   sc_model_free(mv);
