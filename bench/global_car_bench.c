@@ -64,6 +64,7 @@ typedef struct Result {
   double settle;     // wall time of sc_sim_settle [s]
   double settle_sim; // simulated time it relaxed [s]
   double settle_speed; // the fastest body at its end [m/s or rad/s]
+  double settle_force; // its force residual (net force / weight) [-]
   double total;      // wall time of the run after t = 0 [s]
   scSimProfile p;    // inside the steps (and the rows)
   double record;     // sc_recorder_row into channels.csv [s]
@@ -287,6 +288,7 @@ static int run(const scModel *m, const scScenario *sc, double duration,
   sc_sim_set_profile(s, NULL);
   res->settle = rr.settle_wall_s;
   sc_sim_settle_result(s, &res->settle_sim, &res->settle_speed);
+  res->settle_force = sc_sim_settle_force_residual(s);
   // The run as `sidcar run` makes it (the CSV's rows, not the HDF5's).
   res->total = rr.run_wall_s - rows.h5_s;
   res->record = rows.csv_s;
@@ -464,9 +466,10 @@ int main(int argc, char **argv) {
     printf("MuJoCo hinge tree %s\n", mj_what);
   const Result *rs = best[0].total > 0.0 ? &best[0] : &best[1];
   printf("settle (%s): %.2f s wall for %.3g s simulated (%.3g s wall a "
-         "simulated s); the fastest body at its end %.2g m/s or rad/s\n",
+         "simulated s); the fastest body at its end %.2g m/s or rad/s, "
+         "force residual %.2g of a body's weight\n",
          rs == &best[0] ? "sid" : "linear", rs->settle, rs->settle_sim,
-         rs->settle / rs->settle_sim, rs->settle_speed);
+         rs->settle / rs->settle_sim, rs->settle_speed, rs->settle_force);
   // The CLI's job as a user times it (only with both cases: one case is
   // for profiling it), with and without frames, round robin, each figure
   // the best of the repeats.

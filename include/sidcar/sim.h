@@ -76,6 +76,12 @@ void sc_sim_set_settle_monitor(scSim *s, scSettleMonitor fn, void *user);
 /// body's speed at its end [m/s or rad/s] (0 and 0 before any settle).
 void sc_sim_settle_result(const scSim *s, double *settle_s, double *speed);
 
+/// The force residual of this sim's last sc_sim_settle: over the moving
+/// bodies, the largest net force in its last step (every force and
+/// constraint force with gravity: m |dv| / dt) over the body's weight m g
+/// [-]; 0 before a settle of its own (a state loaded, --no-settle).
+double sc_sim_settle_force_residual(const scSim *s);
+
 /// Index of the sidcar:sid named `name`, or -1.
 int sc_sim_sid_index(const scSim *s, const char *name);
 

@@ -366,9 +366,11 @@ scSidForce sc_sid_step(const scSidParams *p, scSidState *s, double x,
 
 scSidForce sc_sid_relax_step(const scSidParams *p, scSidState *s, double x,
                              double v, double dt) {
-  if (p->scheme == SC_SID_EXACT || p->scheme == SC_SID_PAPER)
+  if ((p->scheme == SC_SID_EXACT || p->scheme == SC_SID_PAPER) &&
+      p->omega1 >= SC_SID_RELAX_OMEGA1)
     return sc_sid_step(p, s, x, v, dt);
-  scSidParams paper = *p;
-  paper.scheme = SC_SID_EXACT;
-  return sc_sid_step(&paper, s, x, v, dt);
+  scSidParams relax = *p;
+  if (p->scheme != SC_SID_PAPER) relax.scheme = SC_SID_EXACT;
+  relax.omega1 = fmax(p->omega1, SC_SID_RELAX_OMEGA1);
+  return sc_sid_step(&relax, s, x, v, dt);
 }

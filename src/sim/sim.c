@@ -188,6 +188,8 @@ void sc_sim_settle_result(const scSim *s, double *settle_s, double *speed) {
   if (speed) *speed = s->settle_residual;
 }
 
+double sc_sim_settle_force_residual(const scSim *s) { return s->settle_force; }
+
 // The mean acceleration over the last n steps of step number `step`: the
 // slot of the step n ago is read, then takes this step's velocity.
 static void update_accelerations(scSim *s, long step) {
@@ -342,7 +344,10 @@ static void settle_hooks(scSim *s, bool begin) {
 // rotor (a gearbox shaft in neutral) and a tire's lateral spring (undamped
 // at rest) would else creep for seconds; near the critical damping of the
 // car's slowest modes (about 1 Hz): 0.1 s and 1 s settle slower
-// (docs/architecture.md).
+// (docs/architecture.md). With the settle's SID memory at 50 rad/s
+// (SC_SID_RELAX_OMEGA1) 0.2 s settles startup_flat in 3.08 s against
+// 3.97 s, but makes the idle after it sensitive to a 1e-9 change of the
+// block's mass (0.33 of the idle golden's tolerance against 0.07).
 static const double kSettleDampingTime = 0.3;
 
 // Each body's own damping (linear, angular and their thresholds), kept
@@ -383,45 +388,173 @@ static void settle_damping_off(scSim *s, double *saved) {
   free(saved);
 }
 
+// Each body's linear velocity [m/s], 3 a body.
+static void save_velocities(const scSim *s, double *vel) {
+  for (int b = 0; b < s->model->nbody; ++b)
+    if (s->body[b])
+      memcpy(vel + 3 * b, dBodyGetLinearVel(s->body[b]), 3 * sizeof *vel);
+}
+
+// The force residual of the step just taken from the velocities `vel`:
+// over the moving bodies, m |dv| / dt over m |g| (sc_sim_settle_force_residual).
+static double net_force_over_weight(const scSim *s, const double *vel) {
+  const double *g = s->opt.gravity;
+  double weight_a = sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]); // [m/s^2]
+  if (!(weight_a > 0.0)) return 0.0; // no weight to compare with
+  double worst = 0.0;
+  for (int b = 0; b < s->model->nbody; ++b) {
+    if (!s->body[b] || dBodyIsKinematic(s->body[b])) continue;
+    const dReal *v = dBodyGetLinearVel(s->body[b]);
+    const double *v0 = vel + 3 * b;
+    double dv[3] = {v[0] - v0[0], v[1] - v0[1], v[2] - v0[2]};
+    double a = sqrt(dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2]) /
+               s->opt.dt;
+    worst = fmax(worst, a / weight_a);
+  }
+  return worst;
+}
+
+// The settle's step (the run's dt times a factor) and its rule: a chunk
+// of kSettleChunk [s] simulated at a time, from a snapshot of the whole
+// state; after a chunk in which the fastest body slowed the factor doubles
+// (up to kSettleMaxFactor); a chunk that diverges (a step fails, a speed
+// no longer finite, or the fastest body kSettleDiverge times as fast as at
+// the chunk's start and past 0.01 m/s or rad/s) is stepped back to its
+// snapshot and the factor halved, never to grow past it again. Once every
+// body is slower than settle_speed the last phase steps at the run's own
+// dt: at rest there for 0.1 s, the criterion of a settle at that dt. An
+// explicit spring at k dt^2 / m >= 4 diverges (bushing.c): the global car
+// diverges at x8 (the differential's side gears), settles at x4. With
+// dWorldQuickStep the settle keeps the run's dt (below).
+enum { kSettleMaxFactor = 8 };
+static const double kSettleChunk = 0.02;
+static const double kSettleDiverge = 100.0;
+
+// The settle's damping for a step of dt [s] (settle_damping_on's).
+static void settle_damping_step(scSim *s, double dt) {
+  double scale = fmin(0.5, dt / kSettleDampingTime);
+  for (int b = 0; b < s->model->nbody; ++b)
+    if (s->body[b]) {
+      dBodySetLinearDamping(s->body[b], scale);
+      dBodySetAngularDamping(s->body[b], scale);
+    }
+}
+
+typedef enum SettleEnd {
+  SETTLE_ON,          // not ended yet
+  SETTLE_DONE,        // at rest at the run's dt
+  SETTLE_DIVERGED,    // a step failed (err set)
+  SETTLE_NOT_FINITE,  // a body's speed is no longer finite
+  SETTLE_INTERRUPTED, // the monitor said stop (err set)
+  SETTLE_BACK,        // a coarse chunk diverged: step back
+} SettleEnd;
+
+typedef struct Settle {
+  double dt_run;      // the run's dt [s]
+  double t;           // simulated time so far [s]
+  double next_report; // the monitor's next report [s]
+  double speed;       // the fastest body's speed now [m/s or rad/s]
+  int fastest;        // that body
+  long still, still_needed; // steps at rest at the run's dt, and needed
+  double *vel;        // velocities before the last step (the residual)
+} Settle;
+
+// One chunk of n steps at s->opt.dt: final says the last phase (at the
+// run's dt, counting the steps at rest).
+static SettleEnd settle_chunk(scSim *s, Settle *st, long n, bool final,
+                              scError *err) {
+  double speed0 = st->speed;
+  bool coarse = s->opt.dt > st->dt_run;
+  for (long k = 0; k < n; ++k) {
+    if (final && st->vel && st->still == st->still_needed - 1)
+      save_velocities(s, st->vel);
+    if (!world_step(s, err)) {
+      if (coarse) return SETTLE_BACK;
+      sc_error_prefix(err, "the settle diverged");
+      return SETTLE_DIVERGED;
+    }
+    st->t += s->opt.dt;
+    st->speed = max_body_speed(s, &st->fastest);
+    if (s->settle_monitor && st->t >= st->next_report - 1e-12) {
+      st->next_report += 0.01;
+      if (!s->settle_monitor(s->settle_user, st->t, st->speed)) {
+        sc_error_set(err, "interrupted while settling (t = %.3g s of the "
+                          "settle)", st->t);
+        return SETTLE_INTERRUPTED;
+      }
+    }
+    if (coarse && !(st->speed <= kSettleDiverge * fmax(speed0, 0.01)))
+      return SETTLE_BACK; // NaN too
+    if (!isfinite(st->speed)) return SETTLE_NOT_FINITE;
+    if (!final) {
+      if (st->speed < s->opt.settle_speed) return SETTLE_ON;
+      continue;
+    }
+    st->still = st->speed < s->opt.settle_speed ? st->still + 1 : 0;
+    if (st->still >= st->still_needed) return SETTLE_DONE;
+  }
+  return SETTLE_ON;
+}
+
 bool sc_sim_settle(scSim *s, scError *err) {
-  // Relaxation until every body is still for 0.1 s of simulated time, with
-  // the settle's own damping on every body.
+  // Relaxation until every body is still for 0.1 s of simulated time at
+  // the run's dt, with the settle's own damping on every body and its
+  // step coarser while that is safe (kSettleMaxFactor's rule above).
   double *own_damping = settle_damping_on(s);
-  long max_steps = (long)ceil(s->opt.settle_max_s / s->opt.dt);
-  long still_needed = (long)ceil(0.1 / s->opt.dt), still = 0;
-  bool settled = false;
-  double speed = 0.0;
-  int fastest = -1;
+  Settle st = {.dt_run = s->opt.dt, .next_report = 0.01, .fastest = -1};
+  st.still_needed = (long)ceil(0.1 / st.dt_run);
+  st.vel = sc_calloc((size_t)(s->model->nbody > 0 ? s->model->nbody : 1),
+                     3 * sizeof *st.vel);
+  st.speed = max_body_speed(s, &st.fastest);
   s->settling = true;
   settle_hooks(s, true);
-  long report_every = (long)ceil(0.01 / s->opt.dt), i = 0;
-  bool diverged = false, interrupted = false;
-  for (; i < max_steps; ++i) {
-    if (!world_step(s, err)) {
-      sc_error_prefix(err, "the settle diverged");
-      diverged = true;
-      break;
+  // QuickStep's fixed iterations leave a constraint error that grows with
+  // the step: three boxes on a slope (tests/cli/state.sh) jitter at
+  // 7e-5 m/s on their contacts at a coarser one and never come to rest.
+  int factor = 1, cap = s->opt.quickstep ? 1 : kSettleMaxFactor;
+  bool final = false;
+  SettleEnd end = SETTLE_ON;
+  while (end == SETTLE_ON && st.t < s->opt.settle_max_s - 0.5 * st.dt_run) {
+    size_t snap_n = 0;
+    unsigned char *snap = final ? NULL : scs_snapshot_take(s, &snap_n);
+    if (!snap) cap = 1; // no way back: no coarser step
+    if (factor > cap) factor = cap;
+    s->opt.dt = factor * st.dt_run;
+    settle_damping_step(s, s->opt.dt);
+    double t0 = st.t, speed0 = st.speed;
+    long left = (long)ceil((s->opt.settle_max_s - st.t) / s->opt.dt - 0.5);
+    long n = (long)ceil(kSettleChunk / s->opt.dt - 1e-9);
+    end = settle_chunk(s, &st, n < left ? n : left, final, err);
+    if (end == SETTLE_BACK) {
+      err->message[0] = 0;
+      if (!scs_snapshot_restore(s, snap, snap_n, err)) {
+        end = SETTLE_DIVERGED;
+      } else {
+        settle_hooks(s, true); // the gears' play off again
+        st.t = t0;
+        st.next_report = 0.01 * ceil(t0 / 0.01 + 1e-9);
+        st.speed = speed0;
+        cap = factor = factor / 2;
+        end = SETTLE_ON;
+      }
+    } else if (end == SETTLE_ON && !final) {
+      if (st.speed < s->opt.settle_speed) final = true, factor = cap = 1;
+      else if (st.speed < speed0) factor *= 2;
     }
-    speed = max_body_speed(s, &fastest);
-    if (s->settle_monitor && (i + 1) % report_every == 0 &&
-        !s->settle_monitor(s->settle_user, (double)(i + 1) * s->opt.dt,
-                           speed)) {
-      sc_error_set(err, "interrupted while settling (t = %.3g s of the "
-                        "settle)", (double)(i + 1) * s->opt.dt);
-      interrupted = true;
-      break;
-    }
-    if (!isfinite(speed)) break;
-    still = speed < s->opt.settle_speed ? still + 1 : 0;
-    if (still >= still_needed) {
-      settled = true;
-      break;
-    }
+    free(snap);
   }
+  s->opt.dt = st.dt_run;
+  bool settled = end == SETTLE_DONE;
+  bool diverged = end == SETTLE_DIVERGED, interrupted = end == SETTLE_INTERRUPTED;
+  double speed = st.speed;
+  int fastest = st.fastest;
+  double *vel = st.vel;
+  s->settle_force = settled && vel ? net_force_over_weight(s, vel) : 0.0;
+  free(vel);
   settle_damping_off(s, own_damping);
   memset(s->ext_torque, 0, (size_t)s->model->nbody * sizeof *s->ext_torque);
   s->settling = false;
-  s->settle_s = (double)(i < max_steps ? i + 1 : max_steps) * s->opt.dt;
+  s->settle_s = st.t;
   s->settle_residual = speed;
   settle_hooks(s, false);
   if (diverged || interrupted) return false;

@@ -60,6 +60,7 @@ struct scSim {
   scSettleMonitor settle_monitor;
   void *settle_user;
   double settle_s, settle_residual; // the last settle's time and speed
+  double settle_force; // its last step's largest net force / weight [-]
   double time;
   long steps;
   scSimProfile *prof;       // NULL unless the caller times the steps
@@ -107,5 +108,12 @@ void scs_restart_kinds(scSim *s);
 
 // kinds.c: the table, built-ins first.
 int scs_kind_table(const scSimKind *const **table);
+
+// The sim's whole state in memory (state.c): the bodies and every kind's
+// save hook, for the settle to step back to (sim.c). NULL when out of
+// memory; free() it. Restore: false with err when the bytes do not fit.
+unsigned char *scs_snapshot_take(const scSim *s, size_t *size);
+bool scs_snapshot_restore(scSim *s, const unsigned char *snap, size_t size,
+                          scError *err);
 
 #endif

@@ -178,6 +178,39 @@ static void put_body(scStateWriter *w, dBodyID b) {
     for (int i = 0; i < len[k]; ++i) put_f64(w, v[k][i]);
 }
 
+// The bodies (the number, then each one's flag and motion), the external
+// torques and ODE's random seed: what load_bodies reads.
+static void write_bodies(const scSim *s, scStateWriter *w) {
+  put_u32(w, (uint32_t)s->model->nbody);
+  for (int b = 0; b < s->model->nbody; ++b) {
+    put_u32(w, s->body[b] ? 1u : 0u);
+    if (s->body[b]) put_body(w, s->body[b]);
+  }
+  // External torques added before the settle act on until the first step.
+  sc_state_put(w, s->ext_torque, (size_t)s->model->nbody * sizeof *s->ext_torque);
+  // ODE's random numbers (QuickStep reorders its constraints with them).
+  put_u64(w, (uint64_t)dRandGetSeed());
+}
+
+// Every kind's state, each named with its byte count: what load_kinds reads.
+static void write_kinds(const scSim *s, scStateWriter *w) {
+  int nsaved = 0;
+  for (int k = 0; k < s->nkind; ++k) nsaved += s->kind[k].kind->save != NULL;
+  put_u32(w, (uint32_t)nsaved);
+  for (int k = 0; k < s->nkind; ++k) {
+    const scSimKind *kind = s->kind[k].kind;
+    if (!kind->save) continue;
+    put_text(w, kind->name);
+    size_t at = w->n;
+    put_u64(w, 0); // the kind's byte count, filled in below
+    size_t start = w->n;
+    kind->save(s, s->kind[k].data, w);
+    if (w->failed) return;
+    uint64_t size = (uint64_t)(w->n - start);
+    memcpy(w->buf + at, &size, sizeof size);
+  }
+}
+
 // The state, without the checksum, into w.
 static void write_state(const scSim *s, const scSimStateKey *key,
                         bool settled, scStateWriter *w) {
@@ -200,30 +233,8 @@ static void write_state(const scSim *s, const scSimStateKey *key,
     put_text(w, s->input_slot[i].def.name);
     put_f64(w, s->input[i]);
   }
-  put_u32(w, (uint32_t)s->model->nbody);
-  for (int b = 0; b < s->model->nbody; ++b) {
-    put_u32(w, s->body[b] ? 1u : 0u);
-    if (s->body[b]) put_body(w, s->body[b]);
-  }
-  // External torques added before the settle act on until the first step.
-  sc_state_put(w, s->ext_torque, (size_t)s->model->nbody * sizeof *s->ext_torque);
-  // ODE's random numbers (QuickStep reorders its constraints with them).
-  put_u64(w, (uint64_t)dRandGetSeed());
-  int nsaved = 0;
-  for (int k = 0; k < s->nkind; ++k) nsaved += s->kind[k].kind->save != NULL;
-  put_u32(w, (uint32_t)nsaved);
-  for (int k = 0; k < s->nkind; ++k) {
-    const scSimKind *kind = s->kind[k].kind;
-    if (!kind->save) continue;
-    put_text(w, kind->name);
-    size_t at = w->n;
-    put_u64(w, 0); // the kind's byte count, filled in below
-    size_t start = w->n;
-    kind->save(s, s->kind[k].data, w);
-    if (w->failed) return;
-    uint64_t size = (uint64_t)(w->n - start);
-    memcpy(w->buf + at, &size, sizeof size);
-  }
+  write_bodies(s, w);
+  write_kinds(s, w);
 }
 
 bool sc_sim_state_write(const scSim *s, const scSimStateKey *key, bool settled,
@@ -422,8 +433,11 @@ static bool set_quaternion_exact(dBodyID b, const double q[4]) {
   return false;
 }
 
+// exact: each quaternion as saved, to the bit (a saved state's run must be
+// the saving one's), else as ODE normalises it (the settle's snapshot: a
+// few ulps do not matter to a search of the equilibrium).
 static bool load_bodies(scStateReader *r, scSim *s, const char *what,
-                        scError *err) {
+                        bool exact, scError *err) {
   uint32_t n = get_u32(r);
   if (r->failed) return false;
   if (n != (uint32_t)s->model->nbody) {
@@ -450,7 +464,10 @@ static bool load_bodies(scStateReader *r, scSim *s, const char *what,
       }
     dBodyID id = s->body[b];
     dBodySetPosition(id, v[0], v[1], v[2]);
-    if (!set_quaternion_exact(id, v + 3)) { // not seen: the run would
+    if (!exact) {
+      dQuaternion q = {v[3], v[4], v[5], v[6]};
+      dBodySetQuaternion(id, q);
+    } else if (!set_quaternion_exact(id, v + 3)) { // not seen: the run would
       sc_error_set(err, "%s: body '%s': ODE does not take its quaternion "
                         "exactly (the run would not be the saved one's)",
                    what, s->model->link[s->model->body[b].root_link].name);
@@ -552,7 +569,8 @@ bool sc_sim_state_read(scSim *s, const scSimStateKey *key, const char *path,
   s->steps = (long)get_u64(&r);
   if (r.failed) goto done;
   *settled = was_settled != 0;
-  if (!check_inputs(&r, s, what, err) || !load_bodies(&r, s, what, err) ||
+  if (!check_inputs(&r, s, what, err) ||
+      !load_bodies(&r, s, what, true, err) ||
       !load_kinds(&r, s, what, err))
     goto done;
   if (r.at != r.n) {
@@ -565,4 +583,31 @@ done:
     sc_error_set(err, "%s does not fit this model (it ends early)", what);
   free(buf);
   return ok;
+}
+
+// ------------------------------------------------ in memory (the settle)
+
+unsigned char *scs_snapshot_take(const scSim *s, size_t *size) {
+  scStateWriter w = {NULL, 0, 0, false};
+  write_bodies(s, &w);
+  write_kinds(s, &w);
+  if (w.failed) {
+    free(w.buf);
+    return NULL;
+  }
+  *size = w.n;
+  return w.buf;
+}
+
+bool scs_snapshot_restore(scSim *s, const unsigned char *snap, size_t size,
+                          scError *err) {
+  scStateReader r = {snap, size, 0, false};
+  const char *what = "the settle's snapshot";
+  if (!load_bodies(&r, s, what, false, err) ||
+      !load_kinds(&r, s, what, err)) {
+    if (!err->message[0])
+      sc_error_set(err, "%s: could not be read back", what);
+    return false;
+  }
+  return true;
 }

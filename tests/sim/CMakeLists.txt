@@ -29,6 +29,16 @@ if(TARGET sidcar_sim)
     add_test(NAME ${t} COMMAND ${t})
   endforeach()
 
+  # The car's settle: its force residual and the snapshot it steps back to
+  # (sim_internal.h).
+  add_executable(settle_test settle_test.c)
+  target_link_libraries(settle_test PRIVATE sidcar_sim)
+  target_include_directories(settle_test PRIVATE ${PROJECT_SOURCE_DIR}/src/sim)
+  target_compile_options(settle_test PRIVATE ${SIDCAR_WARNINGS})
+  target_compile_definitions(settle_test PRIVATE
+    SIDCAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_test(NAME settle_test COMMAND settle_test)
+
   # A kind added from outside the library: one model file, one sim file,
   # one row (the register calls in its test).
   add_executable(toy_kind_test toy_kind/toy_kind_test.c
