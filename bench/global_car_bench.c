@@ -474,13 +474,15 @@ int main(int argc, char **argv) {
   // for profiling it), with and without frames, round robin, each figure
   // the best of the repeats.
   CliJob plain = {0}, framed = {0};
-  bool have_cli = false;
+  bool have_cli = false, cli_failed = false;
   if (!only) {
-    for (int k = 0; k < repeats; ++k) {
+    for (int k = 0; k < repeats && !cli_failed; ++k) {
       CliJob a, b;
       if (!bench_cli_job(SIDCAR_CLI, SIDCAR_SOURCE_DIR, duration, false, &a) ||
-          !bench_cli_job(SIDCAR_CLI, SIDCAR_SOURCE_DIR, duration, true, &b))
-        return 1;
+          !bench_cli_job(SIDCAR_CLI, SIDCAR_SOURCE_DIR, duration, true, &b)) {
+        cli_failed = true; // said on stderr; the other figures still print
+        break;
+      }
       if (k == 0) {
         plain = a, framed = b;
         continue;
@@ -494,6 +496,8 @@ int main(int argc, char **argv) {
       framed.settle_s = fmin(framed.settle_s, b.settle_s);
       framed.run_s = fmin(framed.run_s, b.run_s);
     }
+  }
+  if (!only && !cli_failed) {
     have_cli = true;
     printf("sidcar run (%s, --record-every 20, %g s), process wall / load / "
            "settle / run after t = 0 [s]:\n", SIDCAR_CLI, duration);
@@ -544,5 +548,5 @@ int main(int argc, char **argv) {
   sc_scenario_free(sc);
   sc_model_free(m);
   sc_model_free(mv);
-  return 0;
+  return cli_failed ? 1 : 0;
 }
