@@ -79,11 +79,16 @@ rc=$?
 mkdir -p "$work/term"
 cp "$work/h5/channels.h5" "$work/csv/channels.csv" "$work/h5/summary.json" \
   "$work/term/"
+# (At a fiftieth of the car's dt the settle takes some 7 s here; the
+# signal goes once its first progress line is out.)
 "$exe" run "$src/vehicles/global_car.urdf" --scenario \
-  "$src/vehicles/startup_flat.yaml" --format hdf5 --quiet \
+  "$src/vehicles/startup_flat.yaml" --format hdf5 --dt 2e-6 \
   --output "$work/term" > /dev/null 2> "$work/term.err" &
 pid=$!
-sleep 1
+for _ in $(seq 600); do
+  grep -q "settle: " "$work/term.err" && break
+  sleep 0.05
+done
 kill -TERM $pid
 wait $pid
 rc=$?

@@ -43,10 +43,16 @@ rc=$?
 # 2. SIGTERM while the global car settles, into a folder that holds an
 # earlier result: nothing of this run, and the earlier result gone.
 mkdir -p "$work/term" && cp "$work/int/channels.csv" "$work/int/summary.json" "$work/term/"
+# The car settles in a third of a second at its dt: at a fiftieth of it
+# the settle takes some 7 s here, and the signal goes once its first
+# progress line is out (a faster machine or a sanitized build alike).
 "$exe" run "$src/vehicles/global_car.urdf" --scenario "$src/vehicles/startup_flat.yaml" \
-  --quiet --output "$work/term" > /dev/null 2> "$work/term.err" &
+  --dt 2e-6 --output "$work/term" > /dev/null 2> "$work/term.err" &
 pid=$!
-sleep 1
+for _ in $(seq 600); do
+  grep -q "settle: " "$work/term.err" && break
+  sleep 0.05
+done
 kill -TERM $pid
 wait $pid
 rc=$?
