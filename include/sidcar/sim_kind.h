@@ -61,6 +61,14 @@ typedef struct scSimKind {
   /// False, or reading past or short of the kind's bytes, refuses the
   /// state.
   bool (*load)(scSim *s, void *data, scStateReader *r);
+  /// The kind's own coordinates for a linearisation (sidcar/sim_linear.h):
+  /// states a step carries, that forces depend on and that no body's pose
+  /// gives (a tire's contact-patch deflections, a shaft's twist), as they
+  /// stand for the next step. Writes them into x (NULL: only counts) and
+  /// returns how many. NULL: the kind has none.
+  int (*coords)(const scSim *s, void *data, double *x);
+  /// Sets them, before a step (the order and count of `coords`).
+  void (*set_coords)(scSim *s, void *data, const double *x);
 } scSimKind;
 
 /// Appends a kind after the built-in ones, for every sc_sim_create from

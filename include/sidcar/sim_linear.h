@@ -8,7 +8,13 @@
 /// not a drive's kinematic body) in tangent coordinates, 12 a body in the
 /// order of the model's bodies: the centre of mass's displacement [m], the
 /// rotation vector of R R0^T [rad], the change of linear velocity [m/s]
-/// and of angular velocity [rad/s], all in world axes.
+/// and of angular velocity [rad/s], all in world axes; then the element
+/// kinds' own coordinates (scSimKind.coords, sidcar/sim_kind.h: each
+/// tire's contact-patch deflections u, v [m], each shaft's twist [rad]),
+/// states a step carries that no pose gives. A state a coordinate refers
+/// to (where a tire's patch is anchored on the road, a twist's zero, a
+/// drivetrain's angle) is a motion of zero frequency: the map has an
+/// eigenvalue 1 for each.
 #ifndef SIDCAR_SIM_LINEAR_H
 #define SIDCAR_SIM_LINEAR_H
 
@@ -20,6 +26,9 @@
 #ifdef __cplusplus
 extern "C" {
 #endif
+
+/// The state's size: 12 x sc_sim_moving_count plus the kinds' coordinates.
+int sc_sim_linear_size(const scSim *s);
 
 /// Number of moving bodies; the model body index of the k-th (or -1).
 int sc_sim_moving_count(const scSim *s);
@@ -48,13 +57,13 @@ void sc_sim_hold_body(scSim *s, int body);
 /// the crank held by its static friction (an engine at rest, ignition off).
 void sc_sim_hold_engines(scSim *s);
 
-/// The step map's Jacobian about the present state: A (n x n, n = 12 x
-/// sc_sim_moving_count, row-major) with dz1 = A dz0 for a step of dt from
+/// The step map's Jacobian about the present state: A (n x n, n =
+/// sc_sim_linear_size, row-major) with dz1 = A dz0 for a step of dt from
 /// a perturbed state, by central differences of `eps` in each tangent
 /// component (m, rad, m/s, rad/s alike). Each evaluation starts from the
-/// saved state, which is put back at the end. Fails if a step fails, or
-/// if two steps from the same state differ (an element with its own state
-/// that the map cannot hold: the message names the body).
+/// saved state (the bodies and every kind's run state, as --save-state
+/// keeps them), which is put back at the end. Fails if a step fails, or
+/// if two steps from the same state differ (the message names the body).
 bool sc_sim_step_jacobian(scSim *s, double eps, double *A, scError *err);
 
 #ifdef __cplusplus

@@ -12,15 +12,17 @@
 #include "modes.h"
 #include "modes_frames.h"
 #include "options.h"
+#include "overrides.h"
 #include "sidcar/format_g9.h"
 #include "sidcar/output_file.h"
 
 typedef struct ModesArgs {
   const char *package_path, *body, *lock, *crank_axis, *output, *frames;
   const char *size, *scenario;
-  double dt, firing_hz, amplitude, frame_cycles;
+  double dt, firing_hz, amplitude, frame_cycles, max_hz;
   long frames_per_cycle;
-  bool no_lock_crank, isolate;
+  bool no_lock_crank, isolate, free_ok;
+  scOptList sets; // --set NAME=VALUE
 } ModesArgs;
 
 static void make_spec(ModesArgs *a, scOption *opt, const char **positional,
@@ -40,6 +42,15 @@ static void make_spec(ModesArgs *a, scOption *opt, const char **positional,
        "hold every body outside the body's group (joined to it by joints) "
        "at rest: the powertrain on its mounts in a vehicle", NULL, false,
        NULL},
+      {"set", SC_OPT_LIST, &a->sets, "", "none", sc_cli_set_help, NULL,
+       false, "NAME=VALUE"},
+      {"free-ok", SC_OPT_FLAG, &a->free_ok, "", "off",
+       "count motions of zero frequency (a vehicle free on the road, a "
+       "tire's or a shaft's reference) instead of refusing them as a free "
+       "mechanism", NULL, false, NULL},
+      SC_OPT_NUM("max-hz", &a->max_hz, "Hz", "all",
+                 "report only the modes up to this undamped frequency (each "
+                 "costs an eigen-solution an iteration)"),
       SC_OPT_STR_AS("crank-axis", "X,Y,Z", &a->crank_axis,
                     "the engine's crank axis",
                     "crank axis in the body's frame, for the torque roll "
@@ -168,6 +179,11 @@ static void print_table(FILE *out, const scModel *m, const scModesOptions *o,
               r->firing_hz / md->f_undamped);
     fputc('\n', out);
   }
+  if (r->zero > 0)
+    fprintf(out, "%d motions of zero frequency (--free-ok)\n", r->zero);
+  if (r->above > 0)
+    fprintf(out, "%d modes above --max-hz %.4g Hz not listed\n", r->above,
+            o->max_hz);
   if (r->firing_hz > 0.0)
     fprintf(out, "idle firing %.4g Hz\n", r->firing_hz);
   if (r->has_tra)
@@ -233,8 +249,9 @@ static void write_json(FILE *f, const scModel *m, const scModesOptions *o,
   fputs(",\n  \"body_rotation\": ", f);
   put_vec(f, r->body_rot, 9);
   fprintf(f, ",\n  \"group_bodies\": %d,\n  \"eigenvalues\": {\"physical\": "
-             "%d, \"constraint\": %d},\n",
-          r->ngroup, r->physical, r->constraint);
+             "%d, \"constraint\": %d, \"zero\": %d, \"above_max_hz\": "
+             "%d},\n",
+          r->ngroup, r->physical, r->constraint, r->zero, r->above);
   fputs("  \"firing_hz\": ", f);
   put_g9(f, r->firing_hz);
   fputs(",\n  \"torque_roll_axis\": ", f);
@@ -310,6 +327,11 @@ int sc_cmd_modes(int argc, char **argv) {
     fprintf(stderr, "sidcar modes: option --dt must be > 0 (got %g)\n", a.dt);
     return SC_EXIT_USAGE;
   }
+  if (sc_options_given(&spec, "max-hz") && !(a.max_hz > 0.0)) {
+    fprintf(stderr, "sidcar modes: option --max-hz must be > 0 (got %g)\n",
+            a.max_hz);
+    return SC_EXIT_USAGE;
+  }
   if (sc_options_given(&spec, "firing-hz") && !(a.firing_hz > 0.0)) {
     fprintf(stderr, "sidcar modes: option --firing-hz must be > 0 (got %g)\n",
             a.firing_hz);
@@ -325,7 +347,12 @@ int sc_cmd_modes(int argc, char **argv) {
     fprintf(stderr, "sidcar modes: %s\n", err.message);
     return SC_EXIT_USAGE;
   }
-  scModel *m = sc_cli_load_model(&spec, a.package_path);
+  scCliOverrides sets;
+  if (!sc_cli_overrides(&a.sets, &sets, &err)) {
+    fprintf(stderr, "sidcar modes: %s\n", err.message);
+    return SC_EXIT_USAGE;
+  }
+  scModel *m = sc_cli_load_model_set(&spec, a.package_path, sets.ov, sets.n);
   if (!m) return SC_EXIT_USAGE;
   scScenario *scen = NULL;
   if (a.scenario && !(scen = sc_scenario_load(a.scenario, &err))) goto done;
@@ -334,6 +361,8 @@ int sc_cmd_modes(int argc, char **argv) {
   o.firing_hz = a.firing_hz;
   o.lock_cranks = !a.no_lock_crank;
   o.isolate = a.isolate;
+  o.free_ok = a.free_ok;
+  if (sc_options_given(&spec, "max-hz")) o.max_hz = a.max_hz;
   if (a.body) {
     int link = sc_model_link_index(m, a.body);
     if (link < 0) {

@@ -66,7 +66,7 @@ typedef struct Work {
   const bool *in_group;     // per moving body of the settled sim
   int *full_body;           // those bodies (model indices)
   int nfull;
-  int n;         // 12 x moving bodies
+  int n;         // the linear state: 12 x moving bodies + coordinates
 } Work;
 
 static bool collect_channels(Work *w, scSim *s, scError *err) {
@@ -135,8 +135,9 @@ static scSim *make_sim(const Work *w, scError *err) {
 }
 
 // The step's Jacobian about the settled state with the channels as
-// set_viscous left them.
-static int jacobian(Work *w, double *A, scError *err) {
+// set_viscous left them, into *A (allocated here, w->n x w->n: the moving
+// bodies' tangents and the kinds' coordinates, sim_linear.h).
+static int jacobian(Work *w, double **A, scError *err) {
   scSim *s = make_sim(w, err);
   if (!s) return 2;
   sc_sim_state_restore(s, w->saved);
@@ -146,7 +147,15 @@ static int jacobian(Work *w, double *A, scError *err) {
       if (!w->in_group[k]) sc_sim_hold_body(s, w->full_body[k]);
   int rc = 0;
   if (!apply_locks(w, s, err)) rc = 2;
-  else if (!sc_sim_step_jacobian(s, w->o->eps, A, err)) rc = 1;
+  if (!rc) {
+    w->n = sc_sim_linear_size(s);
+    *A = malloc(sizeof **A * (size_t)w->n * (size_t)w->n + 1);
+    if (!*A) {
+      sc_error_set(err, "out of memory");
+      rc = 1;
+    }
+  }
+  if (!rc && !sc_sim_step_jacobian(s, w->o->eps, *A, err)) rc = 1;
   sc_sim_destroy(s);
   return rc;
 }
@@ -518,6 +527,10 @@ static int analyse(Work *w, const double *A0, const double *D, int k0,
     }
     r->physical++;
     const double complex *vj = v + (size_t)j * n;
+    if (cabs(mu[j]) < kZeroRate && w->o->free_ok) {
+      r->zero++;
+      continue;
+    }
     if (cabs(mu[j]) < kZeroRate) {
       sc_error_set(err, "a free mechanism: a motion of zero frequency "
                         "(|mu| = %.3g 1/s) moves link '%s' most; lock the "
@@ -534,6 +547,10 @@ static int analyse(Work *w, const double *A0, const double *D, int k0,
       break;
     }
     if (!(cimag(mu[j]) > 0.0)) continue; // the conjugate, or overdamped
+    if (w->o->max_hz > 0.0 && cabs(mu[j]) / (2.0 * kPi) > w->o->max_hz) {
+      r->above++;
+      continue;
+    }
     scMode *md = &r->mode[r->nmode++];
     md->body_shape = sc_calloc((size_t)r->nmoving * 6, sizeof *md->body_shape);
     if (!md->body_shape) {
@@ -617,7 +634,6 @@ static int isolate(Work *w, const scModesOptions *o, scModesResult *r,
     j++;
   }
   r->nmoving = j;
-  w->n = 12 * j;
   return 0;
 }
 
@@ -639,13 +655,10 @@ int sc_modes_compute(scModel *m, const scModesOptions *o, scModesResult *r,
   if (!rc) {
     sc_sim_settle_result(s, &r->settle_s, NULL);
     r->nmoving = sc_sim_moving_count(s);
-    w.n = 12 * r->nmoving;
     r->moving_body = sc_calloc((size_t)r->nmoving + 1, sizeof *r->moving_body);
     in_group = sc_calloc((size_t)r->nmoving + 1, sizeof *in_group);
     w.saved = sc_sim_state_save(s);
-    A0 = malloc(sizeof *A0 * (size_t)w.n * (size_t)w.n + 1);
-    A1 = malloc(sizeof *A1 * (size_t)w.n * (size_t)w.n + 1);
-    if (!r->moving_body || !in_group || !w.saved || !A0 || !A1 ||
+    if (!r->moving_body || !in_group || !w.saved ||
         !collect_channels(&w, s, err)) {
       sc_error_set(err, "out of memory");
       rc = 1;
@@ -689,11 +702,11 @@ int sc_modes_compute(scModel *m, const scModesOptions *o, scModesResult *r,
   if (!rc) rc = isolate(&w, o, r, in_group, &k0, err);
   if (!rc) {
     set_viscous(&w, false);
-    rc = jacobian(&w, A0, err);
+    rc = jacobian(&w, &A0, err);
   }
   if (!rc) {
     set_viscous(&w, true);
-    rc = jacobian(&w, A1, err);
+    rc = jacobian(&w, &A1, err);
   }
   if (w.ch) restore_params(&w);
   if (!rc) {

@@ -25,6 +25,9 @@ typedef struct scModesOptions {
   bool lock_cranks;          ///< lock every sidcar:engine's crank joint
   bool isolate;              ///< hold every body outside the body's group
                              ///< (the powertrain on its mounts in a car)
+  bool free_ok;              ///< count zero-frequency motions (a vehicle
+                             ///< free on the road) instead of exit 2
+  double max_hz;             ///< modes up to this f_undamped [Hz]; 0: all
   bool crank_axis_given;     ///< crank_axis set (else the engine's)
   double crank_axis[3];      ///< in the body's root-link frame [-]
   double eps;                ///< finite-difference step [m, rad, m/s, rad/s]
@@ -74,6 +77,8 @@ typedef struct scModesResult {
   double firing_hz;      ///< idle firing frequency [Hz], 0 if none
   int physical;          ///< eigenvalues taken as the model's (2 a mode)
   int constraint;        ///< eigenvalues of the constraints' correction
+  int zero;              ///< of zero frequency (with free_ok)
+  int above;             ///< modes above max_hz, not listed
   double settle_s;       ///< the static settle's simulated time [s]
   int nlink;
   scPose *link_pose;     ///< nlink: every link's world pose, settled

@@ -142,15 +142,72 @@ static void perturb(dBodyID id, const double *o, int c, double e) {
   }
 }
 
-// One step from the saved state with component c of moving body k
-// perturbed by e (k < 0: none); the tangent of every moving body against
-// `after` (the unperturbed step's end) into out.
-static bool step_from(scSim *s, const double *saved, const double *after,
-                      int k, int c, double e, double *out, scError *err) {
-  sc_sim_state_restore(s, saved);
-  if (k >= 0) {
-    int b = sc_sim_moving_body(s, k);
-    perturb(s->body[b], saved + (size_t)b * kSaved, c, e);
+// The kinds' own coordinates (scSimKind.coords), in table order: how
+// many, or their values into x.
+static int coords_get(const scSim *s, double *x) {
+  int n = 0;
+  for (int k = 0; k < s->nkind; ++k) {
+    const scSimKind *kind = s->kind[k].kind;
+    if (kind->coords) n += kind->coords(s, s->kind[k].data, x ? x + n : NULL);
+  }
+  return n;
+}
+
+static void coords_set(scSim *s, const double *x) {
+  int n = 0;
+  for (int k = 0; k < s->nkind; ++k) {
+    const scSimKind *kind = s->kind[k].kind;
+    if (!kind->coords) continue;
+    int m = kind->coords(s, s->kind[k].data, NULL);
+    if (m > 0 && kind->set_coords) kind->set_coords(s, s->kind[k].data, x + n);
+    n += m;
+  }
+}
+
+// The kind whose coordinate number i is (for messages).
+static const char *coord_kind(const scSim *s, int i) {
+  for (int k = 0, n = 0; k < s->nkind; ++k) {
+    const scSimKind *kind = s->kind[k].kind;
+    if (kind->coords) n += kind->coords(s, s->kind[k].data, NULL);
+    if (i < n) return kind->name;
+  }
+  return "?";
+}
+
+int sc_sim_linear_size(const scSim *s) {
+  return 12 * sc_sim_moving_count(s) + coords_get(s, NULL);
+}
+
+// Where a step starts from: the bodies, every kind's run state, the
+// kinds' coordinates.
+typedef struct Start {
+  double *bodies;       // sc_sim_state_save
+  unsigned char *kinds; // scs_kinds_snapshot
+  size_t nkinds;
+  double *coords;
+  int ncoord;
+  double *work; // the coordinates of one evaluation
+} Start;
+
+// One step from the start with component c of the state perturbed by e
+// (c < 0: none; the bodies' 12 each, then the coordinates); the tangent
+// of every moving body against `after` (the unperturbed step's end) and
+// the coordinates' change from after_coords (NULL: their values) into out.
+static bool step_from(scSim *s, const Start *st, const double *after,
+                      const double *after_coords, int c, double e,
+                      double *out, scError *err) {
+  sc_sim_state_restore(s, st->bodies);
+  if (!scs_kinds_put_back(s, st->kinds, st->nkinds)) {
+    sc_error_set(err, "an element kind refused its own saved state");
+    return false;
+  }
+  int nb = 12 * sc_sim_moving_count(s);
+  memcpy(st->work, st->coords, sizeof *st->work * (size_t)st->ncoord);
+  if (c >= nb) st->work[c - nb] += e;
+  coords_set(s, st->work);
+  if (c >= 0 && c < nb) {
+    int b = sc_sim_moving_body(s, c / 12);
+    perturb(s->body[b], st->bodies + (size_t)b * kSaved, c % 12, e);
   }
   double time = s->time;
   long steps = s->steps;
@@ -160,15 +217,25 @@ static bool step_from(scSim *s, const double *saved, const double *after,
   if (!ok) return false;
   for (int i = 0, b; (b = sc_sim_moving_body(s, i)) >= 0; ++i)
     tangent(s->body[b], after + (size_t)b * kSaved, out + 12 * i);
+  coords_get(s, out + nb);
+  if (after_coords)
+    for (int i = 0; i < st->ncoord; ++i) out[nb + i] -= after_coords[i];
   return true;
 }
 
-// False (message naming the body) unless the tangent d (n) of an
-// unperturbed step against the first is 0.
+// False (message naming the body or the kind) unless the change d (n) of
+// an unperturbed step against the first is 0.
 static bool repeats(const scSim *s, const double *d, int n, const char *when,
                     scError *err) {
+  int nb = 12 * sc_sim_moving_count(s);
   for (int i = 0; i < n; ++i) {
     if (fabs(d[i]) <= 1e-12) continue;
+    if (i >= nb) {
+      sc_error_set(err, "the step does not repeat %s (a coordinate of kind "
+                        "'%s' differs by %.3g)", when, coord_kind(s, i - nb),
+                   d[i]);
+      return false;
+    }
     int b = sc_sim_moving_body(s, i / 12);
     sc_error_set(err, "the step does not repeat %s (body '%s' differs by "
                       "%.3g): an element keeps a state the linearisation "
@@ -180,30 +247,51 @@ static bool repeats(const scSim *s, const double *d, int n, const char *when,
 }
 
 bool sc_sim_step_jacobian(scSim *s, double eps, double *A, scError *err) {
-  int nm = sc_sim_moving_count(s), n = 12 * nm;
-  double *saved = sc_sim_state_save(s), *after = NULL;
+  int n = sc_sim_linear_size(s), nb = 12 * sc_sim_moving_count(s);
+  Start st = {.bodies = sc_sim_state_save(s),
+              .kinds = scs_kinds_snapshot(s, &st.nkinds),
+              .ncoord = coords_get(s, NULL)};
+  st.coords = sc_calloc((size_t)st.ncoord + 1, sizeof *st.coords);
+  st.work = sc_calloc((size_t)st.ncoord + 1, sizeof *st.work);
+  double *after = NULL, *after_coords = NULL;
   double *plus = sc_calloc((size_t)n + 1, sizeof *plus);
   double *minus = sc_calloc((size_t)n + 1, sizeof *minus);
-  bool ok = saved && plus && minus;
+  bool ok = st.bodies && st.kinds && st.coords && st.work && plus && minus;
   if (!ok) sc_error_set(err, "out of memory");
+  if (ok) coords_get(s, st.coords);
   // The unperturbed step, before and after the perturbed ones: its end
   // state must repeat exactly, else some element keeps a state of its own
   // that a restore does not reset (or the perturbations moved it).
-  if (ok) ok = step_from(s, saved, saved, -1, 0, 0.0, plus, err);
-  if (ok) ok = (after = sc_sim_state_save(s)) != NULL;
-  if (ok) ok = step_from(s, saved, after, -1, 0, 0.0, minus, err);
+  if (ok) ok = step_from(s, &st, st.bodies, NULL, -1, 0.0, plus, err);
+  if (ok) {
+    after = sc_sim_state_save(s);
+    after_coords = sc_calloc((size_t)st.ncoord + 1, sizeof *after_coords);
+    ok = after && after_coords;
+    if (!ok) sc_error_set(err, "out of memory");
+  }
+  if (ok) memcpy(after_coords, plus + nb, sizeof *after_coords * (size_t)st.ncoord);
+  if (ok) ok = step_from(s, &st, after, after_coords, -1, 0.0, minus, err);
   if (ok) ok = repeats(s, minus, n, "from the same state", err);
   for (int col = 0; ok && col < n; ++col) {
-    ok = step_from(s, saved, after, col / 12, col % 12, eps, plus, err) &&
-         step_from(s, saved, after, col / 12, col % 12, -eps, minus, err);
+    ok = step_from(s, &st, after, after_coords, col, eps, plus, err) &&
+         step_from(s, &st, after, after_coords, col, -eps, minus, err);
     for (int row = 0; ok && row < n; ++row)
       A[(size_t)row * n + col] = (plus[row] - minus[row]) / (2.0 * eps);
   }
-  if (ok) ok = step_from(s, saved, after, -1, 0, 0.0, minus, err);
+  if (ok) ok = step_from(s, &st, after, after_coords, -1, 0.0, minus, err);
   if (ok) ok = repeats(s, minus, n, "after the perturbed steps", err);
-  if (saved) sc_sim_state_restore(s, saved);
-  free(saved);
+  if (st.bodies) sc_sim_state_restore(s, st.bodies);
+  if (st.kinds && !scs_kinds_put_back(s, st.kinds, st.nkinds) && ok) {
+    sc_error_set(err, "an element kind refused its own saved state");
+    ok = false;
+  }
+  if (st.coords) coords_set(s, st.coords);
+  free(st.bodies);
+  free(st.kinds);
+  free(st.coords);
+  free(st.work);
   free(after);
+  free(after_coords);
   free(plus);
   free(minus);
   return ok;

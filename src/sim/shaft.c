@@ -103,10 +103,46 @@ static bool load_state(scSim *s, void *data, scStateReader *r) {
   return ok;
 }
 
+static bool shaft_moves(const scOdeShaft *e) {
+  dBodyID b1 = e->def.body1, b2 = e->def.body2;
+  return (b1 && !dBodyIsKinematic(b1)) || (b2 && !dBodyIsKinematic(b2));
+}
+
+// The linearisation's coordinate (sidcar/sim_linear.h): the twist the next
+// apply will use, channel.x plus the last step's dt times the rate now
+// (the twist is integrated from the rates: no pose gives it). A shaft
+// between bodies that do not move has none.
+static int coords(const scSim *s, void *data, double *x) {
+  const scOdeShaft *e = data;
+  int n = 0;
+  for (int i = 0; i < s->model->nshaft; ++i) {
+    if (!shaft_moves(&e[i])) continue;
+    if (x) {
+      double axis[3], v;
+      sc_ode_shaft_rate(&e[i], axis, &v);
+      x[n] = e[i].channel.x + e[i].dt_last * v;
+    }
+    n++;
+  }
+  return n;
+}
+
+static void set_coords(scSim *s, void *data, const double *x) {
+  scOdeShaft *e = data;
+  int n = 0;
+  for (int i = 0; i < s->model->nshaft; ++i) {
+    if (!shaft_moves(&e[i])) continue;
+    double axis[3], v;
+    sc_ode_shaft_rate(&e[i], axis, &v);
+    e[i].channel.x = x[n++] - e[i].dt_last * v;
+  }
+}
+
 const scSimKind sc_kind_shaft = {.name = "shaft", .build = build,
                                  .settle = settle, .settled = settled, .restart = restart,
                                  .destroy = scs_kind_free,
-    .save = save_state, .load = load_state};
+    .save = save_state, .load = load_state,
+    .coords = coords, .set_coords = set_coords};
 
 const scOdeShaft *sc_sim_shaft(const scSim *s, int i) {
   const scOdeShaft *e = sc_sim_kind_data(s, &sc_kind_shaft);

@@ -108,4 +108,11 @@ void scs_restart_kinds(scSim *s);
 // kinds.c: the table, built-ins first.
 int scs_kind_table(const scSimKind *const **table);
 
+// Every kind's run state (what --save-state writes of them) into memory
+// (free() it; NULL when out of memory, *n its bytes), and back into the
+// same sim (false if a kind refuses it): the linearisation restarts each
+// step from it (src/sim/linearise.c).
+unsigned char *scs_kinds_snapshot(const scSim *s, size_t *n);
+bool scs_kinds_put_back(scSim *s, const unsigned char *buf, size_t n);
+
 #endif

@@ -566,3 +566,27 @@ done:
   free(buf);
   return ok;
 }
+
+unsigned char *scs_kinds_snapshot(const scSim *s, size_t *n) {
+  scStateWriter w = {NULL, 0, 0, false};
+  for (int k = 0; k < s->nkind; ++k) {
+    const scSimKind *kind = s->kind[k].kind;
+    if (kind->save) kind->save(s, s->kind[k].data, &w);
+  }
+  if (w.failed) {
+    free(w.buf);
+    return NULL;
+  }
+  *n = w.n;
+  return w.buf ? w.buf : sc_calloc(1, 1);
+}
+
+bool scs_kinds_put_back(scSim *s, const unsigned char *buf, size_t n) {
+  scStateReader r = {buf, n, 0, false};
+  for (int k = 0; k < s->nkind; ++k) {
+    const scSimKind *kind = s->kind[k].kind;
+    if (kind->save && !(kind->load && kind->load(s, s->kind[k].data, &r)))
+      return false;
+  }
+  return !r.failed && r.at == r.n;
+}

@@ -177,9 +177,38 @@ static bool load_state(scSim *s, void *data, scStateReader *r) {
   return ok;
 }
 
+// The linearisation's coordinates (sidcar/sim_linear.h): each tire's
+// contact-patch deflections u, v [m], the springs that hold a car at rest
+// fore-aft and sideways (docs/tire.md); none on a wheel that does not move.
+static int coords(const scSim *s, void *data, double *x) {
+  const TireElement *e = data;
+  int n = 0;
+  for (int i = 0; i < s->model->ntire; ++i) {
+    if (dBodyIsKinematic(e[i].ode.wheel)) continue;
+    if (x) {
+      x[n] = e[i].ode.state.u;
+      x[n + 1] = e[i].ode.state.v;
+    }
+    n += 2;
+  }
+  return n;
+}
+
+static void set_coords(scSim *s, void *data, const double *x) {
+  TireElement *e = data;
+  int n = 0;
+  for (int i = 0; i < s->model->ntire; ++i) {
+    if (dBodyIsKinematic(e[i].ode.wheel)) continue;
+    e[i].ode.state.u = x[n];
+    e[i].ode.state.v = x[n + 1];
+    n += 2;
+  }
+}
+
 const scSimKind sc_kind_tire = {.name = "tire", .build = build,
                                 .destroy = destroy,
-    .save = save_state, .load = load_state};
+    .save = save_state, .load = load_state,
+    .coords = coords, .set_coords = set_coords};
 
 const scTireState *sc_sim_tire_state(const scSim *s, int i) {
   const TireElement *e = sc_sim_kind_data(s, &sc_kind_tire);
