@@ -180,10 +180,11 @@ static void print_table(FILE *out, const scModel *m, const scModesOptions *o,
     fputc('\n', out);
   }
   if (r->zero > 0)
-    fprintf(out, "%d motions of zero frequency (--free-ok)\n", r->zero);
+    fprintf(out, "%d motion%s of zero frequency (--free-ok)\n", r->zero,
+            r->zero == 1 ? "" : "s");
   if (r->above > 0)
-    fprintf(out, "%d modes above --max-hz %.4g Hz not listed\n", r->above,
-            o->max_hz);
+    fprintf(out, "%d mode%s above --max-hz %.4g Hz not listed\n", r->above,
+            r->above == 1 ? "" : "s", o->max_hz);
   if (r->firing_hz > 0.0)
     fprintf(out, "idle firing %.4g Hz\n", r->firing_hz);
   if (r->has_tra)

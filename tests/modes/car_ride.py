@@ -219,11 +219,12 @@ def check_car_ride(SIDCAR, SRC, WORK, check):
     if not fore_aft:
         return
     fa = fore_aft[0]
-    # The free responses, from 0.3 s (the pulse is over at 0.15 s and the
-    # wheel hop and mount modes, 9-27 Hz at zeta 0.05-0.3, have decayed by
-    # e^-3 or more) to the end: the poles of bounce, pitch and the fore-aft
-    # mode (the body's x takes part in all three), started 3 % off the
-    # linearisation's so that the fit finds the data's own optimum.
+    # The free responses, from 0.3 s (the pulse is over at 0.15 s: the
+    # first cycles; the wheel hop and mount modes, 9-27 Hz, stay in the
+    # residual at a few % of the body's motion) to the end: the poles of
+    # bounce, pitch and the fore-aft mode (the body's x takes part in all
+    # three), started 3 % off the linearisation's so that the fit finds the
+    # data's own optimum.
     for name, key, tol_what in (("free_lossless", "f_undamped_hz", "f0"),
                                 ("free_damped", "f_damped_hz", "fd")):
         t, x, z, th = body_motion(os.path.join(runs[name], "channels.csv"))

@@ -37,6 +37,9 @@ expect 2 "option --crank-axis: the axis must not be 0" "$rig" --crank-axis 0,0,0
 expect 2 "option --crank-axis" "$rig" --crank-axis 1,2
 expect 2 "option --dt must be > 0" "$rig" --dt 0
 expect 2 "option --firing-hz must be > 0" "$rig" --firing-hz -3
+expect 2 "option --max-hz must be > 0" "$rig" --max-hz 0
+expect 2 "option --set mount_foo.z.k=1: unknown element" "$rig" \
+  --set mount_foo.z.k=1
 expect 2 "give one URDF file" --body block
 expect 2 "no-such.urdf" "$work/no-such.urdf"
 expect 2 "no-such.yaml" "$rig" --scenario "$work/no-such.yaml"
@@ -45,6 +48,21 @@ expect 2 "input 'nosuch'" "$rig" --scenario "$work/bad_input.yaml"
 # the crank left free: zero frequency, named
 expect 2 "free mechanism.*link 'crankshaft'" "$src/vehicles/powertrain.urdf" \
   --body block --no-lock-crank
+# ... counted with --free-ok (the crank's rotation on its static friction),
+# and --max-hz leaves the modes above it out
+rm -rf "$work/out"
+if "$sidcar" modes "$src/vehicles/powertrain.urdf" --body block \
+    --no-lock-crank --free-ok --max-hz 10 --output "$work/out" \
+    >"$work/stdout" 2>"$work/stderr"; then
+  grep -q "^1 motion of zero frequency (--free-ok)" "$work/stdout" &&
+    grep -q "modes above --max-hz 10 Hz not listed" "$work/stdout" &&
+    grep -q '"zero": 1,' "$work/out/modes.json" &&
+    ! grep -q '"f_undamped_hz": [1-9][0-9]' "$work/out/modes.json" &&
+    ok "--free-ok: the free crank counted; --max-hz 10: none above" ||
+    bad "--free-ok --max-hz: $(cat "$work/stdout")"
+else
+  bad "--free-ok: $(cat "$work/stderr")"
+fi
 # nothing holds the bob: no static equilibrium (exit 1, as a run's)
 expect 1 "no static equilibrium.*link 'bob'" "$src/tests/sim/free_fall.urdf"
 
