@@ -175,6 +175,17 @@ def free_decay(t, y, cycles):
     return 1 / period, sigma / math.hypot(sigma, wd)
 
 
+def decrement_per_cycle(t, y, cycles):
+    """The damping ratio of each cycle: the log decrement of the half-cycle
+    amplitudes (as free_decay's) one period apart, cycle by cycle."""
+    zc = [t[i] - y[i] * (t[i + 1] - t[i]) / (y[i + 1] - y[i])
+          for i in range(len(y) - 1) if y[i] * y[i + 1] < 0][:2 * cycles + 1]
+    peaks = [np.max(np.abs(y[(t > a) & (t < b)])) for a, b in zip(zc[:-1], zc[1:])]
+    amp = [(a + b) / 2 for a, b in zip(peaks[:-1], peaks[1:])]
+    d = [math.log(amp[i] / amp[i + 2]) for i in range(0, len(amp) - 2, 2)]
+    return [v / math.hypot(v, 2 * math.pi) for v in d]
+
+
 M, _ = rig.matrices(preload=True)
 tg, omega1, omega2 = 0.15, 2.0, 2.0  # every channel of the rig
 limit_hz = 2 * (omega1 + omega2) / tg / (2 * math.pi)
@@ -221,6 +232,17 @@ for k in range(6):
     else:
         print("  (mode %d above the mean-loop limit %.2f Hz: damping not "
               "asserted)" % (k + 1, limit_hz))
+    # printed: each of the first cycles' decrement against zeta, and how
+    # much of the other modes the modal filter leaves (their largest modal
+    # coordinate against this one's)
+    others = np.delete(np.linalg.solve(shapes, X.T).T[sel], k, axis=1)
+    print("  mode %d: zeta by cycle %s (%s); the other modes' coordinates "
+          "%.3f of this one's" %
+          (k + 1, " ".join("%.4f" % z for z in
+                           decrement_per_cycle(t[sel], eta[sel], 5)),
+           " ".join("%+.1f %%" % (100 * (m["zeta"] / z - 1)) for z in
+                    decrement_per_cycle(t[sel], eta[sel], 5)),
+           np.max(np.abs(others)) / np.max(np.abs(eta[sel]))))
 
 # -- the powertrain ---------------------------------------------------------
 pt = modes(POWERTRAIN, os.path.join(WORK, "powertrain"), "--body", "block")
