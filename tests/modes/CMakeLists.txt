@@ -13,8 +13,10 @@ if(TARGET sidcar_modes)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/modes_cli.sh
             $<TARGET_FILE:sidcar> ${CMAKE_SOURCE_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/modes_cli)
-  # The global car's powertrain on its mounts (settle 6 s of the car: about
-  # 20 s): in the first round only, with the car's other full acceptance.
+  # The global car's powertrain on its mounts and its body's bounce and
+  # pitch against two free responses (five settles of the car: about 70 s
+  # on a loaded 2-core machine): in the first round only, with the car's
+  # other full acceptance.
   if(SIDCAR_FULL_ACCEPTANCE)
     add_test(NAME modes_global_car
       COMMAND ${SIDCAR_SYSTEM_PYTHON3}
