@@ -14,8 +14,8 @@ if(TARGET sidcar_modes)
             $<TARGET_FILE:sidcar> ${CMAKE_SOURCE_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/modes_cli)
   # The global car's powertrain on its mounts and its body's bounce and
-  # pitch against two free responses (five settles of the car: about 70 s
-  # on a loaded 2-core machine): in the first round only, with the car's
+  # pitch against two free responses (five settles of the car: about 30 s,
+  # 70 s on a loaded 2-core machine): in the first round only, with the car's
   # other full acceptance.
   if(SIDCAR_FULL_ACCEPTANCE)
     add_test(NAME modes_global_car
