@@ -137,5 +137,11 @@ int scs_kind_table(const scSimKind *const **table);
 unsigned char *scs_snapshot_take(const scSim *s, size_t *size);
 bool scs_snapshot_restore(scSim *s, const unsigned char *snap, size_t size,
                           scError *err);
+// Every kind's run state (what --save-state writes of them) into memory
+// (free() it; NULL when out of memory, *n its bytes), and back into the
+// same sim (false if a kind refuses it): the linearisation restarts each
+// step from it (src/sim/linearise.c).
+unsigned char *scs_kinds_snapshot(const scSim *s, size_t *n);
+bool scs_kinds_put_back(scSim *s, const unsigned char *buf, size_t n);
 
 #endif

@@ -585,18 +585,24 @@ done:
   return ok;
 }
 
-// ------------------------------------------------ in memory (the settle)
+// ------------------------------------------------ in memory (the settle,
+// the linearisation)
 
-unsigned char *scs_snapshot_take(const scSim *s, size_t *size) {
+// The kinds' part only, or the bodies' too.
+static unsigned char *snapshot(const scSim *s, bool bodies, size_t *size) {
   scStateWriter w = {NULL, 0, 0, false};
-  write_bodies(s, &w);
+  if (bodies) write_bodies(s, &w);
   write_kinds(s, &w);
   if (w.failed) {
     free(w.buf);
     return NULL;
   }
   *size = w.n;
-  return w.buf;
+  return w.buf ? w.buf : sc_calloc(1, 1);
+}
+
+unsigned char *scs_snapshot_take(const scSim *s, size_t *size) {
+  return snapshot(s, true, size);
 }
 
 bool scs_snapshot_restore(scSim *s, const unsigned char *snap, size_t size,
@@ -610,4 +616,15 @@ bool scs_snapshot_restore(scSim *s, const unsigned char *snap, size_t size,
     return false;
   }
   return true;
+}
+
+unsigned char *scs_kinds_snapshot(const scSim *s, size_t *n) {
+  return snapshot(s, false, n);
+}
+
+bool scs_kinds_put_back(scSim *s, const unsigned char *buf, size_t n) {
+  scStateReader r = {buf, n, 0, false};
+  scError err = {{0}};
+  return load_kinds(&r, s, "the kinds' snapshot", &err) && !r.failed &&
+         r.at == r.n;
 }
