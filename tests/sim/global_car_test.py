@@ -19,9 +19,9 @@ startup_flat again, then checks the physics in their channels.csv:
   5 golden mount forces (tests/sim/golden/startup_flat_mounts.csv: per
     phase mean and deviation), reruns byte-identical; the idle golden
     (tests/sim/golden/startup_idle_mounts.csv: each mount force's average
-    and order 2 over 20 engine cycles), with the runs that show what it
+    and order 2 over 80 engine cycles), with the runs that show what it
     sees (a 5 % stiffer mount: >= 5 tolerances; a 1e-9 heavier block:
-    <= 0.5);
+    <= 0.2);
   6 every value finite.
 Usage: global_car_test.py SIDCAR SOURCE_DIR WORKDIR [--update-golden]
 """
@@ -803,10 +803,10 @@ def golden(exe, src, work, flat, update):
 
 # ------------------------------------------------------------ idle golden
 # Issue 14: a golden that a 5 % stiffer mount moves by at least 5 times its
-# tolerance while a 1e-9 heavier block moves it by at most 0.5 of it. The
+# tolerance while a 1e-9 heavier block moves it by at most 0.2 of it. The
 # car parked at idle (vehicles/startup_idle.yaml); per mount force
 # component (world axes), the crank-angle average and the order-2
-# amplitude over 20 whole engine cycles (4 pi each) from the first cycle
+# amplitude over 80 whole engine cycles (4 pi each) from the first cycle
 # start after 1 s. Whole cycles in crank angle, not a time window: the
 # firing events snap to whole steps, and a perturbation far above
 # round-off shifts them by a step here and there; averaged over whole
@@ -814,7 +814,7 @@ def golden(exe, src, work, flat, update):
 # where a 5 % mount moves its own load share by 1.7 to 2.9 N (measured,
 # printed below). Tolerance: 0.1 N + 0.2 % of the value.
 
-IDLE_CYCLES = 20
+IDLE_CYCLES = 80
 IDLE_FROM = 1.0  # [s]: the starter is out at 0.8 s, the governor holds 800 rpm
 IDLE_TOL = (0.1, 0.002)  # [N], relative
 
@@ -841,7 +841,7 @@ def idle_stats(r):
     start = math.ceil(th[i0] / (4 * math.pi)) * 4 * math.pi
     end = start + IDLE_CYCLES * 4 * math.pi
     idx = [i for i in range(1, len(t) - 1) if start <= th[i] < end]
-    check(th[idx[-1]] > end - 0.1, "idle golden: 20 whole cycles recorded")
+    check(th[idx[-1]] > end - 0.1, f"idle golden: {IDLE_CYCLES} whole cycles recorded")
     out = []
     for m in MOUNTS:
         for c in "xyz":
@@ -904,17 +904,15 @@ def idle_golden(exe, src, work, root, masses, update):
                  [f"link:block.mass={mass:.12g}"])
     if r:
         d, where = idle_distance(idle_stats(r), stats)
-        # At most 0.5: the engine's run-up carries a tiny perturbation to
-        # a finite one, the same size whatever its start: pointwise the
-        # torque rod's fore-aft force of the two runs parts by 3-5 N (of
-        # its 23 N order 2) with either engine model, the reduced one (the
-        # car's, issue 13) by 0.9 s, the multibody one by 1.5 s, so the
-        # reduced one's window (from 1 s) sees all of it: 0.42, 0.26, 0.27
-        # tolerances for +1e-9, -1e-9, +1e-8 of the block mass (multibody:
-        # 0.105, 0.111, 0.069). Still 19 times below what a 5 % stiffer
-        # mount does (>= 9.7).
-        check(d <= 0.5, f"idle golden: the block 1e-9 heavier moves it by "
-              f"{d:.3f} tolerances (at {where}; at most 0.5)")
+        # At most 0.2 (issue 14). The idle is chaotic to a degree: any
+        # perturbation, 1e-9 or 1e-8 of the block's mass, parts the two
+        # runs' torque-rod forces by the same 3-5 N pointwise within a
+        # second of the run-up; what is left after averaging over whole
+        # cycles falls with their number: with the reduced engine 0.36,
+        # 0.23 and 0.075 tolerances (worst of +1e-9, -1e-9, +1e-8) over 20,
+        # 40 and 80 cycles (session 6), hence 80.
+        check(d <= 0.2, f"idle golden: the block 1e-9 heavier moves it by "
+              f"{d:.3f} tolerances (at {where}; at most 0.2)")
 
 
 if __name__ == "__main__":
