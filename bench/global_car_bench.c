@@ -361,26 +361,11 @@ static void print_row(const char *name, const Result *r) {
 }
 
 // The file's model with its sidcar:engine's model attribute set to `which`
-// ("reduced" or "multibody"), the rest as written.
+// ("reduced" or "multibody"), the rest as written (run --set's way).
 static scModel *load_engine_model(const char *urdf, const char *which,
                                   scError *err) {
-  FILE *f = fopen(urdf, "rb");
-  if (!f) return NULL;
-  static char buf[1 << 18], out[(1 << 18) + 64];
-  size_t n = fread(buf, 1, sizeof buf - 1, f);
-  fclose(f);
-  buf[n] = 0;
-  const char *tag = "<sidcar:engine name=\"engine\"";
-  char *p = strstr(buf, tag);
-  if (!p) return NULL;
-  char *q = p + strlen(tag);
-  // drop a model="..." the file gives right after the name
-  const char *rest = q;
-  if (strncmp(q, " model=\"", 8) == 0) rest = strchr(q + 8, '"') + 1;
-  snprintf(out, sizeof out, "%.*s model=\"%s\"%s", (int)(q - buf), buf, which,
-           rest);
-  return sc_model_load_urdf_string(out, strlen(out), urdf,
-                                   SIDCAR_SOURCE_DIR "/vehicles", NULL, err);
+  const scOverride ov = {"engine.model", which};
+  return sc_model_load_urdf_set(urdf, NULL, &ov, 1, err);
 }
 
 static void print_census(const char *name, const Census *c) {

@@ -370,7 +370,7 @@
        fmep = 0.97 + 0.15 N + 0.05 N^2 bar, N in 1000 rpm), starter (1.2 kW
        class: 11 N m stall at the pinion, 3000 rpm free, 132/11 teeth) and
        governor (idle 800 rpm) are the defaults, sources in docs/engine.md. -->
-  <sidcar:engine name="engine" crank="crank" pistons="bore1 bore2 bore3 bore4"
+  <sidcar:engine name="engine" model="multibody" crank="crank" pistons="bore1 bore2 bore3 bore4"
                  firing_order="1 3 4 2"
                  bore="0.0765" stroke="0.0756" conrod="0.136"
                  compression_ratio="10.5"

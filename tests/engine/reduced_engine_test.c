@@ -19,30 +19,17 @@ static const char *kFile = SIDCAR_SOURCE_DIR "/vehicles/powertrain.urdf";
 
 static scModel *load(bool reduced) {
   scError err = {{0}};
-  FILE *f = fopen(kFile, "rb");
-  if (!f) return NULL;
-  static char buf[1 << 16], out[(1 << 16) + 32];
-  size_t n = fread(buf, 1, sizeof buf - 1, f);
-  fclose(f);
-  buf[n] = 0;
-  const char *tag = "<sidcar:engine name=\"engine\"";
-  char *p = strstr(buf, tag);
-  if (!p) return NULL;
-  size_t head = (size_t)(p - buf) + strlen(tag);
-  snprintf(out, sizeof out, "%.*s%s%s", (int)head, buf,
-           reduced ? " model=\"reduced\"" : " model=\"multibody\"",
-           buf + head);
   // The reference without the piston pins' post-step projection (the
   // file's default, issue 14 item 6): its position moves feed the block a
   // velocity no force explains, which moves the gearbox mount's fore-aft
   // mean by 1.8 % of its RMS (measured); the comparison is between the two
   // dynamics, the mechanism closed by ODE's ERP as before.
-  for (char *q = strstr(out, " project=\"true\""); q;
-       q = strstr(q, " project=\"true\""))
-    memmove(q, q + 15, strlen(q + 15) + 1);
-  scModel *m = sc_model_load_urdf_string(out, strlen(out), kFile,
-                                         SIDCAR_SOURCE_DIR "/vehicles", NULL,
-                                         &err);
+  const scOverride ov[] = {
+      {"engine.model", reduced ? "reduced" : "multibody"},
+      {"piston_pin1.project", "false"}, {"piston_pin2.project", "false"},
+      {"piston_pin3.project", "false"}, {"piston_pin4.project", "false"}};
+  scModel *m = sc_model_load_urdf_set(kFile, NULL, ov,
+                                      (int)(sizeof ov / sizeof ov[0]), &err);
   if (!m) fprintf(stderr, "%s\n", err.message);
   return m;
 }
