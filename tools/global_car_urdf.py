@@ -74,7 +74,9 @@ HEADER = """
     inclination 9.8 deg, caster 1.8 deg. Spring 24.4 kN/m along the strut
     (22 kN/m at the wheel, motion ratio about 0.95: body frequency 1.3 Hz),
     bump stop 70 mm and rebound stop 90 mm from the design position
-    (c d^2, c = 1.25e7 N/m^2). Shock absorber force-velocity curve,
+    (c d^2, c = 1.25e7 N/m^2); the spring's SID loss on the tangent
+    stiffness (the top-out holds its preload at its free length, where the
+    default secant would count it). Shock absorber force-velocity curve,
     digressive, rebound about twice compression: 200 N at 0.1 m/s bump,
     400 N at 0.1 m/s rebound (0.55 of critical at low speed), 1000 /
     2400 N at 1 m/s (Reimpell, The Automotive Chassis, ch. 5).
@@ -326,7 +328,12 @@ SPRING_F = (24400.0, 3250.0)      # strut spring rate [N/m], static load [N]
 
 def stop_block(bump, rebound, k, load, coef):
     """SID spring with offset (free position) and stops from the design
-    position: bump/rebound travel [m or rad] to the stops."""
+    position: bump/rebound travel [m or rad] to the stops. The rebound
+    stop (top-out) holds the spring's preload at full extension, so it is
+    engaged at the spring's free length (x = 0): its damping stiffness is
+    the tangent (stiffness="tangent", k at the static deflection), not the
+    default secant through spl(0), which counts the top-out's force at
+    x = 0 (8x k, session 6)."""
     offset = -load / k
     return (offset,
             f'    <stop side="compression" gap="{bump - offset:.6g}" '
@@ -369,7 +376,8 @@ def front_corner(s, sgn):
     k, load = SPRING_F
     offset, stops = stop_block(0.07, 0.09, k, load, 1.25e7)
     w(f'  <sidcar:sid joint="strut_f{s}" name="spring_f{s}" k="{k:g}" '
-      f'offset="{offset:.6g}" loss="0.05" omega1="2">\n{stops}'
+      f'offset="{offset:.6g}" loss="0.05" omega1="2" stiffness="tangent">'
+      f'\n{stops}'
       '  </sidcar:sid>\n')
     w(f'  <sidcar:damper name="shock_f{s}" joint="strut_f{s}"\n'
       '                 curve="-1.0:-2400 -0.3:-1100 -0.1:-400 0:0 '
@@ -426,7 +434,8 @@ def rear_corner(s, sgn):
     offset, stops = stop_block(0.07 / ARM_L, 0.09 / ARM_L, kt, lt,
                                1.25e7 * ARM_L ** 3)
     w(f'  <sidcar:sid joint="susp_r{s}" name="spring_r{s}" k="{kt:g}" '
-      f'offset="{offset:.6g}" loss="0.05" omega1="2">\n{stops}'
+      f'offset="{offset:.6g}" loss="0.05" omega1="2" stiffness="tangent">'
+      f'\n{stops}'
       '  </sidcar:sid>\n')
     # Damper: the front curve x 0.8 at the wheel, as torsion on the pivot.
     pts = [(-1.0, -2400), (-0.3, -1100), (-0.1, -400), (0, 0), (0.1, 200),

@@ -42,7 +42,10 @@
     cars). Without the powertrain the car rides high at the front; the
     free lengths (the SID `offset`) are set so that this chassis alone
     settles near the zero configuration. The spring is SID with a small
-    loss factor 0.05 (coil spring and top-mount rubber), omega_1 = 2 1/s.
+    loss factor 0.05 (coil spring and top-mount rubber), omega_1 = 2 1/s,
+    on the tangent stiffness (stiffness="tangent": the rebound stop is
+    engaged at the free length, x = 0, so the default secant through
+    spl(0) would count its force: several times k).
     Progressive stops: bump stop after 70 mm of wheel travel in
     compression from the design position, rebound stop after 90 mm of
     extension, each c d^2 with c = 1.25e7 N/m^2 at the wheel (5 kN 20 mm
@@ -139,7 +142,7 @@
       <material name="tire_black"/>
     </visual>
   </link>
-  <sidcar:sid joint="susp_fl" name="spring_fl" k="4455.0" offset="-0.24272" loss="0.05" omega1="2">
+  <sidcar:sid joint="susp_fl" name="spring_fl" k="4455.0" offset="-0.24272" loss="0.05" omega1="2" stiffness="tangent">
     <stop side="compression" gap="0.39828" coef="1.139e+06" exp="2"/>
     <stop side="rebound" gap="-0.04272" coef="1.139e+06" exp="2"/>
   </sidcar:sid>
@@ -186,7 +189,7 @@
       <material name="tire_black"/>
     </visual>
   </link>
-  <sidcar:sid joint="susp_fr" name="spring_fr" k="4455.0" offset="-0.24272" loss="0.05" omega1="2">
+  <sidcar:sid joint="susp_fr" name="spring_fr" k="4455.0" offset="-0.24272" loss="0.05" omega1="2" stiffness="tangent">
     <stop side="compression" gap="0.39828" coef="1.139e+06" exp="2"/>
     <stop side="rebound" gap="-0.04272" coef="1.139e+06" exp="2"/>
   </sidcar:sid>
@@ -233,7 +236,7 @@
       <material name="tire_black"/>
     </visual>
   </link>
-  <sidcar:sid joint="susp_rl" name="spring_rl" k="4050.0" offset="-0.25075" loss="0.05" omega1="2">
+  <sidcar:sid joint="susp_rl" name="spring_rl" k="4050.0" offset="-0.25075" loss="0.05" omega1="2" stiffness="tangent">
     <stop side="compression" gap="0.40631" coef="1.139e+06" exp="2"/>
     <stop side="rebound" gap="-0.05075" coef="1.139e+06" exp="2"/>
   </sidcar:sid>
@@ -280,7 +283,7 @@
       <material name="tire_black"/>
     </visual>
   </link>
-  <sidcar:sid joint="susp_rr" name="spring_rr" k="4050.0" offset="-0.25075" loss="0.05" omega1="2">
+  <sidcar:sid joint="susp_rr" name="spring_rr" k="4050.0" offset="-0.25075" loss="0.05" omega1="2" stiffness="tangent">
     <stop side="compression" gap="0.40631" coef="1.139e+06" exp="2"/>
     <stop side="rebound" gap="-0.05075" coef="1.139e+06" exp="2"/>
   </sidcar:sid>

@@ -63,7 +63,9 @@
     inclination 9.8 deg, caster 1.8 deg. Spring 24.4 kN/m along the strut
     (22 kN/m at the wheel, motion ratio about 0.95: body frequency 1.3 Hz),
     bump stop 70 mm and rebound stop 90 mm from the design position
-    (c d^2, c = 1.25e7 N/m^2). Shock absorber force-velocity curve,
+    (c d^2, c = 1.25e7 N/m^2); the spring's SID loss on the tangent
+    stiffness (the top-out holds its preload at its free length, where the
+    default secant would count it). Shock absorber force-velocity curve,
     digressive, rebound about twice compression: 200 N at 0.1 m/s bump,
     400 N at 0.1 m/s rebound (0.55 of critical at low speed), 1000 /
     2400 N at 1 m/s (Reimpell, The Automotive Chassis, ch. 5).
@@ -595,7 +597,7 @@
     <axis xyz="-0.0307838 -0.169311 0.985082"/>
     <limit lower="-0.2" upper="0.2" effort="1e5" velocity="50"/>
   </joint>
-  <sidcar:sid joint="strut_fl" name="spring_fl" k="24400" offset="-0.133197" loss="0.05" omega1="2">
+  <sidcar:sid joint="strut_fl" name="spring_fl" k="24400" offset="-0.133197" loss="0.05" omega1="2" stiffness="tangent">
     <stop side="compression" gap="0.203197" coef="1.25e+07" exp="2"/>
     <stop side="rebound" gap="-0.0431967" coef="1.25e+07" exp="2"/>
   </sidcar:sid>
@@ -706,7 +708,7 @@
     <axis xyz="-0.0307838 0.169311 0.985082"/>
     <limit lower="-0.2" upper="0.2" effort="1e5" velocity="50"/>
   </joint>
-  <sidcar:sid joint="strut_fr" name="spring_fr" k="24400" offset="-0.133197" loss="0.05" omega1="2">
+  <sidcar:sid joint="strut_fr" name="spring_fr" k="24400" offset="-0.133197" loss="0.05" omega1="2" stiffness="tangent">
     <stop side="compression" gap="0.203197" coef="1.25e+07" exp="2"/>
     <stop side="rebound" gap="-0.0431967" coef="1.25e+07" exp="2"/>
   </sidcar:sid>
@@ -788,7 +790,7 @@
     <axis xyz="0 1 0"/>
     <limit lower="-0.3" upper="0.25" effort="1e5" velocity="50"/>
   </joint>
-  <sidcar:sid joint="susp_rl" name="spring_rl" k="4050" offset="-0.245222" loss="0.05" omega1="2">
+  <sidcar:sid joint="susp_rl" name="spring_rl" k="4050" offset="-0.245222" loss="0.05" omega1="2" stiffness="tangent">
     <stop side="compression" gap="0.400778" coef="1.13906e+06" exp="2"/>
     <stop side="rebound" gap="-0.0452222" coef="1.13906e+06" exp="2"/>
   </sidcar:sid>
@@ -837,7 +839,7 @@
     <axis xyz="0 1 0"/>
     <limit lower="-0.3" upper="0.25" effort="1e5" velocity="50"/>
   </joint>
-  <sidcar:sid joint="susp_rr" name="spring_rr" k="4050" offset="-0.245222" loss="0.05" omega1="2">
+  <sidcar:sid joint="susp_rr" name="spring_rr" k="4050" offset="-0.245222" loss="0.05" omega1="2" stiffness="tangent">
     <stop side="compression" gap="0.400778" coef="1.13906e+06" exp="2"/>
     <stop side="rebound" gap="-0.0452222" coef="1.13906e+06" exp="2"/>
   </sidcar:sid>
