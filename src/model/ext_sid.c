@@ -151,6 +151,17 @@ bool sc_ext_sid_block(scLoader *ld, const scXmlElem *e, const char *ctx,
   scError e2 = {{0}};
   if (!sc_sid_validate_as(p, "'", "'", &e2))
     return sc_ld_error(ld, e->line, "%s: %s", ctx, e2.message);
+  // The secant |spl(x) - spl(0)| / x takes spl(0) as the unloaded state: a
+  // stop engaged at x = 0 (a negative gap: a top-out holding a spring's
+  // preload) puts its force into every k_s (8x k on a car's strut).
+  double f0 = sc_curve_force_at_zero(&p->curve);
+  if (p->stiffness == SC_SID_SECANT && p->loss > 0.0 && f0 != 0.0 &&
+      !sc_ld_warn(ld, e->line, false, "%s: the backbone is %g at x = 0 (a "
+                  "stop engaged there): the secant damping stiffness "
+                  "|spl(x) - spl(0)| / x counts it; stiffness=\"tangent\" "
+                  "(or \"fixed\") damps with the spring's own rate",
+                  ctx, f0))
+    return false;
   return true;
 }
 

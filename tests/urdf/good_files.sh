@@ -56,6 +56,33 @@ rc=$?
 [ $rc -eq 0 ] && grep -q '^warning: .*merge.urdf:[0-9]*: .*bracket.stl.*blocks a run' "$TMP/w" &&
   ok "missing collision mesh: exit 0, a blocking warning" ||
   bad "missing collision mesh: exit $rc; $(cat "$TMP/w")"
+# a stop engaged at x = 0 (a top-out holding a spring's preload) under the
+# default secant damping stiffness: exit 0, a warning at the element's line
+# that names the way out; with stiffness="tangent" none
+topout() {
+  cat <<EOF2
+<?xml version="1.0"?>
+<robot name="topout" xmlns:sidcar="https://sidcar.dev/urdf">
+  <link name="world"/>
+  <link name="mass"><inertial><mass value="10"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <joint name="slide" type="prismatic"><parent link="world"/><child link="mass"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <sidcar:sid joint="slide" k="1e4" loss="0.1" omega1="2"$1>
+    <stop side="rebound" gap="-0.01" coef="1e7" exp="2"/>
+  </sidcar:sid>
+</robot>
+EOF2
+}
+topout "" >"$TMP/topout.urdf"
+"$EXE" check "$TMP/topout.urdf" >"$TMP/t" 2>"$TMP/tw"
+rc=$?
+[ $rc -eq 0 ] && grep -q "^warning: .*topout.urdf:6: .*the backbone is -1000 at x = 0.*stiffness=\"tangent\"" "$TMP/tw" &&
+  ok "secant SID on a stop engaged at x = 0: exit 0, a warning at its line" ||
+  bad "secant SID on a stop engaged at x = 0: exit $rc; $(cat "$TMP/tw")"
+topout ' stiffness="tangent"' >"$TMP/topout.urdf"
+"$EXE" check "$TMP/topout.urdf" >"$TMP/t" 2>"$TMP/tw"
+rc=$?
+[ $rc -eq 0 ] && [ ! -s "$TMP/tw" ] && ok "the same with stiffness=tangent: no warning" ||
+  bad "stiffness=tangent: exit $rc; $(cat "$TMP/tw")"
 # ROS_PACKAGE_PATH stands in for --package-path
 ROS_PACKAGE_PATH="/nonexistent:$DIR/packages" "$EXE" check "$DIR/merge.urdf" \
   >/dev/null 2>"$TMP/w"
