@@ -155,7 +155,9 @@ bool sc_ext_sid_block(scLoader *ld, const scXmlElem *e, const char *ctx,
   // stop engaged at x = 0 (a negative gap: a top-out holding a spring's
   // preload) puts its force into every k_s (8x k on a car's strut).
   double f0 = sc_curve_force_at_zero(&p->curve);
+  // (A table off the origin is measured from spl(0) on purpose: no word.)
   if (p->stiffness == SC_SID_SECANT && p->loss > 0.0 && f0 != 0.0 &&
+      p->curve.kind != SC_CURVE_TABLE &&
       !sc_ld_warn(ld, e->line, false, "%s: the backbone is %g at x = 0 (a "
                   "stop engaged there): the secant damping stiffness "
                   "|spl(x) - spl(0)| / x counts it; stiffness=\"tangent\" "
