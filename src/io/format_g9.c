@@ -37,6 +37,21 @@ static int put_uint(unsigned long n, char *out) {
   return k;
 }
 
+// The nine digits of d in [1e8, 1e9), two at a time.
+static void put_nine(unsigned long d, char dig[9]) {
+  static const char kPairs[201] =
+      "00010203040506070809101112131415161718192021222324252627282930313233"
+      "34353637383940414243444546474849505152535455565758596061626364656667"
+      "6869707172737475767778798081828384858687888990919293949596979899";
+  for (int i = 7; i >= 1; i -= 2) {
+    unsigned long r = d % 100;
+    d /= 100;
+    dig[i] = kPairs[2 * r];
+    dig[i + 1] = kPairs[2 * r + 1];
+  }
+  dig[0] = (char)('0' + d);
+}
+
 size_t sc_format_g9(double v, char out[SC_G9_MAX]) {
   if (!isfinite(v)) return fallback(v, out);
   const double given = v;
@@ -47,18 +62,22 @@ size_t sc_format_g9(double v, char out[SC_G9_MAX]) {
     *p = '\0';
     return (size_t)(p - out);
   }
-  // Nine significant digits: d = round(v 10^(8 - x)) in [1e8, 1e9).
-  int x = (int)floor(log10(v));
+  // Nine significant digits: d = round(v 10^(8 - x)) in [1e8, 1e9). The
+  // decimal exponent from the binary one (frexp: v = m 2^e, m in [0.5, 1)):
+  // floor((e - 1) log10(2)) is x or x - 1, and the scaled value says which
+  // (log10 cost a third of the call).
+  int e2;
+  frexp(v, &e2);
+  int x = (int)floor((e2 - 1) * 0.30102999566398120);
   int shift = 8 - x;
-  if (shift < -22 || shift > 22) return fallback(given, out);
+  if (shift < -21 || shift > 22) return fallback(given, out);
   double s = scale(v, shift);
-  if (s < 1e8) { // log10 rounded up across a power of ten
+  if (s < 1e8) { // (kept for safety: the estimate is never above x)
     ++shift, --x;
     if (shift > 22) return fallback(given, out);
     s = scale(v, shift);
-  } else if (s >= 1e9) {
+  } else if (s >= 1e9) { // the estimate was x - 1
     --shift, ++x;
-    if (shift < -22) return fallback(given, out);
     s = scale(v, shift);
   }
   double fl = floor(s), frac = s - fl;
@@ -67,7 +86,7 @@ size_t sc_format_g9(double v, char out[SC_G9_MAX]) {
   if (d >= 1000000000UL) d /= 10, ++x; // 999999999.5 rounded up
   // %g: exponent style when x < -4 or x >= 9, trailing zeros dropped.
   char dig[10];
-  put_uint(d, dig); // nine digits
+  put_nine(d, dig);
   int nd = 9;
   while (nd > 1 && dig[nd - 1] == '0') --nd;
   if (x < -4 || x >= 9) {
