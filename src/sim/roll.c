@@ -161,18 +161,6 @@ static bool loop_rows(Roll *r, const scLoopJoint *lp) {
   return ok;
 }
 
-// The joint's current line (point and unit axis, world).
-static void joint_line_now(const scSim *s, int j, double p[3], double a[3]) {
-  dJointID id = s->joint_id[j];
-  if (dJointGetType(id) == dJointTypeSlider) {
-    dVector3 aa;
-    dJointGetSliderAxis(id, aa);
-    for (int k = 0; k < 3; ++k) a[k] = aa[k], p[k] = 0.0;
-    return;
-  }
-  scs_joint_line(s, j, p, a);
-}
-
 // Every body's T, from the root down the tree: a child's screw is its
 // parent's plus its joint's unit screw times its rate.
 static void propagate(Roll *r, const int *column) {
@@ -190,7 +178,7 @@ static void propagate(Roll *r, const int *column) {
       memcpy(tc, screw_of(r, pb), 6 * (size_t)n * sizeof *tc);
       if (column[j] >= 0) {
         double p[3], a[3];
-        joint_line_now(s, j, p, a);
+        scs_joint_line(s, j, p, a);
         int c = column[j];
         if (dJointGetType(s->joint_id[j]) == dJointTypeHinge) {
           double pa[3]; // a rotation about the line: w = a, v0 = p x a
@@ -424,14 +412,7 @@ static void set_velocities(Roll *r, const double *q) {
       for (int c = 0; c < n; ++c)
         w[k] += t[k * n + c] * q[c], v0[k] += t[(3 + k) * n + c] * q[c];
     }
-    const dReal *p = dBodyGetPosition(id);
-    double v[3] = {v0[0] + w[1] * p[2] - w[2] * p[1],
-                   v0[1] + w[2] * p[0] - w[0] * p[2],
-                   v0[2] + w[0] * p[1] - w[1] * p[0]};
-    dBodySetAngularVel(id, w[0], w[1], w[2]);
-    dBodySetLinearVel(id, v[0], v[1], v[2]);
-    for (int k = 0; k < s->opt.accel_steps; ++k)
-      memcpy(s->vel_prev[(size_t)b * s->opt.accel_steps + k], v, sizeof v);
+    scs_set_body_motion(s, b, w, v0);
   }
 }
 

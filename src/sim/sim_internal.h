@@ -87,6 +87,11 @@ bool scs_registered(int registry_index, scError *err);
 // The model body's own COM position and velocity (the ODE body's, less
 // its com_shift): what the recorder and the accelerations report.
 void scs_body_com(const scSim *s, int b, double pos[3], double vel[3]);
+// Sets body b moving by the screw (w [rad/s], v0 [m/s] the velocity of
+// the point at the world origin), its acceleration history as if it had
+// moved so for ever (sc_sim_spin, sc_sim_roll).
+void scs_set_body_motion(scSim *s, int b, const double w[3],
+                         const double v0[3]);
 
 scPose scs_pose_from_ode(dBodyID b);
 void scs_pose_to_ode(const scPose *p, dBodyID b);

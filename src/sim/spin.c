@@ -100,15 +100,7 @@ bool sc_sim_spin(scSim *s, int joint, double rate, scError *err) {
   for (int b = 0; b < m->nbody; ++b) {
     dBodyID id = s->body[b];
     if (!sc[b].set || !id || dBodyIsKinematic(id)) continue;
-    const dReal *c = dBodyGetPosition(id);
-    const double *w = sc[b].w;
-    double v[3] = {sc[b].v0[0] + w[1] * c[2] - w[2] * c[1],
-                   sc[b].v0[1] + w[2] * c[0] - w[0] * c[2],
-                   sc[b].v0[2] + w[0] * c[1] - w[1] * c[0]};
-    dBodySetAngularVel(id, w[0], w[1], w[2]);
-    dBodySetLinearVel(id, v[0], v[1], v[2]);
-    for (int k = 0; k < s->opt.accel_steps; ++k)
-      memcpy(s->vel_prev[(size_t)b * s->opt.accel_steps + k], v, sizeof v);
+    scs_set_body_motion(s, b, sc[b].w, sc[b].v0);
   }
   free(sc);
   scs_restart_kinds(s); // the new rates did not turn anything yet

@@ -31,6 +31,21 @@ void scs_body_com(const scSim *s, int b, double pos[3], double vel[3]) {
   }
 }
 
+void scs_set_body_motion(scSim *s, int b, const double w[3],
+                         const double v0[3]) {
+  dBodyID id = s->body[b];
+  const dReal *c = dBodyGetPosition(id);
+  double v[3] = {v0[0] + w[1] * c[2] - w[2] * c[1],
+                 v0[1] + w[2] * c[0] - w[0] * c[2],
+                 v0[2] + w[0] * c[1] - w[1] * c[0]};
+  dBodySetAngularVel(id, w[0], w[1], w[2]);
+  dBodySetLinearVel(id, v[0], v[1], v[2]);
+  double own[3]; // what update_accelerations reads (sim.c)
+  scs_body_com(s, b, NULL, own);
+  for (int k = 0; k < s->opt.accel_steps; ++k)
+    memcpy(s->vel_prev[(size_t)b * s->opt.accel_steps + k], own, sizeof own);
+}
+
 scPose scs_pose_from_ode(dBodyID b) {
   scPose p;
   const dReal *pos = dBodyGetPosition(b);
@@ -64,6 +79,13 @@ void scs_joint_line(const scSim *s, int joint, double p[3], double a[3]) {
     dJointGetHingeAnchor(id, pp);
     dJointGetHingeAxis(id, aa);
     for (int i = 0; i < 3; ++i) p[i] = pp[i], a[i] = aa[i];
+    return;
+  }
+  if (id && dJointGetType(id) == dJointTypeSlider) { // its axis now, through
+    dVector3 aa;                                      // the child link
+    dJointGetSliderAxis(id, aa);
+    scPose c = scs_link_world(s, jt->child);
+    for (int i = 0; i < 3; ++i) p[i] = c.p[i], a[i] = aa[i];
     return;
   }
   // A driven joint has no ODE joint: its line at the zero configuration
