@@ -54,19 +54,50 @@ typedef enum scSidScheme {
   /// multi-tone motion gets its own loss), its dynamic stiffness growing
   /// with frequency as a causal linear law's must (docs/sid.md).
   SC_SID_LADDER = 3,
+  /// SID whose frequency is tracked, not integrated (docs/sid.md, "The
+  /// tracking law"): f = spl(x) + k_s tg(phi) v / w_hat, w_hat the
+  /// motion's frequency from the ratio of two running means,
+  /// w_hat^4 = <v^2> / <y^2>, y the strain integral of x about its running
+  /// mean m. For one tone y = -v / w^2, so the damping is exactly the
+  /// paper's k_s tg sign(v) sqrt(|y v|), rate-independent; but no constant
+  /// part of y can make it asymmetric (it only moves the estimate), so a
+  /// mean offset cannot feed back and the law is stable in free motion for
+  /// every tg(phi). m follows x at SC_SID_TRACKING_MEAN_RATE w_hat, y
+  /// leaks at SC_SID_TRACKING_LEAK_RATE w_hat, the means follow at
+  /// SC_SID_TRACKING_ESTIMATE_RATE w_hat. omega_1 (> 0) is the lowest
+  /// frequency it tracks: below it the damping is the viscous
+  /// k_s tg / omega_1. omega_2 is ignored.
+  SC_SID_TRACKING = 4,
   /// Not SID: a linear spring-damper baseline, f = spl(x) + c v with
   /// c = k_s(0) tg(phi) / SC_SID_VISCOUS_OMEGA (k_s at x = 0 by the
   /// stiffness choice), y and z not advanced (damping = 0 at v = 0, so
   /// static equilibria are the same). For benchmarks (SID against a
   /// spring-damper on the same model, bench/global_car_bench.c); not
   /// offered in URDF files.
-  SC_SID_VISCOUS = 4,
+  SC_SID_VISCOUS = 5,
 } scSidScheme;
 
 /// SC_SID_REVERSAL's major-reversal threshold [-]: a retreat from the
 /// half-cycle's extreme by more than this share of the half-cycle's
 /// excursion is a reversal; ripple on a large motion below it is not.
 #define SC_SID_REVERSAL_RHO 0.2
+
+/// SC_SID_TRACKING's rate [-] of the running mean m, as a share of the
+/// tracked frequency w_hat. Slow, so that the first half-cycles of a
+/// motion released from a deflection do not drag the mean towards the
+/// deflection (at 0.2 the first decay ratio was 1.6 % under-damped); a
+/// preload change is followed with the time constant 1 / (0.05 w_hat).
+#define SC_SID_TRACKING_MEAN_RATE 0.05
+
+/// SC_SID_TRACKING's leak [-] of the strain integral y, as a share of
+/// w_hat: the constant part a start leaves in y (X / w for a sine from
+/// rest) decays at this rate, 1.3 % left after 3.5 cycles.
+#define SC_SID_TRACKING_LEAK_RATE 0.2
+
+/// SC_SID_TRACKING's rate [-] of the running means <v^2> and <y^2>, as a
+/// share of w_hat: they follow an amplitude or frequency change within
+/// about 1.6 cycles (e-fold) and ripple by about a 20th at 2 w.
+#define SC_SID_TRACKING_ESTIMATE_RATE 0.1
 
 /// Reference frequency [rad/s] of SC_SID_VISCOUS: 2 pi 10 Hz. A viscous
 /// damper c = k tg(phi) / omega has the loss factor tg(phi) at this
@@ -131,6 +162,11 @@ typedef struct scSidState {
   int c_states;
   double c_rate[SC_SID_LADDER_MAX], c_weight[SC_SID_LADDER_MAX];
   double c_ladder_e[SC_SID_LADDER_MAX], c_ladder_g[SC_SID_LADDER_MAX];
+  // SC_SID_TRACKING (z is its running mean m [m or rad], y its strain
+  // integral): the running means of v^2 and y^2 and the tracked frequency
+  double ev;       ///< <v^2> [m^2/s^2 or rad^2/s^2]
+  double ey;       ///< <y^2> [m^2 s^2 or rad^2 s^2]
+  double west;     ///< w_hat [rad/s]; 0 until the means are known
 } scSidState;
 
 /// The force of one step, split into its parts.
@@ -151,7 +187,7 @@ extern const char *const sc_sid_stiffness_names[];
 
 /// Names of the schemes a model file or `sidcar rig --scheme` may choose,
 /// indexed by scSidScheme, NULL-terminated: "exact", "paper", "reversal",
-/// "ladder".
+/// "ladder", "tracking".
 /// SC_SID_VISCOUS (C API only) is not among them; sc_sid_scheme_name
 /// names it "viscous".
 extern const char *const sc_sid_scheme_names[];
@@ -160,7 +196,7 @@ extern const char *const sc_sid_scheme_names[];
 const char *sc_sid_stiffness_name(scSidStiffness s);
 
 /// The name of a scheme ("exact", "paper", "reversal", "ladder",
-/// "viscous"), or NULL for a value
+/// "tracking", "viscous"), or NULL for a value
 /// outside the enum.
 const char *sc_sid_scheme_name(scSidScheme s);
 

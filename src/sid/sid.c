@@ -21,6 +21,7 @@ const char *const sc_sid_scheme_names[] = {
     [SC_SID_PAPER] = "paper",
     [SC_SID_REVERSAL] = "reversal",
     [SC_SID_LADDER] = "ladder",
+    [SC_SID_TRACKING] = "tracking",
     NULL,
 };
 
@@ -43,6 +44,7 @@ const char *sc_sid_scheme_name(scSidScheme s) {
   case SC_SID_PAPER:
   case SC_SID_REVERSAL:
   case SC_SID_LADDER:
+  case SC_SID_TRACKING:
     return sc_sid_scheme_names[s];
   case SC_SID_VISCOUS:
     return kViscousName;
@@ -143,8 +145,14 @@ bool sc_sid_validate_as(const scSidParams *p, const char *before,
   if (p->stiffness == SC_SID_FIXED && !nonneg(p->fixed_ks, "ks", n, err))
     return false;
   if (!sc_sid_scheme_name(p->scheme)) {
-    sc_error_set(err, "%sscheme%s must be exact, paper, reversal, ladder or "
-                 "viscous", n.before, n.after);
+    sc_error_set(err, "%sscheme%s must be exact, paper, reversal, ladder, "
+                 "tracking or viscous", n.before, n.after);
+    return false;
+  }
+  if (p->scheme == SC_SID_TRACKING && !(p->omega1 > 0.0)) {
+    sc_error_set(err, "scheme tracking needs %somega1%s > 0, the lowest "
+                 "frequency it tracks [1/s] (got %g)", n.before, n.after,
+                 p->omega1);
     return false;
   }
   if (p->scheme == SC_SID_LADDER && !ladder_valid(p, n, err)) return false;
@@ -174,6 +182,10 @@ scSidState sc_sid_state_settled(const scSidParams *p, double x0) {
   for (int i = 0; i < SC_SID_LADDER_MAX; ++i) s.arm[i] = x0; // relaxed
   if (p->scheme == SC_SID_REVERSAL || p->scheme == SC_SID_LADDER)
     return s; // y = 0
+  if (p->scheme == SC_SID_TRACKING) {
+    s.z = x0; // the running mean; y = 0, nothing tracked yet
+    return s;
+  }
   if (p->omega2 > 0.0) {
     s.z = x0 / p->omega2;
   } else if (p->omega1 > 0.0) {
@@ -183,7 +195,8 @@ scSidState sc_sid_state_settled(const scSidParams *p, double x0) {
 }
 
 scSidState sc_sid_state_start(const scSidParams *p, double x0) {
-  if (p->scheme == SC_SID_REVERSAL || p->scheme == SC_SID_LADDER)
+  if (p->scheme == SC_SID_REVERSAL || p->scheme == SC_SID_LADDER ||
+      p->scheme == SC_SID_TRACKING)
     return sc_sid_state_settled(p, x0);
   return sc_sid_state_zero();
 }
@@ -305,6 +318,35 @@ static void reversal_step(scSidState *s, double x, double dt) {
   s->y_ext = s->y;
 }
 
+
+// SC_SID_TRACKING over one step: the running mean m (in z), the strain
+// integral y about it, the running means of v^2 and y^2 and from them the
+// tracked frequency w_hat (sid.h). Explicit: w_hat <= 0.5 / dt keeps
+// every factor's rate times dt <= 0.1. Returns the frequency the damping
+// divides by [rad/s], at least omega_1; 0 while nothing is tracked.
+static double tracking_step(const scSidParams *p, scSidState *s, double x,
+                            double v, double dt) {
+  double w = s->west > p->omega1 ? s->west : p->omega1;
+  s->z += SC_SID_TRACKING_MEAN_RATE * w * dt * (x - s->z);
+  s->y = (1.0 - SC_SID_TRACKING_LEAK_RATE * w * dt) * s->y + dt * (x - s->z);
+  double b = SC_SID_TRACKING_ESTIMATE_RATE * w * dt;
+  s->ev += b * (v * v - s->ev);
+  s->ey += b * (s->y * s->y - s->ey);
+  if (!(s->ev > 0.0) || !(s->ey > 0.0)) {
+    s->west = 0.0;
+    return 0.0;
+  }
+  // For a tone x = X sin(w t), m following at c_m w and y leaking at c_y w
+  // give |y| = X / (w sqrt((1 + c_m^2) (1 + c_y^2))) (two first-order
+  // lags): (<v^2> / <y^2>)^(1/4) is w ((1 + c_m^2) (1 + c_y^2))^(1/4).
+  static const double kBias2 =
+      (1.0 + SC_SID_TRACKING_MEAN_RATE * SC_SID_TRACKING_MEAN_RATE) *
+      (1.0 + SC_SID_TRACKING_LEAK_RATE * SC_SID_TRACKING_LEAK_RATE);
+  s->west = sqrt(sqrt(s->ev / s->ey / kBias2));
+  if (!(s->west < 0.5 / dt)) s->west = 0.5 / dt; // NaN too
+  return s->west > p->omega1 ? s->west : p->omega1;
+}
+
 scSidForce sc_sid_step(const scSidParams *p, scSidState *s, double x,
                        double v, double dt) {
   refresh_cache(p, s, dt);
@@ -322,7 +364,10 @@ scSidForce sc_sid_step(const scSidParams *p, scSidState *s, double x,
     return out;
   }
   double ladder = 0.0; // SC_SID_LADDER: sum_i a_i (x - u_i)
-  if (p->scheme == SC_SID_LADDER) {
+  double tracked = 0.0; // SC_SID_TRACKING: w_hat [rad/s]
+  if (p->scheme == SC_SID_TRACKING) {
+    tracked = tracking_step(p, s, x, v, dt);
+  } else if (p->scheme == SC_SID_LADDER) {
     ladder = sc_sid_ladder_step(s->c_weight, s->c_ladder_e, s->c_ladder_g,
                                 s->c_states, s->arm, x, v);
   } else if (p->scheme == SC_SID_REVERSAL) {
@@ -359,6 +404,8 @@ scSidForce sc_sid_step(const scSidParams *p, scSidState *s, double x,
     ks = p->fixed_ks;
   }
   if (p->scheme == SC_SID_LADDER) out.damping = ladder * ks * p->loss;
+  else if (p->scheme == SC_SID_TRACKING)
+    out.damping = tracked > 0.0 ? v / tracked * ks * p->loss : 0.0;
   else out.damping = sign0(v) * sqrt(fabs(s->y * v)) * ks * p->loss;
   out.total = out.spring + out.damping;
   return out;

@@ -76,9 +76,10 @@ bool sc_state_get(scStateReader *r, void *p, size_t n) {
   X(y) X(z) X(t) X(decay2) X(c_dt) X(c_omega1) X(c_omega2) X(c_e1)          \
   X(c_phi1) X(c_e2) X(c_phi2) X(c_visc) X(c_table_hint) X(started) X(rev)    \
   X(rest) X(ext) X(y_ext) X(dir) X(nrev) X(t_rev) X(half) X(arm)            \
-  X(c_states) X(c_rate) X(c_weight) X(c_ladder_e) X(c_ladder_g)
+  X(c_states) X(c_rate) X(c_weight) X(c_ladder_e) X(c_ladder_g) X(ev) X(ey)  \
+  X(west)
 #if defined(__LP64__) // the sizes on 64-bit Linux: a member added fails
-_Static_assert(sizeof(scSidState) == 832,
+_Static_assert(sizeof(scSidState) == 856,
                "scSidState changed: update SID_FIELDS (state.c)");
 #endif
 

@@ -1,6 +1,7 @@
-// SC_SID_REVERSAL in free motion on ODE (issue 12's acceptance 2 and 4;
-// docs/sid.md, "SID in free motion"): a 1 kg mass on a slider with a
-// linear SID mount, tg(phi) = 0.2.
+// SC_SID_REVERSAL and SC_SID_TRACKING in free motion on ODE (issue 12's
+// acceptance 2 and 4; docs/sid.md, "SID in free motion"): a 1 kg mass on
+// a slider with a linear SID mount, tg(phi) = 0.2, each test run with
+// both laws.
 // - Forced at its natural frequency by F0 sin(omega t), from rest: the
 //   complex stiffness k (1 + j tg) gives the amplitude F0 / (k tg). Steady
 //   within 2 % over cycles 50-400 and no 10-cycle window more than 1 %
@@ -22,15 +23,17 @@ static const double kLoss = 0.2;   // tg(phi)
 static const double kForce = 1.0;  // F0 [N]
 static const double kRelease = 0.01; // [m]
 static const double kStepsPerCycle = 2000.0;
+static const scSidScheme kLaws[] = {SC_SID_REVERSAL, SC_SID_TRACKING};
 
 
 // Amplitude (max - min) / 2 of each 10-cycle window, over F0 / (k tg).
-static void run_resonance(double f_hz, double fraction, int nwin, double *amp) {
+static void run_resonance(scSidScheme law, double f_hz, double fraction,
+                          int nwin, double *amp) {
   const double w = 2.0 * M_PI * f_hz, k = kMass * w * w;
   const double dt = 1.0 / (kStepsPerCycle * f_hz);
   Slider1 s = slider1_create(kMass);
   scSidParams p = sc_sid_default(k, kLoss, fraction * w);
-  p.scheme = SC_SID_REVERSAL;
+  p.scheme = law;
   scOdeAxisSid e;
   scError err = {{0}};
   ENSURE(sc_ode_axis_sid_init(&e, s.joint, &p, 0.0, &err));
@@ -56,14 +59,15 @@ static void run_resonance(double f_hz, double fraction, int nwin, double *amp) {
 
 static void test_resonance_is_steady_at_f0_over_k_tg(void) {
   const double fractions[] = {0.01, 0.02};
+  for (int l = 0; l < 2; ++l)
   for (int f = 0; f < 2; ++f) {
     enum { kWin = 40 };
     double amp[kWin], lo = INFINITY, hi = -INFINITY;
-    run_resonance(10.0, fractions[f], kWin, amp);
+    run_resonance(kLaws[l], 10.0, fractions[f], kWin, amp);
     for (int j = 5; j < kWin; ++j) lo = fmin(lo, amp[j]), hi = fmax(hi, amp[j]);
-    printf("  omega_1 = omega_2 = %.0f %% of omega: cycles 10-20 %.4f, "
-           "50-400 %.4f .. %.4f of F0 / (k tg)\n", 100 * fractions[f], amp[1],
-           lo, hi);
+    printf("  %s, omega_1 = omega_2 = %.0f %% of omega: cycles 10-20 %.4f, "
+           "50-400 %.4f .. %.4f of F0 / (k tg)\n", sc_sid_scheme_name(kLaws[l]),
+           100 * fractions[f], amp[1], lo, hi);
     ENSURE(lo >= 0.98 && hi <= 1.02);
     ENSURE(hi / lo - 1.0 <= 0.01);
   }
@@ -72,12 +76,13 @@ static void test_resonance_is_steady_at_f0_over_k_tg(void) {
 // Successive peak ratios of a free decay at f_hz; `rested`: the element
 // settled at rest (at 0) and the mass then pulled to kRelease, else the
 // zero state with the mass released there.
-static int run_decay(double f_hz, bool rested, double *ratio, int want) {
+static int run_decay(scSidScheme law, double f_hz, bool rested, double *ratio,
+                     int want) {
   const double w = 2.0 * M_PI * f_hz, k = kMass * w * w;
   const double dt = 1.0 / (kStepsPerCycle * f_hz);
   Slider1 s = slider1_create(kMass);
   scSidParams p = sc_sid_default(k, kLoss, 0.01 * w);
-  p.scheme = SC_SID_REVERSAL;
+  p.scheme = law;
   scOdeAxisSid e;
   scError err = {{0}};
   if (!sc_ode_axis_sid_init(&e, s.joint, &p, 0.0, &err)) {
@@ -107,15 +112,16 @@ static int run_decay(double f_hz, bool rested, double *ratio, int want) {
 
 static void test_free_decay_ratio_is_constant(void) {
   const double hz[3] = {5, 20, 80}, isd = exp(-M_PI * kLoss);
+  for (int l = 0; l < 2; ++l)
   for (int i = 0; i < 3; ++i) {
     for (int rested = 0; rested < 2; ++rested) {
       double r[15];
-      int n = run_decay(hz[i], rested, r, 15);
+      int n = run_decay(kLaws[l], hz[i], rested, r, 15);
       double lo = INFINITY, hi = -INFINITY;
       for (int c = 0; c < n; ++c) lo = fmin(lo, r[c]), hi = fmax(hi, r[c]);
-      printf("  %2.0f Hz, %s: first %.4f, all %.4f .. %.4f (exp(-pi tg) = "
-             "%.4f)\n", hz[i], rested ? "rested, pulled" : "zero state",
-             r[0], lo, hi, isd);
+      printf("  %s, %2.0f Hz, %s: first %.4f, all %.4f .. %.4f (exp(-pi tg) "
+             "= %.4f)\n", sc_sid_scheme_name(kLaws[l]), hz[i],
+             rested ? "rested, pulled" : "zero state", r[0], lo, hi, isd);
       ENSURE(n == 15);
       ENSURE(lo >= 0.95 * r[0] && hi <= 1.05 * r[0]);
       ENSURE(lo >= 0.85 * isd && hi <= 1.0 * isd);

@@ -8,4 +8,5 @@ target_compile_definitions(rig_reference_test PRIVATE
   SIDCAR_EXE="$<TARGET_FILE:sidcar>"
   SIDCAR_REFERENCE_DIR="${SIDCAR_SHARED_DIR}/reference/sid-appendix")
 sidcar_test(sid_reversal_test sidcar_sid)
+sidcar_test(sid_tracking_test sidcar_sid)
 sidcar_test(sid_ladder_test sidcar_sid)

@@ -289,9 +289,9 @@ static void test_names_defaults_and_naming(void) {
   ENSURE(strcmp(sc_sid_stiffness_names[SC_SID_TANGENT], "tangent") == 0);
   ENSURE(sc_sid_stiffness_names[3] == NULL);
   ENSURE(sc_sid_scheme_names[SC_SID_VISCOUS] == NULL); // not offered
-  static const char *const all[] = {"exact", "paper", "reversal", "ladder",
-                                    "viscous"};
-  for (int i = 0; i < 5; ++i) {
+  static const char *const all[] = {"exact",    "paper",   "reversal",
+                                    "ladder",   "tracking", "viscous"};
+  for (int i = 0; i < 6; ++i) {
     scSidScheme s = SC_SID_EXACT;
     ENSURE(sc_sid_scheme_from_name(all[i], &s) && (int)s == i);
     ENSURE(strcmp(sc_sid_scheme_name(s), all[i]) == 0);
@@ -301,6 +301,10 @@ static void test_names_defaults_and_naming(void) {
   ENSURE(!sc_sid_scheme_from_name("euler", &keep) && keep == SC_SID_PAPER);
   ENSURE(!sc_sid_stiffness_from_name(NULL, &keep2) && keep2 == SC_SID_TANGENT);
   ENSURE(sc_sid_scheme_name((scSidScheme)7) == NULL);
+  scSidParams trk = sc_sid_default(1e4, 0.1, 0.0);
+  trk.scheme = SC_SID_TRACKING; // needs the lowest frequency it tracks
+  scError terr = {{0}};
+  ENSURE(!sc_sid_validate(&trk, &terr) && strstr(terr.message, "omega1"));
   ENSURE(sc_sid_stiffness_name((scSidStiffness)-1) == NULL);
 
   scSidParams p = sc_sid_default(1e4, 0.1, 3.0);
