@@ -70,6 +70,14 @@ if(TARGET sidcar_sim)
               $<TARGET_FILE:sidcar> ${CMAKE_SOURCE_DIR}
               ${CMAKE_CURRENT_BINARY_DIR}/global_car)
     set_tests_properties(global_car_test PROPERTIES TIMEOUT 1800)
+    # Issue 12 acceptance 3 and 6: the vehicles' SID law in free multi-DOF
+    # motion (the mount rig shaken and rolled, the powertrain idling),
+    # about 30 s of CPU; first round only, like the car's acceptance.
+    add_test(NAME free_motion_sid
+      COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/free_motion_sid.py
+              $<TARGET_FILE:sidcar> ${CMAKE_SOURCE_DIR}
+              ${CMAKE_CURRENT_BINARY_DIR}/free_motion_sid)
+    set_tests_properties(free_motion_sid PROPERTIES TIMEOUT 900)
   endif()
   # A scenario's initial vehicle speed on the car (two settles: ~10 s, ~40 s
   # under the sanitizers, where sc_sim_roll's memory is checked too).
