@@ -236,7 +236,7 @@ def powertrain():
       '                 mu="0.3" clamp_force="4000" radius="0.095" '
       'surfaces="2"/>\n')
     w('  <sidcar:sid joint="disc_hub" name="clutch_damper" k="1200" '
-      'loss="0.25" omega1="2">\n'
+      'loss="0.25" scheme="tracking" omega1="2">\n'
       '    <stop side="compression" gap="0.14" coef="5e6" exp="2"/>\n'
       '    <stop side="rebound" gap="0.14" coef="5e6" exp="2"/>\n'
       '  </sidcar:sid>\n')
@@ -278,13 +278,13 @@ def mounts():
                           (3.5e4, 9e4, 1.8e5))]:
         w(f'  <sidcar:bushing name="{name}" link1="body" link2="block">\n'
           f'    <origin xyz="{v3(at(rel))}" rpy="3.14159265358979 0 0"/>\n'
-          f'    <channel axis="x" k="{k[0]:g}" loss="0.15" omega1="2"/>\n'
-          f'    <channel axis="y" k="{k[1]:g}" loss="0.15" omega1="2"/>\n'
-          f'    <channel axis="z" k="{k[2]:g}" loss="0.15" omega1="2">\n'
+          f'    <channel axis="x" k="{k[0]:g}" loss="0.15" scheme="tracking" omega1="2"/>\n'
+          f'    <channel axis="y" k="{k[1]:g}" loss="0.15" scheme="tracking" omega1="2"/>\n'
+          f'    <channel axis="z" k="{k[2]:g}" loss="0.15" scheme="tracking" omega1="2">\n'
           '      <stop side="compression" gap="0.006" coef="5e8" exp="2"/>\n'
           '      <stop side="rebound" gap="0.008" coef="5e8" exp="2"/>\n'
           '    </channel>\n'
-          '    <channel axis="rx ry rz" k="150" loss="0.15" omega1="2"/>\n'
+          '    <channel axis="rx ry rz" k="150" loss="0.15" scheme="tracking" omega1="2"/>\n'
           '  </sidcar:bushing>\n')
     for name, rel, k, gap in [("mount_front", [0.30, -0.05, -0.25], 1.0e5,
                                0.005),
@@ -292,13 +292,13 @@ def mounts():
                                1.5e5, 0.004)]:
         w(f'  <sidcar:bushing name="{name}" link1="body" link2="block">\n'
           f'    <origin xyz="{v3(at(rel))}"/>\n'
-          f'    <channel axis="x" k="{k:g}" loss="0.15" omega1="2">\n'
+          f'    <channel axis="x" k="{k:g}" loss="0.15" scheme="tracking" omega1="2">\n'
           f'      <stop side="compression" gap="{gap:g}" coef="5e8" '
           'exp="2"/>\n'
           f'      <stop side="rebound" gap="{gap:g}" coef="5e8" exp="2"/>\n'
           '    </channel>\n'
-          '    <channel axis="y z" k="1e4" loss="0.15" omega1="2"/>\n'
-          '    <channel axis="rx ry rz" k="30" loss="0.15" omega1="2"/>\n'
+          '    <channel axis="y z" k="1e4" loss="0.15" scheme="tracking" omega1="2"/>\n'
+          '    <channel axis="rx ry rz" k="30" loss="0.15" scheme="tracking" omega1="2"/>\n'
           '  </sidcar:bushing>\n')
 
 
@@ -360,10 +360,10 @@ def front_corner(s, sgn):
     w(f'  <sidcar:bushing name="top_mount_f{s}" link1="body" '
       f'link2="strut_rod_f{s}">\n'
       f'    <origin xyz="{v3(top)}" rpy="{v3(rpy_z_to(u))}"/>\n'
-      '    <channel axis="x y" k="1.5e6" loss="0.15" omega1="2"/>\n'
-      '    <channel axis="z" k="2.5e6" loss="0.15" omega1="2"/>\n'
-      '    <channel axis="rx ry" k="300" loss="0.15" omega1="2"/>\n'
-      '    <channel axis="rz" k="1" loss="0.15" omega1="2"/>\n'
+      '    <channel axis="x y" k="1.5e6" loss="0.15" scheme="tracking" omega1="2"/>\n'
+      '    <channel axis="z" k="2.5e6" loss="0.15" scheme="tracking" omega1="2"/>\n'
+      '    <channel axis="rx ry" k="300" loss="0.15" scheme="tracking" omega1="2"/>\n'
+      '    <channel axis="rz" k="1" loss="0.15" scheme="tracking" omega1="2"/>\n'
       '  </sidcar:bushing>\n')
     # Knuckle with the strut tube: slides on the rod along u.
     w(link(f"knuckle_f{s}", inertial(20, [0, -sgn * 0.05, 0.02], 0.5, 0.3,
@@ -376,7 +376,7 @@ def front_corner(s, sgn):
     k, load = SPRING_F
     offset, stops = stop_block(0.07, 0.09, k, load, 1.25e7)
     w(f'  <sidcar:sid joint="strut_f{s}" name="spring_f{s}" k="{k:g}" '
-      f'offset="{offset:.6g}" loss="0.05" omega1="2" stiffness="tangent">'
+      f'offset="{offset:.6g}" loss="0.05" scheme="tracking" omega1="2" stiffness="tangent">'
       f'\n{stops}'
       '  </sidcar:sid>\n')
     w(f'  <sidcar:damper name="shock_f{s}" joint="strut_f{s}"\n'
@@ -391,9 +391,9 @@ def front_corner(s, sgn):
     w(f'  <sidcar:bushing name="arm_bushing_f{s}" link1="body" '
       f'link2="lower_arm_f{s}">\n'
       f'    <origin xyz="{v3(pivot)}"/>\n'
-      '    <channel axis="x y z" k="3e6" loss="0.15" omega1="2"/>\n'
-      '    <channel axis="rx" k="40" loss="0.15" omega1="2"/>\n'
-      '    <channel axis="ry rz" k="3e4" loss="0.15" omega1="2"/>\n'
+      '    <channel axis="x y z" k="3e6" loss="0.15" scheme="tracking" omega1="2"/>\n'
+      '    <channel axis="rx" k="40" loss="0.15" scheme="tracking" omega1="2"/>\n'
+      '    <channel axis="ry rz" k="3e4" loss="0.15" scheme="tracking" omega1="2"/>\n'
       '  </sidcar:bushing>\n')
     w(f'  <sidcar:loop name="ball_joint_f{s}" type="spherical" '
       f'link1="knuckle_f{s}" link2="lower_arm_f{s}">\n'
@@ -402,8 +402,8 @@ def front_corner(s, sgn):
     w(f'  <sidcar:bushing name="tie_rod_f{s}" link1="rack" '
       f'link2="knuckle_f{s}">\n'
       f'    <origin xyz="{v3(sub(arm_p, RACK))}"/>\n'
-      '    <channel axis="y" k="5e6" loss="0.05" omega1="2"/>\n'
-      '    <channel axis="x z rx ry rz" k="0" loss="0" omega1="2"/>\n'
+      '    <channel axis="y" k="5e6" loss="0.05" scheme="tracking" omega1="2"/>\n'
+      '    <channel axis="x z rx ry rz" k="0" loss="0" scheme="tracking" omega1="2"/>\n'
       '  </sidcar:bushing>\n')
     wheel(f"f{s}", f"knuckle_f{s}", [0, 0, 0])
     tire(f"tire_f{s}", f"hub_f{s}")
@@ -414,7 +414,7 @@ def front_corner(s, sgn):
     w(f'  <sidcar:shaft name="halfshaft_{s}" link1="side_gear_{s}" '
       f'point1="0 {sgn * 0.10:g} 0"\n'
       f'                link2="wheel_f{s}" point2="0 {-sgn * 0.06:g} 0" '
-      f'k="{k_hs}" loss="0.02" omega1="2"/>\n')
+      f'k="{k_hs}" loss="0.02" scheme="tracking" omega1="2"/>\n')
 
 
 ARM_L = 0.45
@@ -434,7 +434,7 @@ def rear_corner(s, sgn):
     offset, stops = stop_block(0.07 / ARM_L, 0.09 / ARM_L, kt, lt,
                                1.25e7 * ARM_L ** 3)
     w(f'  <sidcar:sid joint="susp_r{s}" name="spring_r{s}" k="{kt:g}" '
-      f'offset="{offset:.6g}" loss="0.05" omega1="2" stiffness="tangent">'
+      f'offset="{offset:.6g}" loss="0.05" scheme="tracking" omega1="2" stiffness="tangent">'
       f'\n{stops}'
       '  </sidcar:sid>\n')
     # Damper: the front curve x 0.8 at the wheel, as torsion on the pivot.
@@ -471,7 +471,7 @@ def main():
            + cyl([0, 0, 0], 0.015, 1.1, "steel")))
     w(joint("rack", "prismatic", "body", "rack", RACK, [0, 1, 0],
             (-0.08, 0.08)))
-    w('  <sidcar:sid joint="rack" name="steering" k="1e6" loss="0.1" '
+    w('  <sidcar:sid joint="rack" name="steering" k="1e6" loss="0.1" scheme="tracking" '
       'omega1="2"/>\n\n')
     powertrain()
     mounts()
@@ -480,7 +480,7 @@ def main():
     rear_corner("l", 1)
     rear_corner("r", -1)
     w('  <sidcar:shaft name="twist_beam" link1="arm_rl" point1="0 0 0"\n'
-      '                link2="arm_rr" point2="0 0 0" k="3000" loss="0.1" '
+      '                link2="arm_rr" point2="0 0 0" k="3000" loss="0.1" scheme="tracking" '
       'omega1="2"/>\n')
     w("</robot>\n")
     text = "".join(out)

@@ -142,7 +142,7 @@
       <material name="tire_black"/>
     </visual>
   </link>
-  <sidcar:sid joint="susp_fl" name="spring_fl" k="4455.0" offset="-0.24272" loss="0.05" omega1="2" stiffness="tangent">
+  <sidcar:sid joint="susp_fl" name="spring_fl" k="4455.0" offset="-0.24272" loss="0.05" scheme="tracking" omega1="2" stiffness="tangent">
     <stop side="compression" gap="0.39828" coef="1.139e+06" exp="2"/>
     <stop side="rebound" gap="-0.04272" coef="1.139e+06" exp="2"/>
   </sidcar:sid>
@@ -189,7 +189,7 @@
       <material name="tire_black"/>
     </visual>
   </link>
-  <sidcar:sid joint="susp_fr" name="spring_fr" k="4455.0" offset="-0.24272" loss="0.05" omega1="2" stiffness="tangent">
+  <sidcar:sid joint="susp_fr" name="spring_fr" k="4455.0" offset="-0.24272" loss="0.05" scheme="tracking" omega1="2" stiffness="tangent">
     <stop side="compression" gap="0.39828" coef="1.139e+06" exp="2"/>
     <stop side="rebound" gap="-0.04272" coef="1.139e+06" exp="2"/>
   </sidcar:sid>
@@ -236,7 +236,7 @@
       <material name="tire_black"/>
     </visual>
   </link>
-  <sidcar:sid joint="susp_rl" name="spring_rl" k="4050.0" offset="-0.25075" loss="0.05" omega1="2" stiffness="tangent">
+  <sidcar:sid joint="susp_rl" name="spring_rl" k="4050.0" offset="-0.25075" loss="0.05" scheme="tracking" omega1="2" stiffness="tangent">
     <stop side="compression" gap="0.40631" coef="1.139e+06" exp="2"/>
     <stop side="rebound" gap="-0.05075" coef="1.139e+06" exp="2"/>
   </sidcar:sid>
@@ -283,7 +283,7 @@
       <material name="tire_black"/>
     </visual>
   </link>
-  <sidcar:sid joint="susp_rr" name="spring_rr" k="4050.0" offset="-0.25075" loss="0.05" omega1="2" stiffness="tangent">
+  <sidcar:sid joint="susp_rr" name="spring_rr" k="4050.0" offset="-0.25075" loss="0.05" scheme="tracking" omega1="2" stiffness="tangent">
     <stop side="compression" gap="0.40631" coef="1.139e+06" exp="2"/>
     <stop side="rebound" gap="-0.05075" coef="1.139e+06" exp="2"/>
   </sidcar:sid>

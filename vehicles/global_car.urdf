@@ -130,7 +130,7 @@
     <axis xyz="0 1 0"/>
     <limit lower="-0.08" upper="0.08" effort="1e5" velocity="50"/>
   </joint>
-  <sidcar:sid joint="rack" name="steering" k="1e6" loss="0.1" omega1="2"/>
+  <sidcar:sid joint="rack" name="steering" k="1e6" loss="0.1" scheme="tracking" omega1="2"/>
 
   <!-- Block, head and gearbox housing: one rigid body on the mounts. -->
   <link name="block">
@@ -408,7 +408,7 @@
   </joint>
   <sidcar:clutch name="clutch" joint1="crank" joint2="disc_hub"
                  mu="0.3" clamp_force="4000" radius="0.095" surfaces="2"/>
-  <sidcar:sid joint="disc_hub" name="clutch_damper" k="1200" loss="0.25" omega1="2">
+  <sidcar:sid joint="disc_hub" name="clutch_damper" k="1200" loss="0.25" scheme="tracking" omega1="2">
     <stop side="compression" gap="0.14" coef="5e6" exp="2"/>
     <stop side="rebound" gap="0.14" coef="5e6" exp="2"/>
   </sidcar:sid>
@@ -511,41 +511,41 @@
   <!-- Mounts (powertrain.urdf's): engine and gearbox side on top, roll restrictor in front, torque rod at the rear. -->
   <sidcar:bushing name="mount_engine" link1="body" link2="block">
     <origin xyz="1.45 0.38 0.81" rpy="3.14159265358979 0 0"/>
-    <channel axis="x" k="40000" loss="0.15" omega1="2"/>
-    <channel axis="y" k="100000" loss="0.15" omega1="2"/>
-    <channel axis="z" k="200000" loss="0.15" omega1="2">
+    <channel axis="x" k="40000" loss="0.15" scheme="tracking" omega1="2"/>
+    <channel axis="y" k="100000" loss="0.15" scheme="tracking" omega1="2"/>
+    <channel axis="z" k="200000" loss="0.15" scheme="tracking" omega1="2">
       <stop side="compression" gap="0.006" coef="5e8" exp="2"/>
       <stop side="rebound" gap="0.008" coef="5e8" exp="2"/>
     </channel>
-    <channel axis="rx ry rz" k="150" loss="0.15" omega1="2"/>
+    <channel axis="rx ry rz" k="150" loss="0.15" scheme="tracking" omega1="2"/>
   </sidcar:bushing>
   <sidcar:bushing name="mount_gearbox" link1="body" link2="block">
     <origin xyz="1.45 -0.45 0.79" rpy="3.14159265358979 0 0"/>
-    <channel axis="x" k="35000" loss="0.15" omega1="2"/>
-    <channel axis="y" k="90000" loss="0.15" omega1="2"/>
-    <channel axis="z" k="180000" loss="0.15" omega1="2">
+    <channel axis="x" k="35000" loss="0.15" scheme="tracking" omega1="2"/>
+    <channel axis="y" k="90000" loss="0.15" scheme="tracking" omega1="2"/>
+    <channel axis="z" k="180000" loss="0.15" scheme="tracking" omega1="2">
       <stop side="compression" gap="0.006" coef="5e8" exp="2"/>
       <stop side="rebound" gap="0.008" coef="5e8" exp="2"/>
     </channel>
-    <channel axis="rx ry rz" k="150" loss="0.15" omega1="2"/>
+    <channel axis="rx ry rz" k="150" loss="0.15" scheme="tracking" omega1="2"/>
   </sidcar:bushing>
   <sidcar:bushing name="mount_front" link1="body" link2="block">
     <origin xyz="1.75 -0.05 0.25"/>
-    <channel axis="x" k="100000" loss="0.15" omega1="2">
+    <channel axis="x" k="100000" loss="0.15" scheme="tracking" omega1="2">
       <stop side="compression" gap="0.005" coef="5e8" exp="2"/>
       <stop side="rebound" gap="0.005" coef="5e8" exp="2"/>
     </channel>
-    <channel axis="y z" k="1e4" loss="0.15" omega1="2"/>
-    <channel axis="rx ry rz" k="30" loss="0.15" omega1="2"/>
+    <channel axis="y z" k="1e4" loss="0.15" scheme="tracking" omega1="2"/>
+    <channel axis="rx ry rz" k="30" loss="0.15" scheme="tracking" omega1="2"/>
   </sidcar:bushing>
   <sidcar:bushing name="mount_torque_rod" link1="body" link2="block">
     <origin xyz="1.09 -0.05 0.22"/>
-    <channel axis="x" k="150000" loss="0.15" omega1="2">
+    <channel axis="x" k="150000" loss="0.15" scheme="tracking" omega1="2">
       <stop side="compression" gap="0.004" coef="5e8" exp="2"/>
       <stop side="rebound" gap="0.004" coef="5e8" exp="2"/>
     </channel>
-    <channel axis="y z" k="1e4" loss="0.15" omega1="2"/>
-    <channel axis="rx ry rz" k="30" loss="0.15" omega1="2"/>
+    <channel axis="y z" k="1e4" loss="0.15" scheme="tracking" omega1="2"/>
+    <channel axis="rx ry rz" k="30" loss="0.15" scheme="tracking" omega1="2"/>
   </sidcar:bushing>
 
   <!-- Corner FL: McPherson strut, lower arm, wheel. -->
@@ -568,10 +568,10 @@
   </joint>
   <sidcar:bushing name="top_mount_fl" link1="body" link2="strut_rod_fl">
     <origin xyz="1.255 0.57 0.8" rpy="0.17013 -0.0312398 0"/>
-    <channel axis="x y" k="1.5e6" loss="0.15" omega1="2"/>
-    <channel axis="z" k="2.5e6" loss="0.15" omega1="2"/>
-    <channel axis="rx ry" k="300" loss="0.15" omega1="2"/>
-    <channel axis="rz" k="1" loss="0.15" omega1="2"/>
+    <channel axis="x y" k="1.5e6" loss="0.15" scheme="tracking" omega1="2"/>
+    <channel axis="z" k="2.5e6" loss="0.15" scheme="tracking" omega1="2"/>
+    <channel axis="rx ry" k="300" loss="0.15" scheme="tracking" omega1="2"/>
+    <channel axis="rz" k="1" loss="0.15" scheme="tracking" omega1="2"/>
   </sidcar:bushing>
   <link name="knuckle_fl">
     <inertial>
@@ -597,7 +597,7 @@
     <axis xyz="-0.0307838 -0.169311 0.985082"/>
     <limit lower="-0.2" upper="0.2" effort="1e5" velocity="50"/>
   </joint>
-  <sidcar:sid joint="strut_fl" name="spring_fl" k="24400" offset="-0.133197" loss="0.05" omega1="2" stiffness="tangent">
+  <sidcar:sid joint="strut_fl" name="spring_fl" k="24400" offset="-0.133197" loss="0.05" scheme="tracking" omega1="2" stiffness="tangent">
     <stop side="compression" gap="0.203197" coef="1.25e+07" exp="2"/>
     <stop side="rebound" gap="-0.0431967" coef="1.25e+07" exp="2"/>
   </sidcar:sid>
@@ -622,17 +622,17 @@
   </joint>
   <sidcar:bushing name="arm_bushing_fl" link1="body" link2="lower_arm_fl">
     <origin xyz="1.275 0.36 0.18"/>
-    <channel axis="x y z" k="3e6" loss="0.15" omega1="2"/>
-    <channel axis="rx" k="40" loss="0.15" omega1="2"/>
-    <channel axis="ry rz" k="3e4" loss="0.15" omega1="2"/>
+    <channel axis="x y z" k="3e6" loss="0.15" scheme="tracking" omega1="2"/>
+    <channel axis="rx" k="40" loss="0.15" scheme="tracking" omega1="2"/>
+    <channel axis="ry rz" k="3e4" loss="0.15" scheme="tracking" omega1="2"/>
   </sidcar:bushing>
   <sidcar:loop name="ball_joint_fl" type="spherical" link1="knuckle_fl" link2="lower_arm_fl">
     <origin xyz="0 -0.06 -0.14"/>
   </sidcar:loop>
   <sidcar:bushing name="tie_rod_fl" link1="rack" link2="knuckle_fl">
     <origin xyz="0 0.6 0"/>
-    <channel axis="y" k="5e6" loss="0.05" omega1="2"/>
-    <channel axis="x z rx ry rz" k="0" loss="0" omega1="2"/>
+    <channel axis="y" k="5e6" loss="0.05" scheme="tracking" omega1="2"/>
+    <channel axis="x z rx ry rz" k="0" loss="0" scheme="tracking" omega1="2"/>
   </sidcar:bushing>
   <link name="wheel_fl">
     <inertial>
@@ -657,7 +657,7 @@
                damping_x="1500" rolling="0.01"/>
   <sidcar:brake name="brake_fl" joint="hub_fl" torque_max="1500"/>
   <sidcar:shaft name="halfshaft_l" link1="side_gear_l" point1="0 0.1 0"
-                link2="wheel_fl" point2="0 -0.06 0" k="4500" loss="0.02" omega1="2"/>
+                link2="wheel_fl" point2="0 -0.06 0" k="4500" loss="0.02" scheme="tracking" omega1="2"/>
 
   <!-- Corner FR: McPherson strut, lower arm, wheel. -->
   <link name="strut_rod_fr">
@@ -679,10 +679,10 @@
   </joint>
   <sidcar:bushing name="top_mount_fr" link1="body" link2="strut_rod_fr">
     <origin xyz="1.255 -0.57 0.8" rpy="-0.17013 -0.0312398 0"/>
-    <channel axis="x y" k="1.5e6" loss="0.15" omega1="2"/>
-    <channel axis="z" k="2.5e6" loss="0.15" omega1="2"/>
-    <channel axis="rx ry" k="300" loss="0.15" omega1="2"/>
-    <channel axis="rz" k="1" loss="0.15" omega1="2"/>
+    <channel axis="x y" k="1.5e6" loss="0.15" scheme="tracking" omega1="2"/>
+    <channel axis="z" k="2.5e6" loss="0.15" scheme="tracking" omega1="2"/>
+    <channel axis="rx ry" k="300" loss="0.15" scheme="tracking" omega1="2"/>
+    <channel axis="rz" k="1" loss="0.15" scheme="tracking" omega1="2"/>
   </sidcar:bushing>
   <link name="knuckle_fr">
     <inertial>
@@ -708,7 +708,7 @@
     <axis xyz="-0.0307838 0.169311 0.985082"/>
     <limit lower="-0.2" upper="0.2" effort="1e5" velocity="50"/>
   </joint>
-  <sidcar:sid joint="strut_fr" name="spring_fr" k="24400" offset="-0.133197" loss="0.05" omega1="2" stiffness="tangent">
+  <sidcar:sid joint="strut_fr" name="spring_fr" k="24400" offset="-0.133197" loss="0.05" scheme="tracking" omega1="2" stiffness="tangent">
     <stop side="compression" gap="0.203197" coef="1.25e+07" exp="2"/>
     <stop side="rebound" gap="-0.0431967" coef="1.25e+07" exp="2"/>
   </sidcar:sid>
@@ -733,17 +733,17 @@
   </joint>
   <sidcar:bushing name="arm_bushing_fr" link1="body" link2="lower_arm_fr">
     <origin xyz="1.275 -0.36 0.18"/>
-    <channel axis="x y z" k="3e6" loss="0.15" omega1="2"/>
-    <channel axis="rx" k="40" loss="0.15" omega1="2"/>
-    <channel axis="ry rz" k="3e4" loss="0.15" omega1="2"/>
+    <channel axis="x y z" k="3e6" loss="0.15" scheme="tracking" omega1="2"/>
+    <channel axis="rx" k="40" loss="0.15" scheme="tracking" omega1="2"/>
+    <channel axis="ry rz" k="3e4" loss="0.15" scheme="tracking" omega1="2"/>
   </sidcar:bushing>
   <sidcar:loop name="ball_joint_fr" type="spherical" link1="knuckle_fr" link2="lower_arm_fr">
     <origin xyz="0 0.06 -0.14"/>
   </sidcar:loop>
   <sidcar:bushing name="tie_rod_fr" link1="rack" link2="knuckle_fr">
     <origin xyz="0 -0.6 0"/>
-    <channel axis="y" k="5e6" loss="0.05" omega1="2"/>
-    <channel axis="x z rx ry rz" k="0" loss="0" omega1="2"/>
+    <channel axis="y" k="5e6" loss="0.05" scheme="tracking" omega1="2"/>
+    <channel axis="x z rx ry rz" k="0" loss="0" scheme="tracking" omega1="2"/>
   </sidcar:bushing>
   <link name="wheel_fr">
     <inertial>
@@ -768,7 +768,7 @@
                damping_x="1500" rolling="0.01"/>
   <sidcar:brake name="brake_fr" joint="hub_fr" torque_max="1500"/>
   <sidcar:shaft name="halfshaft_r" link1="side_gear_r" point1="0 -0.1 0"
-                link2="wheel_fr" point2="0 0.06 0" k="7000" loss="0.02" omega1="2"/>
+                link2="wheel_fr" point2="0 0.06 0" k="7000" loss="0.02" scheme="tracking" omega1="2"/>
 
   <!-- Corner RL: twist-beam trailing arm, wheel. -->
   <link name="arm_rl">
@@ -790,7 +790,7 @@
     <axis xyz="0 1 0"/>
     <limit lower="-0.3" upper="0.25" effort="1e5" velocity="50"/>
   </joint>
-  <sidcar:sid joint="susp_rl" name="spring_rl" k="4050" offset="-0.245222" loss="0.05" omega1="2" stiffness="tangent">
+  <sidcar:sid joint="susp_rl" name="spring_rl" k="4050" offset="-0.245222" loss="0.05" scheme="tracking" omega1="2" stiffness="tangent">
     <stop side="compression" gap="0.400778" coef="1.13906e+06" exp="2"/>
     <stop side="rebound" gap="-0.0452222" coef="1.13906e+06" exp="2"/>
   </sidcar:sid>
@@ -839,7 +839,7 @@
     <axis xyz="0 1 0"/>
     <limit lower="-0.3" upper="0.25" effort="1e5" velocity="50"/>
   </joint>
-  <sidcar:sid joint="susp_rr" name="spring_rr" k="4050" offset="-0.245222" loss="0.05" omega1="2" stiffness="tangent">
+  <sidcar:sid joint="susp_rr" name="spring_rr" k="4050" offset="-0.245222" loss="0.05" scheme="tracking" omega1="2" stiffness="tangent">
     <stop side="compression" gap="0.400778" coef="1.13906e+06" exp="2"/>
     <stop side="rebound" gap="-0.0452222" coef="1.13906e+06" exp="2"/>
   </sidcar:sid>
@@ -868,5 +868,5 @@
                damping_x="1500" rolling="0.01"/>
   <sidcar:brake name="brake_rr" joint="hub_rr" torque_max="700"/>
   <sidcar:shaft name="twist_beam" link1="arm_rl" point1="0 0 0"
-                link2="arm_rr" point2="0 0 0" k="3000" loss="0.1" omega1="2"/>
+                link2="arm_rr" point2="0 0 0" k="3000" loss="0.1" scheme="tracking" omega1="2"/>
 </robot>

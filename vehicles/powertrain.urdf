@@ -321,47 +321,47 @@
   <!-- Engine-side mount, on top at the timing end. -->
   <sidcar:bushing name="mount_engine" link1="body" link2="block">
     <origin xyz="0 0.38 0.66" rpy="3.14159265358979 0 0"/>
-    <channel axis="x" k="8e4" loss="0.15" omega1="2"/>
-    <channel axis="y" k="1e5" loss="0.15" omega1="2"/>
-    <channel axis="z" k="2e5" loss="0.15" omega1="2">
+    <channel axis="x" k="8e4" loss="0.15" scheme="tracking" omega1="2"/>
+    <channel axis="y" k="1e5" loss="0.15" scheme="tracking" omega1="2"/>
+    <channel axis="z" k="2e5" loss="0.15" scheme="tracking" omega1="2">
       <stop side="compression" gap="0.006" coef="5e8" exp="2"/>
       <stop side="rebound" gap="0.008" coef="5e8" exp="2"/>
     </channel>
-    <channel axis="rx ry rz" k="150" loss="0.15" omega1="2"/>
+    <channel axis="rx ry rz" k="150" loss="0.15" scheme="tracking" omega1="2"/>
   </sidcar:bushing>
 
   <!-- Gearbox-side mount, on top of the gearbox housing. -->
   <sidcar:bushing name="mount_gearbox" link1="body" link2="block">
     <origin xyz="0 -0.45 0.64" rpy="3.14159265358979 0 0"/>
-    <channel axis="x" k="7e4" loss="0.15" omega1="2"/>
-    <channel axis="y" k="9e4" loss="0.15" omega1="2"/>
-    <channel axis="z" k="1.8e5" loss="0.15" omega1="2">
+    <channel axis="x" k="7e4" loss="0.15" scheme="tracking" omega1="2"/>
+    <channel axis="y" k="9e4" loss="0.15" scheme="tracking" omega1="2"/>
+    <channel axis="z" k="1.8e5" loss="0.15" scheme="tracking" omega1="2">
       <stop side="compression" gap="0.006" coef="5e8" exp="2"/>
       <stop side="rebound" gap="0.008" coef="5e8" exp="2"/>
     </channel>
-    <channel axis="rx ry rz" k="150" loss="0.15" omega1="2"/>
+    <channel axis="rx ry rz" k="150" loss="0.15" scheme="tracking" omega1="2"/>
   </sidcar:bushing>
 
   <!-- Front roll restrictor, low at the front: stiff fore-aft. -->
   <sidcar:bushing name="mount_front" link1="body" link2="block">
     <origin xyz="0.30 -0.05 0.25"/>
-    <channel axis="x" k="1.0e5" loss="0.15" omega1="2">
+    <channel axis="x" k="1.0e5" loss="0.15" scheme="tracking" omega1="2">
       <stop side="compression" gap="0.005" coef="5e8" exp="2"/>
       <stop side="rebound" gap="0.005" coef="5e8" exp="2"/>
     </channel>
-    <channel axis="y z" k="1e4" loss="0.15" omega1="2"/>
-    <channel axis="rx ry rz" k="30" loss="0.15" omega1="2"/>
+    <channel axis="y z" k="1e4" loss="0.15" scheme="tracking" omega1="2"/>
+    <channel axis="rx ry rz" k="30" loss="0.15" scheme="tracking" omega1="2"/>
   </sidcar:bushing>
 
   <!-- Torque rod at the rear bottom: stiff along the rod (x). -->
   <sidcar:bushing name="mount_torque_rod" link1="body" link2="block">
     <origin xyz="-0.36 -0.05 0.22"/>
-    <channel axis="x" k="1.5e5" loss="0.15" omega1="2">
+    <channel axis="x" k="1.5e5" loss="0.15" scheme="tracking" omega1="2">
       <stop side="compression" gap="0.004" coef="5e8" exp="2"/>
       <stop side="rebound" gap="0.004" coef="5e8" exp="2"/>
     </channel>
-    <channel axis="y z" k="1e4" loss="0.15" omega1="2"/>
-    <channel axis="rx ry rz" k="30" loss="0.15" omega1="2"/>
+    <channel axis="y z" k="1e4" loss="0.15" scheme="tracking" omega1="2"/>
+    <channel axis="rx ry rz" k="30" loss="0.15" scheme="tracking" omega1="2"/>
   </sidcar:bushing>
 
   <!-- The engine: gas forces on the four pistons (cylinder 1 first),
