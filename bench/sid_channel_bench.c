@@ -256,6 +256,8 @@ int main(int argc, char **argv) {
        .kind = CASE_CALLED, .step = sc_sid_step},
       {.name = "Prony ladder, 8 states", .scheme = "ladder",
        .kind = CASE_CALLED, .step = sc_sid_step},
+      {.name = "SID linear", .scheme = "tracking", .kind = CASE_CALLED,
+       .step = sc_sid_step},
   };
   enum { kCases = sizeof cases / sizeof cases[0], kBaseline = 1 };
   fill_params(&cases[0], &linear, kC, SC_SID_EXACT, SC_SID_SECANT);
@@ -268,6 +270,7 @@ int main(int argc, char **argv) {
   fill_params(&cases[7], &linear, 0.0, SC_SID_REVERSAL, SC_SID_SECANT);
   fill_params(&cases[8], &linear, 0.0, SC_SID_LADDER, SC_SID_SECANT);
   fill_params(&cases[9], &linear, 0.0, SC_SID_LADDER, SC_SID_SECANT);
+  fill_params(&cases[10], &linear, 0.0, SC_SID_TRACKING, SC_SID_SECANT);
   // The ladders' band: omega_1 .. 1000 omega_1 (three decades).
   for (unsigned c = 0; c < kChannels; ++c) {
     cases[8].params[c].omega2 = cases[9].params[c].omega2 = 1e3 * kOmega;

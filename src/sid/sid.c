@@ -327,9 +327,10 @@ static void reversal_step(scSidState *s, double x, double dt) {
 static double tracking_step(const scSidParams *p, scSidState *s, double x,
                             double v, double dt) {
   double w = s->west > p->omega1 ? s->west : p->omega1;
-  s->z += SC_SID_TRACKING_MEAN_RATE * w * dt * (x - s->z);
-  s->y = (1.0 - SC_SID_TRACKING_LEAK_RATE * w * dt) * s->y + dt * (x - s->z);
-  double b = SC_SID_TRACKING_ESTIMATE_RATE * w * dt;
+  double wdt = w * dt;
+  s->z += SC_SID_TRACKING_MEAN_RATE * wdt * (x - s->z);
+  s->y = (1.0 - SC_SID_TRACKING_LEAK_RATE * wdt) * s->y + dt * (x - s->z);
+  double b = SC_SID_TRACKING_ESTIMATE_RATE * wdt;
   s->ev += b * (v * v - s->ev);
   s->ey += b * (s->y * s->y - s->ey);
   if (!(s->ev > 0.0) || !(s->ey > 0.0)) {
@@ -342,8 +343,8 @@ static double tracking_step(const scSidParams *p, scSidState *s, double x,
   static const double kBias2 =
       (1.0 + SC_SID_TRACKING_MEAN_RATE * SC_SID_TRACKING_MEAN_RATE) *
       (1.0 + SC_SID_TRACKING_LEAK_RATE * SC_SID_TRACKING_LEAK_RATE);
-  s->west = sqrt(sqrt(s->ev / s->ey / kBias2));
-  if (!(s->west < 0.5 / dt)) s->west = 0.5 / dt; // NaN too
+  s->west = sqrt(sqrt(s->ev / (s->ey * kBias2)));
+  if (!(s->west * dt < 0.5)) s->west = 0.5 / dt; // NaN too
   return s->west > p->omega1 ? s->west : p->omega1;
 }
 
