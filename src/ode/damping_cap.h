@@ -9,9 +9,11 @@
 // only lower a coordinate's mobility (they add inertia to it), so this
 // mobility is an upper bound and the cap a lower bound of the true stop:
 // always stable, but it can take damping that the constrained coordinate
-// could bear. Hence it acts only on the law that needs it, SC_SID_REVERSAL,
-// whose y persists at rest; the paper's y fades as the motion stops (its
-// overshoots stay brief, near reversals) and the ladder is linear.
+// could bear. Hence it acts only on the laws that need it: SC_SID_REVERSAL,
+// whose y persists at rest, and SC_SID_TRACKING, a viscous k_s tg / w_hat
+// that reaches k_s tg / omega_1 on a slow motion; the paper's y fades as
+// the motion stops (its overshoots stay brief, near reversals) and the
+// ladder is linear.
 #ifndef SIDCAR_ODE_DAMPING_CAP_H
 #define SIDCAR_ODE_DAMPING_CAP_H
 
@@ -28,7 +30,7 @@ double sc_ode_point_mobility(dBodyID b, const double p[3], const double d[3]);
 /// under a pure torque: a . I^-1 a; 0 for the world (b = 0).
 double sc_ode_turn_mobility(dBodyID b, const double a[3]);
 
-/// For SC_SID_REVERSAL, f_d limited to |v| / (mobility dt) (same sign):
+/// For SC_SID_REVERSAL and SC_SID_TRACKING, f_d limited to |v| / (mobility dt) (same sign):
 /// what stops a coordinate of that mobility [1/kg or 1/(kg m^2)] moving at
 /// v within dt [s]; f_d itself for the other schemes, and for mobility 0
 /// (both ends fixed: nothing moves).

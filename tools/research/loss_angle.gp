@@ -17,6 +17,7 @@ plot datafile u 1:2 w lp lw 2 t "SID paper's law (exact)", \
      "" u 1:4 w lp lw 2 t "SID reversal", \
      "" u 1:6 w lp lw 2 t "Prony ladder, 4 states", \
      "" u 1:8 w lp lw 2 t "Prony ladder, 8 states", \
-     "" u 1:10 w l lw 2 t "viscous (c = k tg / 2 pi 10 Hz)", \
+     "" u 1:10 w lp lw 2 t "SID tracking", \
+     "" u 1:12 w l lw 2 t "viscous (c = k tg / 2 pi 10 Hz)", \
      "" u 1:7 axes x1y2 w l dt 2 lc 3 t "ladder 4: storage / k", \
      "" u 1:9 axes x1y2 w l dt 2 lc 4 t "ladder 8: storage / k"

@@ -50,9 +50,10 @@ static void measure(const scSidParams *p, double f_hz, double *storage,
 
 int main(int argc, char **argv) {
   FILE *data = argc > 1 ? fopen(argv[1], "w") : NULL;
-  scSidParams laws[4];
-  const char *names[4] = {"SID paper (exact)", "SID reversal", "ladder 4",
-                          "ladder 8"};
+  enum { kLaws = 5 };
+  scSidParams laws[kLaws];
+  const char *names[kLaws] = {"SID paper (exact)", "SID reversal", "ladder 4",
+                              "ladder 8", "SID tracking"};
   laws[0] = sc_sid_default(kK, kLoss, 2 * M_PI * 0.01);
   laws[1] = laws[0];
   laws[1].scheme = SC_SID_REVERSAL;
@@ -62,25 +63,29 @@ int main(int argc, char **argv) {
     laws[k].scheme = SC_SID_LADDER;
     laws[k].states = k == 2 ? 4 : 8;
   }
+  laws[4] = laws[0]; // omega_1: the lowest frequency tracked
+  laws[4].scheme = SC_SID_TRACKING;
   printf("loss angle [deg] (storage K' / k), tg = %.2f (%.2f deg), "
          "omega_1 = omega_2 = 2 pi 0.01 Hz for SID, ladders fitted over "
          "0.1-1000 Hz, viscous c = k tg / (2 pi 10 Hz)\n", kLoss,
          atan(kLoss) * 180 / M_PI);
   printf("%8s", "f [Hz]");
-  for (int k = 0; k < 4; ++k) printf(" | %-18s", names[k]);
+  for (int k = 0; k < kLaws; ++k) printf(" | %-18s", names[k]);
   printf(" | viscous\n");
   for (double lf = -1; lf <= 3.001; lf += 0.25) {
-    double f = pow(10, lf), row[5][2];
-    for (int k = 0; k < 4; ++k) measure(&laws[k], f, &row[k][0], &row[k][1]);
-    row[4][0] = kK;
-    row[4][1] = kK * kLoss * f / 10.0;
+    double f = pow(10, lf), row[kLaws + 1][2];
+    for (int k = 0; k < kLaws; ++k)
+      measure(&laws[k], f, &row[k][0], &row[k][1]);
+    row[kLaws][0] = kK; // viscous, last
+    row[kLaws][1] = kK * kLoss * f / 10.0;
     bool whole = fabs(lf - round(lf)) < 1e-9;
     if (whole) printf("%8g", f);
     if (data) fprintf(data, "%g", f);
-    for (int k = 0; k < 5; ++k) {
+    for (int k = 0; k <= kLaws; ++k) {
       double ang = atan2(row[k][1], row[k][0]) * 180 / M_PI;
-      if (whole && k < 4) printf(" | %6.2f (%5.3f)    ", ang, row[k][0] / kK);
-      if (whole && k == 4) printf(" | %6.2f", ang);
+      if (whole && k < kLaws)
+        printf(" | %6.2f (%5.3f)    ", ang, row[k][0] / kK);
+      if (whole && k == kLaws) printf(" | %6.2f", ang);
       if (data) fprintf(data, " %g %g", ang, row[k][0] / kK);
     }
     if (whole) printf("\n");
