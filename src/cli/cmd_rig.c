@@ -71,8 +71,10 @@ static void make_spec(RigArgs *a, scOption *opt, size_t cap,
       {"scheme", SC_OPT_CHOICE, &a->scheme, "", "exact",
        "the law: exact or paper (the appendix's Euler) integrate the "
        "paper's y and z; reversal restarts y at major reversals (free "
-       "motion, docs/sid.md); ladder is the competitor, a Prony ladder "
-       "fitted over the band omega1..omega2", sc_sid_scheme_names, false, NULL},
+       "motion, docs/sid.md); tracking divides k tg v by the tracked "
+       "frequency, at least omega1 (free motion, the vehicles' law); ladder "
+       "is the competitor, a Prony ladder fitted over the band "
+       "omega1..omega2", sc_sid_scheme_names, false, NULL},
       NUM("states", states, "-", "8", "scheme ladder: its arms, 1..16"),
       {"output", SC_OPT_STRING, &a->output, "", "standard output",
        "CSV t[s],x[m],v[m/s],f[N]", NULL, false, NULL},
