@@ -117,10 +117,10 @@ static void print_run_facts(FILE *out, const scModel *m, bool channels) {
   for (int i = 0; i < sc_sim_input_count(s); ++i) {
     const scSimInputDef *d = sc_sim_input_def(s, i);
     if (sc_sim_input_listed(d)) n++;
-    else if (strncmp(d->name, "torque.", 7) == 0) torques++;
+    else if (strncmp(d->name, "torque.", 7) == 0) torques++; // force. too
   }
-  fprintf(out, "inputs          %d, and torque.<link>.x|y|z on %d links\n", n,
-          torques / 3);
+  fprintf(out, "inputs          %d, and torque.<link>.x|y|z, force.<link>.x|y|z "
+          "on %d links\n", n, torques / 3);
   for (int i = 0; i < sc_sim_input_count(s); ++i) {
     const scSimInputDef *d = sc_sim_input_def(s, i);
     if (!sc_sim_input_listed(d)) continue;

@@ -65,7 +65,7 @@ static void make_spec(RunArgs *a, scOption *opt, size_t cap,
   scOption table[] = {
       STR("scenario", scenario, "none",
           "YAML time tables of inputs: drive.<joint> [m or rad], "
-          "torque.<link>.x|y|z [N*m], offset.<sidcar:sid> [m or rad], "
+          "torque.<link>.x|y|z [N*m], force.<link>.x|y|z [N], offset.<sidcar:sid> [m or rad], "
           "crank_torque.<name> [N*m], clutch.<name>, brake, brake.<name>, "
           "gear, spin.<joint> [rad/s]; with a sidcar:engine starter, fuel, "
           "throttle, governor, fuel_cmd, dyno [N*m]; `sidcar check FILE` "

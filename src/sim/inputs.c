@@ -65,7 +65,7 @@ static void list_inputs(const scSim *s, char *out, size_t cap) {
   if (used < cap) // `brake` only where it binds (a sidcar:brake)
     snprintf(out + used, cap - used, "%s%s",
              sc_sim_model(s)->nbrake > 0 ? "brake, " : "",
-             "torque.<link>.x|y|z, spin.<joint>");
+             "torque.<link>.x|y|z, force.<link>.x|y|z, spin.<joint>");
 }
 
 // Binds input id to the table `in`; an input the scenario gives twice,

@@ -1,7 +1,10 @@
-// External torques on links: the inputs torque.<link>.x|y|z [N m], in the
-// link's frame (they turn with it: an engine's reaction on its block), and
-// what sc_sim_add_link_torque added in world axes for the next step. They
-// act after every force element (the last force callback of the table).
+// External loads on links: the inputs torque.<link>.x|y|z [N m] and
+// force.<link>.x|y|z [N], in the link's frame (they turn with it: an
+// engine's reaction on its block), the force at the link's centre of mass
+// (so it turns nothing: with the torque it makes any wrench, a modal pulse
+// among them), and what sc_sim_add_link_torque added in world axes for the
+// next step. They act after every force element (the last force callback
+// of the table).
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -12,10 +15,25 @@
 
 typedef struct LinkTorques {
   scSim *sim;
-  int *input0;      // nlink: id of torque.<link>.x (y, z follow), -1 for
-                    // a link of the world
+  int *input0;      // nlink: id of torque.<link>.x (y, z follow, then
+                    // force.<link>.x, y, z), -1 for a link of the world
   double (*sum)[3]; // nbody: the step's torque on each body [N m]
 } LinkTorques;
+
+// force.<link> on link l (link axes, at its centre of mass), if any.
+static void apply_force(scSim *s, const int id, int l) {
+  const double local[3] = {scs_input(s, id), scs_input(s, id + 1),
+                           scs_input(s, id + 2)};
+  if (local[0] == 0.0 && local[1] == 0.0 && local[2] == 0.0) return;
+  const scLink *link = &s->model->link[l];
+  scPose lp = scs_link_world(s, l);
+  double f[3], com[3];
+  sc_quat_rotate(lp.q, local, f);
+  sc_quat_rotate(lp.q, link->inertial.p, com);
+  for (int i = 0; i < 3; ++i) com[i] += lp.p[i];
+  dBodyAddForceAtPos(s->body[link->body], f[0], f[1], f[2], com[0], com[1],
+                     com[2]);
+}
 
 static void apply(void *element, double dt) {
   (void)dt;
@@ -27,6 +45,7 @@ static void apply(void *element, double dt) {
   memcpy(k->sum, s->ext_torque, (size_t)m->nbody * sizeof *k->sum);
   for (int l = 0; l < m->nlink; ++l) {
     if (k->input0[l] < 0) continue;
+    apply_force(s, k->input0[l] + 3, l);
     const double local[3] = {scs_input(s, k->input0[l]),
                              scs_input(s, k->input0[l] + 1),
                              scs_input(s, k->input0[l] + 2)};
@@ -58,12 +77,12 @@ static bool build(scSim *s, void **data, scError *err) {
   for (int l = 0; l < m->nlink; ++l) {
     k->input0[l] = -1;
     if (!sc_sim_link_body(s, l)) continue;
-    for (int a = 0; a < 3; ++a) {
+    for (int a = 0; a < 6; ++a) { // torque x, y, z, then force x, y, z
       char name[160];
-      snprintf(name, sizeof name, "torque.%.120s.%c", m->link[l].name,
-               'x' + a);
-      scSimInputDef def = {.name = name, .unit = "N*m", .lo = -HUGE_VAL,
-                           .hi = HUGE_VAL};
+      snprintf(name, sizeof name, "%s.%.120s.%c", a < 3 ? "torque" : "force",
+               m->link[l].name, 'x' + a % 3);
+      scSimInputDef def = {.name = name, .unit = a < 3 ? "N*m" : "N",
+                           .lo = -HUGE_VAL, .hi = HUGE_VAL};
       int id = sc_sim_add_input(s, &def, err);
       if (id < 0) return false;
       if (a == 0) k->input0[l] = id;

@@ -276,6 +276,7 @@ const scSimInputDef *sc_sim_input_def(const scSim *s, int id) {
 bool sc_sim_input_listed(const scSimInputDef *d) {
   size_t n = strlen(d->name);
   return strncmp(d->name, "torque.", 7) != 0 &&
+         strncmp(d->name, "force.", 6) != 0 &&
          !(n > 5 && strcmp(d->name + n - 5, ".rate") == 0);
 }
 

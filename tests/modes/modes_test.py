@@ -7,10 +7,13 @@
 - its torque roll axis within 0.1 deg of I^-1 e_crank for two crank axes;
 - its damped frequencies within 0.5 % of the free response the simulator
   gives after a sine burst at each mode, and the damping ratio within 10 %
-  of that response's logarithmic decrement over its first 4 cycles, for
-  the modes under the paper law's mean-loop limit (docs/sid.md: the
-  linearised law's mean is unstable for tg omega / 2 > omega_1 + omega_2,
-  its free decay then no longer a linear one); the others are printed;
+  of that response's logarithmic decrement over its first 4 cycles (the
+  burst a wrench along the mode's modal force M phi_k: it drives that
+  mode alone), for every mode whose response is that mode alone (the
+  others' modal coordinates under 0.1 of it: the rig's tracking law is a
+  complex stiffness for a channel moving at one frequency); with the
+  paper's law, the modes under its mean-loop limit (docs/sid.md: its mean
+  is unstable for tg omega / 2 > omega_1 + omega_2); the others printed;
 - the powertrain (vehicles/powertrain.urdf, crank locked): six modes whose
   energy shares sum to 1, the TRA within 0.1 deg of I^-1 e_crank of all
   its links (urdf_inertia.py), the firing frequency's distance;
@@ -188,23 +191,32 @@ def decrement_per_cycle(t, y, cycles):
 
 M, _ = rig.matrices(preload=True)
 tg, omega1, omega2 = 0.15, 2.0, 2.0  # every channel of the rig
-limit_hz = 2 * (omega1 + omega2) / tg / (2 * math.pi)
+# The paper's law's mean loop is unstable above this limit and its free
+# decay no longer a linear one; the tracking law has no mean loop
+# (docs/sid.md), so with it every mode's damping is asserted.
+tracking = 'scheme="tracking"' in open(RIG).read()
+limit_hz = math.inf if tracking else 2 * (omega1 + omega2) / tg / (2 * math.pi)
 burst_cycles, amp_nm, t0 = 4, 100.0, 0.05
 for k in range(6):
-    # a torque burst at the mode's frequency along its modal torque: the
-    # resonance makes the mode dominate; the other modes are filtered out
-    # by the modal coordinates eta = shapes^-1 x
-    g = (M @ shapes[:, k])[3:]
-    g /= np.linalg.norm(g)
+    # a wrench burst at the mode's frequency along the mode's own modal
+    # force M phi_k (force.block at the centre of mass and torque.block,
+    # world axes = the block's at rest): by M-orthogonality it drives mode
+    # k alone, the others only through the damping's coupling. Scaled to
+    # the modal force of a 100 N m torque along its rotational part.
+    G = M @ shapes[:, k]
+    g = G[3:] / np.linalg.norm(G[3:])
+    W = G * (amp_nm * (shapes[3:, k] @ g)) / (shapes[:, k] @ G)
     T = 1 / f_pre[k]
     n = 40 * burst_cycles
     end = t0 + burst_cycles * T
     lines = ["duration: %.9g" % (end + 6 * T), "dt: 1.0e-4", "inputs:"]
-    for a, name in enumerate("xyz"):
+    for a, name in enumerate(["force.block.x", "force.block.y",
+                              "force.block.z", "torque.block.x",
+                              "torque.block.y", "torque.block.z"]):
         pts = [(0.0, 0.0), (t0, 0.0)] + [
-            (t0 + i * T / 40, amp_nm * g[a] * math.sin(2 * math.pi * i / 40))
+            (t0 + i * T / 40, W[a] * math.sin(2 * math.pi * i / 40))
             for i in range(1, n + 1)]
-        lines.append("  torque.block.%s:" % name)
+        lines.append("  %s:" % name)
         lines.append("    points: [" + ", ".join("[%.9g, %.9g]" % p
                                                  for p in pts) + "]")
     yaml = os.path.join(WORK, "burst%d.yaml" % (k + 1))
@@ -227,22 +239,40 @@ for k in range(6):
             (k + 1, m["f_damped_hz"], f_sim, 100 * ferr, m["zeta"], zeta_sim,
              100 * zerr))
     check(abs(ferr) < 5e-3, what + ": frequency within 0.5 %")
-    if f_pre[k] < limit_hz:
+    # how much of the other modes the modal filter leaves (their largest
+    # modal coordinate against this one's)
+    others = np.delete(np.linalg.solve(shapes, X.T).T[sel], k, axis=1)
+    purity = np.max(np.abs(others)) / np.max(np.abs(eta[sel]))
+    if np.linalg.norm(shapes[:3, k] * np.sqrt(np.diag(M)[:3])) > \
+            np.linalg.norm(shapes[3:, k] * np.sqrt(np.diag(M)[3:])):
+        # A translation mode, driven mostly by force.block (at the centre
+        # of mass, world axes): the burst excites the others only through
+        # the damping's coupling (order zeta), a misplaced force by its
+        # moment.
+        check(purity < 0.1, "mode %d: the modal wrench drives it alone "
+              "(others %.3f of it)" % (k + 1, purity))
+    # The tracking law is a complex stiffness for a channel moving at one
+    # frequency: its damping is asserted where the response is one mode
+    # (others under 0.1 of it); with other modes in the same channels it
+    # divides by a frequency between theirs (docs/modes.md).
+    if tracking and purity >= 0.1:
+        j = int(np.argmax(np.max(np.abs(others), axis=0)))
+        print("  (mode %d's response carries %.2f of other modes, most of "
+              "mode %d: damping not asserted)" % (k + 1, purity,
+                                                   j + (j >= k) + 1))
+    elif f_pre[k] < limit_hz:
         check(abs(zerr) < 0.1, what + ": damping within 10 %")
     else:
         print("  (mode %d above the mean-loop limit %.2f Hz: damping not "
               "asserted)" % (k + 1, limit_hz))
-    # printed: each of the first cycles' decrement against zeta, and how
-    # much of the other modes the modal filter leaves (their largest modal
-    # coordinate against this one's)
-    others = np.delete(np.linalg.solve(shapes, X.T).T[sel], k, axis=1)
+    # printed: each of the first cycles' decrement against zeta
     print("  mode %d: zeta by cycle %s (%s); the other modes' coordinates "
           "%.3f of this one's" %
           (k + 1, " ".join("%.4f" % z for z in
                            decrement_per_cycle(t[sel], eta[sel], 5)),
            " ".join("%+.1f %%" % (100 * (m["zeta"] / z - 1)) for z in
                     decrement_per_cycle(t[sel], eta[sel], 5)),
-           np.max(np.abs(others)) / np.max(np.abs(eta[sel]))))
+           purity))
 
 # -- the powertrain ---------------------------------------------------------
 pt = modes(POWERTRAIN, os.path.join(WORK, "powertrain"), "--body", "block")
