@@ -27,12 +27,12 @@ static const scSidScheme kLaws[] = {SC_SID_REVERSAL, SC_SID_TRACKING};
 
 
 // Amplitude (max - min) / 2 of each 10-cycle window, over F0 / (k tg).
-static void run_resonance(scSidScheme law, double f_hz, double fraction,
-                          int nwin, double *amp) {
+static void run_resonance(scSidScheme law, double loss, double f_hz,
+                          double fraction, int nwin, double *amp) {
   const double w = 2.0 * M_PI * f_hz, k = kMass * w * w;
   const double dt = 1.0 / (kStepsPerCycle * f_hz);
   Slider1 s = slider1_create(kMass);
-  scSidParams p = sc_sid_default(k, kLoss, fraction * w);
+  scSidParams p = sc_sid_default(k, loss, fraction * w);
   p.scheme = law;
   scOdeAxisSid e;
   scError err = {{0}};
@@ -51,7 +51,7 @@ static void run_resonance(scSidScheme law, double f_hz, double fraction,
       lo = fmin(lo, x);
       hi = fmax(hi, x);
     }
-    amp[j] = 0.5 * (hi - lo) / (kForce / (k * kLoss));
+    amp[j] = 0.5 * (hi - lo) / (kForce / (k * loss));
   }
   sc_force_registry_destroy(reg);
   slider1_destroy(&s);
@@ -63,7 +63,7 @@ static void test_resonance_is_steady_at_f0_over_k_tg(void) {
   for (int f = 0; f < 2; ++f) {
     enum { kWin = 40 };
     double amp[kWin], lo = INFINITY, hi = -INFINITY;
-    run_resonance(kLaws[l], 10.0, fractions[f], kWin, amp);
+    run_resonance(kLaws[l], kLoss, 10.0, fractions[f], kWin, amp);
     for (int j = 5; j < kWin; ++j) lo = fmin(lo, amp[j]), hi = fmax(hi, amp[j]);
     printf("  %s, omega_1 = omega_2 = %.0f %% of omega: cycles 10-20 %.4f, "
            "50-400 %.4f .. %.4f of F0 / (k tg)\n", sc_sid_scheme_name(kLaws[l]),
@@ -129,11 +129,26 @@ static void test_free_decay_ratio_is_constant(void) {
   }
 }
 
+// The tracking law has no mean loop to go unstable (docs/sid.md): at
+// tg(phi) = 1, where the paper's law would need omega_1 + omega_2 > omega
+// / 2, the forced free mass is steady at F0 / (k tg) with omega_1 = 1 %.
+static void test_tracking_steady_at_loss_one(void) {
+  enum { kWin = 40 };
+  double amp[kWin], lo = INFINITY, hi = -INFINITY;
+  run_resonance(SC_SID_TRACKING, 1.0, 10.0, 0.01, kWin, amp);
+  for (int j = 5; j < kWin; ++j) lo = fmin(lo, amp[j]), hi = fmax(hi, amp[j]);
+  printf("  tracking, tg = 1: cycles 50-400 %.4f .. %.4f of F0 / (k tg)\n",
+         lo, hi);
+  ENSURE(lo >= 0.98 && hi <= 1.02);
+  ENSURE(hi / lo - 1.0 <= 0.01);
+}
+
 int main(int argc, char **argv) {
   const char *filter = argc > 1 ? argv[1] : NULL;
   dInitODE2(0);
   RUN_TEST(test_resonance_is_steady_at_f0_over_k_tg, filter);
   RUN_TEST(test_free_decay_ratio_is_constant, filter);
+  RUN_TEST(test_tracking_steady_at_loss_one, filter);
   dCloseODE();
   TEST_MAIN_END();
 }
