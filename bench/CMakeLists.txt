@@ -79,3 +79,13 @@ if(TARGET sidcar_sim)
                    "baseline is left out")
   endif()
 endif()
+
+# The recorder alone on the car's states: us a row of CSV and of HDF5, and
+# their finish (needs sidcar_sim).
+if(TARGET sidcar_sim)
+  add_executable(recorder_bench recorder_bench.c)
+  target_link_libraries(recorder_bench PRIVATE sidcar_sim)
+  target_compile_options(recorder_bench PRIVATE ${SIDCAR_WARNINGS})
+  target_compile_definitions(recorder_bench PRIVATE
+    SIDCAR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endif()
