@@ -1,7 +1,7 @@
 // The recorder alone on the car's real states: vehicles/startup_flat.yaml
 // on vehicles/global_car.urdf, a row every 20 steps recorded twice, into
 // channels.csv and channels.h5, each row timed apart, then both finished
-// (summary.json, the files in place). Prints the microseconds a row of
+// (summary.json, the files in place). Prints the CPU microseconds a row of
 // each format and its finish, best of `repeats` runs (each figure its own
 // best: this shared machine's load bursts hit single runs). The whole
 // car's bench (global_car_bench) gives the same figures as a share of the
@@ -23,25 +23,35 @@
 
 enum { kRecordEvery = 20 };
 
+// This thread's CPU time (user and system) [s]: the other sessions on this
+// shared machine's two cores preempt it, and wall time would count that.
 static double now(void) {
   struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
   return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
 typedef struct Rows {
   const char *dir_csv, *dir_h5;
   scRecorder *csv, *h5;
-  double csv_s, h5_s; // wall time of each one's rows [s]
+  double csv_s, h5_s; // CPU time of each one's rows [s]
+  double csv_create, h5_create; // CPU time of each one's creation [s]
   long rows;
 } Rows;
 
 static bool bench_row(void *user, const scSim *s, scError *err) {
   Rows *b = user;
-  if (!b->csv && (!(b->csv = sc_recorder_create(s, b->dir_csv, err)) ||
-                  !(b->h5 = sc_recorder_create_format(
-                        s, b->dir_h5, NULL, SC_RECORD_HDF5, err))))
-    return false;
+  // Made at the first row, as `sidcar run` does; timed apart.
+  if (!b->csv) {
+    double c0 = now();
+    if (!(b->csv = sc_recorder_create(s, b->dir_csv, err))) return false;
+    double c1 = now();
+    b->h5 = sc_recorder_create_format(s, b->dir_h5, NULL, SC_RECORD_HDF5,
+                                      err);
+    b->csv_create = c1 - c0;
+    b->h5_create = now() - c1;
+    if (!b->h5) return false;
+  }
   double t0 = now();
   bool ok = sc_recorder_row(b->csv, err);
   double t1 = now();
@@ -52,7 +62,7 @@ static bool bench_row(void *user, const scSim *s, scError *err) {
   return ok;
 }
 
-// Finishes rec and removes its files: its wall time [s], -1 on failure.
+// Finishes rec and removes its files: its CPU time [s], -1 on failure.
 static double finish(scRecorder *rec, const char *dir, scRecordFormat f,
                      double *bytes, scError *err) {
   scRunFacts facts = {.status = "ok"};
@@ -82,7 +92,8 @@ int main(int argc, char **argv) {
     fprintf(stderr, "recorder_bench: %s\n", err.message);
     return 1;
   }
-  double best[4] = {INFINITY, INFINITY, INFINITY, INFINITY};
+  double best[6] = {INFINITY, INFINITY, INFINITY, INFINITY, INFINITY,
+                    INFINITY};
   double bytes[2] = {0.0, 0.0};
   long rows = 0;
   int columns = 0;
@@ -101,7 +112,7 @@ int main(int argc, char **argv) {
     sc_run_couple(&o, &ro); // as `sidcar run --record-every` does
     scSim *s = sc_sim_create(m, &o, &err);
     scSimInputs *in = s ? sc_sim_inputs_create(s, sc, &err) : NULL;
-    Rows r = {dir, dir_h5, NULL, NULL, 0.0, 0.0, 0};
+    Rows r = {dir, dir_h5, NULL, NULL, 0.0, 0.0, 0.0, 0.0, 0};
     scRunResult rr;
     bool ok = in != NULL;
     if (ok) {
@@ -131,17 +142,20 @@ int main(int argc, char **argv) {
       return 1;
     }
     rows = r.rows;
-    const double t[4] = {r.csv_s / (double)rows, r.h5_s / (double)rows,
-                         fin[0], fin[1]};
-    for (int i = 0; i < 4; ++i) best[i] = fmin(best[i], t[i]);
+    const double t[6] = {r.csv_s / (double)rows, r.h5_s / (double)rows,
+                         fin[0], fin[1], r.csv_create, r.h5_create};
+    for (int i = 0; i < 6; ++i) best[i] = fmin(best[i], t[i]);
   }
   printf("recorder_bench: %ld rows of %d columns (a row every %d steps, "
          "%g s), best of %d\n", rows, columns, kRecordEvery, duration,
          repeats);
-  printf("  csv  %6.2f us a row, finish %6.3f s, %6.1f MB\n", 1e6 * best[0],
-         best[2], 1e-6 * bytes[0]);
-  printf("  hdf5 %6.2f us a row, finish %6.3f s, %6.1f MB\n", 1e6 * best[1],
-         best[3], 1e-6 * bytes[1]);
+  // The whole cost a row: creation and finish spread over the rows.
+  for (int f = 0; f < 2; ++f)
+    printf("  %-4s %6.2f us a row, create %6.3f s, finish %6.3f s: all "
+           "%6.2f us a row; %6.1f MB\n", f ? "hdf5" : "csv", 1e6 * best[f],
+           best[4 + f], best[2 + f],
+           1e6 * (best[f] + (best[4 + f] + best[2 + f]) / (double)rows),
+           1e-6 * bytes[f]);
   sc_scenario_free(sc);
   sc_model_free(m);
   return 0;

@@ -21,6 +21,14 @@ extern "C" {
 /// returns its length.
 size_t sc_format_g9(double v, char out[SC_G9_MAX]);
 
+/// floor(k log10(2)) in integers: k 78913 / 2^18 (78913 / 2^18 is log10(2)
+/// less 7.9e-7), exact for |k| <= 1650, which holds every binary exponent
+/// of a double (tests/io/format_g9_test.c checks them all against
+/// floor(k log10(2))). The decimal exponent of sc_format_g9, without libm.
+static inline int sc_g9_floor_log10_pow2(int k) {
+  return k >= 0 ? (k * 78913) / 262144 : -((-k * 78913 + 262143) / 262144);
+}
+
 #ifdef __cplusplus
 }
 #endif

@@ -288,28 +288,30 @@ static void unstage(scH5Writer *w) {
   w->nstage = 0;
 }
 
-// The buffered rows to the file: each column's dataset longer by them.
+// The buffered rows to the file: each column's dataset longer by them,
+// its whole chunks written as they are (H5Dwrite_chunk: no selection, no
+// conversion; the chunks are stored raw, no filter). A last chunk partly
+// filled is padded with the fill value, 0, as H5Dwrite would store it.
 static bool flush_rows(scH5Writer *w, scError *err) {
   unstage(w);
   if (w->nbuf == 0) return true;
-  hsize_t n[1] = {(hsize_t)w->nbuf}, start[1] = {w->rows};
-  hsize_t size[1] = {w->rows + n[0]};
-  hid_t mem = H5Screate_simple(1, n, NULL);
-  if (mem < 0) return h5_failed(w, "H5Screate", err);
+  int nchunk = (w->nbuf + SC_H5_CHUNK_ROWS - 1) / SC_H5_CHUNK_ROWS;
+  size_t pad = (size_t)nchunk * SC_H5_CHUNK_ROWS - (size_t)w->nbuf;
+  hsize_t size[1] = {w->rows + (hsize_t)w->nbuf};
   bool ok = true;
   for (int c = 0; ok && c < w->ncol; ++c) {
+    double *col = w->buf + (size_t)c * SC_H5_BUFFER_ROWS;
+    if (pad) memset(col + w->nbuf, 0, pad * sizeof *col);
     ok = H5Dset_extent(w->dset[c], size) >= 0;
-    hid_t space = ok ? H5Dget_space(w->dset[c]) : -1;
-    ok = space >= 0 &&
-         H5Sselect_hyperslab(space, H5S_SELECT_SET, start, NULL, n, NULL) >=
-             0 &&
-         H5Dwrite(w->dset[c], H5T_NATIVE_DOUBLE, mem, space, H5P_DEFAULT,
-                  w->buf + (size_t)c * SC_H5_BUFFER_ROWS) >= 0;
-    if (space >= 0) H5Sclose(space);
+    for (int k = 0; ok && k < nchunk; ++k) {
+      hsize_t offset[1] = {w->rows + (hsize_t)k * SC_H5_CHUNK_ROWS};
+      ok = H5Dwrite_chunk(w->dset[c], H5P_DEFAULT, 0, offset,
+                          SC_H5_CHUNK_ROWS * sizeof *col,
+                          col + (size_t)k * SC_H5_CHUNK_ROWS) >= 0;
+    }
   }
-  H5Sclose(mem);
-  if (!ok) return h5_failed(w, "H5Dwrite", err);
-  w->rows += n[0];
+  if (!ok) return h5_failed(w, "H5Dwrite_chunk", err);
+  w->rows += (hsize_t)w->nbuf;
   w->nbuf = 0;
   return true;
 }

@@ -3,6 +3,7 @@
 #include "sidcar/recorder.h"
 
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -15,27 +16,49 @@
 #include "sidcar/output_file.h"
 #include "sidcar/sim_kind.h"
 
-// What a row reads and updates first (one cache line), the names after.
+enum { kCsvBuffer = 256 * 1024 }; // bytes
+
+// A column as made: where its value lives, its name and description.
 typedef struct Column {
   const double *src;  // where the value lives (stable during the run)
-  double first, peak, sumsq;
-  double max, max_t, min, min_t; // signed extremes and when [s]
   const char *what;   // a description (HDF5's attribute), static text
   char name[160];     // element.channel[unit]
 } Column;
+
+// What a row reads and updates, an array a quantity, column after column
+// (sequential, and the statistics' loop vectorised): a row was 18 us of
+// 932 scattered 232-byte columns before (docs/benchmarks.md).
+typedef struct RowState {
+  const double **src; // col[c].src, gathered into `row`
+  double *row;        // this row's values
+  double *first, *peak, *sumsq;
+  double *max, *max_t, *min, *min_t; // signed extremes and when [s]
+} RowState;
+
+// A hinge or slider the rows read: its model index and ODE joint.
+typedef struct ReadJoint {
+  int j;
+  bool hinge;
+  dJointID id;
+} ReadJoint;
 
 struct scRecorder {
   const scSim *sim;
   char dir[4096];
   scOutputFile csv;     // channels.csv (SC_RECORD_CSV)
   scH5Writer *h5;       // channels.h5 (SC_RECORD_HDF5)
-  double *values;       // a row's values, for h5
   Column *col;
   int ncol, cap;
+  RowState st;          // the selected columns' sources and statistics
+  double *stats_block;  // st's arrays, one allocation
   double *body_values;  // 10 per body: position, acceleration, quaternion
                         // w x y z; then 2 per joint: position, rate
+  ReadJoint *joints;    // the hinges and sliders, in model order
+  int njoints;
+  double t_now;         // this row's time [s] (column t's source)
   double t_last;        // the last row's time [s]
   char *line;           // a row's text, written with one fwrite
+  char *csv_buf;        // channels.csv's stdio buffer (kCsvBuffer)
   long rows;
 };
 
@@ -69,8 +92,7 @@ static const char *unit_f(scChannelKind k) { return k ? "N*m" : "N"; }
 
 static bool make_columns(scRecorder *r) {
   const scForceRegistry *reg = sc_sim_forces(r->sim);
-  static double zero_time;
-  bool ok = add_column(r, &zero_time,
+  bool ok = add_column(r, &r->t_now,
                        "simulated time from t = 0, the static equilibrium",
                        "t[s]");
   for (int i = 0; ok && i < sc_force_registry_count(reg); ++i) {
@@ -117,7 +139,8 @@ static bool make_columns(scRecorder *r) {
   }
   r->body_values = calloc((size_t)m->nbody * 10 + (size_t)m->njoint * 2 + 1,
                           sizeof(double));
-  if (!r->body_values) return false;
+  r->joints = malloc(((size_t)m->njoint + 1) * sizeof *r->joints);
+  if (!r->body_values || !r->joints) return false;
   static const char quat[] = "wxyz";
   for (int b = 0; ok && b < m->nbody; ++b) {
     if (m->body[b].is_world) continue;
@@ -151,6 +174,7 @@ static bool make_columns(scRecorder *r) {
     dJointType type = dJointGetType(id);
     if (type != dJointTypeHinge && type != dJointTypeSlider) continue;
     bool hinge = type == dJointTypeHinge;
+    r->joints[r->njoints++] = (ReadJoint){j, hinge, id};
     ok = add_column(r, &jv[2 * j],
                     hinge ? "the hinge's angle, continuous over turns"
                           : "the slider's position",
@@ -170,14 +194,13 @@ static bool make_columns(scRecorder *r) {
 static void read_joints(scRecorder *r, double t) {
   const scModel *m = sc_sim_model(r->sim);
   double *jv = r->body_values + (size_t)m->nbody * 10;
-  for (int j = 0; j < m->njoint; ++j) {
-    dJointID id = sc_sim_joint(r->sim, j);
-    if (!id) continue;
-    dJointType type = dJointGetType(id);
-    if (type == dJointTypeSlider) {
+  for (int k = 0; k < r->njoints; ++k) {
+    dJointID id = r->joints[k].id;
+    int j = r->joints[k].j;
+    if (!r->joints[k].hinge) {
       jv[2 * j] = dJointGetSliderPosition(id);
       jv[2 * j + 1] = dJointGetSliderPositionRate(id);
-    } else if (type == dJointTypeHinge) {
+    } else {
       double raw = dJointGetHingeAngle(id), rate = dJointGetHingeAngleRate(id);
       if (r->rows > 0) {
         double guess = jv[2 * j] + 0.5 * (jv[2 * j + 1] + rate) * (t - r->t_last);
@@ -261,8 +284,33 @@ static bool columns_only(const scSim *sim, scRecorder *r, scError *err) {
 static void free_columns(scRecorder *r) {
   free(r->col);
   free(r->body_values);
+  free(r->joints);
   free(r->line);
-  free(r->values);
+  free(r->stats_block);
+  free(r->st.src);
+}
+
+// The selected columns' row state (RowState): false when out of memory.
+static bool make_row_state(scRecorder *r) {
+  size_t n = (size_t)r->ncol;
+  RowState *st = &r->st;
+  st->src = malloc(n * sizeof *st->src);
+  r->stats_block = calloc(8 * n, sizeof(double));
+  if (!st->src || !r->stats_block) return false;
+  double *const a[8] = {r->stats_block,         r->stats_block + n,
+                        r->stats_block + 2 * n, r->stats_block + 3 * n,
+                        r->stats_block + 4 * n, r->stats_block + 5 * n,
+                        r->stats_block + 6 * n, r->stats_block + 7 * n};
+  st->row = a[0];
+  st->first = a[1];
+  st->peak = a[2];
+  st->sumsq = a[3];
+  st->max = a[4];
+  st->max_t = a[5];
+  st->min = a[6];
+  st->min_t = a[7];
+  for (size_t c = 0; c < n; ++c) st->src[c] = r->col[c].src;
+  return true;
 }
 
 bool sc_recorder_check_patterns(const scSim *sim, const char *patterns,
@@ -292,8 +340,7 @@ const char *sc_recorder_file_name(scRecordFormat format) {
 static bool open_h5(scRecorder *r, const char *path, scError *err) {
   const char **names = malloc((size_t)r->ncol * sizeof *names);
   const char **what = malloc((size_t)r->ncol * sizeof *what);
-  r->values = malloc((size_t)r->ncol * sizeof *r->values);
-  if (!names || !what || !r->values) {
+  if (!names || !what) {
     sc_error_set(err, "out of memory");
   } else {
     for (int c = 0; c < r->ncol; ++c) {
@@ -331,6 +378,11 @@ scRecorder *sc_recorder_create_format(const scSim *sim, const char *dir,
     }
     select_columns(r, patterns);
   }
+  if (!make_row_state(r)) {
+    sc_error_set(err, "out of memory");
+    sc_recorder_destroy(r);
+    return NULL;
+  }
   if (format == SC_RECORD_HDF5) {
     if (!open_h5(r, path, err)) {
       sc_recorder_destroy(r);
@@ -347,6 +399,12 @@ scRecorder *sc_recorder_create_format(const scSim *sim, const char *dir,
     sc_recorder_destroy(r);
     return NULL;
   }
+  // A buffer of about 20 of the car's rows (11 KB each): one write(2) a
+  // buffer, not two a row as stdio's 4 KiB made it (a system call cost
+  // 2-3 us on the development VM). Before the first output, as setvbuf
+  // must be; stdio's own buffer if it fails.
+  r->csv_buf = malloc(kCsvBuffer);
+  if (r->csv_buf) setvbuf(r->csv.fp, r->csv_buf, _IOFBF, kCsvBuffer);
   for (int c = 0; c < r->ncol; ++c)
     fprintf(r->csv.fp, "%s%s", c ? "," : "", r->col[c].name);
   fputc('\n', r->csv.fp);
@@ -364,27 +422,36 @@ int sc_recorder_columns(const scSim *sim, void (*fn)(void *user,
   return n;
 }
 
-// The statistics of summary.json: v, column c's value at time t.
-static void add_to_stats(scRecorder *r, Column *col, double v, double t) {
+// The row's values from their sources, and the statistics of
+// summary.json updated with them (the row at time t [s]). Branch-free
+// selects, so that the compiler vectorises the loop; the same results as
+// the branches (a peak is replaced by |v| when larger or not finite:
+// |v| <= DBL_MAX is false exactly for inf and NaN).
+static void gather_row(scRecorder *r, double t) {
+  RowState *st = &r->st;
+  const int n = r->ncol;
+  double *restrict row = st->row;
+  for (int c = 0; c < n; ++c) row[c] = *st->src[c];
   if (r->rows == 0) {
-    col->first = col->max = col->min = v;
-    col->max_t = col->min_t = t;
+    for (int c = 0; c < n; ++c) {
+      st->first[c] = st->max[c] = st->min[c] = row[c];
+      st->max_t[c] = st->min_t[c] = t;
+    }
   }
-  if (fabs(v) > col->peak || !isfinite(v)) col->peak = fabs(v);
-  if (v > col->max) col->max = v, col->max_t = t;
-  if (v < col->min) col->min = v, col->min_t = t;
-  col->sumsq += v * v;
-}
-
-// The row to channels.h5: exact doubles, buffered a chunk of rows.
-static bool h5_row(scRecorder *r, double t, scError *err) {
-  for (int c = 0; c < r->ncol; ++c) {
-    double v = c == 0 ? t : *r->col[c].src;
-    add_to_stats(r, &r->col[c], v, t);
-    r->values[c] = v;
+  double *restrict peak = st->peak, *restrict sumsq = st->sumsq;
+  double *restrict max = st->max, *restrict max_t = st->max_t;
+  double *restrict min = st->min, *restrict min_t = st->min_t;
+  for (int c = 0; c < n; ++c) {
+    double v = row[c], a = fabs(v);
+    peak[c] = (a > peak[c] || !(a <= DBL_MAX)) ? a : peak[c];
+    bool up = v > max[c], down = v < min[c];
+    max[c] = up ? v : max[c];
+    max_t[c] = up ? t : max_t[c];
+    min[c] = down ? v : min[c];
+    min_t[c] = down ? t : min_t[c];
+    sumsq[c] += v * v;
   }
   r->rows++;
-  return sc_h5_row(r->h5, r->values, err);
 }
 
 bool sc_recorder_row(scRecorder *r, scError *err) {
@@ -399,20 +466,20 @@ bool sc_recorder_row(scRecorder *r, scError *err) {
   double t = sc_sim_time(r->sim);
   read_joints(r, t);
   r->t_last = t;
-  if (r->h5) return h5_row(r, t, err);
+  r->t_now = t;
+  gather_row(r, t);
+  // channels.h5: exact doubles, buffered a chunk of rows.
+  if (r->h5) return sc_h5_row(r->h5, r->st.row, err);
   FILE *fp = r->csv.fp;
   char *end = r->line;
+  const double *row = r->st.row;
   for (int c = 0; c < r->ncol; ++c) {
-    Column *col = &r->col[c];
-    double v = c == 0 ? t : *col->src;
-    add_to_stats(r, col, v, t);
     // "%.9g", several times faster than fprintf's (format_g9.h)
     if (c) *end++ = ',';
-    end += sc_format_g9(v, end);
+    end += sc_format_g9(row[c], end);
   }
   *end++ = '\n';
   fwrite(r->line, 1, (size_t)(end - r->line), fp);
-  r->rows++;
   if (ferror(fp)) {
     sc_error_set(err, "cannot write %s: %s", r->csv.path, strerror(errno));
     return false;
@@ -444,8 +511,8 @@ static void json_key_number(FILE *fp, const char *key, double v) {
 }
 
 
-static double column_rms(const scRecorder *r, const Column *col) {
-  return r->rows ? sqrt(col->sumsq / (double)r->rows) : 0.0;
+static double column_rms(const scRecorder *r, int c) {
+  return r->rows ? sqrt(r->st.sumsq[c] / (double)r->rows) : 0.0;
 }
 
 // What summary.json says, outside its `measured` object, as attributes of
@@ -494,11 +561,12 @@ static bool h5_summary(scRecorder *r, const scRunFacts *f, scError *err) {
     sc_error_set(err, "out of memory");
     return false;
   }
+  const RowState *st = &r->st;
   for (int c = 1; c <= n; ++c) {
-    const Column *col = &r->col[c];
     names[c - 1] = r->col[c].name;
-    const double stat[7] = {col->first, col->peak, column_rms(r, col),
-                            col->max, col->max_t, col->min, col->min_t};
+    const double stat[7] = {st->first[c], st->peak[c], column_rms(r, c),
+                            st->max[c], st->max_t[c], st->min[c],
+                            st->min_t[c]};
     for (int k = 0; k < 7; ++k) v[(size_t)k * (size_t)n + (size_t)(c - 1)] =
         stat[k];
   }
@@ -573,17 +641,17 @@ bool sc_recorder_finish(scRecorder *r, const scRunFacts *f, scError *err) {
   json_number(fp, sim_s);
   fprintf(fp, ",\n  \"rows\": %ld", r->rows);
   fprintf(fp, ",\n  \"channels\": {");
+  const RowState *st = &r->st;
   for (int c = 1; c < r->ncol; ++c) {
-    const Column *col = &r->col[c];
     fprintf(fp, "%s\n    ", c > 1 ? "," : "");
-    json_string(fp, col->name);
-    json_key_number(fp, ": {\"static\": ", col->first);
-    json_key_number(fp, ", \"peak\": ", col->peak);
-    json_key_number(fp, ", \"rms\": ", column_rms(r, col));
-    json_key_number(fp, ", \"max\": ", col->max);
-    json_key_number(fp, ", \"max_t\": ", col->max_t);
-    json_key_number(fp, ", \"min\": ", col->min);
-    json_key_number(fp, ", \"min_t\": ", col->min_t);
+    json_string(fp, r->col[c].name);
+    json_key_number(fp, ": {\"static\": ", st->first[c]);
+    json_key_number(fp, ", \"peak\": ", st->peak[c]);
+    json_key_number(fp, ", \"rms\": ", column_rms(r, c));
+    json_key_number(fp, ", \"max\": ", st->max[c]);
+    json_key_number(fp, ", \"max_t\": ", st->max_t[c]);
+    json_key_number(fp, ", \"min\": ", st->min[c]);
+    json_key_number(fp, ", \"min_t\": ", st->min_t[c]);
     fputc('}', fp);
   }
   fprintf(fp, "\n  }");
@@ -614,5 +682,6 @@ void sc_recorder_destroy(scRecorder *r) {
   sc_output_discard(&r->csv);
   sc_h5_destroy(r->h5);
   free_columns(r);
+  free(r->csv_buf); // after the stream's close (setvbuf's rule)
   free(r);
 }

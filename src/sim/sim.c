@@ -617,18 +617,16 @@ void sc_sim_link_poses(const scSim *s, scPose *out) {
 
 void sc_sim_body_motion(const scSim *s, int b, double pos[3], double vel[3],
                         double acc[3]) {
+  double p[3], v[3] = {0.0, 0.0, 0.0};
+  if (s->body[b]) {
+    scs_body_com(s, b, p, v);
+  } else {
+    scPose zero = scs_body_zero_pose(s, b);
+    for (int i = 0; i < 3; ++i) p[i] = zero.p[i];
+  }
   for (int i = 0; i < 3; ++i) {
-    double p = 0.0, v = 0.0;
-    if (s->body[b]) {
-      double pp[3], vv[3];
-      scs_body_com(s, b, pp, vv);
-      p = pp[i];
-      v = vv[i];
-    } else {
-      p = scs_body_zero_pose(s, b).p[i];
-    }
-    if (pos) pos[i] = p;
-    if (vel) vel[i] = v;
+    if (pos) pos[i] = p[i];
+    if (vel) vel[i] = v[i];
     if (acc) acc[i] = s->acc[b][i];
   }
 }

@@ -4,7 +4,8 @@
 // subnormals, the largest and smallest doubles, non-finite) and on two
 // million values drawn from a fixed seed: random bit patterns (every
 // exponent) and decimal-looking values like a recorder's (a few digits at
-// every scale, where ties of the ninth digit are common).
+// every scale, where ties of the ninth digit are common). And its decimal
+// exponent from the binary one, in integers, for every exponent.
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -74,8 +75,22 @@ static void test_random_values(void) {
   ENSURE(g_wrong == 0);
 }
 
+// The decimal exponent in integers equals floor(k log10(2)) for every k
+// whose 2^k a double can hold, and a little beyond (k log10(2) is an
+// integer only at k = 0, and floor of the double product is exact here:
+// its rounding, 1e-13 at |k| = 1100, is far below the 4.5e-4 nearest any
+// k log10(2) comes to an integer in this range).
+static void test_floor_log10_pow2(void) {
+  int wrong = 0;
+  for (int k = -1100; k <= 1100; ++k)
+    wrong += sc_g9_floor_log10_pow2(k) != (int)floor(k * log10(2.0));
+  printf("  k in [-1100, 1100]: %d differ\n", wrong);
+  ENSURE(wrong == 0);
+}
+
 int main(int argc, char **argv) {
   const char *filter = argc > 1 ? argv[1] : NULL;
+  RUN_TEST(test_floor_log10_pow2, filter);
   RUN_TEST(test_edge_cases, filter);
   RUN_TEST(test_random_values, filter);
   TEST_MAIN_END();
