@@ -25,11 +25,13 @@
 
 typedef struct scH5Writer scH5Writer;
 
-/// Rows a chunk of a dataset holds (4 KiB; a run's last chunk, partly
-/// empty, takes the whole), and rows buffered before they are written, two
-/// chunks a dataset at a time. Measured on 948 columns: 1.15x faster than
-/// chunks of 256 rows, for 4 % more file in the car's 6251 rows.
-enum { SC_H5_CHUNK_ROWS = 512, SC_H5_BUFFER_ROWS = 2 * SC_H5_CHUNK_ROWS };
+/// Rows a chunk of a dataset holds (8 KiB; a run's last chunk, partly
+/// empty, takes the whole), and rows buffered before they are written, a
+/// chunk a dataset at a time. A chunk's write costs HDF5 about 6 us
+/// (CPU, warm) whatever its size, so its size sets a row's cost: 932
+/// columns, a row 12.5 us at 512 rows, 8.5 at 1024, 6.4 at 2048; the file
+/// of the car's 6251 rows 50.7, 54.5 and 62.0 MB (docs/benchmarks.md).
+enum { SC_H5_CHUNK_ROWS = 1024, SC_H5_BUFFER_ROWS = SC_H5_CHUNK_ROWS };
 
 /// Creates the temporary file for `path` with one dataset per column
 /// (`descriptions[c]` may be NULL). `option` names the option in messages,

@@ -9,17 +9,21 @@
 #include "sidcar/output_file.h"
 
 // Rows are copied whole (sequential stores) and moved into the columns
-// eight at a time: a cache line a column, so that a row does not touch a
-// page a column (the column buffers are 8 KiB apart: 948 pages a row for
-// the car).
-enum { kStageRows = 8 };
+// 32 at a time: four cache lines a column, so that a row does not touch a
+// page a column (the column buffers are 8 KiB apart: 932 pages a row for
+// the car). 32 rather than 8: 6 % less CPU a row in the writer alone.
+enum { kStageRows = 32 };
 
 struct scH5Writer {
   scOutputFile out; // the temporary name and the rename (output_file.h)
   hid_t file;
   int ncol;
   hid_t *dset;      // one dataset a column
+  hid_t text, scalar; // while creating: the attributes' type and space
+  hid_t group;      // while creating: the last column's group, open
+  char group_name[512];
   double *buf;      // SC_H5_BUFFER_ROWS rows a column, column after column
+                    // (each column's whole chunks, as H5Dwrite_chunk takes)
   int nbuf;         // rows buffered
   double *stage;    // kStageRows rows, row after row (sc_h5_row's copy)
   int nstage;       // rows staged
@@ -121,6 +125,8 @@ bool sc_h5_attr_texts(scH5Writer *w, int col, const char *key, int n,
 bool sc_h5_attr_text(scH5Writer *w, int col, const char *key,
                      const char *value, scError *err) {
   if (!value) value = "";
+  if (w->text >= 0) // (made once for the datasets' three each)
+    return write_attr(w, col, key, w->text, w->scalar, &value, err);
   hid_t t = text_type();
   hid_t s = H5Screate(H5S_SCALAR);
   bool ok = t >= 0 && s >= 0 && write_attr(w, col, key, t, s, &value, err);
@@ -169,13 +175,27 @@ bool sc_h5_attr_long(scH5Writer *w, int col, const char *key, long value,
   return scalar_attr(w, col, key, H5T_STD_I64LE, H5T_NATIVE_LLONG, &v, err);
 }
 
-// The group `name` of the file (created the first time; "" the root).
+// The group `name` of the file (created the first time; "" the root),
+// kept open in w->group while the next columns are in it too (an
+// element's columns mostly come together).
 static hid_t open_group(scH5Writer *w, const char *name, hid_t gcpl) {
-  if (!*name) return H5Gopen2(w->file, "/", H5P_DEFAULT);
-  htri_t exists = H5Lexists(w->file, name, H5P_DEFAULT);
-  if (exists < 0) return -1;
-  if (exists) return H5Gopen2(w->file, name, H5P_DEFAULT);
-  return H5Gcreate2(w->file, name, H5P_DEFAULT, gcpl, H5P_DEFAULT);
+  if (w->group >= 0 && strcmp(w->group_name, name) == 0) return w->group;
+  if (w->group >= 0) H5Gclose(w->group);
+  w->group = -1;
+  hid_t g;
+  if (!*name) {
+    g = H5Gopen2(w->file, "/", H5P_DEFAULT);
+  } else {
+    htri_t exists = H5Lexists(w->file, name, H5P_DEFAULT);
+    g = exists < 0 ? -1
+        : exists   ? H5Gopen2(w->file, name, H5P_DEFAULT)
+                   : H5Gcreate2(w->file, name, H5P_DEFAULT, gcpl, H5P_DEFAULT);
+  }
+  if (g >= 0) {
+    w->group = g;
+    snprintf(w->group_name, sizeof w->group_name, "%s", name);
+  }
+  return g;
 }
 
 // Column c's dataset with its units, description and column name.
@@ -195,7 +215,6 @@ static bool make_dataset(scH5Writer *w, int c, const char *name,
   w->dset[c] = space < 0 ? -1 : H5Dcreate2(g, dataset, H5T_IEEE_F64LE, space,
                                            H5P_DEFAULT, dcpl, dapl);
   if (space >= 0) H5Sclose(space);
-  H5Gclose(g);
   if (w->dset[c] < 0) {
     sc_error_set(err, "cannot write '%s': cannot make the dataset '%s/%s' of "
                  "column '%s' (two columns with one name?)", w->out.path,
@@ -208,6 +227,14 @@ static bool make_dataset(scH5Writer *w, int c, const char *name,
          sc_h5_attr_text(w, c, "column", name, err);
 }
 
+// The handles kept while the datasets are made, closed.
+static void end_creation(scH5Writer *w) {
+  if (w->group >= 0) H5Gclose(w->group);
+  if (w->text >= 0) H5Tclose(w->text);
+  if (w->scalar >= 0) H5Sclose(w->scalar);
+  w->group = w->text = w->scalar = -1;
+}
+
 scH5Writer *sc_h5_create(const char *path, const char *option, int ncol,
                          const char *const *names,
                          const char *const *descriptions, scError *err) {
@@ -215,7 +242,7 @@ scH5Writer *sc_h5_create(const char *path, const char *option, int ncol,
   H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
   scH5Writer *w = calloc(1, sizeof *w);
   if (w) {
-    w->file = -1;
+    w->file = w->text = w->scalar = w->group = -1;
     w->ncol = ncol;
     w->dset = malloc((size_t)ncol * sizeof *w->dset);
     w->buf = malloc((size_t)ncol * SC_H5_BUFFER_ROWS * sizeof *w->buf);
@@ -262,9 +289,13 @@ scH5Writer *sc_h5_create(const char *path, const char *option, int ncol,
   if (ok && (w->file = H5Fcreate(w->out.tmp_path, H5F_ACC_TRUNC, fcpl,
                                  fapl)) < 0)
     ok = h5_failed(w, "H5Fcreate", err);
+  if (ok && ((w->text = text_type()) < 0 ||
+             (w->scalar = H5Screate(H5S_SCALAR)) < 0))
+    ok = h5_failed(w, "H5Tcopy", err);
   for (int c = 0; ok && c < ncol; ++c)
     ok = make_dataset(w, c, names[c], descriptions ? descriptions[c] : NULL,
                       gcpl, dcpl, dapl, err);
+  end_creation(w);
   H5Pclose(fcpl);
   H5Pclose(fapl);
   H5Pclose(gcpl);
@@ -345,6 +376,7 @@ bool sc_h5_commit(scH5Writer *w, scError *err) {
 
 void sc_h5_destroy(scH5Writer *w) {
   if (!w) return;
+  end_creation(w);
   close_all(w);
   sc_output_discard(&w->out);
   free(w->dset);
