@@ -26,7 +26,9 @@ size_t sc_format_g9(double v, char out[SC_G9_MAX]);
 /// of a double (tests/io/format_g9_test.c checks them all against
 /// floor(k log10(2))). The decimal exponent of sc_format_g9, without libm.
 static inline int sc_g9_floor_log10_pow2(int k) {
-  return k >= 0 ? (k * 78913) / 262144 : -((-k * 78913 + 262143) / 262144);
+  // (k + 2^18) 78913 / 2^18 = k 78913 / 2^18 + 78913: non-negative, so
+  // the shift floors, without a branch on k's sign
+  return (int)((((long long)k + 262144) * 78913) >> 18) - 78913;
 }
 
 #ifdef __cplusplus
