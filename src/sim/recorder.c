@@ -25,9 +25,9 @@ typedef struct Column {
   char name[160];     // element.channel[unit]
 } Column;
 
-// What a row reads and updates, an array a quantity, column after column
-// (sequential, and the statistics' loop vectorised): a row was 18 us of
-// 932 scattered 232-byte columns before (docs/benchmarks.md).
+// What a row reads and updates, an array a quantity, column after column:
+// sequential, and the statistics' loop vectorised (the car's 932 values
+// and their statistics: 3.5 us a row, docs/benchmarks.md).
 typedef struct RowState {
   const double **src; // col[c].src, gathered into `row`
   double *row;        // this row's values
@@ -297,18 +297,15 @@ static bool make_row_state(scRecorder *r) {
   st->src = malloc(n * sizeof *st->src);
   r->stats_block = calloc(8 * n, sizeof(double));
   if (!st->src || !r->stats_block) return false;
-  double *const a[8] = {r->stats_block,         r->stats_block + n,
-                        r->stats_block + 2 * n, r->stats_block + 3 * n,
-                        r->stats_block + 4 * n, r->stats_block + 5 * n,
-                        r->stats_block + 6 * n, r->stats_block + 7 * n};
-  st->row = a[0];
-  st->first = a[1];
-  st->peak = a[2];
-  st->sumsq = a[3];
-  st->max = a[4];
-  st->max_t = a[5];
-  st->min = a[6];
-  st->min_t = a[7];
+  double *a = r->stats_block; // eight arrays of n, one after the other
+  st->row = a, a += n;
+  st->first = a, a += n;
+  st->peak = a, a += n;
+  st->sumsq = a, a += n;
+  st->max = a, a += n;
+  st->max_t = a, a += n;
+  st->min = a, a += n;
+  st->min_t = a;
   for (size_t c = 0; c < n; ++c) st->src[c] = r->col[c].src;
   return true;
 }
