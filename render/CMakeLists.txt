@@ -7,11 +7,13 @@ pkg_check_modules(LIBPNG IMPORTED_TARGET GLOBAL libpng)  # tests decode PNGs
 # Mesh files through assimp (its C API), their PNG and JPEG textures.
 pkg_check_modules(ASSIMP IMPORTED_TARGET assimp)
 pkg_check_modules(LIBJPEG IMPORTED_TARGET libjpeg)
+# The frames' PNG data compressed by libdeflate (faster than zlib).
+pkg_check_modules(LIBDEFLATE IMPORTED_TARGET libdeflate)
 if(NOT OSMESA_FOUND OR NOT LIBPNG_FOUND OR NOT ASSIMP_FOUND OR
-   NOT LIBJPEG_FOUND)
+   NOT LIBJPEG_FOUND OR NOT LIBDEFLATE_FOUND)
   message(WARNING "sidcar_render is not built: it needs OSMesa, libpng, "
-                  "assimp and libjpeg (Debian: libosmesa6-dev libpng-dev "
-                  "libassimp-dev libjpeg-dev)")
+                  "assimp, libjpeg and libdeflate (Debian: libosmesa6-dev "
+                  "libpng-dev libassimp-dev libjpeg-dev libdeflate-dev)")
   return()
 endif()
 find_package(Threads REQUIRED)
@@ -23,5 +25,5 @@ target_include_directories(sidcar_render PUBLIC include PRIVATE src)
 target_link_libraries(sidcar_render
   PUBLIC sidcar_base sidcar_math sidcar_io
   PRIVATE PkgConfig::OSMESA PkgConfig::LIBPNG PkgConfig::ASSIMP
-          PkgConfig::LIBJPEG Threads::Threads m)
+          PkgConfig::LIBJPEG PkgConfig::LIBDEFLATE Threads::Threads m)
 target_compile_options(sidcar_render PRIVATE ${SIDCAR_WARNINGS})

@@ -35,6 +35,7 @@ struct scFrameWriter {
   scError err; // the first failure (under mu)
   pthread_t worker;
   bool worker_started;
+  scPngScratch png;  // the worker's
   pid_t ffmpeg_pid; // 0: none
   int ffmpeg_fd;    // write end of its stdin; -1: none
 };
@@ -100,8 +101,9 @@ static void *worker_main(void *arg) {
         char path[4200];
         snprintf(path, sizeof path, "%s/frame_%06ld.png", w->dir,
                  w->slot_index[at]);
-        if (!sc_png_write(path, rgb, w->def.width, w->def.height,
-                          (size_t)w->def.width * 3, &w->def.png, &e))
+        if (!sc_png_write_with(path, rgb, w->def.width, w->def.height,
+                               (size_t)w->def.width * 3, &w->def.png, &w->png,
+                               &e))
           fail(w, &e);
       }
       if (w->ffmpeg_fd >= 0 && !write_all(w->ffmpeg_fd, rgb, w->frame_bytes)) {
@@ -266,6 +268,7 @@ static bool stop_ffmpeg(scFrameWriter *w, scError *err) {
 static void destroy(scFrameWriter *w) {
   for (int i = 0; i < w->nslot; ++i)
     free(w->slot[i]);
+  sc_png_scratch_free(&w->png);
   free(w->dir);
   pthread_mutex_destroy(&w->mu);
   pthread_cond_destroy(&w->not_empty);
@@ -304,9 +307,15 @@ scFrameWriter *sc_frame_writer_create(const scFrameWriterDef *def,
   }
   if (def->png.level < 0 || def->png.level > 9 ||
       def->png.filter < SC_PNG_FILTER_NONE ||
-      def->png.filter > SC_PNG_FILTER_ADAPTIVE) {
-    sc_error_set(err, "frames: bad PNG settings (level %d, filter %d)",
-                 def->png.level, (int)def->png.filter);
+      def->png.filter > SC_PNG_FILTER_ADAPTIVE ||
+      (def->png.deflater != SC_PNG_LIBPNG &&
+       def->png.deflater != SC_PNG_LIBDEFLATE) ||
+      (def->png.deflater == SC_PNG_LIBDEFLATE &&
+       def->png.filter == SC_PNG_FILTER_ADAPTIVE)) {
+    sc_error_set(err,
+                 "frames: bad PNG settings (level %d, filter %d, deflater "
+                 "%d)",
+                 def->png.level, (int)def->png.filter, (int)def->png.deflater);
     return NULL;
   }
   scFrameWriter *w = calloc(1, sizeof *w);

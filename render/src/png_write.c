@@ -1,10 +1,12 @@
-// PNG encoding through libpng, to memory or to a file that appears whole.
-// The settings (zlib level, row filter) were chosen by measurement: see
-// docs/render.md and bench/render_bench.c.
+// PNG encoding through libpng (and its zlib) or libdeflate, to memory or to
+// a file that appears whole. The settings (compressor, level, row filter)
+// were chosen by measurement: see docs/render.md and bench/render_bench.c.
 #include <errno.h>
 #include <fcntl.h>
+#include <libdeflate.h>
 #include <png.h>
 #include <setjmp.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -16,12 +18,12 @@
 #include "render_internal.h"
 
 scPngSettings sc_png_default_settings(void) {
-  scPngSettings s = {1, SC_PNG_FILTER_NONE};
+  scPngSettings s = {1, SC_PNG_FILTER_NONE, SC_PNG_LIBDEFLATE};
   return s;
 }
 
 scPngSettings sc_png_libpng_settings(void) {
-  scPngSettings s = {6, SC_PNG_FILTER_ADAPTIVE};
+  scPngSettings s = {6, SC_PNG_FILTER_ADAPTIVE, SC_PNG_LIBPNG};
   return s;
 }
 
@@ -81,13 +83,145 @@ static bool check_args(int width, int height, size_t stride,
     return false;
   }
   if (st->level < 0 || st->level > 9 || st->filter < SC_PNG_FILTER_NONE ||
-      st->filter > SC_PNG_FILTER_ADAPTIVE) {
+      st->filter > SC_PNG_FILTER_ADAPTIVE ||
+      (st->deflater != SC_PNG_LIBPNG && st->deflater != SC_PNG_LIBDEFLATE)) {
     sc_error_set(err,
                  "PNG: bad settings (level %d must be 0..9, filter %d "
-                 "0..5)",
-                 st->level, (int)st->filter);
+                 "0..5, deflater %d 0..1)",
+                 st->level, (int)st->filter, (int)st->deflater);
     return false;
   }
+  if (st->deflater == SC_PNG_LIBDEFLATE &&
+      st->filter == SC_PNG_FILTER_ADAPTIVE) {
+    sc_error_set(err, "PNG: bad settings (adaptive filtering is libpng's; "
+                      "with libdeflate choose a fixed filter)");
+    return false;
+  }
+  return true;
+}
+
+// --- libdeflate: the PNG's chunks written here, the image data compressed
+// whole (PNG 1.2, ISO/IEC 15948: signature, IHDR, one IDAT, IEND).
+
+static void put_be32(unsigned char *p, uint32_t v) {
+  p[0] = (unsigned char)(v >> 24);
+  p[1] = (unsigned char)(v >> 16);
+  p[2] = (unsigned char)(v >> 8);
+  p[3] = (unsigned char)v;
+}
+
+static unsigned paeth(int a, int b, int c) {
+  int p = a + b - c, pa = abs(p - a), pb = abs(p - b), pc = abs(p - c);
+  return (unsigned)(pa <= pb && pa <= pc ? a : pb <= pc ? b : c);
+}
+
+// Row y filtered into out (its filter byte first); prev is row y - 1 or
+// NULL for the first.
+static void filter_row(const unsigned char *row, const unsigned char *prev,
+                       size_t n, scPngFilter f, unsigned char *out) {
+  out[0] = (unsigned char)f;
+  unsigned char *o = out + 1;
+  switch (f) {
+  case SC_PNG_FILTER_SUB:
+    for (size_t i = 0; i < n; ++i)
+      o[i] = (unsigned char)(row[i] - (i >= 3 ? row[i - 3] : 0));
+    break;
+  case SC_PNG_FILTER_UP:
+    for (size_t i = 0; i < n; ++i)
+      o[i] = (unsigned char)(row[i] - (prev ? prev[i] : 0));
+    break;
+  case SC_PNG_FILTER_AVG:
+    for (size_t i = 0; i < n; ++i) {
+      unsigned a = i >= 3 ? row[i - 3] : 0, b = prev ? prev[i] : 0;
+      o[i] = (unsigned char)(row[i] - ((a + b) >> 1));
+    }
+    break;
+  case SC_PNG_FILTER_PAETH:
+    for (size_t i = 0; i < n; ++i) {
+      int a = i >= 3 ? row[i - 3] : 0, b = prev ? prev[i] : 0,
+          c = prev && i >= 3 ? prev[i - 3] : 0;
+      o[i] = (unsigned char)(row[i] - paeth(a, b, c));
+    }
+    break;
+  default:
+    memcpy(o, row, n);
+    break;
+  }
+}
+
+// Grows a scratch buffer to n bytes.
+static bool reserve(unsigned char **buf, size_t *cap, size_t n) {
+  if (*cap >= n)
+    return true;
+  unsigned char *b = realloc(*buf, n);
+  if (!b)
+    return false;
+  *buf = b;
+  *cap = n;
+  return true;
+}
+
+void sc_png_scratch_free(scPngScratch *s) {
+  free(s->raw);
+  free(s->png);
+  libdeflate_free_compressor(s->compressor);
+  memset(s, 0, sizeof *s);
+}
+
+// The whole PNG in s->png (*len bytes), the buffers and the compressor
+// kept for the next image.
+static bool encode_libdeflate(const unsigned char *rgb, int width, int height,
+                              size_t stride, const scPngSettings *st,
+                              scPngScratch *s, size_t *len, char *message,
+                              size_t cap) {
+  size_t row = (size_t)width * 3, nraw = (row + 1) * (size_t)height;
+  if (s->compressor && s->level != st->level) {
+    libdeflate_free_compressor(s->compressor);
+    s->compressor = NULL;
+  }
+  if (!s->compressor) {
+    s->compressor = libdeflate_alloc_compressor(st->level);
+    s->level = st->level;
+  }
+  struct libdeflate_compressor *c = s->compressor;
+  size_t bound = c ? libdeflate_zlib_compress_bound(c, nraw) : 0;
+  enum { kHead = 8 + 25 + 8, kTail = 4 + 12 }; // signature, IHDR, IDAT head
+  if (!c || bound >= 0x7fffffffu - kHead - kTail ||
+      !reserve(&s->raw, &s->raw_cap, nraw) ||
+      !reserve(&s->png, &s->png_cap, kHead + bound + kTail)) {
+    snprintf(message, cap, "out of memory");
+    return false;
+  }
+  unsigned char *raw = s->raw, *png = s->png;
+  for (int y = 0; y < height; ++y)
+    filter_row(rgb + (size_t)y * stride, y ? rgb + (size_t)(y - 1) * stride : NULL,
+               row, st->filter, raw + (size_t)y * (row + 1));
+  size_t n = libdeflate_zlib_compress(c, raw, nraw, png + kHead, bound);
+  if (n == 0) {
+    snprintf(message, cap, "libdeflate could not compress the image");
+    return false;
+  }
+  static const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a,
+                                       '\n'};
+  memcpy(png, sig, 8);
+  unsigned char *h = png + 8;
+  put_be32(h, 13);
+  memcpy(h + 4, "IHDR", 4);
+  put_be32(h + 8, (uint32_t)width);
+  put_be32(h + 12, (uint32_t)height);
+  h[16] = 8; // bits a sample
+  h[17] = 2; // RGB
+  h[18] = h[19] = h[20] = 0; // deflate, adaptive-per-row filtering, no interlace
+  put_be32(h + 21, (uint32_t)libdeflate_crc32(0, h + 4, 17));
+  unsigned char *d = png + 8 + 25;
+  put_be32(d, (uint32_t)n);
+  memcpy(d + 4, "IDAT", 4);
+  put_be32(d + 8 + n, (uint32_t)libdeflate_crc32(0, d + 4, 4 + n));
+  unsigned char *e = d + 12 + n;
+  put_be32(e, 0);
+  memcpy(e + 4, "IEND", 4);
+  put_be32(e + 8, (uint32_t)libdeflate_crc32(0, e + 4, 4));
+  *len = (size_t)(e + 12 - png);
   return true;
 }
 
@@ -137,6 +271,21 @@ bool sc_png_encode(const unsigned char *rgb, int width, int height,
   *len = 0;
   if (!check_args(width, height, stride, settings, err))
     return false;
+  if (settings->deflater == SC_PNG_LIBDEFLATE) {
+    char why[256];
+    scPngScratch scratch = {0};
+    bool ok = encode_libdeflate(rgb, width, height, stride, settings, &scratch,
+                                len, why, sizeof why);
+    if (ok) {
+      *out = scratch.png; // the caller's now
+      scratch.png = NULL;
+    } else {
+      *len = 0;
+      sc_error_set(err, "PNG: %s", why);
+    }
+    sc_png_scratch_free(&scratch);
+    return ok;
+  }
   Sink *s = calloc(1, sizeof *s);
   if (!s) {
     sc_error_set(err, "PNG: out of memory");
@@ -157,6 +306,16 @@ bool sc_png_encode(const unsigned char *rgb, int width, int height,
 bool sc_png_write(const char *path, const unsigned char *rgb, int width,
                   int height, size_t stride, const scPngSettings *settings,
                   scError *err) {
+  scPngScratch scratch = {0};
+  bool ok = sc_png_write_with(path, rgb, width, height, stride, settings,
+                              &scratch, err);
+  sc_png_scratch_free(&scratch);
+  return ok;
+}
+
+bool sc_png_write_with(const char *path, const unsigned char *rgb, int width,
+                       int height, size_t stride, const scPngSettings *settings,
+                       scPngScratch *scratch, scError *err) {
   if (!check_args(width, height, stride, settings, err))
     return false;
   // Only a regular file (or a new one) is replaced; through a symbolic
@@ -194,9 +353,20 @@ bool sc_png_write(const char *path, const unsigned char *rgb, int width,
     free(s);
     return false;
   }
-  bool ok = encode(s, rgb, width, height, stride, settings);
-  char why[256];
-  snprintf(why, sizeof why, "%s", ok ? "" : s->message);
+  bool ok;
+  char why[256] = "";
+  if (settings->deflater == SC_PNG_LIBDEFLATE) {
+    size_t len = 0;
+    ok = encode_libdeflate(rgb, width, height, stride, settings, scratch, &len,
+                           why, sizeof why);
+    if (ok && fwrite(scratch->png, 1, len, s->fp) != len) {
+      ok = false;
+      snprintf(why, sizeof why, "write failed");
+    }
+  } else {
+    ok = encode(s, rgb, width, height, stride, settings);
+    snprintf(why, sizeof why, "%s", ok ? "" : s->message);
+  }
   if (fclose(s->fp) != 0 && ok) {
     ok = false;
     snprintf(why, sizeof why, "%s", strerror(errno));

@@ -74,6 +74,24 @@ double sc_render_grid_spacing(const scRenderGround *g, const double lo[3],
 void sc_render_view_matrices(const scRenderView *v, double view[16],
                              double proj[16]);
 
+// --- PNG (png_write.c) -------------------------------------------------------
+
+// What libdeflate encoding keeps between images of one thread: the
+// filtered rows, the PNG, the compressor (malloc'd anew for every frame,
+// the buffers cost page faults worth a third of the encoding).
+typedef struct scPngScratch {
+  unsigned char *raw, *png;
+  size_t raw_cap, png_cap;
+  struct libdeflate_compressor *compressor;
+  int level; // the compressor's
+} scPngScratch;
+
+// sc_png_write with the scratch (zeroed the first time) kept by the caller.
+bool sc_png_write_with(const char *path, const unsigned char *rgb, int width,
+                       int height, size_t stride, const scPngSettings *settings,
+                       scPngScratch *scratch, scError *err);
+void sc_png_scratch_free(scPngScratch *s);
+
 // --- edge anti-aliasing (fxaa.c) --------------------------------------------
 
 // Reads the RGB image `in`, writes it to `out` (not the same buffer) with

@@ -64,20 +64,31 @@ static bool decode(const unsigned char *png, size_t len, unsigned char *rgb,
 static void test_png_settings_round_trip(void) {
   unsigned char rgb[kW * kH * 3], back[kW * kH * 3];
   make_frame(rgb, 0);
-  for (int level = 0; level <= 9; level += 3)
-    for (int f = SC_PNG_FILTER_NONE; f <= SC_PNG_FILTER_ADAPTIVE; ++f) {
-      scPngSettings st = {level, (scPngFilter)f};
-      unsigned char *png = NULL;
-      size_t len = 0;
-      scError err = {{0}};
-      ENSURE(sc_png_encode(rgb, kW, kH, kW * 3, &st, &png, &len, &err));
-      memset(back, 0, sizeof back);
-      bool ok = decode(png, len, back, kW, kH);
-      free(png);
-      ENSURE(ok);
-      ENSURE(memcmp(rgb, back, sizeof rgb) == 0);
-    }
-  scPngSettings bad = {10, SC_PNG_FILTER_NONE};
+  // Both compressors, every level step and filter (libdeflate's PNG
+  // chunks are written by png_write.c: libpng decoding them, CRCs checked,
+  // is the test of their layout).
+  for (int d = SC_PNG_LIBPNG; d <= SC_PNG_LIBDEFLATE; ++d)
+    for (int level = 0; level <= 9; level += 3)
+      for (int f = SC_PNG_FILTER_NONE; f <= SC_PNG_FILTER_ADAPTIVE; ++f) {
+        scPngSettings st = {level, (scPngFilter)f, (scPngDeflater)d};
+        unsigned char *png = NULL;
+        size_t len = 0;
+        scError err = {{0}};
+        bool encoded = sc_png_encode(rgb, kW, kH, kW * 3, &st, &png, &len, &err);
+        if (d == SC_PNG_LIBDEFLATE && f == SC_PNG_FILTER_ADAPTIVE) {
+          // adaptive filtering is libpng's: refused with a message
+          ENSURE(!encoded);
+          ENSURE(strstr(err.message, "adaptive") != NULL);
+          continue;
+        }
+        ENSURE(encoded);
+        memset(back, 0, sizeof back);
+        bool ok = decode(png, len, back, kW, kH);
+        free(png);
+        ENSURE(ok);
+        ENSURE(memcmp(rgb, back, sizeof rgb) == 0);
+      }
+  scPngSettings bad = {10, SC_PNG_FILTER_NONE, SC_PNG_LIBDEFLATE};
   unsigned char *png = NULL;
   size_t len = 0;
   scError err = {{0}};

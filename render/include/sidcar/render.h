@@ -244,14 +244,22 @@ typedef enum scPngFilter {
   SC_PNG_FILTER_ADAPTIVE = 5, ///< libpng's default
 } scPngFilter;
 
+/// The DEFLATE compressor of a PNG's image data.
+typedef enum scPngDeflater {
+  SC_PNG_LIBPNG = 0,     ///< libpng and its zlib: every filter, adaptive too
+  SC_PNG_LIBDEFLATE = 1, ///< libdeflate (whole-buffer): the fixed filters
+} scPngDeflater;
+
 typedef struct scPngSettings {
-  int level;          ///< zlib compression level, 0..9 (libpng's default 6)
-  scPngFilter filter; ///< row filter
+  int level;          ///< compression level, 0..9 (libpng's default 6)
+  scPngFilter filter; ///< row filter (libdeflate: not adaptive)
+  scPngDeflater deflater; ///< default (0) libpng
 } scPngSettings;
 
 /// The settings chosen by measurement (docs/render.md): level 1, no row
-/// filter (5x faster than libpng's defaults; on rendered frames the files
-/// are about as small).
+/// filter, libdeflate (7x faster than libpng's defaults, 1.4x faster than
+/// libpng at level 1; on rendered frames the files are smaller than
+/// libpng's at level 1).
 scPngSettings sc_png_default_settings(void);
 
 /// libpng's own defaults: level 6, adaptive filtering.
