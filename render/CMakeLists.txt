@@ -20,10 +20,29 @@ find_package(Threads REQUIRED)
 
 add_library(sidcar_render STATIC
   src/renderer.c src/camera.c src/shapes.c src/font.c
-  src/fxaa.c src/png_write.c src/frame_writer.c src/mesh_assimp.c)
+  src/fxaa.c src/ground.c src/ground_row_sse2.c src/png_write.c src/frame_writer.c src/mesh_assimp.c)
 target_include_directories(sidcar_render PUBLIC include PRIVATE src)
 target_link_libraries(sidcar_render
   PUBLIC sidcar_base sidcar_math sidcar_io
   PRIVATE PkgConfig::OSMESA PkgConfig::LIBPNG PkgConfig::ASSIMP
           PkgConfig::LIBJPEG PkgConfig::LIBDEFLATE Threads::Threads m)
 target_compile_options(sidcar_render PRIVATE ${SIDCAR_WARNINGS})
+# The ground's pixel kernel (src/ground_row.h), vectorised: it needs
+# -fno-trapping-math to turn its selections into blends (no result
+# changes), and is built for AVX2 and AVX-512 besides the baseline on
+# x86-64, picked at run time; no contraction into fused multiply-adds, so
+# that all three give the same bytes.
+set(_ground_flags -fno-trapping-math -ffp-contract=off)
+set_source_files_properties(src/ground_row_sse2.c PROPERTIES
+  COMPILE_OPTIONS "${_ground_flags}")
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND
+   CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+  target_sources(sidcar_render PRIVATE src/ground_row_avx2.c
+                                       src/ground_row_avx512.c)
+  target_compile_definitions(sidcar_render PRIVATE SIDCAR_GROUND_X86=1)
+  set_source_files_properties(src/ground_row_avx2.c PROPERTIES
+    COMPILE_OPTIONS "${_ground_flags};-mavx2")
+  set_source_files_properties(src/ground_row_avx512.c PROPERTIES
+    COMPILE_OPTIONS
+    "${_ground_flags};-mavx512f;-mavx512vl;-mavx512dq;-mavx512bw;-mprefer-vector-width=512")
+endif()

@@ -92,6 +92,66 @@ bool sc_png_write_with(const char *path, const unsigned char *rgb, int width,
                        scPngScratch *scratch, scError *err);
 void sc_png_scratch_free(scPngScratch *s);
 
+// --- the ground on the CPU (ground.c) ----------------------------------------
+
+// The ground's look: what the ground's fragment shader takes as uniforms.
+typedef struct scGroundLook {
+  float light_cell[3], dark_cell[3], line_colour[3], fog_colour[3]; // 0..1
+  float line_half;        // half a grid line's width [cells]
+  double grid_m;          // grid spacing [m]
+  double fog_start_m, fog_end_m; // linear fog over these depths [m]
+} scGroundLook;
+
+// Composites the ground under a drawing of rw x rh pixels (RGBA with
+// premultiplied colours, bottom row first, through view v): each pixel
+// becomes its colour plus (1 - alpha) times the ground's colour where its
+// ray meets the ground (the fog colour where it does not), alpha 1. For an
+// eye above the ground; false (nothing done) on a target too far out for
+// the grid's cells or out of memory.
+// isa: SC_GROUND_BEST, or a kernel to use (false when the CPU lacks it).
+enum { SC_GROUND_BEST = -1, SC_GROUND_SSE2, SC_GROUND_AVX2, SC_GROUND_AVX512 };
+bool sc_render_ground_under(unsigned char *rgba, int rw, int rh,
+                            const scRenderGround *g, const scRenderView *v,
+                            const scGroundLook *look, int isa);
+// Whether this CPU (and build) has the kernel.
+bool sc_render_ground_has(int isa);
+
+// What every pixel of a frame needs. Positions are relative to (target x,
+// target y, 0), so that floats keep their precision however far the model
+// has gone; a ray is taken with an eye-space depth of 1, so that its
+// parameter at the ground is the depth there.
+typedef struct scGroundConsts {
+  float ex, ey;         // the eye, x and y [m]
+  float dxx, dxy;       // the ray's change per pixel along a row, x and y
+  float dyx, dyy;       // ... per row
+  float ndx;            // n . the ray's change per pixel (n: the plane's normal)
+  float k;              // d0 - n.eye [m]: negative, the eye above the plane
+  float cx1, cy1;       // ndx / k, ndy / k [1/m]
+  float icg, ig;        // cells per metre, along x (on the slope) and y
+  float offx, offy;     // the target's fractional cell
+  int parity;           // its whole cells, x + y, mod 2
+  float half;           // half a line [cells]
+  float near_m, extent_m, fog_end_m, inv_fog_m;
+  float L[3], K[3], N[3], F[3], mean[3]; // light, dark, line, fog, far mean
+} scGroundConsts;
+
+// The kernels (ground_row.h): one row of ground colours (0..1).
+#define SC_GROUND_ROW_ARGS                                                     \
+  const scGroundConsts *c, float d0x, float d0y, float nd0, int w,             \
+      float *restrict out_r, float *restrict out_g, float *restrict out_b
+void sc_render_ground_row_sse2(SC_GROUND_ROW_ARGS);
+void sc_render_ground_row_avx2(SC_GROUND_ROW_ARGS);
+void sc_render_ground_row_avx512(SC_GROUND_ROW_ARGS);
+// ... and that row composited under a row of the drawing.
+#define SC_GROUND_UNDER_ARGS                                                   \
+  unsigned char *restrict rgba, const float *restrict col_r,                   \
+      const float *restrict col_g, const float *restrict col_b, int w
+void sc_render_ground_under_sse2(SC_GROUND_UNDER_ARGS);
+void sc_render_ground_under_avx2(SC_GROUND_UNDER_ARGS);
+void sc_render_ground_under_avx512(SC_GROUND_UNDER_ARGS);
+
+
+
 // --- edge anti-aliasing (fxaa.c) --------------------------------------------
 
 // Reads the RGB image `in`, writes it to `out` (not the same buffer) with

@@ -744,29 +744,44 @@ static double lit(const double n[3]) {
   return sum;
 }
 
-static void draw_ground(scRenderer *r, const scRenderGround *g,
-                        const scRenderView *v, double grid, double fog_start,
-                        double fog_end) {
-  double extent = v->far_m / 1.5;
-  double cx = v->target[0], cy = v->target[1];
-  double c = cos(g->slope_rad), t = tan(g->slope_rad);
+// The ground's colours and fog, for the shader and for ground.c.
+static scGroundLook ground_look(const scRenderGround *g, double grid,
+                                double fog_start, double fog_end) {
   // The cell colours as lit on flat ground, scaled by the light on this
   // slope (the plane is flat: one factor for all of it).
-  double n[3] = {-sin(g->slope_rad), 0.0, c}, flat[3] = {0.0, 0.0, 1.0};
+  double n[3] = {-sin(g->slope_rad), 0.0, cos(g->slope_rad)},
+         flat[3] = {0.0, 0.0, 1.0};
   double k = lit(n) / lit(flat);
+  scGroundLook l;
+  static const double light[3] = {0.66, 0.66, 0.645},
+                      dark[3] = {0.60, 0.60, 0.585};
+  for (int i = 0; i < 3; ++i) {
+    l.light_cell[i] = (GLfloat)(light[i] * k);
+    l.dark_cell[i] = (GLfloat)(dark[i] * k);
+    l.line_colour[i] = (GLfloat)(0.44 * k);
+    l.fog_colour[i] = kBackground[i];
+  }
+  l.line_half = 0.018f;
+  l.grid_m = grid;
+  l.fog_start_m = fog_start;
+  l.fog_end_m = fog_end;
+  return l;
+}
+
+static void draw_ground(scRenderer *r, const scRenderGround *g,
+                        const scRenderView *v, const scGroundLook *l) {
+  double extent = v->far_m / 1.5, grid = l->grid_m;
+  double cx = v->target[0], cy = v->target[1];
+  double c = cos(g->slope_rad), t = tan(g->slope_rad);
   GLuint p = r->ground_prog;
   glUseProgram(p);
-  glUniform3f(glGetUniformLocation(p, "light_cell"), (GLfloat)(0.66 * k),
-              (GLfloat)(0.66 * k), (GLfloat)(0.645 * k));
-  glUniform3f(glGetUniformLocation(p, "dark_cell"), (GLfloat)(0.60 * k),
-              (GLfloat)(0.60 * k), (GLfloat)(0.585 * k));
-  glUniform3f(glGetUniformLocation(p, "line_colour"), (GLfloat)(0.44 * k),
-              (GLfloat)(0.44 * k), (GLfloat)(0.44 * k));
-  glUniform3f(glGetUniformLocation(p, "fog_colour"), kBackground[0],
-              kBackground[1], kBackground[2]);
-  glUniform1f(glGetUniformLocation(p, "line_half"), 0.018f);
-  glUniform1f(glGetUniformLocation(p, "fog_start"), (GLfloat)fog_start);
-  glUniform1f(glGetUniformLocation(p, "fog_end"), (GLfloat)fog_end);
+  glUniform3fv(glGetUniformLocation(p, "light_cell"), 1, l->light_cell);
+  glUniform3fv(glGetUniformLocation(p, "dark_cell"), 1, l->dark_cell);
+  glUniform3fv(glGetUniformLocation(p, "line_colour"), 1, l->line_colour);
+  glUniform3fv(glGetUniformLocation(p, "fog_colour"), 1, l->fog_colour);
+  glUniform1f(glGetUniformLocation(p, "line_half"), l->line_half);
+  glUniform1f(glGetUniformLocation(p, "fog_start"), (GLfloat)l->fog_start_m);
+  glUniform1f(glGetUniformLocation(p, "fog_end"), (GLfloat)l->fog_end_m);
   glBegin(GL_QUADS);
   static const double corner[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
   for (int i = 0; i < 4; ++i) {
@@ -1048,10 +1063,21 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
   if (!(radius > 0.0))
     radius = 0.5;
 
+  const scRenderGround *g = &s->ground;
+  // The ground on the CPU under the drawing (ground.c), when the eye is
+  // above it: the drawing starts transparent, and what lies below the
+  // ground is clipped away, as the ground would hide it.
+  double plane[4] = {-sin(g->slope_rad), 0.0, cos(g->slope_rad),
+                     -g->height_m * cos(g->slope_rad)};
+  bool cpu_ground = g->show && !r->def.ground_shader &&
+                    plane[0] * v.eye[0] + plane[2] * v.eye[2] + plane[3] > 0.0;
   double view[16], proj[16];
   sc_render_view_matrices(&v, view, proj);
   glViewport(0, 0, r->rw, r->rh);
-  glClearColor(kBackground[0], kBackground[1], kBackground[2], 1.0f);
+  if (cpu_ground)
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+  else
+    glClearColor(kBackground[0], kBackground[1], kBackground[2], 1.0f);
   glClearStencil(0);
   glClearDepth(1.0);
   glDepthMask(GL_TRUE);
@@ -1088,9 +1114,15 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
   glEnableClientState(GL_VERTEX_ARRAY);
   glEnableClientState(GL_NORMAL_ARRAY);
   glDisable(GL_BLEND);
+  scGroundLook look =
+      ground_look(g, sc_render_grid_spacing(g, lo, hi), fog_start, fog_end);
 
   // Opaque visuals first: the ground drawn after them is depth-tested
   // against them, so that llvmpipe shades none of the ground they hide.
+  if (cpu_ground) {
+    glClipPlane(GL_CLIP_PLANE0, plane); // in the world: the view is loaded
+    glEnable(GL_CLIP_PLANE0);
+  }
   int ntrans = 0;
   for (int i = 0; i < count; ++i) {
     if (items[i].rgba[3] < 1.0) {
@@ -1101,9 +1133,33 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
     draw_item(&items[i], true);
   }
   glDisable(GL_CULL_FACE);
+  glDisable(GL_CLIP_PLANE0);
 
-  const scRenderGround *g = &s->ground;
-  if (g->show) {
+  if (cpu_ground && g->shadow && count > 0 && light_above(g)) {
+    // The shadow on the ground where the ground is seen (depth-tested
+    // against the visuals), as premultiplied black of alpha kShadowAlpha,
+    // written, not blended: once per pixel however many shadows overlap.
+    double sm[16];
+    shadow_matrix(g, sm);
+    glDisable(GL_LIGHTING);
+    glDepthMask(GL_FALSE);
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ZERO, GL_ONE, GL_ZERO);
+    glColor4f(0.0f, 0.0f, 0.0f, kShadowAlpha);
+    glPushMatrix();
+    glMultMatrixd(sm);
+    for (int i = 0; i < count; ++i) {
+      Item coarse = items[i];
+      if (coarse.round)
+        coarse.mesh = coarse.round == 1 ? &r->cylinder[0] : &r->sphere[0];
+      draw_item(&coarse, false);
+    }
+    glPopMatrix();
+    glDisable(GL_BLEND);
+    glEnable(GL_LIGHTING);
+    glDepthMask(GL_TRUE);
+  }
+  if (g->show && !cpu_ground) {
     // The ground marks the stencil where it is seen, so that shadows fall
     // only on it, darken each pixel once, and need no depth test. It
     // writes no depth: nothing drawn later lies under it.
@@ -1111,7 +1167,7 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
     glStencilFunc(GL_ALWAYS, 1, 0xff);
     glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
     glDepthMask(GL_FALSE);
-    draw_ground(r, g, &v, sc_render_grid_spacing(g, lo, hi), fog_start, fog_end);
+    draw_ground(r, g, &v, &look);
     if (g->shadow && count > 0 && light_above(g)) {
       double sm[16];
       shadow_matrix(g, sm);
@@ -1157,7 +1213,9 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
       }
       qsort(trans, (size_t)ntrans, sizeof *trans, by_depth_far_first);
       glEnable(GL_BLEND);
-      glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+      // Alpha accumulates as coverage, for the ground composited under.
+      glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE,
+                          GL_ONE_MINUS_SRC_ALPHA);
       glDepthMask(GL_FALSE);
       for (int i = 0; i < ntrans; ++i) {
         glColor4dv(trans[i].rgba);
@@ -1188,6 +1246,12 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
   GLenum e = glGetError();
   if (e != GL_NO_ERROR) {
     sc_error_set(err, "render: OpenGL error 0x%x", (unsigned)e);
+    return false;
+  }
+  if (cpu_ground && !sc_render_ground_under(r->buffer, r->rw, r->rh, g, &v,
+                                            &look, SC_GROUND_BEST)) {
+    sc_error_set(err, "render: the ground cannot be drawn (out of memory, "
+                      "or the target too far out for its grid)");
     return false;
   }
   if (r->def.fxaa) {

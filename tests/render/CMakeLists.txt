@@ -31,6 +31,8 @@ sidcar_render_test(render_scene_test)
 # Mesh visuals (the reader: tests/io/mesh_file_test.c), warnings for
 # missing and unsupported meshes.
 sidcar_render_test(render_mesh_test)
+# The ground on the CPU against the shader's; its kernels agree.
+sidcar_render_test(render_ground_test)
 # PNG settings round trip; frames in order, byte-identical across runs; the
 # ffmpeg pipe (a stand-in script) and the message when ffmpeg is missing.
 sidcar_render_test(render_writer_test PkgConfig::LIBPNG)

@@ -64,6 +64,11 @@ typedef struct scRendererDef {
   /// instead of 1.44x; docs/render.md); default 0. Make the first renderer
   /// before starting threads that read the environment.
   int raster_threads;
+  /// Draw the ground with llvmpipe's fragment shader (the reference)
+  /// instead of on the CPU under the drawing (the same picture, within a
+  /// level on average, at a fraction of the cost: docs/render.md); a
+  /// camera below the ground gets the shader. Default false.
+  bool ground_shader;
 } scRendererDef;
 
 /// 1280 x 720, supersample 1, fxaa on, no warning callback (and

@@ -1,0 +1,144 @@
+// The ground drawn on the CPU, under what OpenGL drew (docs/render.md):
+// the checker, lines, fade and fog of the ground's fragment shader in
+// renderer.c, evaluated at the point where each pixel's ray meets the
+// ground plane, and composited under the drawing (premultiplied RGBA: the
+// drawn colour plus (1 - alpha) times the ground's). llvmpipe spent about
+// 8.7 ms of a 1280 x 720 frame of the car on the shader's pixels (one
+// raster thread); the kernel (ground_row.h) takes 2.6 ms with AVX-512,
+// 4.8 with AVX2, 12 with SSE2 alone.
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+
+#include "render_internal.h"
+
+static inline float mixf(float a, float b, float t) { return a + (b - a) * t; }
+
+bool sc_render_ground_has(int isa) {
+  switch (isa) {
+  case SC_GROUND_SSE2:
+    return true;
+#ifdef SIDCAR_GROUND_X86
+  case SC_GROUND_AVX2:
+    return __builtin_cpu_supports("avx2");
+  case SC_GROUND_AVX512:
+    return __builtin_cpu_supports("avx512f") &&
+           __builtin_cpu_supports("avx512vl") &&
+           __builtin_cpu_supports("avx512dq") &&
+           __builtin_cpu_supports("avx512bw");
+#endif
+  default:
+    return false;
+  }
+}
+
+typedef struct Kernels {
+  void (*row)(SC_GROUND_ROW_ARGS);
+  void (*under)(SC_GROUND_UNDER_ARGS);
+} Kernels;
+
+static bool kernels(int isa, Kernels *k) {
+  if (isa == SC_GROUND_BEST)
+    isa = sc_render_ground_has(SC_GROUND_AVX512) ? SC_GROUND_AVX512
+          : sc_render_ground_has(SC_GROUND_AVX2) ? SC_GROUND_AVX2
+                                                 : SC_GROUND_SSE2;
+  if (!sc_render_ground_has(isa))
+    return false;
+  k->row = sc_render_ground_row_sse2;
+  k->under = sc_render_ground_under_sse2;
+#ifdef SIDCAR_GROUND_X86
+  if (isa == SC_GROUND_AVX512) {
+    k->row = sc_render_ground_row_avx512;
+    k->under = sc_render_ground_under_avx512;
+  } else if (isa == SC_GROUND_AVX2) {
+    k->row = sc_render_ground_row_avx2;
+    k->under = sc_render_ground_under_avx2;
+  }
+#endif
+  return true;
+}
+
+bool sc_render_ground_under(unsigned char *rgba, int rw, int rh,
+                            const scRenderGround *g, const scRenderView *v,
+                            const scGroundLook *look, int isa) {
+  Kernels kern;
+  if (!kernels(isa, &kern))
+    return false;
+  double view[16], proj[16];
+  sc_render_view_matrices(v, view, proj);
+  double tx = v->target[0], ty = v->target[1];
+  double X[3], Y[3], Z[3]; // the eye's axes in the world (Z backwards)
+  for (int i = 0; i < 3; ++i) {
+    X[i] = view[i * 4 + 0];
+    Y[i] = view[i * 4 + 1];
+    Z[i] = view[i * 4 + 2];
+  }
+  double e[3] = {v->eye[0] - tx, v->eye[1] - ty, v->eye[2]};
+  // The plane z = h + x tan(slope): n.p = h cos with n = (-sin, 0, cos).
+  double sn = sin(g->slope_rad), cs = cos(g->slope_rad);
+  double n[3] = {-sn, 0.0, cs};
+  double d0 = g->height_m * cs + sn * tx;
+  double k = d0 - (n[0] * e[0] + n[2] * e[2]);
+  // Cells: (x / cos / grid, y / grid), the shader's texture coordinates;
+  // the target's cell split into whole cells (their parity) and a fraction.
+  double icg = 1.0 / (cs * look->grid_m), ig = 1.0 / look->grid_m;
+  double cx = tx * icg, cy = ty * ig, wx = floor(cx), wy = floor(cy);
+  if (!(k < 0.0) || !(fabs(wx) < 1e15 && fabs(wy) < 1e15))
+    return false;
+  // The ray through pixel (x, row), the bottom row first: DB + x DX + row
+  // DY (its centre at x + 0.5, row + 0.5).
+  double DX[3], DY[3], DB[3];
+  for (int i = 0; i < 3; ++i) {
+    DX[i] = X[i] * 2.0 / (rw * proj[0]);
+    DY[i] = Y[i] * 2.0 / (rh * proj[5]);
+    DB[i] = X[i] * (1.0 / rw - 1.0) / proj[0] + Y[i] * (1.0 / rh - 1.0) / proj[5] -
+            Z[i];
+  }
+  double ndx = n[0] * DX[0] + n[2] * DX[2], ndy = n[0] * DY[0] + n[2] * DY[2];
+  scGroundConsts c = {
+      .ex = (float)e[0], .ey = (float)e[1],
+      .dxx = (float)DX[0], .dxy = (float)DX[1],
+      .dyx = (float)DY[0], .dyy = (float)DY[1],
+      .ndx = (float)ndx, .k = (float)k,
+      .cx1 = (float)(ndx / k), .cy1 = (float)(ndy / k),
+      .icg = (float)icg, .ig = (float)ig,
+      .offx = (float)(cx - wx), .offy = (float)(cy - wy),
+      .parity = (int)(((long long)wx + (long long)wy) & 1),
+      .half = look->line_half,
+      .near_m = (float)v->near_m, .extent_m = (float)(v->far_m / 1.5),
+      .fog_end_m = (float)look->fog_end_m,
+      .inv_fog_m = (float)(1.0 / (look->fog_end_m - look->fog_start_m)),
+  };
+  for (int i = 0; i < 3; ++i) {
+    c.L[i] = look->light_cell[i];
+    c.K[i] = look->dark_cell[i];
+    c.N[i] = look->line_colour[i];
+    c.F[i] = look->fog_colour[i];
+    c.mean[i] = mixf(0.5f * (c.L[i] + c.K[i]), c.N[i], 4.0f * c.half);
+  }
+  float *col = malloc(sizeof(float) * 3 * (size_t)rw);
+  if (!col)
+    return false;
+  float *colr = col, *colg = col + rw, *colb = colg + rw;
+  for (int row = 0; row < rh; ++row) {
+    double D0[3];
+    for (int i = 0; i < 3; ++i)
+      D0[i] = DB[i] + row * DY[i];
+    float nd0 = (float)(n[0] * D0[0] + n[2] * D0[2]);
+    float nd1 = nd0 + (float)(rw - 1) * c.ndx;
+    // A row that meets the ground nowhere (above the horizon: n . ray is
+    // linear along it) is the fog colour.
+    if (nd0 >= 0.0f && nd1 >= 0.0f) {
+      for (int x = 0; x < rw; ++x) {
+        colr[x] = c.F[0];
+        colg[x] = c.F[1];
+        colb[x] = c.F[2];
+      }
+    } else {
+      kern.row(&c, (float)D0[0], (float)D0[1], nd0, rw, colr, colg, colb);
+    }
+    kern.under(rgba + (size_t)row * rw * 4, colr, colg, colb, rw);
+  }
+  free(col);
+  return true;
+}

@@ -1,0 +1,180 @@
+// The ground drawn on the CPU under the drawing (render/src/ground.c)
+// against the reference, llvmpipe's fragment shader
+// (scRendererDef.ground_shader): the same picture; its kernels for each
+// instruction set give the same bytes; a camera below the ground gets the
+// shader.
+#include <stdint.h>
+#include <stdlib.h>
+
+#include "fixtures.h"
+#include "render_internal.h"
+#include "sidcar/render.h"
+#include "test.h"
+
+enum { kW = 640, kH = 360 };
+
+static scRenderer *make(bool shader) {
+  scRendererDef d = sc_renderer_default_def();
+  d.width = kW;
+  d.height = kH;
+  d.ground_shader = shader;
+  scError err = {{0}};
+  scRenderer *r = sc_renderer_create(&d, &err);
+  if (!r)
+    fprintf(stderr, "%s\n", err.message);
+  return r;
+}
+
+// The toy car, one of its boxes translucent (the blended pass over the
+// ground), three force arrows, on a slope or flat, followed from `elev_deg`.
+static Fixture g_car;
+static scRenderScene scene(double slope_rad, double elev_deg) {
+  fixture_car(&g_car, 1.7, 0.3);
+  g_car.visual[1].rgba[3] = 0.5;
+  static scRenderArrow arrows[3] = {{{1.5, 0.3, 0.5}, {0, 0, 800}},
+                                    {{1.5, -0.3, 0.5}, {0, 90, 700}},
+                                    {{0.2, 0.0, 0.6}, {200, 0, 600}}};
+  scRenderScene s = sc_render_scene_default(&g_car.model, g_car.pose);
+  s.camera.mode = SC_CAMERA_FOLLOW;
+  s.camera.link = 0;
+  s.camera.distance_m = 8.0;
+  s.camera.elevation_deg = elev_deg;
+  s.ground.slope_rad = slope_rad;
+  s.ground.height_m = slope_rad != 0.0 ? -0.02 : 0.0;
+  s.overlay.arrow = arrows;
+  s.overlay.narrow = 3;
+  s.overlay.arrow_m_per_n = 1e-3;
+  return s;
+}
+
+typedef struct Diff {
+  double mean;     // mean |difference| over every channel [levels]
+  double over8;    // fraction of pixels with a channel more than 8 apart
+} Diff;
+
+static Diff diff(const unsigned char *a, const unsigned char *b) {
+  Diff d = {0.0, 0.0};
+  long n = (long)kW * kH, over = 0;
+  double sum = 0.0;
+  for (long i = 0; i < n; ++i) {
+    int worst = 0;
+    for (int k = 0; k < 3; ++k) {
+      int e = abs(a[3 * i + k] - b[3 * i + k]);
+      sum += e;
+      worst = e > worst ? e : worst;
+    }
+    over += worst > 8;
+  }
+  d.mean = sum / (3.0 * n);
+  d.over8 = (double)over / n;
+  return d;
+}
+
+// The two grounds draw the same picture. Where they may differ: each blend
+// layer is stored in 8 bits premultiplied here and blended by llvmpipe
+// there (under a level a layer), and the lines' anti-aliasing takes the
+// cell's rate per pixel analytically here and as llvmpipe's differences
+// over 2 x 2 pixels there, which moves a line's soft edge by a fraction
+// of a pixel: only pixels on the lines' edges, and where the ground meets
+// the model, can differ by more than a few levels. Bounds: a mean under
+// 0.25 level (measured 0.02 on the car; a grid shifted by half a line
+// width, or the checker's phase wrong, is several levels on average), and
+// under 0.1 % of the pixels more than 8 levels apart (measured under
+// 0.015 %; the grid's lines alone cover about 4 % of the image, so a
+// misplaced grid fails).
+static void test_cpu_ground_is_the_shader_ground(void) {
+  scRenderer *cpu = make(false), *ref = make(true);
+  ENSURE(cpu && ref);
+  const double slopes[2] = {0.0, 0.15}, elevs[2] = {20.0, 35.0};
+  for (int k = 0; k < 2; ++k) {
+    scRenderScene s = scene(slopes[k], elevs[k]);
+    scError err = {{0}};
+    ENSURE(sc_render_frame(cpu, &s, &err));
+    ENSURE(sc_render_frame(ref, &s, &err));
+    Diff d = diff(sc_renderer_pixels(cpu), sc_renderer_pixels(ref));
+    printf("  slope %.2f rad, elevation %.0f deg: mean %.4f levels, %.4f %% "
+           "of pixels > 8 levels\n",
+           slopes[k], elevs[k], d.mean, 100.0 * d.over8);
+    ENSURE(d.mean < 0.25);
+    ENSURE(d.over8 < 1e-3);
+  }
+  sc_renderer_free(cpu);
+  sc_renderer_free(ref);
+}
+
+// A camera below the ground sees it from beneath, over the model: the
+// shader draws that (the CPU path is for an eye above); the bytes are the
+// reference's.
+static void test_below_the_ground_is_the_shader(void) {
+  scRenderer *cpu = make(false), *ref = make(true);
+  ENSURE(cpu && ref);
+  scRenderScene s = scene(0.0, -10.0);
+  scError err = {{0}};
+  ENSURE(sc_render_frame(cpu, &s, &err));
+  ENSURE(sc_render_frame(ref, &s, &err));
+  ENSURE(memcmp(sc_renderer_pixels(cpu), sc_renderer_pixels(ref),
+                (size_t)kW * kH * 3) == 0);
+  sc_renderer_free(cpu);
+  sc_renderer_free(ref);
+}
+
+// Every kernel this CPU has gives the baseline's bytes (the same IEEE
+// operations in each), on a drawing with every kind of alpha.
+static void test_kernels_agree(void) {
+  const int rw = 333, rh = 201; // odd: the vector loops' remainders run
+  size_t n = (size_t)rw * rh * 4;
+  unsigned char *base = malloc(n), *other = malloc(n), *in = malloc(n);
+  ENSURE(base && other && in);
+  uint32_t seed = 7u;
+  for (size_t i = 0; i < n; i += 4) {
+    seed = seed * 1664525u + 1013904223u;
+    unsigned a = (seed >> 24) % 4 == 0 ? 255u : (seed >> 24) % 4 == 1 ? 0u
+                                                : (seed >> 8) & 0xffu;
+    for (int k = 0; k < 3; ++k)
+      in[i + k] = (unsigned char)(((seed >> (4 * k)) & 0xffu) * a / 255u);
+    in[i + 3] = (unsigned char)a;
+  }
+  scRenderView v;
+  memset(&v, 0, sizeof v);
+  const double eye[3] = {-4.0, 7.0, 3.2}, target[3] = {1.3, 0.4, 0.4};
+  memcpy(v.eye, eye, sizeof eye);
+  memcpy(v.target, target, sizeof target);
+  v.up[2] = 1.0;
+  v.fov_deg = 40.0;
+  v.near_m = 0.05;
+  v.far_m = 150.0;
+  v.width = rw;
+  v.height = rh;
+  scRenderGround g;
+  memset(&g, 0, sizeof g);
+  g.show = true;
+  g.slope_rad = 0.05;
+  scGroundLook look = {{0.66f, 0.66f, 0.645f}, {0.6f, 0.6f, 0.585f},
+                       {0.44f, 0.44f, 0.44f},  {0.8f, 0.84f, 0.88f},
+                       0.018f, 1.0, 12.0, 100.0};
+  memcpy(base, in, n);
+  ENSURE(sc_render_ground_under(base, rw, rh, &g, &v, &look, SC_GROUND_SSE2));
+  const char *names[] = {"sse2", "avx2", "avx512"};
+  for (int isa = SC_GROUND_AVX2; isa <= SC_GROUND_AVX512; ++isa) {
+    if (!sc_render_ground_has(isa)) {
+      printf("  %s: not on this CPU\n", names[isa]);
+      continue;
+    }
+    memcpy(other, in, n);
+    ENSURE(sc_render_ground_under(other, rw, rh, &g, &v, &look, isa));
+    ENSURE(memcmp(base, other, n) == 0);
+    printf("  %s: the baseline's bytes\n", names[isa]);
+  }
+  free(base);
+  free(other);
+  free(in);
+}
+
+int main(int argc, char **argv) {
+  unsetenv("DISPLAY");
+  const char *filter = argc > 1 ? argv[1] : NULL;
+  RUN_TEST(test_cpu_ground_is_the_shader_ground, filter);
+  RUN_TEST(test_below_the_ground_is_the_shader, filter);
+  RUN_TEST(test_kernels_agree, filter);
+  TEST_MAIN_END();
+}
