@@ -1139,12 +1139,19 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
     // The shadow on the ground where the ground is seen (depth-tested
     // against the visuals), as premultiplied black of alpha kShadowAlpha,
     // written, not blended: once per pixel however many shadows overlap.
+    // The fog blends black towards kShadowAlpha times its colour, which is
+    // the premultiplied fogged black. A closed primitive's faces towards
+    // the light (or those away from it) cover its whole shadow: half of
+    // them are culled, as in the lit pass.
     double sm[16];
     shadow_matrix(g, sm);
+    GLfloat fog_shadow[4];
+    for (int i = 0; i < 3; ++i)
+      fog_shadow[i] = kShadowAlpha * kBackground[i];
+    fog_shadow[3] = kShadowAlpha;
+    glFogfv(GL_FOG_COLOR, fog_shadow);
     glDisable(GL_LIGHTING);
     glDepthMask(GL_FALSE);
-    glEnable(GL_BLEND);
-    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ZERO, GL_ONE, GL_ZERO);
     glColor4f(0.0f, 0.0f, 0.0f, kShadowAlpha);
     glPushMatrix();
     glMultMatrixd(sm);
@@ -1152,10 +1159,20 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
       Item coarse = items[i];
       if (coarse.round)
         coarse.mesh = coarse.round == 1 ? &r->cylinder[0] : &r->sphere[0];
-      draw_item(&coarse, false);
+      if (coarse.closed) {
+        glEnable(GL_CULL_FACE);
+        glFrontFace(det3(coarse.m) < 0.0 ? GL_CW : GL_CCW);
+      } else {
+        glDisable(GL_CULL_FACE);
+      }
+      glPushMatrix();
+      glMultMatrixd(coarse.m);
+      draw_mesh(coarse.mesh);
+      glPopMatrix();
     }
     glPopMatrix();
-    glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE);
+    glFogfv(GL_FOG_COLOR, kBackground);
     glEnable(GL_LIGHTING);
     glDepthMask(GL_TRUE);
   }
