@@ -58,9 +58,10 @@ static bool kernels(int isa, Kernels *k) {
   return true;
 }
 
-bool sc_render_ground_under(unsigned char *rgba, int rw, int rh,
-                            const scRenderGround *g, const scRenderView *v,
-                            const scGroundLook *look, int isa) {
+bool sc_render_ground_under(unsigned char *rgba, unsigned char *rgb, int rw,
+                            int rh, const scRenderGround *g,
+                            const scRenderView *v, const scGroundLook *look,
+                            int isa) {
   Kernels kern;
   if (!kernels(isa, &kern))
     return false;
@@ -137,7 +138,8 @@ bool sc_render_ground_under(unsigned char *rgba, int rw, int rh,
     } else {
       kern.row(&c, (float)D0[0], (float)D0[1], nd0, rw, colr, colg, colb);
     }
-    kern.under(rgba + (size_t)row * rw * 4, colr, colg, colb, rw);
+    kern.under(rgba + (size_t)row * rw * 4, colr, colg, colb,
+               rgb ? rgb + (size_t)(rh - 1 - row) * rw * 3 : NULL, rw);
   }
   free(col);
   return true;

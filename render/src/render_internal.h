@@ -105,14 +105,18 @@ typedef struct scGroundLook {
 // Composites the ground under a drawing of rw x rh pixels (RGBA with
 // premultiplied colours, bottom row first, through view v): each pixel
 // becomes its colour plus (1 - alpha) times the ground's colour where its
-// ray meets the ground (the fog colour where it does not), alpha 1. For an
+// ray meets the ground (the fog colour where it does not), alpha 1 (or
+// into rgb, below). For an
 // eye above the ground; false (nothing done) on a target too far out for
 // the grid's cells or out of memory.
 // isa: SC_GROUND_BEST, or a kernel to use (false when the CPU lacks it).
 enum { SC_GROUND_BEST = -1, SC_GROUND_SSE2, SC_GROUND_AVX2, SC_GROUND_AVX512 };
-bool sc_render_ground_under(unsigned char *rgba, int rw, int rh,
-                            const scRenderGround *g, const scRenderView *v,
-                            const scGroundLook *look, int isa);
+// rgb: NULL, or an RGB image (rw x rh, top row first) that receives the
+// result instead of the drawing.
+bool sc_render_ground_under(unsigned char *rgba, unsigned char *rgb, int rw,
+                            int rh, const scRenderGround *g,
+                            const scRenderView *v, const scGroundLook *look,
+                            int isa);
 // Whether this CPU (and build) has the kernel.
 bool sc_render_ground_has(int isa);
 
@@ -142,10 +146,12 @@ typedef struct scGroundConsts {
 void sc_render_ground_row_sse2(SC_GROUND_ROW_ARGS);
 void sc_render_ground_row_avx2(SC_GROUND_ROW_ARGS);
 void sc_render_ground_row_avx512(SC_GROUND_ROW_ARGS);
-// ... and that row composited under a row of the drawing.
+// ... and that row composited under a row of the drawing, into it (rgb
+// NULL) or into a row of RGB.
 #define SC_GROUND_UNDER_ARGS                                                   \
-  unsigned char *restrict rgba, const float *restrict col_r,                   \
-      const float *restrict col_g, const float *restrict col_b, int w
+  unsigned char *rgba, const float *restrict col_r,                            \
+      const float *restrict col_g, const float *restrict col_b,                \
+      unsigned char *restrict rgb, int w
 void sc_render_ground_under_sse2(SC_GROUND_UNDER_ARGS);
 void sc_render_ground_under_avx2(SC_GROUND_UNDER_ARGS);
 void sc_render_ground_under_avx512(SC_GROUND_UNDER_ARGS);

@@ -1265,14 +1265,20 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
     sc_error_set(err, "render: OpenGL error 0x%x", (unsigned)e);
     return false;
   }
-  if (cpu_ground && !sc_render_ground_under(r->buffer, r->rw, r->rh, g, &v,
-                                            &look, SC_GROUND_BEST)) {
+  // Drawn at the image's size, the ground goes straight into the RGB image
+  // (no downsampling to do); supersampled, into the drawing.
+  unsigned char *image = r->def.fxaa ? r->pre : r->pixels;
+  bool direct = cpu_ground && r->def.supersample == 1;
+  if (cpu_ground &&
+      !sc_render_ground_under(r->buffer, direct ? image : NULL, r->rw, r->rh,
+                              g, &v, &look, SC_GROUND_BEST)) {
     sc_error_set(err, "render: the ground cannot be drawn (out of memory, "
                       "or the target too far out for its grid)");
     return false;
   }
+  if (!direct)
+    downsample(r, image);
   if (r->def.fxaa) {
-    downsample(r, r->pre);
     int rect[4] = {0, 0, r->def.width, r->def.height};
     bool shadow = g->show && g->shadow && count > 0 && light_above(g);
     if (!edge_rect(s, &v, lo, hi, shadow, rect)) {
@@ -1282,8 +1288,6 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
     }
     sc_render_fxaa(r->pre, r->pixels, r->luma, r->def.width, r->def.height,
                    rect[0], rect[1], rect[2], rect[3]);
-  } else {
-    downsample(r, r->pixels);
   }
   if (o->show_text)
     draw_overlay_text(r, s);
