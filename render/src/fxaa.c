@@ -54,8 +54,8 @@ static void candidates(const unsigned char *L, int w, int y, int x0, int x1,
 }
 
 void sc_render_fxaa(const unsigned char *in, unsigned char *out,
-                    unsigned char *luma, int w, int h, int rx0, int ry0,
-                    int rx1, int ry1) {
+                    unsigned char *luma, bool luma_ready, int w, int h,
+                    int rx0, int ry0, int rx1, int ry1) {
   memcpy(out, in, (size_t)w * h * 3);
   // Pixels on the image's border are left as they are.
   int x0 = rx0 > 1 ? rx0 : 1, y0 = ry0 > 1 ? ry0 : 1;
@@ -69,7 +69,7 @@ void sc_render_fxaa(const unsigned char *in, unsigned char *out,
   ly0 = ly0 < 0 ? 0 : ly0;
   lx1 = lx1 > w ? w : lx1;
   ly1 = ly1 > h ? h : ly1;
-  for (int y = ly0; y < ly1; ++y) {
+  for (int y = ly0; y < ly1 && !luma_ready; ++y) {
     const unsigned char *p = in + ((size_t)y * w + lx0) * 3;
     unsigned char *l = luma + (size_t)y * w;
     for (int x = lx0; x < lx1; ++x, p += 3)

@@ -58,10 +58,10 @@ static bool kernels(int isa, Kernels *k) {
   return true;
 }
 
-bool sc_render_ground_under(unsigned char *rgba, unsigned char *rgb, int rw,
-                            int rh, const scRenderGround *g,
-                            const scRenderView *v, const scGroundLook *look,
-                            int isa) {
+bool sc_render_ground_under(unsigned char *rgba, unsigned char *rgb,
+                            unsigned char *luma, int rw, int rh,
+                            const scRenderGround *g, const scRenderView *v,
+                            const scGroundLook *look, int isa) {
   Kernels kern;
   if (!kernels(isa, &kern))
     return false;
@@ -138,8 +138,10 @@ bool sc_render_ground_under(unsigned char *rgba, unsigned char *rgb, int rw,
     } else {
       kern.row(&c, (float)D0[0], (float)D0[1], nd0, rw, colr, colg, colb);
     }
+    size_t top = (size_t)(rh - 1 - row) * rw; // the row's, top first
     kern.under(rgba + (size_t)row * rw * 4, colr, colg, colb,
-               rgb ? rgb + (size_t)(rh - 1 - row) * rw * 3 : NULL, rw);
+               rgb ? rgb + top * 3 : NULL, rgb && luma ? luma + top : NULL,
+               rw);
   }
   free(col);
   return true;

@@ -90,11 +90,12 @@ void GROUND_ROW(SC_GROUND_ROW_ARGS) {
 // The row composited under a drawn row of RGBA (premultiplied): colour +
 // (1 - alpha) ground, rounded (t + t / 256) / 256 with t = x + 128, which
 // is x / 255 rounded for 0 <= x <= 65535; into `out`, RGBA with alpha 1
-// (step 4: may be the drawing itself) or RGB (step 3).
+// (step 4: may be the drawing itself) or RGB (step 3), and with RGB its
+// luma for fxaa, as fxaa.c computes it, where `luma` is not NULL.
 static inline void under(const unsigned char *rgba, const float *restrict col_r,
                          const float *restrict col_g,
                          const float *restrict col_b, unsigned char *out,
-                         int w, int step) {
+                         unsigned char *restrict luma, int w, int step) {
   for (int x = 0; x < w; ++x) {
     uint32_t rest = 255u - rgba[4 * x + 3];
     uint32_t gr = (uint32_t)(col_r[x] * 255.0f + 0.5f);
@@ -104,17 +105,24 @@ static inline void under(const unsigned char *rgba, const float *restrict col_r,
     uint32_t r = rgba[4 * x + 0] + ((tr + (tr >> 8)) >> 8);
     uint32_t g = rgba[4 * x + 1] + ((tg + (tg >> 8)) >> 8);
     uint32_t b = rgba[4 * x + 2] + ((tb + (tb >> 8)) >> 8);
-    out[step * x + 0] = (unsigned char)(r < 255u ? r : 255u);
-    out[step * x + 1] = (unsigned char)(g < 255u ? g : 255u);
-    out[step * x + 2] = (unsigned char)(b < 255u ? b : 255u);
+    r = r < 255u ? r : 255u;
+    g = g < 255u ? g : 255u;
+    b = b < 255u ? b : 255u;
+    out[step * x + 0] = (unsigned char)r;
+    out[step * x + 1] = (unsigned char)g;
+    out[step * x + 2] = (unsigned char)b;
     if (step == 4)
       out[4 * x + 3] = 255;
+    else if (luma)
+      luma[x] = (unsigned char)((77u * r + 150u * g + 29u * b) >> 8);
   }
 }
 
 void GROUND_UNDER(SC_GROUND_UNDER_ARGS) {
-  if (rgb)
-    under(rgba, col_r, col_g, col_b, rgb, w, 3);
+  if (rgb && luma)
+    under(rgba, col_r, col_g, col_b, rgb, luma, w, 3);
+  else if (rgb)
+    under(rgba, col_r, col_g, col_b, rgb, NULL, w, 3);
   else
-    under(rgba, col_r, col_g, col_b, rgba, w, 4);
+    under(rgba, col_r, col_g, col_b, rgba, NULL, w, 4);
 }

@@ -112,11 +112,12 @@ typedef struct scGroundLook {
 // isa: SC_GROUND_BEST, or a kernel to use (false when the CPU lacks it).
 enum { SC_GROUND_BEST = -1, SC_GROUND_SSE2, SC_GROUND_AVX2, SC_GROUND_AVX512 };
 // rgb: NULL, or an RGB image (rw x rh, top row first) that receives the
-// result instead of the drawing.
-bool sc_render_ground_under(unsigned char *rgba, unsigned char *rgb, int rw,
-                            int rh, const scRenderGround *g,
-                            const scRenderView *v, const scGroundLook *look,
-                            int isa);
+// result instead of the drawing, and luma (NULL, or rw x rh) its luma as
+// sc_render_fxaa computes it.
+bool sc_render_ground_under(unsigned char *rgba, unsigned char *rgb,
+                            unsigned char *luma, int rw, int rh,
+                            const scRenderGround *g, const scRenderView *v,
+                            const scGroundLook *look, int isa);
 // Whether this CPU (and build) has the kernel.
 bool sc_render_ground_has(int isa);
 
@@ -147,11 +148,11 @@ void sc_render_ground_row_sse2(SC_GROUND_ROW_ARGS);
 void sc_render_ground_row_avx2(SC_GROUND_ROW_ARGS);
 void sc_render_ground_row_avx512(SC_GROUND_ROW_ARGS);
 // ... and that row composited under a row of the drawing, into it (rgb
-// NULL) or into a row of RGB.
+// NULL) or into a row of RGB (and its luma, unless NULL).
 #define SC_GROUND_UNDER_ARGS                                                   \
   unsigned char *rgba, const float *restrict col_r,                            \
       const float *restrict col_g, const float *restrict col_b,                \
-      unsigned char *restrict rgb, int w
+      unsigned char *restrict rgb, unsigned char *restrict luma, int w
 void sc_render_ground_under_sse2(SC_GROUND_UNDER_ARGS);
 void sc_render_ground_under_avx2(SC_GROUND_UNDER_ARGS);
 void sc_render_ground_under_avx512(SC_GROUND_UNDER_ARGS);
@@ -162,10 +163,11 @@ void sc_render_ground_under_avx512(SC_GROUND_UNDER_ARGS);
 
 // Reads the RGB image `in`, writes it to `out` (not the same buffer) with
 // the pixels of the rectangle x0 <= x < x1, y0 <= y < y1 smoothed; luma
-// is scratch of w * h bytes.
+// is scratch of w * h bytes, or `in`'s luma already (luma_ready: made by
+// sc_render_ground_under).
 void sc_render_fxaa(const unsigned char *in, unsigned char *out,
-                    unsigned char *luma, int w, int h, int x0, int y0, int x1,
-                    int y1);
+                    unsigned char *luma, bool luma_ready, int w, int h, int x0,
+                    int y0, int x1, int y1);
 
 // --- text and images (font.c) ------------------------------------------------
 

@@ -1270,8 +1270,9 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
   unsigned char *image = r->def.fxaa ? r->pre : r->pixels;
   bool direct = cpu_ground && r->def.supersample == 1;
   if (cpu_ground &&
-      !sc_render_ground_under(r->buffer, direct ? image : NULL, r->rw, r->rh,
-                              g, &v, &look, SC_GROUND_BEST)) {
+      !sc_render_ground_under(r->buffer, direct ? image : NULL,
+                              direct ? r->luma : NULL, r->rw, r->rh, g, &v,
+                              &look, SC_GROUND_BEST)) {
     sc_error_set(err, "render: the ground cannot be drawn (out of memory, "
                       "or the target too far out for its grid)");
     return false;
@@ -1286,7 +1287,8 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
       rect[2] = r->def.width;
       rect[3] = r->def.height;
     }
-    sc_render_fxaa(r->pre, r->pixels, r->luma, r->def.width, r->def.height,
+    sc_render_fxaa(r->pre, r->pixels, r->luma, direct, r->def.width,
+                   r->def.height,
                    rect[0], rect[1], rect[2], rect[3]);
   }
   if (o->show_text)

@@ -120,13 +120,13 @@ static void test_below_the_ground_is_the_shader(void) {
 
 // Every kernel this CPU has gives the baseline's bytes (the same IEEE
 // operations in each), on a drawing with every kind of alpha, composited
-// into the drawing and into an RGB image (top row first).
+// into the drawing and into an RGB image (top row first) with its luma.
 static void test_kernels_agree(void) {
   const int rw = 333, rh = 201; // odd: the vector loops' remainders run
   size_t n = (size_t)rw * rh * 4;
   unsigned char *base = malloc(n), *other = malloc(n), *in = malloc(n),
-                *rgb = malloc((size_t)rw * rh * 3);
-  ENSURE(base && other && in && rgb);
+                *rgb = malloc((size_t)rw * rh * 3), *luma = malloc((size_t)rw * rh);
+  ENSURE(base && other && in && rgb && luma);
   uint32_t seed = 7u;
   for (size_t i = 0; i < n; i += 4) {
     seed = seed * 1664525u + 1013904223u;
@@ -155,7 +155,7 @@ static void test_kernels_agree(void) {
                        {0.44f, 0.44f, 0.44f},  {0.8f, 0.84f, 0.88f},
                        0.018f, 1.0, 12.0, 100.0};
   memcpy(base, in, n);
-  ENSURE(sc_render_ground_under(base, NULL, rw, rh, &g, &v, &look,
+  ENSURE(sc_render_ground_under(base, NULL, NULL, rw, rh, &g, &v, &look,
                                 SC_GROUND_SSE2));
   const char *names[] = {"sse2", "avx2", "avx512"};
   for (int isa = SC_GROUND_SSE2; isa <= SC_GROUND_AVX512; ++isa) {
@@ -164,17 +164,23 @@ static void test_kernels_agree(void) {
       continue;
     }
     memcpy(other, in, n);
-    ENSURE(sc_render_ground_under(other, NULL, rw, rh, &g, &v, &look, isa));
+    ENSURE(sc_render_ground_under(other, NULL, NULL, rw, rh, &g, &v, &look, isa));
     ENSURE(memcmp(base, other, n) == 0);
     // ... and into an RGB image, top row first, the same colours
     memcpy(other, in, n);
-    ENSURE(sc_render_ground_under(other, rgb, rw, rh, &g, &v, &look, isa));
+    ENSURE(sc_render_ground_under(other, rgb, luma, rw, rh, &g, &v, &look,
+                                  isa));
     bool same = true;
     for (int y = 0; y < rh; ++y)
-      for (int x = 0; x < rw; ++x)
+      for (int x = 0; x < rw; ++x) {
+        const unsigned char *b = base + ((size_t)(rh - 1 - y) * rw + x) * 4;
         for (int k = 0; k < 3; ++k)
-          same = same && rgb[((size_t)y * rw + x) * 3 + k] ==
-                             base[((size_t)(rh - 1 - y) * rw + x) * 4 + k];
+          same = same && rgb[((size_t)y * rw + x) * 3 + k] == b[k];
+        // ... with fxaa.c's luma
+        same = same && luma[(size_t)y * rw + x] ==
+                           (unsigned char)((77u * b[0] + 150u * b[1] +
+                                            29u * b[2]) >> 8);
+      }
     ENSURE(same);
     printf("  %s: the baseline's bytes\n", names[isa]);
   }
@@ -182,6 +188,7 @@ static void test_kernels_agree(void) {
   free(other);
   free(in);
   free(rgb);
+  free(luma);
 }
 
 int main(int argc, char **argv) {
