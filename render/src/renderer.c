@@ -1069,8 +1069,10 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
   // ground is clipped away, as the ground would hide it.
   double plane[4] = {-sin(g->slope_rad), 0.0, cos(g->slope_rad),
                      -g->height_m * cos(g->slope_rad)};
+  // (An eye within a micrometre of the plane gets the shader: ground.c
+  // needs it clearly above.)
   bool cpu_ground = g->show && !r->def.ground_shader &&
-                    plane[0] * v.eye[0] + plane[2] * v.eye[2] + plane[3] > 0.0;
+                    plane[0] * v.eye[0] + plane[2] * v.eye[2] + plane[3] > 1e-6;
   double view[16], proj[16];
   sc_render_view_matrices(&v, view, proj);
   glViewport(0, 0, r->rw, r->rh);
