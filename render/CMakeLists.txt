@@ -20,7 +20,8 @@ find_package(Threads REQUIRED)
 
 add_library(sidcar_render STATIC
   src/renderer.c src/camera.c src/shapes.c src/font.c
-  src/fxaa.c src/ground.c src/ground_row_sse2.c src/png_write.c src/frame_writer.c src/mesh_assimp.c)
+  src/fxaa.c src/isa.c src/ground.c src/ground_row_sse2.c src/png_write.c
+  src/frame_writer.c src/mesh_assimp.c)
 target_include_directories(sidcar_render PUBLIC include PRIVATE src)
 target_link_libraries(sidcar_render
   PUBLIC sidcar_base sidcar_math sidcar_io
@@ -38,8 +39,16 @@ set_source_files_properties(src/ground_row_sse2.c PROPERTIES
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND
    CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
   target_sources(sidcar_render PRIVATE src/ground_row_avx2.c
-                                       src/ground_row_avx512.c)
-  target_compile_definitions(sidcar_render PRIVATE SIDCAR_GROUND_X86=1)
+                                       src/ground_row_avx512.c
+                                       src/fxaa_avx2.c src/fxaa_avx512.c)
+  target_compile_definitions(sidcar_render PRIVATE SIDCAR_RENDER_X86=1)
+  # fxaa.c built for them too (fxaa_avx2.c, fxaa_avx512.c include it):
+  # its float code with no contraction, so the same bytes.
+  set(_avx512 -mavx512f -mavx512vl -mavx512dq -mavx512bw)
+  set_source_files_properties(src/fxaa_avx2.c PROPERTIES
+    COMPILE_OPTIONS "-ffp-contract=off;-mavx2")
+  set_source_files_properties(src/fxaa_avx512.c PROPERTIES
+    COMPILE_OPTIONS "-ffp-contract=off;${_avx512}")
   set_source_files_properties(src/ground_row_avx2.c PROPERTIES
     COMPILE_OPTIONS "${_ground_flags};-mavx2")
   set_source_files_properties(src/ground_row_avx512.c PROPERTIES

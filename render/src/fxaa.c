@@ -7,6 +7,12 @@
 // contrast with the 3 x 3 mean. On the CPU: llvmpipe fills 4 samples a
 // pixel (supersampling or MSAA) at about 15 ms a 1280 x 720 frame, this
 // costs about 2 ms.
+//
+// Built three times (render/CMakeLists.txt): as itself, the x86-64
+// baseline, and by fxaa_avx2.c and fxaa_avx512.c with their instruction
+// sets, 2 times faster with AVX-512 on a car frame; the same IEEE float
+// operations in each (no fused multiply-add), so the same bytes
+// (render_ground_test). isa.c picks one.
 #include <stdint.h>
 #include <string.h>
 
@@ -53,9 +59,11 @@ static void candidates(const unsigned char *L, int w, int y, int x0, int x1,
   }
 }
 
-void sc_render_fxaa(const unsigned char *in, unsigned char *out,
-                    unsigned char *luma, bool luma_ready, int w, int h,
-                    int rx0, int ry0, int rx1, int ry1) {
+#ifndef FXAA_KERNEL
+#define FXAA_KERNEL sc_render_fxaa_sse2
+#endif
+
+void FXAA_KERNEL(SC_FXAA_ARGS) {
   memcpy(out, in, (size_t)w * h * 3);
   // Pixels on the image's border are left as they are.
   int x0 = rx0 > 1 ? rx0 : 1, y0 = ry0 > 1 ? ry0 : 1;

@@ -14,43 +14,23 @@
 
 static inline float mixf(float a, float b, float t) { return a + (b - a) * t; }
 
-bool sc_render_ground_has(int isa) {
-  switch (isa) {
-  case SC_GROUND_SSE2:
-    return true;
-#ifdef SIDCAR_GROUND_X86
-  case SC_GROUND_AVX2:
-    return __builtin_cpu_supports("avx2");
-  case SC_GROUND_AVX512:
-    return __builtin_cpu_supports("avx512f") &&
-           __builtin_cpu_supports("avx512vl") &&
-           __builtin_cpu_supports("avx512dq") &&
-           __builtin_cpu_supports("avx512bw");
-#endif
-  default:
-    return false;
-  }
-}
-
 typedef struct Kernels {
   void (*row)(SC_GROUND_ROW_ARGS);
   void (*under)(SC_GROUND_UNDER_ARGS);
 } Kernels;
 
 static bool kernels(int isa, Kernels *k) {
-  if (isa == SC_GROUND_BEST)
-    isa = sc_render_ground_has(SC_GROUND_AVX512) ? SC_GROUND_AVX512
-          : sc_render_ground_has(SC_GROUND_AVX2) ? SC_GROUND_AVX2
-                                                 : SC_GROUND_SSE2;
-  if (!sc_render_ground_has(isa))
+  if (isa == SC_ISA_BEST)
+    isa = sc_render_isa_best();
+  if (!sc_render_isa_has(isa))
     return false;
   k->row = sc_render_ground_row_sse2;
   k->under = sc_render_ground_under_sse2;
-#ifdef SIDCAR_GROUND_X86
-  if (isa == SC_GROUND_AVX512) {
+#ifdef SIDCAR_RENDER_X86
+  if (isa == SC_ISA_AVX512) {
     k->row = sc_render_ground_row_avx512;
     k->under = sc_render_ground_under_avx512;
-  } else if (isa == SC_GROUND_AVX2) {
+  } else if (isa == SC_ISA_AVX2) {
     k->row = sc_render_ground_row_avx2;
     k->under = sc_render_ground_under_avx2;
   }

@@ -92,6 +92,15 @@ bool sc_png_write_with(const char *path, const unsigned char *rgb, int width,
                        scPngScratch *scratch, scError *err);
 void sc_png_scratch_free(scPngScratch *s);
 
+// --- instruction sets (isa.c) ------------------------------------------------
+
+// Kernels built for several (the same bytes from each): the best this CPU
+// has, or one of them.
+enum { SC_ISA_BEST = -1, SC_ISA_SSE2, SC_ISA_AVX2, SC_ISA_AVX512 };
+// Whether this CPU (and build) has it.
+bool sc_render_isa_has(int isa);
+int sc_render_isa_best(void);
+
 // --- the ground on the CPU (ground.c) ----------------------------------------
 
 // The ground's look: what the ground's fragment shader takes as uniforms.
@@ -109,8 +118,7 @@ typedef struct scGroundLook {
 // into rgb, below). For an
 // eye above the ground; false (nothing done) on a target too far out for
 // the grid's cells or out of memory.
-// isa: SC_GROUND_BEST, or a kernel to use (false when the CPU lacks it).
-enum { SC_GROUND_BEST = -1, SC_GROUND_SSE2, SC_GROUND_AVX2, SC_GROUND_AVX512 };
+// isa: SC_ISA_BEST, or the kernel to use (false when the CPU lacks it).
 // rgb: NULL, or an RGB image (rw x rh, top row first) that receives the
 // result instead of the drawing, and luma (NULL, or rw x rh) its luma as
 // sc_render_fxaa computes it.
@@ -118,8 +126,6 @@ bool sc_render_ground_under(unsigned char *rgba, unsigned char *rgb,
                             unsigned char *luma, int rw, int rh,
                             const scRenderGround *g, const scRenderView *v,
                             const scGroundLook *look, int isa);
-// Whether this CPU (and build) has the kernel.
-bool sc_render_ground_has(int isa);
 
 // What every pixel of a frame needs. Positions are relative to (target x,
 // target y, 0), so that floats keep their precision however far the model
@@ -168,6 +174,17 @@ void sc_render_ground_under_avx512(SC_GROUND_UNDER_ARGS);
 void sc_render_fxaa(const unsigned char *in, unsigned char *out,
                     unsigned char *luma, bool luma_ready, int w, int h, int x0,
                     int y0, int x1, int y1);
+// ... with a given kernel (fxaa.c built for each; false when the CPU
+// lacks it).
+bool sc_render_fxaa_isa(const unsigned char *in, unsigned char *out,
+                        unsigned char *luma, bool luma_ready, int w, int h,
+                        int x0, int y0, int x1, int y1, int isa);
+#define SC_FXAA_ARGS                                                           \
+  const unsigned char *in, unsigned char *out, unsigned char *luma,            \
+      bool luma_ready, int w, int h, int rx0, int ry0, int rx1, int ry1
+void sc_render_fxaa_sse2(SC_FXAA_ARGS);
+void sc_render_fxaa_avx2(SC_FXAA_ARGS);
+void sc_render_fxaa_avx512(SC_FXAA_ARGS);
 
 // --- text and images (font.c) ------------------------------------------------
 

@@ -1274,7 +1274,7 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
   if (cpu_ground &&
       !sc_render_ground_under(r->buffer, direct ? image : NULL,
                               direct ? r->luma : NULL, r->rw, r->rh, g, &v,
-                              &look, SC_GROUND_BEST)) {
+                              &look, SC_ISA_BEST)) {
     sc_error_set(err, "render: the ground cannot be drawn (out of memory, "
                       "or the target too far out for its grid)");
     return false;

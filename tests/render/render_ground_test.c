@@ -1,8 +1,8 @@
 // The ground drawn on the CPU under the drawing (render/src/ground.c)
 // against the reference, llvmpipe's fragment shader
 // (scRendererDef.ground_shader): the same picture; its kernels for each
-// instruction set give the same bytes; a camera below the ground gets the
-// shader.
+// instruction set give the same bytes, and so do fxaa's; a camera below
+// the ground gets the shader.
 #include <stdint.h>
 #include <stdlib.h>
 
@@ -156,10 +156,10 @@ static void test_kernels_agree(void) {
                        0.018f, 1.0, 12.0, 100.0};
   memcpy(base, in, n);
   ENSURE(sc_render_ground_under(base, NULL, NULL, rw, rh, &g, &v, &look,
-                                SC_GROUND_SSE2));
+                                SC_ISA_SSE2));
   const char *names[] = {"sse2", "avx2", "avx512"};
-  for (int isa = SC_GROUND_SSE2; isa <= SC_GROUND_AVX512; ++isa) {
-    if (!sc_render_ground_has(isa)) {
+  for (int isa = SC_ISA_SSE2; isa <= SC_ISA_AVX512; ++isa) {
+    if (!sc_render_isa_has(isa)) {
       printf("  %s: not on this CPU\n", names[isa]);
       continue;
     }
@@ -191,11 +191,58 @@ static void test_kernels_agree(void) {
   free(luma);
 }
 
+// fxaa.c's kernels (built for each instruction set) give the baseline's
+// bytes on a frame of the car drawn without anti-aliasing, and the same
+// with the luma given (as the ground's kernel makes it) as when fxaa
+// computes it.
+static void test_fxaa_kernels_agree(void) {
+  scRendererDef d = sc_renderer_default_def();
+  d.width = kW;
+  d.height = kH;
+  d.fxaa = false;
+  scError err = {{0}};
+  scRenderer *r = sc_renderer_create(&d, &err);
+  ENSURE(r);
+  scRenderScene s = scene(0.0, 20.0);
+  ENSURE(sc_render_frame(r, &s, &err));
+  size_t n = (size_t)kW * kH * 3;
+  const unsigned char *in = sc_renderer_pixels(r);
+  unsigned char *base = malloc(n), *other = malloc(n),
+                *luma = malloc((size_t)kW * kH);
+  ENSURE(base && other && luma);
+  ENSURE(sc_render_fxaa_isa(in, base, luma, false, kW, kH, 0, 0, kW, kH,
+                            SC_ISA_SSE2));
+  ENSURE(memcmp(base, in, n) != 0); // it smoothed something
+  const char *names[] = {"sse2", "avx2", "avx512"};
+  for (int isa = SC_ISA_SSE2; isa <= SC_ISA_AVX512; ++isa) {
+    if (!sc_render_isa_has(isa)) {
+      printf("  fxaa %s: not on this CPU\n", names[isa]);
+      continue;
+    }
+    ENSURE(sc_render_fxaa_isa(in, other, luma, false, kW, kH, 0, 0, kW, kH,
+                              isa));
+    ENSURE(memcmp(base, other, n) == 0);
+    for (size_t i = 0; i < (size_t)kW * kH; ++i)
+      luma[i] = (unsigned char)((77u * in[3 * i] + 150u * in[3 * i + 1] +
+                                 29u * in[3 * i + 2]) >> 8);
+    memset(other, 0, n);
+    ENSURE(sc_render_fxaa_isa(in, other, luma, true, kW, kH, 0, 0, kW, kH,
+                              isa));
+    ENSURE(memcmp(base, other, n) == 0);
+    printf("  fxaa %s: the baseline's bytes\n", names[isa]);
+  }
+  free(base);
+  free(other);
+  free(luma);
+  sc_renderer_free(r);
+}
+
 int main(int argc, char **argv) {
   unsetenv("DISPLAY");
   const char *filter = argc > 1 ? argv[1] : NULL;
   RUN_TEST(test_cpu_ground_is_the_shader_ground, filter);
   RUN_TEST(test_below_the_ground_is_the_shader, filter);
   RUN_TEST(test_kernels_agree, filter);
+  RUN_TEST(test_fxaa_kernels_agree, filter);
   TEST_MAIN_END();
 }
