@@ -102,6 +102,10 @@ typedef struct scBody {
                        ///< crank angle, its mass carried by the block's
                        ///< ODE body; its own ODE body is kinematic, placed
                        ///< by the engine (drawn, recorded), in no island
+  bool rotor;          ///< turns on a hinge of a reduced sidcar:rotors: its
+                       ///< spin is a coordinate of the rotors' own solve,
+                       ///< its mass carried by the housing's ODE body; its
+                       ///< own ODE body is kinematic, placed each step
 } scBody;
 
 /// sidcar:sid on a joint axis (hinge: torsion; slider: axial).
@@ -276,6 +280,24 @@ typedef struct scDiagnostic {
   bool blocks_run;   ///< true: the model cannot be simulated
 } scDiagnostic;
 
+enum { SC_ROTORS_MAX = 16 };
+
+/// sidcar:rotors: the rotors that spin about axes fixed in one housing (an
+/// engine block with its gearbox): hinges whose parent is the housing or
+/// another of them. model="reduced": they make no ODE constraint rows; their
+/// spins are coordinates of one small implicit solve with the gear meshes,
+/// clutches and hinge motors between them (src/sim/rotors.c), their masses
+/// ride on the housing's ODE body (docs/driveline.md). "multibody" (the
+/// default): hinges in ODE, as without the element.
+typedef struct scRotors {
+  char *name;
+  int line;
+  int housing;                 ///< model body the axes are fixed in
+  int njoint;
+  int joint[SC_ROTORS_MAX];    ///< the hinges, each after its parent's
+  bool reduced;                ///< model="reduced"
+} scRotors;
+
 typedef struct scModel {
   char *path;          ///< file it was loaded from
   char *name;          ///< <robot name>
@@ -314,6 +336,8 @@ typedef struct scModel {
   scShaft *shaft;      ///< nshaft
   int nbrake;          ///< sidcar:brake
   scBrake *brake;      ///< nbrake
+  int nrotors;         ///< sidcar:rotors
+  scRotors *rotors;    ///< nrotors
   int ndiag;           ///< diagnostics (warnings)
   scDiagnostic *diag;  ///< ndiag, in file order
   int next;                ///< elements of registered kinds

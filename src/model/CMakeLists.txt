@@ -12,7 +12,7 @@ add_library(sidcar_model STATIC
   urdf_check.c urdf_tree.c geom.c body.c
   ext.c ext_registered.c ext_sid.c ext_bushing.c ext_joint.c ext_crank_torque.c
   ext_engine.c ext_tire.c ext_clutch.c ext_damper.c
-  ext_shaft.c ext_brake.c override.c
+  ext_shaft.c ext_brake.c ext_rotors.c override.c
   urdf_loader.cpp)
 target_include_directories(sidcar_model PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(sidcar_model

@@ -28,6 +28,7 @@ static const scExtKind kExt[] = {
     {"sidcar:damper", sc_ext_damper, sc_ext_damper_describe},
     {"sidcar:shaft", sc_ext_shaft, sc_ext_shaft_describe},
     {"sidcar:brake", sc_ext_brake, sc_ext_brake_describe},
+    {"sidcar:rotors", sc_ext_rotors, sc_ext_rotors_describe},
 };
 enum { kExtCount = sizeof kExt / sizeof kExt[0] };
 

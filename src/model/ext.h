@@ -26,6 +26,7 @@ bool sc_ext_clutch(scLoader *ld, const scXmlElem *e);   // ext_clutch.c
 bool sc_ext_damper(scLoader *ld, const scXmlElem *e);   // ext_damper.c
 bool sc_ext_shaft(scLoader *ld, const scXmlElem *e);    // ext_shaft.c
 bool sc_ext_brake(scLoader *ld, const scXmlElem *e);    // ext_brake.c
+bool sc_ext_rotors(scLoader *ld, const scXmlElem *e);   // ext_rotors.c
 void sc_ext_sid_describe(const scModel *m, FILE *out);
 void sc_ext_bushing_describe(const scModel *m, FILE *out);
 void sc_ext_loop_describe(const scModel *m, FILE *out);
@@ -38,6 +39,7 @@ void sc_ext_clutch_describe(const scModel *m, FILE *out);
 void sc_ext_damper_describe(const scModel *m, FILE *out);
 void sc_ext_shaft_describe(const scModel *m, FILE *out);
 void sc_ext_brake_describe(const scModel *m, FILE *out);
+void sc_ext_rotors_describe(const scModel *m, FILE *out);
 /// One SID parameter block on the rest of a line (sid, bushing channels).
 void sc_ext_sid_describe_params(FILE *out, const scSidParams *p,
                                 bool rotational);

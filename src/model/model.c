@@ -55,6 +55,8 @@ void sc_model_free(scModel *m) {
   free(m->shaft);
   for (int i = 0; m->brake && i < m->nbrake; ++i) free(m->brake[i].name);
   free(m->brake);
+  for (int i = 0; m->rotors && i < m->nrotors; ++i) free(m->rotors[i].name);
+  free(m->rotors);
   for (int i = 0; m->diag && i < m->ndiag; ++i) free(m->diag[i].message);
   free(m->link);
   free(m->joint);

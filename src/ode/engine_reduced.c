@@ -200,12 +200,16 @@ void sc_ode_engine_reduced_apply(scOdeEngineReduced *r, const double gas[],
     for (int i = 0; i < 3; ++i)
       M[i] += -(Ia[i] * (bdd + k.beta_d * alpha) + bd * bd * axIa[i]);
   }
-  // the crank's inertia: its own plus J(theta) about its axis
-  dMass cm = r->crank_mass;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      cm.I[4 * i + j] += J * r->crank_axis[i] * r->crank_axis[j];
-  dBodySetMass(r->crank_body, &cm);
+  // the crank's inertia: its own plus J(theta) about its axis (a crank
+  // that is itself a reduced rotor, kinematic in ODE, takes J from
+  // r->inertia in the rotors' own solve: src/sim/rotors.c)
+  if (!dBodyIsKinematic(r->crank_body)) {
+    dMass cm = r->crank_mass;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        cm.I[4 * i + j] += J * r->crank_axis[i] * r->crank_axis[j];
+    dBodySetMass(r->crank_body, &cm);
+  }
   r->inertia = J;
   r->have_last = forces;
   if (!forces) return;

@@ -5,7 +5,7 @@ add_library(sidcar_sim STATIC sim.c world.c structure.c loop_projection.c kinds.
   bushing.c
   joint_damping.c drive.c link_torque.c run.c
   gear.c crank_torque.c spin.c roll.c engine_element.c tire.c
-  clutch.c damper.c vehicle.c shaft.c brake.c inputs.c linearise.c
+  clutch.c damper.c vehicle.c shaft.c brake.c inputs.c linearise.c rotors.c
   state.c)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 target_link_libraries(sidcar_sim PUBLIC sidcar_ode sidcar_model sidcar_io

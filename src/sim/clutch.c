@@ -127,6 +127,11 @@ bool scs_clutch_engaged(const scSim *s, int i) {
   return capacity(&e[i]) > 0.0;
 }
 
+scOdeClutch *scs_clutch_ode(scSim *s, int i) {
+  ClutchElement *e = sc_sim_kind_data(s, &sc_kind_clutch);
+  return e && i >= 0 && i < s->model->nclutch ? &e[i].ode : NULL;
+}
+
 int sc_sim_clutch_index(const scSim *s, const char *name) {
   for (int i = 0; i < s->model->nclutch; ++i)
     if (strcmp(s->model->clutch[i].name, name) == 0) return i;

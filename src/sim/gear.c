@@ -314,6 +314,16 @@ bool scs_gear_engaged(const scSim *s, int g) {
   return k && g >= 0 && g < s->model->ngear && k->e[g].engaged;
 }
 
+void scs_gear_set_torque(scSim *s, int g, double torque) {
+  Gears *k = sc_sim_kind_data(s, &sc_kind_gear);
+  if (k && g >= 0 && g < s->model->ngear) k->e[g].torque = torque;
+}
+
+dJointID scs_gear_joint(const scSim *s, int g) {
+  const Gears *k = sc_sim_kind_data(s, &sc_kind_gear);
+  return k && g >= 0 && g < s->model->ngear ? k->e[g].joint : 0;
+}
+
 int scs_gear_housing(const scSim *s, int g) {
   const Gears *k = sc_sim_kind_data(s, &sc_kind_gear);
   return k->e[g].housing;

@@ -8,7 +8,7 @@
 extern const scSimKind sc_kind_axis_sid, sc_kind_bushing,
     sc_kind_joint_damping, sc_kind_drive, sc_kind_crank_torque,
     sc_kind_engine, sc_kind_tire, sc_kind_damper, sc_kind_shaft,
-    sc_kind_brake, sc_kind_link_torque, sc_kind_vehicle;
+    sc_kind_brake, sc_kind_link_torque, sc_kind_rotors, sc_kind_vehicle;
 
 enum { kMaxKinds = 64 };
 
@@ -27,9 +27,11 @@ static const scSimKind *table[kMaxKinds] = {
     &sc_kind_shaft,         // sidcar:shaft
     &sc_kind_brake,         // sidcar:brake
     &sc_kind_link_torque,   // external torques on links
+    &sc_kind_rotors,        // sidcar:rotors model="reduced": last of the
+                            // forces (it moves the rotors' to the housing)
     &sc_kind_vehicle,       // vehicle probes of a free body with tires
 };
-static int count = 15;
+static int count = 16;
 
 int scs_kind_table(const scSimKind *const **out) {
   *out = table;

@@ -122,6 +122,16 @@ int scs_gear_housing(const scSim *s, int g);
 // True when clutch i has a capacity > 0 now (sc_sim_spin passes a start
 // rate across it).
 bool scs_clutch_engaged(const scSim *s, int i);
+/// The ODE clutch of sidcar:clutch i (reduced rotors read its capacity
+/// and write its state: rotors.c).
+scOdeClutch *scs_clutch_ode(scSim *s, int i);
+/// Sets gear g's recorded mesh torque [N m] (reduced rotors: rotors.c).
+void scs_gear_set_torque(scSim *s, int g, double torque);
+/// Gear g's ODE transmission joint.
+dJointID scs_gear_joint(const scSim *s, int g);
+/// J(theta) [kg m^2] a reduced sidcar:engine adds to its crank's axial
+/// inertia in this step (0: no reduced engine on that crank joint).
+double scs_engine_crank_added_inertia(const scSim *s, int crank_joint);
 // The road geoms tires collide with (contact.c): the static space.
 dSpaceID scs_collision_road(const scSim *s);
 // tire.c: tire i's contact point of the last step, its rolling direction

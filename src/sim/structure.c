@@ -29,9 +29,14 @@ static void merge_reduced(const scSim *s, int b, dMass *mass,
                               &block_com);
   scPose block0_inv = sc_pose_inverse(&block0);
   for (int pb = 0; pb < m->nbody; ++pb) {
-    if (!m->body[pb].reduced) continue;
-    // a reduced part belongs to the block its engine's crank turns in
+    if (!m->body[pb].reduced && !m->body[pb].rotor) continue;
+    // a reduced part belongs to the block its engine's crank turns in, a
+    // reduced rotor to its sidcar:rotors' housing
     bool mine = false;
+    for (int r = 0; r < m->nrotors; ++r)
+      for (int k = 0; m->rotors[r].reduced && m->rotors[r].housing == b &&
+                      k < m->rotors[r].njoint; ++k)
+        mine = mine || m->link[m->joint[m->rotors[r].joint[k]].child].body == pb;
     for (int e = 0; e < m->nengine; ++e) {
       const scEngineDef *d = &m->engine[e];
       if (!d->reduced || m->link[m->joint[d->crank].parent].body != b)
@@ -59,8 +64,11 @@ static void merge_reduced(const scSim *s, int b, dMass *mass,
   dMassTranslate(mass, -mass->c[0], -mass->c[1], -mass->c[2]);
 }
 
-// True when body b is the block of a reduced engine.
+// True when body b is the block of a reduced engine or the housing of
+// reduced rotors.
 static bool carries_reduced(const scModel *m, int b) {
+  for (int r = 0; r < m->nrotors; ++r)
+    if (m->rotors[r].reduced && m->rotors[r].housing == b) return true;
   for (int e = 0; e < m->nengine; ++e)
     if (m->engine[e].reduced &&
         m->link[m->joint[m->engine[e].crank].parent].body == b)
@@ -113,8 +121,9 @@ static bool build_bodies(scSim *s, scError *err) {
     s->body[b] = dBodyCreate(s->world);
     dBodySetMass(s->body[b], &mass);
     scs_pose_to_ode(&p, s->body[b]);
-    // a reduced engine's part: placed by the engine, in no island
-    if (body->reduced) dBodySetKinematic(s->body[b]);
+    // a reduced engine's part: placed by the engine, in no island; a
+    // reduced rotor: placed by the rotors' kind (rotors.c)
+    if (body->reduced || body->rotor) dBodySetKinematic(s->body[b]);
   }
   for (int l = 0; l < m->nlink; ++l) {
     scPose com_inv = sc_pose_identity();
@@ -184,6 +193,9 @@ static bool build_joints(scSim *s, scError *err) {
       return false;
     }
     s->joint_id[j] = id;
+    // a reduced rotor's hinge: no rows; its angle, rate and torques serve
+    // the elements on it, the rotors' kind moves its bodies (rotors.c)
+    if (m->body[m->link[jt->child].body].rotor) dJointDisable(id);
   }
   return true;
 }
