@@ -410,23 +410,44 @@ int main(int argc, char **argv) {
          kRecordEvery, repeats, nchan, m->nsid, m->nbushing, m->nshaft);
   char other_name[32];
   snprintf(other_name, sizeof other_name, "sid, %.9s", other);
+  // and the file's sidcar:rotors model against the other one
+  bool has_rotors = m->nrotors > 0;
+  bool rot_reduced = has_rotors && m->rotors[0].reduced;
+  const char *rot_other = rot_reduced ? "multibody" : "reduced";
+  scModel *mr = NULL;
+  if (has_rotors) {
+    char key[160];
+    snprintf(key, sizeof key, "%.100s.model", m->rotors[0].name);
+    const scOverride ov = {key, rot_other};
+    mr = sc_model_load_urdf_set(urdf, NULL, &ov, 1, &err);
+    if (!mr) {
+      fprintf(stderr, "global_car_bench: %s\n", err.message);
+      return 1;
+    }
+  }
+  char rot_name[32];
+  snprintf(rot_name, sizeof rot_name, "sid, rot %.9s", rot_other);
   const struct { const char *name; const scModel *m; } cases[] = {
       {"sid", m},
       {"linear (base)", mv},
       {other_name, mo},
+      {rot_name, mr},
   };
-  enum { kCases = 3 };
+  enum { kCases = 4 };
   Result best[kCases];
   memset(best, 0, sizeof best);
-  Census cen, cen_other;
+  Census cen, cen_other, cen_rot;
   memset(&cen_other, 0, sizeof cen_other);
+  memset(&cen_rot, 0, sizeof cen_rot);
   for (int k = 0; k < repeats; ++k) {
     for (int c = 0; c < kCases; ++c) {
       if (only && strncmp(cases[c].name, only, strlen(only)) != 0) continue;
+      if (!cases[c].m) continue;
       Result r;
       Census *want = NULL;
       if (k == 0 && (c == 0 || only)) want = &cen;
       if (k == 0 && c == 2 && !only) want = &cen_other;
+      if (k == 0 && c == 3 && !only) want = &cen_rot;
       if (run(cases[c].m, sc, duration, &r, want))
         return 1;
       if (k == 0) best[c] = r;
@@ -484,6 +505,16 @@ int main(int argc, char **argv) {
     printf("engine models: %s / file's (%s) whole step %.3f, dWorldStep "
            "%.3f\n", other, file_reduced ? "reduced" : "multibody",
            best[2].total / best[0].total, best[2].p.step / best[0].p.step);
+  }
+  if (best[3].total > 0.0) {
+    snprintf(what, sizeof what, "ODE at t = %g s, %s rotors", sim_s,
+             rot_other);
+    print_census(what, &cen_rot);
+    printf("rotors models: %s / file's (%s) whole step %.3f, dWorldStep "
+           "%.3f; file's (%s) / MuJoCo tree step: see below\n", rot_other,
+           rot_reduced ? "reduced" : "multibody",
+           best[3].total / best[0].total, best[3].p.step / best[0].p.step,
+           rot_reduced ? "reduced" : "multibody");
   }
   double chain = bench_ode_chain_step_s(repeats, 5000);
   char mj_what[256];
@@ -581,5 +612,6 @@ int main(int argc, char **argv) {
   sc_model_free(m);
   sc_model_free(mv);
   sc_model_free(mo);
+  sc_model_free(mr);
   return cli_failed ? 1 : 0;
 }

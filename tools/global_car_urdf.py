@@ -266,6 +266,12 @@ def powertrain():
                 add(DIFF, [0, sgn * SIDE_OFFSET, 0]), [0, 1, 0]))
         w(f'  <sidcar:gear name="bevel_{side}" joint1="spider" '
           f'joint2="side_{side}" ratio="BEVEL_RATIO_{side.upper()}"/>\n')
+    # The rotors that spin in the block: as a 1-D torsional model of their
+    # own (model="reduced", docs/driveline.md) or as ODE hinges.
+    w(f'  <sidcar:rotors name="gear_train" housing="block" '
+      f'model="{ROTORS_MODEL}"\n'
+      '                 joints="crank input_shaft disc_hub output_shaft '
+      'diff spider side_l side_r"/>\n')
 
 
 def mounts():
@@ -496,6 +502,9 @@ def main():
 # carrier (the housing gear.c finds): 10-tooth spider, 14-tooth side gears;
 # the two side gears turn opposite ways on the spider.
 BEVEL_RATIO = {"L": "0.714286", "R": "-0.714286"}
+
+# The gear train's model (sidcar:rotors): "reduced" or "multibody".
+ROTORS_MODEL = "multibody"
 
 if __name__ == "__main__":
     main()

@@ -61,9 +61,13 @@ typedef struct Rotor {
   double inertia[9];   // about its COM in its ODE body frame [kg m^2]
   double merged[9];    // as merged into the housing, housing axes
   double q, qd;        // angle [rad] and rate [rad/s] on its hinge
-  // this step, world frame: orientation, COM, angular velocity, axis,
-  // anchor, axis rate
-  double R[9], p[3], w[3], a[3], A[3], ad[3];
+  bool invariant;      // its inertia in the housing's axes does not change
+                       // with the angles (axisymmetric about every axis
+                       // that turns it): `merged`, else Ih each step
+  // this step, in the housing ODE body's frame: orientation, centre of
+  // mass, hinge axis and anchor, angular velocity relative to the housing,
+  // inertia; and its world COM and angular velocity
+  double rq[4], p[3], a[3], A[3], u[3], Ih[9], pw[3], ww[3];
 } Rotor;
 
 typedef enum RowKind { ROW_MESH, ROW_CLUTCH, ROW_MOTOR } RowKind;
@@ -90,6 +94,7 @@ typedef struct Mesh {        // a sidcar:gear between two of the rotors
 typedef struct Grip {        // a sidcar:clutch between two of the rotors
   int clutch;                // model clutch
   double g[SC_ROTORS_MAX];   // d(slip)/d(qd)
+  int b1, b2;                // its rotors
   double axis[3];            // in body 1's ODE frame
   double torque;             // on body 2 about the axis [N m]
 } Grip;
@@ -107,6 +112,7 @@ typedef struct Train {
   bool settling;             // the meshes without play
   bool have_last;            // w_last valid
   double w_last[3];          // the housing's angular velocity, last apply
+                             // (its axes)
   double qdd[SC_ROTORS_MAX]; // solved accelerations [rad/s^2]
   signed char active[kMaxRows]; // the LCP's last active set (warm start)
 } Train;
@@ -121,6 +127,12 @@ typedef struct Trains {
 static void mat_vec(const double *M, const double v[3], double out[3]) {
   for (int i = 0; i < 3; ++i)
     out[i] = M[3 * i] * v[0] + M[3 * i + 1] * v[1] + M[3 * i + 2] * v[2];
+}
+
+// R^T v: a world vector in the frame whose axes are R's columns.
+static void to_frame(const double *R, const double v[3], double out[3]) {
+  for (int i = 0; i < 3; ++i)
+    out[i] = R[i] * v[0] + R[3 + i] * v[1] + R[6 + i] * v[2];
 }
 
 // R A R^T for 3x3 row-major
@@ -179,6 +191,38 @@ static bool solve_dense(int n, double *A, double *b) {
   return true;
 }
 
+// Cholesky factor of the n x n symmetric positive definite M in place
+// (lower triangle: L with M = L L^T); false if not positive definite.
+static bool cholesky(int n, double *M) {
+  for (int j = 0; j < n; ++j) {
+    double d = M[j * n + j];
+    for (int k = 0; k < j; ++k) d -= M[j * n + k] * M[j * n + k];
+    if (!(d > 0.0)) return false;
+    d = sqrt(d);
+    M[j * n + j] = d;
+    for (int i = j + 1; i < n; ++i) {
+      double s = M[i * n + j];
+      for (int k = 0; k < j; ++k) s -= M[i * n + k] * M[j * n + k];
+      M[i * n + j] = s / d;
+    }
+  }
+  return true;
+}
+
+// x = M^-1 x with cholesky()'s factor.
+static void cholesky_solve(int n, const double *L, double *x) {
+  for (int i = 0; i < n; ++i) {
+    double s = x[i];
+    for (int k = 0; k < i; ++k) s -= L[i * n + k] * x[k];
+    x[i] = s / L[i * n + i];
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    double s = x[i];
+    for (int k = i + 1; k < n; ++k) s -= L[k * n + i] * x[k];
+    x[i] = s / L[i * n + i];
+  }
+}
+
 // The bounded LCP of ODE's rows: find P (m) with lo <= P <= hi and
 // w = A P - b, w_i = 0 where lo_i < P_i < hi_i, w_i >= 0 at lo, <= 0 at hi,
 // by an active set (state -1 at lo, +1 at hi, 0 free) from the last
@@ -231,58 +275,70 @@ static void solve_lcp(int m, const double *A, const double *b,
 
 // --- the train's geometry ----------------------------------------------------
 
-// The world pose, angular and linear velocity of rotor i's parent.
-static void parent_state(const Train *t, int i, double R[9], double p[3],
-                         double w[3], double v[3]) {
-  dBodyID b = t->r[i].parent < 0 ? t->hb : t->r[t->r[i].parent].id;
-  ode_rotation(b, R);
-  const dReal *P = dBodyGetPosition(b), *W = dBodyGetAngularVel(b),
-              *V = dBodyGetLinearVel(b);
-  for (int k = 0; k < 3; ++k) p[k] = P[k], w[k] = W[k], v[k] = V[k];
-}
+static void quat_to_R(const double q[4], double R[9]) { sc_quat_to_matrix(q, R); }
 
 // Places every rotor's ODE body (parents first) where the angles put it on
-// the housing as it is now, with its velocities; fills the rotors' world
-// quantities of this step.
+// the housing as it is now, with its velocities; fills the rotors'
+// housing-frame quantities of this step.
 static void place_rotors(Train *t) {
+  double Rh[9];
+  ode_rotation(t->hb, Rh);
+  const dReal *Q = dBodyGetQuaternion(t->hb), *P = dBodyGetPosition(t->hb),
+              *W = dBodyGetAngularVel(t->hb), *V = dBodyGetLinearVel(t->hb);
+  double qh[4] = {Q[0], Q[1], Q[2], Q[3]}, w[3] = {W[0], W[1], W[2]};
   for (int i = 0; i < t->n; ++i) {
     Rotor *r = &t->r[i];
-    double Rp[9], pp[3], wp[3], vp[3];
-    parent_state(t, i, Rp, pp, wp, vp);
+    static const double kOne[4] = {1, 0, 0, 0}, kZero[3] = {0, 0, 0};
+    const Rotor *pr = r->parent < 0 ? NULL : &t->r[r->parent];
+    const double *pq = pr ? pr->rq : kOne, *pp = pr ? pr->p : kZero,
+                 *pu = pr ? pr->u : kZero;
+    double Rp[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, an[3], off[3], offr[3],
+           pin[3];
+    if (pr) quat_to_R(pq, Rp);
     mat_vec(Rp, r->axis, r->a);
-    double an[3];
     mat_vec(Rp, r->anchor, an);
     for (int k = 0; k < 3; ++k) r->A[k] = pp[k] + an[k];
     // turned by q about the axis in the parent's frame
-    double h = 0.5 * r->q, qr[4] = {cos(h), sin(h) * r->axis[0],
-                                    sin(h) * r->axis[1], sin(h) * r->axis[2]};
-    double rel[4], off[3], offr[3];
+    double h = 0.5 * r->q, sh = sin(h);
+    double qr[4] = {cos(h), sh * r->axis[0], sh * r->axis[1], sh * r->axis[2]};
+    double rel[4];
     sc_quat_mul(qr, r->rest_q, rel);
+    sc_quat_mul(pq, rel, r->rq);
     for (int k = 0; k < 3; ++k) off[k] = r->rest_p[k] - r->anchor[k];
     sc_quat_rotate(qr, off, offr);
-    double pin[3];
     for (int k = 0; k < 3; ++k) pin[k] = r->anchor[k] + offr[k];
-    double pw[3];
-    mat_vec(Rp, pin, pw);
-    for (int k = 0; k < 3; ++k) r->p[k] = pp[k] + pw[k];
-    dBodyID pb = r->parent < 0 ? t->hb : t->r[r->parent].id;
-    const dReal *pq = dBodyGetQuaternion(pb);
-    double qp[4] = {pq[0], pq[1], pq[2], pq[3]}, q[4];
-    sc_quat_mul(qp, rel, q);
+    double pq3[3];
+    mat_vec(Rp, pin, pq3);
+    for (int k = 0; k < 3; ++k) {
+      r->p[k] = pp[k] + pq3[k];
+      r->u[k] = pu[k] + r->qd * r->a[k];
+    }
+    if (!r->invariant) {
+      double Rr[9];
+      quat_to_R(r->rq, Rr);
+      rotate_inertia(Rr, r->inertia, r->Ih);
+    }
+    // the world: pose, angular velocity, the COM's velocity
+    double q[4], pw[3], uw[3], d[3], c[3], vr[3] = {0, 0, 0}, vw[3];
+    sc_quat_mul(qh, r->rq, q);
     dQuaternion dq = {q[0], q[1], q[2], q[3]};
     dBodySetQuaternion(r->id, dq);
-    dBodySetPosition(r->id, r->p[0], r->p[1], r->p[2]);
-    ode_rotation(r->id, r->R);
-    for (int k = 0; k < 3; ++k) r->w[k] = wp[k] + r->qd * r->a[k];
-    sc_vec3_cross(wp, r->a, r->ad);
-    // v = v_parent + w_parent x (anchor - p_parent) + w x (p - anchor)
-    double d1[3], d2[3], c1[3], c2[3];
-    for (int k = 0; k < 3; ++k) d1[k] = r->A[k] - pp[k], d2[k] = r->p[k] - r->A[k];
-    sc_vec3_cross(wp, d1, c1);
-    sc_vec3_cross(r->w, d2, c2);
-    dBodySetLinearVel(r->id, vp[0] + c1[0] + c2[0], vp[1] + c1[1] + c2[1],
-                      vp[2] + c1[2] + c2[2]);
-    dBodySetAngularVel(r->id, r->w[0], r->w[1], r->w[2]);
+    mat_vec(Rh, r->p, pw);
+    for (int k = 0; k < 3; ++k) r->pw[k] = P[k] + pw[k];
+    dBodySetPosition(r->id, r->pw[0], r->pw[1], r->pw[2]);
+    mat_vec(Rh, r->u, uw);
+    for (int k = 0; k < 3; ++k) r->ww[k] = w[k] + uw[k];
+    dBodySetAngularVel(r->id, r->ww[0], r->ww[1], r->ww[2]);
+    for (int j = 0; j < t->n; ++j) {
+      if (!(r->chain & (1u << j)) || t->r[j].qd == 0.0) continue;
+      for (int k = 0; k < 3; ++k) d[k] = r->p[k] - t->r[j].A[k];
+      sc_vec3_cross(t->r[j].a, d, c);
+      for (int k = 0; k < 3; ++k) vr[k] += t->r[j].qd * c[k];
+    }
+    mat_vec(Rh, vr, vw);
+    sc_vec3_cross(w, pw, c);
+    dBodySetLinearVel(r->id, V[0] + c[0] + vw[0], V[1] + c[1] + vw[1],
+                      V[2] + c[2] + vw[2]);
   }
 }
 
@@ -334,9 +390,13 @@ static bool build_meshes(Train *t, scError *err) {
     Mesh *me = &t->mesh[t->nmesh++];
     memset(me, 0, sizeof *me);
     me->gear = g;
-    double p[3], a1[3], a2[3];
-    scs_joint_line(s, G->joint1, p, a1);
-    scs_joint_line(s, G->joint2, p, a2);
+    // the joints' axes in the housing's axes (as the rotors')
+    double p[3], w1[3], w2[3], a1[3], a2[3], Rh[9];
+    scs_joint_line(s, G->joint1, p, w1);
+    scs_joint_line(s, G->joint2, p, w2);
+    ode_rotation(t->hb, Rh);
+    to_frame(Rh, w1, a1);
+    to_frame(Rh, w2, a2);
     // r_i = a_i . (Omega_ci - Omega_h): phase rate r2 - ratio r1
     rate_gradient(t, c2, a2, 1.0, me->g);
     rate_gradient(t, h, a2, -1.0, me->g);
@@ -366,6 +426,8 @@ static bool build_grips(Train *t, scError *err) {
     Grip *gr = &t->grip[t->ngrip++];
     memset(gr, 0, sizeof *gr);
     gr->clutch = c;
+    gr->b1 = b1;
+    gr->b2 = b2;
     scOdeClutch *oc = scs_clutch_ode(s, c);
     for (int k = 0; k < 3; ++k) gr->axis[k] = oc->axis_body1[k];
     dJointDisable(oc->motor);
@@ -373,23 +435,13 @@ static bool build_grips(Train *t, scError *err) {
   return true;
 }
 
-static void grip_axis(const Train *t, const Grip *gr, double a[3]) {
-  const scOdeClutch *oc = scs_clutch_ode(t->sim, gr->clutch);
-  dVector3 v;
-  dBodyVectorToWorld(oc->body1, gr->axis[0], gr->axis[1], gr->axis[2], v);
-  for (int k = 0; k < 3; ++k) a[k] = v[k];
-}
-
+// The clutch's axis in the housing's axes (it turns with body 1).
 static void grip_gradient(const Train *t, Grip *gr) {
-  const scModel *m = t->sim->model;
-  const scClutch *C = &m->clutch[gr->clutch];
-  int b1 = rotor_of_body(t, m->link[m->joint[C->joint1].child].body);
-  int b2 = rotor_of_body(t, m->link[m->joint[C->joint2].child].body);
   double a[3];
-  grip_axis(t, gr, a);
+  sc_quat_rotate(t->r[gr->b1].rq, gr->axis, a);
   memset(gr->g, 0, sizeof gr->g);
-  rate_gradient(t, b1, a, 1.0, gr->g);
-  rate_gradient(t, b2, a, -1.0, gr->g);
+  rate_gradient(t, gr->b1, a, 1.0, gr->g);
+  rate_gradient(t, gr->b2, a, -1.0, gr->g);
 }
 
 static bool build_train(scSim *s, Train *t, const scRotors *d, scError *err) {
@@ -436,9 +488,10 @@ static bool build_train(scSim *s, Train *t, const scRotors *d, scError *err) {
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) r->inertia[3 * a + b] = mass.I[4 * a + b];
     // its inertia in the housing's axes, as merged (at q = 0)
-    double Rc[9], Iw[9], RhT[9];
+    double Rc[9], Iw[9];
     ode_rotation(r->id, Rc);
     rotate_inertia(Rc, r->inertia, Iw);
+    double RhT[9];
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) RhT[3 * a + b] = Rh[3 * b + a];
     rotate_inertia(RhT, Iw, r->merged);
@@ -458,15 +511,40 @@ static bool build_train(scSim *s, Train *t, const scRotors *d, scError *err) {
     r->q = 0.0;
     r->qd = 0.0;
   }
-  place_rotors(t);
+  place_rotors(t); // the housing-frame axes at q = 0
+  for (int i = 0; i < t->n; ++i) {
+    Rotor *r = &t->r[i];
+    // invariant: I^m commutes with the skew matrix of every axis turning
+    // it (axisymmetric about each), to round-off of its trace
+    const double *I = r->merged;
+    double tr = I[0] + I[4] + I[8], worst = 0.0;
+    for (int j = 0; j < t->n; ++j) {
+      if (!(r->chain & (1u << j))) continue;
+      const double *a = t->r[j].a;
+      double S[9] = {0, -a[2], a[1], a[2], 0, -a[0], -a[1], a[0], 0};
+      for (int x = 0; x < 3; ++x)
+        for (int y = 0; y < 3; ++y) {
+          double c = 0.0;
+          for (int z = 0; z < 3; ++z)
+            c += S[3 * x + z] * I[3 * z + y] - I[3 * x + z] * S[3 * z + y];
+          worst = fmax(worst, fabs(c));
+        }
+    }
+    r->invariant = worst <= 1e-12 * tr;
+    if (!r->invariant) memcpy(r->Ih, r->merged, sizeof r->Ih);
+  }
+  // ODE need not move them in its step (place_rotors does after it):
+  // disabled, they are in none of its loops
+  for (int i = 0; i < t->n; ++i) dBodyDisable(t->r[i].id);
   return build_meshes(t, err) && build_grips(t, err);
 }
 
 // --- the step ------------------------------------------------------------------
 
-// Rotor k's world inertia this step (with a reduced engine's J(theta)).
+// Rotor r's inertia this step in the housing's axes (with a reduced
+// engine's J(theta) about the crank axis).
 static void rotor_inertia(const Train *t, const Rotor *r, double I[9]) {
-  rotate_inertia(r->R, r->inertia, I);
+  memcpy(I, r->invariant ? r->merged : r->Ih, 9 * sizeof *I);
   if (r->engine < 0) return;
   double J = scs_engine_crank_added_inertia(t->sim, r->engine);
   for (int a = 0; a < 3; ++a)
@@ -540,12 +618,25 @@ static int gather_rows(Train *t, double dt, Row *row) {
 static void train_apply(void *element, double dt) {
   Train *t = element;
   int n = t->n;
+  // the housing's angular velocity and acceleration in its axes (the
+  // rate of its components is that of the vector: w x w = 0)
+  double Rh[9];
+  ode_rotation(t->hb, Rh);
   const dReal *W = dBodyGetAngularVel(t->hb);
-  double w[3] = {W[0], W[1], W[2]}, wd[3] = {0, 0, 0};
+  double Ww[3] = {W[0], W[1], W[2]}, w[3], wd[3] = {0, 0, 0};
+  to_frame(Rh, Ww, w);
   if (t->have_last && dt > 0.0)
     for (int k = 0; k < 3; ++k) wd[k] = (w[k] - t->w_last[k]) / dt;
   memcpy(t->w_last, w, sizeof w);
   t->have_last = true;
+  double ad[SC_ROTORS_MAX][3]; // each axis's rate: Omega_parent x a
+  for (int j = 0; j < n; ++j) {
+    const Rotor *r = &t->r[j];
+    double Wp[3];
+    for (int c = 0; c < 3; ++c)
+      Wp[c] = w[c] + (r->parent < 0 ? 0.0 : t->r[r->parent].u[c]);
+    sc_vec3_cross(Wp, r->a, ad[j]);
+  }
   // the elements' forces on the rotors: to the housing, and Q
   double Q[SC_ROTORS_MAX] = {0}, M[SC_ROTORS_MAX * SC_ROTORS_MAX] = {0};
   double F[SC_ROTORS_MAX], Ik[SC_ROTORS_MAX][9], bk[SC_ROTORS_MAX][3];
@@ -553,28 +644,37 @@ static void train_apply(void *element, double dt) {
   for (int k = 0; k < n; ++k) {
     Rotor *r = &t->r[k];
     const dReal *f = dBodyGetForce(r->id), *tq = dBodyGetTorque(r->id);
-    double fk[3] = {f[0], f[1], f[2]}, tk[3] = {tq[0], tq[1], tq[2]};
-    if (fk[0] != 0.0 || fk[1] != 0.0 || fk[2] != 0.0)
-      dBodyAddForceAtPos(t->hb, fk[0], fk[1], fk[2], r->p[0], r->p[1], r->p[2]);
+    double fw[3] = {f[0], f[1], f[2]}, tw[3] = {tq[0], tq[1], tq[2]};
+    double fk[3] = {0, 0, 0}, tk[3];
+    bool force = fw[0] != 0.0 || fw[1] != 0.0 || fw[2] != 0.0;
+    if (force) {
+      dBodyAddForceAtPos(t->hb, fw[0], fw[1], fw[2], r->pw[0], r->pw[1],
+                         r->pw[2]);
+      dBodySetForce(r->id, 0, 0, 0);
+      to_frame(Rh, fw, fk);
+    }
+    to_frame(Rh, tw, tk);
     for (int c = 0; c < 3; ++c) tau_h[c] += tk[c];
-    dBodySetForce(r->id, 0, 0, 0);
     dBodySetTorque(r->id, 0, 0, 0);
     for (int j = 0; j < n; ++j) {
       if (!(r->chain & (1u << j))) continue;
+      Q[j] += sc_vec3_dot(t->r[j].a, tk);
+      if (!force) continue;
       double d[3], mf[3];
       for (int c = 0; c < 3; ++c) d[c] = r->p[c] - t->r[j].A[c];
       sc_vec3_cross(d, fk, mf);
-      Q[j] += sc_vec3_dot(t->r[j].a, tk) + sc_vec3_dot(t->r[j].a, mf);
+      Q[j] += sc_vec3_dot(t->r[j].a, mf);
     }
     // inertia and the velocity terms: b_k = I (wd + sum qd ad) + W x I W
     rotor_inertia(t, r, Ik[k]);
-    double acc[3] = {wd[0], wd[1], wd[2]}, IW[3], WIW[3], Ia[3];
+    double acc[3] = {wd[0], wd[1], wd[2]}, Om[3], IW[3], WIW[3], Ia[3];
     for (int j = 0; j < n; ++j)
       if (r->chain & (1u << j))
-        for (int c = 0; c < 3; ++c) acc[c] += t->r[j].qd * t->r[j].ad[c];
+        for (int c = 0; c < 3; ++c) acc[c] += t->r[j].qd * ad[j][c];
+    for (int c = 0; c < 3; ++c) Om[c] = w[c] + r->u[c];
     mat_vec(Ik[k], acc, bk[k]);
-    mat_vec(Ik[k], r->w, IW);
-    sc_vec3_cross(r->w, IW, WIW);
+    mat_vec(Ik[k], Om, IW);
+    sc_vec3_cross(Om, IW, WIW);
     for (int c = 0; c < 3; ++c) bk[k][c] += WIW[c];
     for (int i = 0; i < n; ++i) {
       if (!(r->chain & (1u << i))) continue;
@@ -592,15 +692,14 @@ static void train_apply(void *element, double dt) {
   // semi-implicit Euler with the rows: qd+ = qd + dt M^-1 (F + G^T l)
   Row row[kMaxRows];
   int m = gather_rows(t, dt, row);
-  double x0[SC_ROTORS_MAX], Mc[SC_ROTORS_MAX * SC_ROTORS_MAX];
-  memcpy(Mc, M, sizeof(double) * (size_t)(n * n));
+  double x0[SC_ROTORS_MAX];
+  if (!cholesky(n, M)) return; // checked at build: every rotor has inertia
   memcpy(x0, F, sizeof(double) * (size_t)n);
-  solve_dense(n, Mc, x0); // M^-1 F
+  cholesky_solve(n, M, x0); // M^-1 F
   double Y[kMaxRows][SC_ROTORS_MAX]; // M^-1 g_r
   for (int a = 0; a < m; ++a) {
-    memcpy(Mc, M, sizeof(double) * (size_t)(n * n));
     memcpy(Y[a], row[a].g, sizeof(double) * (size_t)n);
-    solve_dense(n, Mc, Y[a]);
+    cholesky_solve(n, M, Y[a]);
   }
   double qdd[SC_ROTORS_MAX];
   memcpy(qdd, x0, sizeof(double) * (size_t)n);
@@ -639,23 +738,21 @@ static void train_apply(void *element, double dt) {
   // the housing: the rotors' torques less their dH/dt beyond its own
   for (int k = 0; k < n; ++k) {
     const Rotor *r = &t->r[k];
-    double acc[3] = {0, 0, 0}, h[3], Im[9], Rh[9], IMw[3], wIw[3], dI[9];
+    double acc[3] = {0, 0, 0}, h[3], IMw[3], wIw[3], Imwd[3];
     for (int j = 0; j < n; ++j)
       if (r->chain & (1u << j))
         for (int c = 0; c < 3; ++c) acc[c] += qdd[j] * t->r[j].a[c];
     mat_vec(Ik[k], acc, h);
-    ode_rotation(t->hb, Rh);
-    rotate_inertia(Rh, r->merged, Im);
-    mat_vec(Im, w, IMw);
+    mat_vec(r->merged, w, IMw);
     sc_vec3_cross(w, IMw, wIw);
-    for (int c = 0; c < 9; ++c) dI[c] = Im[c];
-    double Imwd[3];
-    mat_vec(dI, wd, Imwd);
+    mat_vec(r->merged, wd, Imwd);
     // bk holds I (wd + ...) + W x I W: less I^m wd and w x I^m w
     for (int c = 0; c < 3; ++c)
       tau_h[c] -= h[c] + bk[k][c] - Imwd[c] - wIw[c];
   }
-  dBodyAddTorque(t->hb, tau_h[0], tau_h[1], tau_h[2]);
+  double tw[3];
+  mat_vec(Rh, tau_h, tw);
+  dBodyAddTorque(t->hb, tw[0], tw[1], tw[2]);
 }
 
 // After ODE's step: the angles advance with the new rates (semi-implicit
@@ -672,7 +769,7 @@ static void train_after(Train *t, double dt) {
     double d = dBodyGetAngularDamping(r->id);
     if (d > 0.0) {
       double thr = dBodyGetAngularDampingThreshold(r->id);
-      if (sc_vec3_dot(r->w, r->w) > thr * thr) r->qd *= 1.0 - d;
+      if (sc_vec3_dot(r->ww, r->ww) > thr * thr) r->qd *= 1.0 - d;
     }
     r->q += dt * r->qd;
   }
