@@ -59,8 +59,12 @@ typedef struct Rotor {
   double rest_q[4];    // the child's orientation in the parent's at q = 0
   double rest_p[3];    // and its centre of mass there [m]
   double inertia[9];   // about its COM in its ODE body frame [kg m^2]
+  double mass;         // [kg]
+  double p0[3];        // its COM in the housing's frame at q = 0, where
+                       // the housing's ODE body carries its mass [m]
   double merged[9];    // as merged into the housing, housing axes
   double q, qd;        // angle [rad] and rate [rad/s] on its hinge
+  bool orbits;         // its COM is off an axis that turns it
   bool invariant;      // its inertia in the housing's axes does not change
                        // with the angles (axisymmetric about every axis
                        // that turns it): `merged`, else Ih each step
@@ -87,6 +91,9 @@ typedef struct Mesh {        // a sidcar:gear between two of the rotors
   double g[SC_ROTORS_MAX];   // d(r2 - ratio r1)/d(qd): the phase rate
   double ref;                // sum g q at the last fresh reference [rad]
   double half_play;          // free for |phase| < this [rad at gear 2]
+  double radius2;            // gear 2's pitch radius as gear.c places it
+                             // for ODE [m]: ODE's CFM acts on the tooth's
+                             // velocity, so on the phase rate as CFM/r2^2
   bool engaged;              // as the last step saw it
   double torque;             // on gear 2 about its axis [N m]
 } Mesh;
@@ -113,6 +120,7 @@ typedef struct Train {
   bool have_last;            // w_last valid
   double w_last[3];          // the housing's angular velocity, last apply
                              // (its axes)
+  double v_last[3];          // its COM's velocity then (world) [m/s]
   double qdd[SC_ROTORS_MAX]; // solved accelerations [rad/s^2]
   signed char active[kMaxRows]; // the LCP's last active set (warm start)
 } Train;
@@ -403,6 +411,26 @@ static bool build_meshes(Train *t, scError *err) {
     rate_gradient(t, c1, a1, -G->ratio, me->g);
     rate_gradient(t, h, a1, G->ratio, me->g);
     me->half_play = 0.5 * G->backlash;
+    // gear.c's placement: parallel axes at distance d, |ratio| = r1 / r2,
+    // r2 = d / (1 + |ratio|); bevels on cones of 0.1 m, r2 = L sin(g2)
+    double c[3];
+    sc_vec3_cross(w1, w2, c);
+    if (sqrt(sc_vec3_dot(c, c)) > 1e-9) {
+      double s1 = G->ratio > 0 ? -1.0 : 1.0, q = fabs(G->ratio);
+      double sigma = acos(fmin(1.0, s1 * sc_vec3_dot(w1, w2)));
+      double g1 = atan2(q * sin(sigma), 1.0 + q * cos(sigma));
+      me->radius2 = 0.1 * sin(sigma - g1);
+    } else {
+      double p1[3], p2[3], along = 0.0, dist = 0.0;
+      scs_joint_line(s, G->joint1, p1, w1);
+      scs_joint_line(s, G->joint2, p2, w2);
+      for (int k = 0; k < 3; ++k) along += (p2[k] - p1[k]) * w1[k];
+      for (int k = 0; k < 3; ++k) {
+        double d = p2[k] - p1[k] - along * w1[k];
+        dist += d * d;
+      }
+      me->radius2 = sqrt(dist) / (1.0 + fabs(G->ratio));
+    }
     me->engaged = scs_gear_engaged(s, g);
     me->ref = phase(t, me) + me->ref;
   }
@@ -485,6 +513,7 @@ static bool build_train(scSim *s, Train *t, const scRotors *d, scError *err) {
     sc_quat_mul(qpc, qcd, r->rest_q);
     dMass mass;
     dBodyGetMass(r->id, &mass);
+    r->mass = mass.mass;
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) r->inertia[3 * a + b] = mass.I[4 * a + b];
     // its inertia in the housing's axes, as merged (at q = 0)
@@ -531,6 +560,15 @@ static bool build_train(scSim *s, Train *t, const scRotors *d, scError *err) {
         }
     }
     r->invariant = worst <= 1e-12 * tr;
+    memcpy(r->p0, r->p, sizeof r->p0);
+    r->orbits = false;
+    for (int j = 0; j < t->n; ++j) {
+      if (!(r->chain & (1u << j))) continue;
+      double off[3], e[3];
+      for (int c = 0; c < 3; ++c) off[c] = r->p[c] - t->r[j].A[c];
+      sc_vec3_cross(t->r[j].a, off, e);
+      r->orbits = r->orbits || sqrt(sc_vec3_dot(e, e)) > 1e-9;
+    }
     if (!r->invariant) memcpy(r->Ih, r->merged, sizeof r->Ih);
   }
   // ODE need not move them in its step (place_rotors does after it):
@@ -571,7 +609,7 @@ static int gather_rows(Train *t, double dt, Row *row) {
     r->kind = ROW_MESH;
     r->index = i;
     memcpy(r->g, me->g, sizeof r->g);
-    r->cfm = cfm;
+    r->cfm = cfm / (me->radius2 * me->radius2);
     if (e > 0.0) {
       r->target = -erp / dt * (e - b);
       r->lo = b > 0.0 ? -HUGE_VAL : -HUGE_VAL;
@@ -625,10 +663,21 @@ static void train_apply(void *element, double dt) {
   const dReal *W = dBodyGetAngularVel(t->hb);
   double Ww[3] = {W[0], W[1], W[2]}, w[3], wd[3] = {0, 0, 0};
   to_frame(Rh, Ww, w);
+  const dReal *V = dBodyGetLinearVel(t->hb);
+  double Vw[3] = {V[0], V[1], V[2]}, aw[3] = {0, 0, 0}, ah[3], g[3], gw[3];
   if (t->have_last && dt > 0.0)
-    for (int k = 0; k < 3; ++k) wd[k] = (w[k] - t->w_last[k]) / dt;
+    for (int k = 0; k < 3; ++k) {
+      wd[k] = (w[k] - t->w_last[k]) / dt;
+      aw[k] = (Vw[k] - t->v_last[k]) / dt;
+    }
   memcpy(t->w_last, w, sizeof w);
+  memcpy(t->v_last, Vw, sizeof Vw);
   t->have_last = true;
+  to_frame(Rh, aw, ah);
+  dVector3 G;
+  dWorldGetGravity(t->sim->world, G);
+  for (int k = 0; k < 3; ++k) gw[k] = G[k];
+  to_frame(Rh, gw, g);
   double ad[SC_ROTORS_MAX][3]; // each axis's rate: Omega_parent x a
   for (int j = 0; j < n; ++j) {
     const Rotor *r = &t->r[j];
@@ -664,6 +713,27 @@ static void train_apply(void *element, double dt) {
       for (int c = 0; c < 3; ++c) d[c] = r->p[c] - t->r[j].A[c];
       sc_vec3_cross(d, fk, mf);
       Q[j] += sc_vec3_dot(t->r[j].a, mf);
+    }
+    // a COM off an axis that turns it (the spider on the carrier): its
+    // translation, e_j = a_j x (p - A_j) per qd_j, in M, and the weight
+    // and the housing's acceleration at it (lagged) in Q: m e_j . (g - a_p)
+    if (r->orbits) {
+      double e[SC_ROTORS_MAX][3], ap[3], c1[3], c2[3], c3[3];
+      sc_vec3_cross(wd, r->p, c1);
+      sc_vec3_cross(w, r->p, c2);
+      sc_vec3_cross(w, c2, c3);
+      for (int c = 0; c < 3; ++c) ap[c] = g[c] - (ah[c] + c1[c] + c3[c]);
+      for (int j = 0; j < n; ++j) {
+        if (!(r->chain & (1u << j))) continue;
+        double d[3];
+        for (int c = 0; c < 3; ++c) d[c] = r->p[c] - t->r[j].A[c];
+        sc_vec3_cross(t->r[j].a, d, e[j]);
+        Q[j] += r->mass * sc_vec3_dot(e[j], ap);
+      }
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+          if ((r->chain & (1u << i)) && (r->chain & (1u << j)))
+            M[j * n + i] += r->mass * sc_vec3_dot(e[i], e[j]);
     }
     // inertia and the velocity terms: b_k = I (wd + sum qd ad) + W x I W
     rotor_inertia(t, r, Ik[k]);
@@ -730,11 +800,6 @@ static void train_apply(void *element, double dt) {
     }
   }
   memcpy(t->qdd, qdd, sizeof(double) * (size_t)n);
-  if (getenv("ROTORS_DEBUG") && t->sim->steps < 3) {
-    for (int j = 0; j < n; ++j)
-      fprintf(stderr, "j%d q %g qd %g Q %g F %g M %g qdd %g hinge %g/%g\n", j, t->r[j].q, t->r[j].qd, Q[j], F[j], M[j*n+j], qdd[j], dJointGetHingeAngle(t->r[j].hinge), dJointGetHingeAngleRate(t->r[j].hinge));
-    for (int a = 0; a < m; ++a) fprintf(stderr, "row %d kind %d force %g target %g\n", a, row[a].kind, row[a].force, row[a].target);
-  }
   // the housing: the rotors' torques less their dH/dt beyond its own
   for (int k = 0; k < n; ++k) {
     const Rotor *r = &t->r[k];
@@ -749,6 +814,28 @@ static void train_apply(void *element, double dt) {
     // bk holds I (wd + ...) + W x I W: less I^m wd and w x I^m w
     for (int c = 0; c < 3; ++c)
       tau_h[c] -= h[c] + bk[k][c] - Imwd[c] - wIw[c];
+    if (!r->orbits) continue;
+    // its weight where it is, not at p0; the reaction of its relative
+    // acceleration, -m sum e_j qdd_j at p
+    double f[3] = {0, 0, 0}, dp[3], mg[3], x[3], fw[3], pw[3];
+    for (int j = 0; j < n; ++j) {
+      if (!(r->chain & (1u << j))) continue;
+      double d[3], e[3];
+      for (int c = 0; c < 3; ++c) d[c] = r->p[c] - t->r[j].A[c];
+      sc_vec3_cross(t->r[j].a, d, e);
+      for (int c = 0; c < 3; ++c) f[c] -= r->mass * e[c] * qdd[j];
+    }
+    for (int c = 0; c < 3; ++c) {
+      dp[c] = r->p[c] - r->p0[c];
+      mg[c] = r->mass * g[c];
+    }
+    sc_vec3_cross(dp, mg, x);
+    for (int c = 0; c < 3; ++c) tau_h[c] += x[c];
+    mat_vec(Rh, f, fw);
+    mat_vec(Rh, r->p, pw);
+    const dReal *P = dBodyGetPosition(t->hb);
+    dBodyAddForceAtPos(t->hb, fw[0], fw[1], fw[2], P[0] + pw[0], P[1] + pw[1],
+                       P[2] + pw[2]);
   }
   double tw[3];
   mat_vec(Rh, tau_h, tw);
@@ -870,6 +957,7 @@ static void save_state(const scSim *s, void *data, scStateWriter *w) {
     SC_STATE_PUT(w, t->settling);
     SC_STATE_PUT(w, t->have_last);
     SC_STATE_PUT(w, t->w_last);
+    SC_STATE_PUT(w, t->v_last);
     SC_STATE_PUT(w, t->qdd);
     SC_STATE_PUT(w, t->active);
   }
@@ -890,7 +978,8 @@ static bool load_state(scSim *s, void *data, scStateReader *r) {
     for (int g = 0; g < t->ngrip; ++g)
       ok = ok && SC_STATE_GET(r, t->grip[g].torque);
     ok = ok && SC_STATE_GET(r, t->settling) && SC_STATE_GET(r, t->have_last) &&
-         SC_STATE_GET(r, t->w_last) && SC_STATE_GET(r, t->qdd) &&
+         SC_STATE_GET(r, t->w_last) && SC_STATE_GET(r, t->v_last) &&
+         SC_STATE_GET(r, t->qdd) &&
          SC_STATE_GET(r, t->active);
     if (ok) place_rotors(t);
   }

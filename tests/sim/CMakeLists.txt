@@ -20,7 +20,8 @@ if(TARGET sidcar_sim)
   add_test(NAME car_chassis_test COMMAND car_chassis_test)
 
   foreach(t gear_test gear_car_test driveline_test tire_test clutch_test shaft_brake_test damper_test
-          sid_offset_test vehicle_probe_test sim_inputs_test alloc_fault_test)
+          sid_offset_test vehicle_probe_test sim_inputs_test alloc_fault_test
+          reduced_rotors_test)
     add_executable(${t} ${t}.c)
     target_link_libraries(${t} PRIVATE sidcar_sim)
     target_compile_options(${t} PRIVATE ${SIDCAR_WARNINGS})
