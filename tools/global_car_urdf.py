@@ -504,7 +504,7 @@ def main():
 BEVEL_RATIO = {"L": "0.714286", "R": "-0.714286"}
 
 # The gear train's model (sidcar:rotors): "reduced" or "multibody".
-ROTORS_MODEL = "multibody"
+ROTORS_MODEL = "reduced"
 
 if __name__ == "__main__":
     main()

@@ -403,7 +403,11 @@ static void set_velocities(Roll *r, const double *q) {
   int n = r->sys.n;
   for (int b = 0; b < r->nbody; ++b) {
     dBodyID id = s->body[b];
-    if (!id || !r->set[b] || dBodyIsKinematic(id)) continue;
+    // a reduced rotor's kinematic body too: the rotors' kind reads its
+    // hinge's rate back (rotors.c, restart)
+    if (!id || !r->set[b] ||
+        (dBodyIsKinematic(id) && !s->model->body[b].rotor))
+      continue;
     const double *t = screw_of(r, b);
     double w[3], v0[3];
     for (int k = 0; k < 3; ++k) {

@@ -917,6 +917,19 @@ static void settle(scSim *s, void *data, bool begin) {
   }
 }
 
+// At rest after the settle, as sim.c leaves every body: no rates.
+static void settled(scSim *s, void *data) {
+  (void)s;
+  Trains *k = data;
+  for (int i = 0; i < k->n; ++i) {
+    Train *t = &k->t[i];
+    for (int j = 0; j < t->n; ++j) t->r[j].qd = 0.0;
+    memset(t->qdd, 0, sizeof t->qdd);
+    place_rotors(t);
+    t->have_last = false;
+  }
+}
+
 // Velocities were set (sc_sim_spin, sc_sim_roll): the rates from the
 // hinges, the housing's acceleration history anew.
 static void restart(scSim *s, void *data) {
@@ -988,5 +1001,6 @@ static bool load_state(scSim *s, void *data, scStateReader *r) {
 
 const scSimKind sc_kind_rotors = {.name = "rotors", .build = build,
                                   .after = after, .settle = settle,
-                                  .restart = restart, .destroy = destroy,
+                                  .settled = settled, .restart = restart,
+                                  .destroy = destroy,
     .save = save_state, .load = load_state};

@@ -99,7 +99,10 @@ bool sc_sim_spin(scSim *s, int joint, double rate, scError *err) {
   }
   for (int b = 0; b < m->nbody; ++b) {
     dBodyID id = s->body[b];
-    if (!sc[b].set || !id || dBodyIsKinematic(id)) continue;
+    // a reduced rotor's kinematic body too (rotors.c reads it back)
+    if (!sc[b].set || !id ||
+        (dBodyIsKinematic(id) && !s->model->body[b].rotor))
+      continue;
     scs_set_body_motion(s, b, sc[b].w, sc[b].v0);
   }
   free(sc);

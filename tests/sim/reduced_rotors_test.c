@@ -23,10 +23,13 @@
 static const char *kFile = SIDCAR_SOURCE_DIR "/vehicles/global_car.urdf";
 static const char *kScenario = SIDCAR_SOURCE_DIR "/vehicles/startup_flat.yaml";
 
-static scModel *load(bool reduced) {
+static scModel *load(bool reduced, bool play) {
   scError err = {{0}};
-  const scOverride ov = {"gear_train.model", reduced ? "reduced" : "multibody"};
-  scModel *m = sc_model_load_urdf_set(kFile, NULL, &ov, 1, &err);
+  const scOverride ov[] = {
+      {"gear_train.model", reduced ? "reduced" : "multibody"},
+      {"final_drive.backlash", "0"}, {"gear1.backlash", "0"},
+      {"gear2.backlash", "0"}};
+  scModel *m = sc_model_load_urdf_set(kFile, NULL, ov, play ? 1 : 4, &err);
   if (!m) fprintf(stderr, "%s\n", err.message);
   return m;
 }
@@ -37,10 +40,10 @@ typedef struct Run {
   scSimInputs *in;
 } Run;
 
-static bool make(Run *r, bool reduced, const scScenario *sc) {
+static bool make(Run *r, bool reduced, bool play, const scScenario *sc) {
   scError err = {{0}};
   memset(r, 0, sizeof *r);
-  r->m = load(reduced);
+  r->m = load(reduced, play);
   if (!r->m) return false;
   scSimOptions o = sc_sim_default_options();
   o.dt = 1e-4;
@@ -141,39 +144,23 @@ static const char *channel_name(int c, char *buf, size_t n) {
   return buf;
 }
 
-// The tolerance of figure k (0 mean, 1 RMS) of channel c, its reference
-// figures ref[2]: 1 % of the figure, the mean's 1 % of the RMS where that
-// is larger (a mean that is a small offset on a larger fluctuation, the
-// mounts' fore-aft channels at idle, is judged against the signal's
-// size, as in tests/engine/reduced_engine_test.c). A half-shaft's never
-// below 1 % of its full load in 1st, 132 N m x 3.455 x 4.06 / 2 = 926 N m:
-// parked in neutral (0-3 s) the shafts carry only the rattle of the free
-// output shaft and differential in the final drive's 0.3 deg of play
-// (0.2-2.4 N m RMS), which is chaotic: the reference against itself with
-// a 1e-9 heavier block differs there by up to 41 of the plain 1 %
-// (measured, docs/driveline.md), while the drive torque from 3 s on,
-// 100-600 N m, is held to its 1 %. The mounts' moment channels (rx, ry,
-// rz: mN m at idle) never below 1e-3 N m: the reference's rotors hang on
-// ODE hinges softened by the world CFM (1e-5), so under the ~300 N of
-// their weight and the idle's shaking their axes sit CFM lambda dt / ERP
-// ~ 1e-6 m off (more in the rattle's impacts), and the lines of action of
-// those forces with them: the reference does not resolve the mounts'
-// moments better than a few 1e-4 N m; the forces get no floor.
-static double tolerance(int k, int c, const double ref[2]) {
-  static const double kRel = 0.01;               // [-]
-  static const double kShaftFloor = 0.01 * 926.0; // [N m]
-  static const double kMomentFloor = 1e-3;       // [N m]
-  double t = kRel * (k == 0 ? fmax(fabs(ref[0]), ref[1]) : ref[1]);
-  if (c >= 6 * kMounts) return fmax(t, kShaftFloor);
-  return c % 6 >= 3 ? fmax(t, kMomentFloor) : t;
+// The tolerance of figure k (0 mean, 1 RMS) of a channel, its reference
+// figures ref[2]: 1 % of the figure (issue 13), the mean's 1 % of the RMS
+// where that is larger (a mean that is a small offset on a larger
+// fluctuation, the mounts' fore-aft channels at idle, is judged against
+// the signal's size, as in tests/engine/reduced_engine_test.c).
+static double tolerance(int k, const double ref[2]) {
+  static const double kRel = 0.01; // [-]
+  return kRel * (k == 0 ? fmax(fabs(ref[0]), ref[1]) : ref[1]);
 }
 
-static void test_equivalence(void) {
+// Both ways in lockstep; forces compared from window `first_force` on.
+static void compare(bool play, int first_force) {
   scError err = {{0}};
   scScenario *sc = sc_scenario_load(kScenario, &err);
   ENSURE(sc);
   static Run rm, rr;
-  ENSURE(make(&rm, false, sc) && make(&rr, true, sc));
+  ENSURE(make(&rm, false, play, sc) && make(&rr, true, play, sc));
   ENSURE(!rm.m->rotors[0].reduced && rr.m->rotors[0].reduced);
   Sources sm, sr;
   ENSURE(find_sources(rm.s, &sm) && find_sources(rr.s, &sr));
@@ -211,13 +198,13 @@ static void test_equivalence(void) {
          worst_wheel, kWheelProbe[wwi], ww * kSpeedWindow);
   double worst[2] = {0, 0};
   int worst_c[2] = {0, 0}, worst_w[2] = {0, 0};
-  for (int w = 0; w < kForceWindows; ++w)
+  for (int w = first_force; w < kForceWindows; ++w)
     for (int c = 0; c < kChannels; ++c) {
       double na = (double)um.n_force[w], nb = (double)ur.n_force[w];
       double a[2] = {um.f[w][c] / na, sqrt(um.f2[w][c] / na)};
       double b[2] = {ur.f[w][c] / nb, sqrt(ur.f2[w][c] / nb)};
       for (int k = 0; k < 2; ++k) {
-        double e = fabs(b[k] - a[k]) / tolerance(k, c, a);
+        double e = fabs(b[k] - a[k]) / tolerance(k, a);
         char buf[64];
         if (verbose)
           printf("  %4.1f s %-20s %s: %12.5f %12.5f  %.2f\n", w * kForceWindow,
@@ -242,8 +229,22 @@ static void test_equivalence(void) {
   sc_scenario_free(sc);
 }
 
+// Without the meshes' play (final drive, 1st and 2nd: backlash 0): the
+// whole startup, every window.
+static void test_without_play(void) { compare(false, 0); }
+
+// The file's play (0.3 deg at each mesh's output): parked in neutral the
+// free output shaft and differential rattle in the final drive's play,
+// driven by the block's shaking at idle, and that rattle is chaotic (a
+// 1e-8 rad/s change of the rotors' rates at the settle's end moves the
+// mounts' fore-aft RMS at idle by 1.9 % of itself, measured): the speeds
+// over the whole startup, the forces once the clutch carries the drive
+// (from 3.3 s, held on the flanks: the window from 3.5 s on).
+static void test_with_play(void) { compare(true, 7); }
+
 int main(int argc, char **argv) {
   const char *filter = argc > 1 ? argv[1] : NULL;
-  RUN_TEST(test_equivalence, filter);
+  RUN_TEST(test_without_play, filter);
+  RUN_TEST(test_with_play, filter);
   TEST_MAIN_END();
 }
