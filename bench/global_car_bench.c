@@ -362,10 +362,15 @@ static void print_row(const char *name, const Result *r) {
 
 // The file's model with its sidcar:engine's model attribute set to `which`
 // ("reduced" or "multibody"), the rest as written (run --set's way).
+// A multibody engine's crank pins hang on the crankshaft, which a reduced
+// sidcar:rotors would take out of ODE: the rotors go multibody with it.
 static scModel *load_engine_model(const char *urdf, const char *which,
-                                  scError *err) {
-  const scOverride ov = {"engine.model", which};
-  return sc_model_load_urdf_set(urdf, NULL, &ov, 1, err);
+                                  const char *rotors, scError *err) {
+  char key[160];
+  snprintf(key, sizeof key, "%.100s.model", rotors ? rotors : "");
+  const scOverride ov[2] = {{"engine.model", which}, {key, "multibody"}};
+  bool both = rotors && strcmp(which, "multibody") == 0;
+  return sc_model_load_urdf_set(urdf, NULL, ov, both ? 2 : 1, err);
 }
 
 static void print_census(const char *name, const Census *c) {
@@ -394,7 +399,10 @@ int main(int argc, char **argv) {
   // issue 13: the file's engine model against the other one
   bool file_reduced = m && m->nengine > 0 && m->engine[0].reduced;
   const char *other = file_reduced ? "multibody" : "reduced";
-  scModel *mo = mv ? load_engine_model(urdf, other, &err) : NULL;
+  scModel *mo = mv ? load_engine_model(urdf, other,
+                                       m->nrotors > 0 ? m->rotors[0].name
+                                                      : NULL, &err)
+                   : NULL;
   scScenario *sc = mo ? sc_scenario_load(
       SIDCAR_SOURCE_DIR "/vehicles/startup_flat.yaml", &err) : NULL;
   if (!sc) {

@@ -200,34 +200,43 @@ static bool solve_dense(int n, double *A, double *b) {
 }
 
 // Cholesky factor of the n x n symmetric positive definite M in place
-// (lower triangle: L with M = L L^T); false if not positive definite.
-static bool cholesky(int n, double *M) {
+// (lower triangle: L with M = L L^T; its diagonal's inverses in inv);
+// false if not positive definite.
+static bool cholesky(int n, double *M, double *inv) {
   for (int j = 0; j < n; ++j) {
     double d = M[j * n + j];
     for (int k = 0; k < j; ++k) d -= M[j * n + k] * M[j * n + k];
     if (!(d > 0.0)) return false;
     d = sqrt(d);
     M[j * n + j] = d;
+    inv[j] = 1.0 / d;
     for (int i = j + 1; i < n; ++i) {
       double s = M[i * n + j];
       for (int k = 0; k < j; ++k) s -= M[i * n + k] * M[j * n + k];
-      M[i * n + j] = s / d;
+      M[i * n + j] = s * inv[j];
     }
   }
   return true;
 }
 
-// x = M^-1 x with cholesky()'s factor.
-static void cholesky_solve(int n, const double *L, double *x) {
+// x = L^-1 x with cholesky()'s factor.
+static void forward_solve(int n, const double *L, const double *inv,
+                          double *x) {
   for (int i = 0; i < n; ++i) {
     double s = x[i];
     for (int k = 0; k < i; ++k) s -= L[i * n + k] * x[k];
-    x[i] = s / L[i * n + i];
+    x[i] = s * inv[i];
   }
+}
+
+// x = M^-1 x with cholesky()'s factor.
+static void cholesky_solve(int n, const double *L, const double *inv,
+                           double *x) {
+  forward_solve(n, L, inv, x);
   for (int i = n - 1; i >= 0; --i) {
     double s = x[i];
     for (int k = i + 1; k < n; ++k) s -= L[k * n + i] * x[k];
-    x[i] = s / L[i * n + i];
+    x[i] = s * inv[i];
   }
 }
 
@@ -687,7 +696,9 @@ static void train_apply(void *element, double dt) {
     sc_vec3_cross(Wp, r->a, ad[j]);
   }
   // the elements' forces on the rotors: to the housing, and Q
-  double Q[SC_ROTORS_MAX] = {0}, M[SC_ROTORS_MAX * SC_ROTORS_MAX] = {0};
+  double Q[SC_ROTORS_MAX], M[SC_ROTORS_MAX * SC_ROTORS_MAX];
+  memset(Q, 0, sizeof(double) * (size_t)n);
+  memset(M, 0, sizeof(double) * (size_t)(n * n));
   double F[SC_ROTORS_MAX], Ik[SC_ROTORS_MAX][9], bk[SC_ROTORS_MAX][3];
   double tau_h[3] = {0, 0, 0};
   for (int k = 0; k < n; ++k) {
@@ -762,28 +773,34 @@ static void train_apply(void *element, double dt) {
   // semi-implicit Euler with the rows: qd+ = qd + dt M^-1 (F + G^T l)
   Row row[kMaxRows];
   int m = gather_rows(t, dt, row);
-  double x0[SC_ROTORS_MAX];
-  if (!cholesky(n, M)) return; // checked at build: every rotor has inertia
-  memcpy(x0, F, sizeof(double) * (size_t)n);
-  cholesky_solve(n, M, x0); // M^-1 F
-  double Y[kMaxRows][SC_ROTORS_MAX]; // M^-1 g_r
+  // with M = L L^T: z = L^-1 F, Z_a = L^-1 g_a, so g_a M^-1 g_c = Z_a . Z_c
+  // and g_a M^-1 F = Z_a . z; one full solve for qdd at the end
+  double z[SC_ROTORS_MAX], inv[SC_ROTORS_MAX];
+  // positive definite: every rotor's inertia is (ODE's dMassCheck)
+  if (!cholesky(n, M, inv)) return;
+  memcpy(z, F, sizeof(double) * (size_t)n);
+  forward_solve(n, M, inv, z);
+  double Z[kMaxRows][SC_ROTORS_MAX];
   for (int a = 0; a < m; ++a) {
-    memcpy(Y[a], row[a].g, sizeof(double) * (size_t)n);
-    cholesky_solve(n, M, Y[a]);
+    memcpy(Z[a], row[a].g, sizeof(double) * (size_t)n);
+    forward_solve(n, M, inv, Z[a]);
   }
-  double qdd[SC_ROTORS_MAX];
-  memcpy(qdd, x0, sizeof(double) * (size_t)n);
+  double rhs[SC_ROTORS_MAX];
+  memcpy(rhs, F, sizeof(double) * (size_t)n);
   if (m > 0) {
     double A[kMaxRows * kMaxRows], b[kMaxRows], lo[kMaxRows], hi[kMaxRows],
         P[kMaxRows];
     for (int a = 0; a < m; ++a) {
-      double gx = 0.0;
-      for (int j = 0; j < n; ++j) gx += row[a].g[j] * (t->r[j].qd + dt * x0[j]);
-      b[a] = row[a].target - gx;
-      for (int c = 0; c < m; ++c) {
-        double s = 0.0;
-        for (int j = 0; j < n; ++j) s += row[a].g[j] * Y[c][j];
-        A[a * m + c] = s; // for the impulse P = dt l
+      double gv = 0.0, gz = 0.0;
+      for (int j = 0; j < n; ++j) {
+        gv += row[a].g[j] * t->r[j].qd;
+        gz += Z[a][j] * z[j];
+      }
+      b[a] = row[a].target - gv - dt * gz;
+      for (int c = 0; c <= a; ++c) {
+        double sum = 0.0;
+        for (int j = 0; j < n; ++j) sum += Z[a][j] * Z[c][j];
+        A[a * m + c] = A[c * m + a] = sum; // for the impulse P = dt l
       }
       A[a * m + a] += row[a].cfm / dt;
       lo[a] = row[a].lo * dt;
@@ -793,12 +810,15 @@ static void train_apply(void *element, double dt) {
     solve_lcp(m, A, b, lo, hi, t->active, P);
     for (int a = 0; a < m; ++a) {
       row[a].force = P[a] / dt;
-      for (int j = 0; j < n; ++j) qdd[j] += row[a].force * Y[a][j];
+      for (int j = 0; j < n; ++j) rhs[j] += row[a].force * row[a].g[j];
       if (row[a].kind == ROW_MESH) t->mesh[row[a].index].torque = row[a].force;
       if (row[a].kind == ROW_CLUTCH)
         t->grip[row[a].index].torque = -row[a].force;
     }
   }
+  double qdd[SC_ROTORS_MAX];
+  memcpy(qdd, rhs, sizeof(double) * (size_t)n);
+  cholesky_solve(n, M, inv, qdd); // M^-1 (F + G^T l)
   memcpy(t->qdd, qdd, sizeof(double) * (size_t)n);
   // the housing: the rotors' torques less their dH/dt beyond its own
   for (int k = 0; k < n; ++k) {
