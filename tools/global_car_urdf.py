@@ -504,7 +504,11 @@ def main():
 BEVEL_RATIO = {"L": "0.714286", "R": "-0.714286"}
 
 # The gear train's model (sidcar:rotors): "reduced" or "multibody".
-ROTORS_MODEL = "reduced"
+# "reduced" passes tests/sim/reduced_rotors_test.c and every acceptance
+# item of global_car_test but the idle golden's 1e-9 check, which both
+# trains fail for some perturbations (docs/driveline.md): multibody until
+# that check is made robust.
+ROTORS_MODEL = "multibody"
 
 if __name__ == "__main__":
     main()
