@@ -242,8 +242,68 @@ static void test_without_play(void) { compare(false, 0); }
 // (from 3.3 s, held on the flanks: the window from 3.5 s on).
 static void test_with_play(void) { compare(true, 7); }
 
+// A free housing h with two hinged bodies a and b (b's COM at b_origin);
+// `extra` is the rest of the file (the element and what is tested with
+// it). True when the sim refuses it with a message holding `expect`
+// (NULL: when it builds).
+static bool refused(const char *b_origin, const char *extra,
+                    const char *expect) {
+  char xml[4096];
+  snprintf(xml, sizeof xml,
+           "<robot name=\"r\" xmlns:sidcar=\"https://sidcar.dev/urdf\">\n"
+           "<link name=\"h\"><inertial><mass value=\"10\"/><inertia "
+           "ixx=\"0.1\" ixy=\"0\" ixz=\"0\" iyy=\"0.1\" iyz=\"0\" "
+           "izz=\"0.1\"/></inertial></link>\n"
+           "<link name=\"a\"><inertial><mass value=\"1\"/><inertia "
+           "ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" "
+           "izz=\"0.01\"/></inertial></link>\n"
+           "<joint name=\"ja\" type=\"continuous\"><parent link=\"h\"/>"
+           "<child link=\"a\"/><axis xyz=\"0 1 0\"/></joint>\n"
+           "<link name=\"b\"><inertial><origin xyz=\"%s\"/><mass "
+           "value=\"1\"/><inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" "
+           "iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"/></inertial></link>\n"
+           "<joint name=\"jb\" type=\"continuous\"><parent link=\"h\"/>"
+           "<child link=\"b\"/><origin xyz=\"0.1 0 0\"/><axis "
+           "xyz=\"0 1 0\"/></joint>\n%s\n</robot>\n", b_origin, extra);
+  scError err = {{0}};
+  scModel *m = sc_model_load_urdf_string(xml, strlen(xml), "r.urdf", NULL,
+                                         NULL, &err);
+  if (!m) {
+    fprintf(stderr, "load: %s\n", err.message);
+    return false;
+  }
+  scSimOptions o = sc_sim_default_options();
+  scSim *s = sc_sim_create(m, &o, &err);
+  // expect NULL: it must build
+  bool ok = expect ? !s && strstr(err.message, expect) != NULL : s != NULL;
+  if (!ok) fprintf(stderr, "  got: %s\n", s ? "(built)" : err.message);
+  sc_sim_destroy(s);
+  sc_model_free(m);
+  return ok;
+}
+
+// What a run refuses with a message naming the file and line: a rotor off
+// its own hinge's axis (its merged mass would stand where it is not), a
+// gear with one gear among the rotors and one not; and the rotors without
+// either build.
+static void test_refused(void) {
+  static const char *kEl =
+      "<sidcar:rotors housing=\"h\" joints=\"ja\" model=\"reduced\"/>";
+  ENSURE(refused("0 0 0.01", "<sidcar:rotors housing=\"h\" "
+                 "joints=\"ja jb\" model=\"reduced\"/>",
+                 "r.urdf:7: sidcar:rotors 'rotors': the centre of mass of "
+                 "'b' is 0.01 m off the axis of 'jb'"));
+  char both[512];
+  snprintf(both, sizeof both, "%s<sidcar:gear name=\"g\" joint1=\"ja\" "
+           "joint2=\"jb\" ratio=\"-0.5\"/>", kEl);
+  ENSURE(refused("0 0 0", both, "r.urdf:7: gear 'g': one gear is a rotor"));
+  // the same rotors with b balanced: built
+  ENSURE(refused("0 0 0", kEl, NULL));
+}
+
 int main(int argc, char **argv) {
   const char *filter = argc > 1 ? argv[1] : NULL;
+  RUN_TEST(test_refused, filter);
   RUN_TEST(test_without_play, filter);
   RUN_TEST(test_with_play, filter);
   TEST_MAIN_END();

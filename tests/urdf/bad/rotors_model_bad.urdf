@@ -1,0 +1,15 @@
+<!-- bad: sidcar:rotors with an unknown model
+     line: 14
+     expect: it must be 'multibody' (the hinges in ODE) or 'reduced' -->
+<robot name="rig" xmlns:sidcar="https://sidcar.dev/urdf">
+  <link name="h"><inertial><mass value="10"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+  <link name="a"><inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+  <joint name="ja" type="continuous">
+    <parent link="h"/><child link="a"/><axis xyz="0 1 0"/>
+  </joint>
+  <link name="b"><inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+  <joint name="jb" type="continuous">
+    <parent link="a"/><child link="b"/><axis xyz="1 0 0"/>
+  </joint>
+  <sidcar:rotors housing="h" joints="ja jb" model="rigid"/>
+</robot>
