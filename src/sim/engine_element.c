@@ -360,12 +360,13 @@ static EngineElement *engine(const scSim *s, int i) {
   return (k && i >= 0 && i < k->n) ? &k->e[i] : NULL;
 }
 
-double scs_engine_crank_added_inertia(const scSim *s, int crank_joint) {
+const double *scs_engine_crank_added_inertia(const scSim *s,
+                                            int crank_joint) {
   Engines *k = sc_sim_kind_data(s, &sc_kind_engine);
   for (int i = 0; k && i < k->n; ++i)
     if (k->e[i].reduced && k->e[i].def->crank == crank_joint)
-      return k->e[i].red.inertia;
-  return 0.0;
+      return &k->e[i].red.inertia;
+  return NULL;
 }
 
 int sc_sim_engine_count(const scSim *s) { return s->model->nengine; }

@@ -319,6 +319,11 @@ void scs_gear_set_torque(scSim *s, int g, double torque) {
   if (k && g >= 0 && g < s->model->ngear) k->e[g].torque = torque;
 }
 
+const bool *scs_gear_engaged_flag(const scSim *s, int g) {
+  const Gears *k = sc_sim_kind_data(s, &sc_kind_gear);
+  return k && g >= 0 && g < s->model->ngear ? &k->e[g].engaged : NULL;
+}
+
 dJointID scs_gear_joint(const scSim *s, int g) {
   const Gears *k = sc_sim_kind_data(s, &sc_kind_gear);
   return k && g >= 0 && g < s->model->ngear ? k->e[g].joint : 0;

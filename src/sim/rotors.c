@@ -53,7 +53,7 @@ typedef struct Rotor {
   dBodyID id;          // the child's kinematic ODE body
   int parent;          // rotor index of the parent, -1: the housing
   unsigned chain;      // bit i: hinge i turns this rotor (itself included)
-  int engine;          // model joint of a reduced engine's crank, or -1
+  const double *added; // a reduced engine's J(theta) on this crank, or NULL
   double axis[3];      // unit axis in the parent ODE body's frame
   double anchor[3];    // a point of it there [m]
   double rest_q[4];    // the child's orientation in the parent's at q = 0
@@ -88,6 +88,8 @@ typedef struct Row {
 
 typedef struct Mesh {        // a sidcar:gear between two of the rotors
   int gear;                  // model gear
+  const bool *engaged_now;   // gear.c's engagement
+  dJointID joint;            // gear.c's ODE joint (kept disabled)
   double g[SC_ROTORS_MAX];   // d(r2 - ratio r1)/d(qd): the phase rate
   double ref;                // sum g q at the last fresh reference [rad]
   double half_play;          // free for |phase| < this [rad at gear 2]
@@ -102,6 +104,7 @@ typedef struct Grip {        // a sidcar:clutch between two of the rotors
   int clutch;                // model clutch
   double g[SC_ROTORS_MAX];   // d(slip)/d(qd)
   int b1, b2;                // its rotors
+  scOdeClutch *oc;           // clutch.c's ODE clutch (its motor disabled)
   double axis[3];            // in body 1's ODE frame
   double torque;             // on body 2 about the axis [N m]
 } Grip;
@@ -440,7 +443,9 @@ static bool build_meshes(Train *t, scError *err) {
       }
       me->radius2 = sqrt(dist) / (1.0 + fabs(G->ratio));
     }
-    me->engaged = scs_gear_engaged(s, g);
+    me->engaged_now = scs_gear_engaged_flag(s, g);
+    me->joint = scs_gear_joint(s, g);
+    me->engaged = *me->engaged_now;
     me->ref = phase(t, me) + me->ref;
   }
   return true;
@@ -465,7 +470,7 @@ static bool build_grips(Train *t, scError *err) {
     gr->clutch = c;
     gr->b1 = b1;
     gr->b2 = b2;
-    scOdeClutch *oc = scs_clutch_ode(s, c);
+    scOdeClutch *oc = gr->oc = scs_clutch_ode(s, c);
     for (int k = 0; k < 3; ++k) gr->axis[k] = oc->axis_body1[k];
     dJointDisable(oc->motor);
   }
@@ -500,10 +505,7 @@ static bool build_train(scSim *s, Train *t, const scRotors *d, scError *err) {
     r->parent = rotor_of_body(t, pb);
     r->chain = 1u << i;
     if (r->parent >= 0) r->chain |= t->r[r->parent].chain;
-    r->engine = -1;
-    for (int e = 0; e < m->nengine; ++e)
-      if (m->engine[e].reduced && m->engine[e].crank == r->joint)
-        r->engine = r->joint;
+    r->added = scs_engine_crank_added_inertia(s, r->joint);
     dBodyID parent = r->parent < 0 ? t->hb : t->r[r->parent].id;
     dVector3 an, ax, v;
     dJointGetHingeAnchor(r->hinge, an);
@@ -590,10 +592,10 @@ static bool build_train(scSim *s, Train *t, const scRotors *d, scError *err) {
 
 // Rotor r's inertia this step in the housing's axes (with a reduced
 // engine's J(theta) about the crank axis).
-static void rotor_inertia(const Train *t, const Rotor *r, double I[9]) {
+static void rotor_inertia(const Rotor *r, double I[9]) {
   memcpy(I, r->invariant ? r->merged : r->Ih, 9 * sizeof *I);
-  if (r->engine < 0) return;
-  double J = scs_engine_crank_added_inertia(t->sim, r->engine);
+  if (!r->added) return;
+  double J = *r->added;
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) I[3 * a + b] += J * r->a[a] * r->a[b];
 }
@@ -606,8 +608,8 @@ static int gather_rows(Train *t, double dt, Row *row) {
   int m = 0;
   for (int i = 0; i < t->nmesh; ++i) {
     Mesh *me = &t->mesh[i];
-    bool eng = scs_gear_engaged(s, me->gear);
-    dJointDisable(scs_gear_joint(s, me->gear));
+    bool eng = *me->engaged_now;
+    dJointDisable(me->joint);
     if (eng && !me->engaged) me->ref += phase(t, me); // fresh: mid-gap
     me->engaged = eng;
     me->torque = 0.0;
@@ -631,7 +633,7 @@ static int gather_rows(Train *t, double dt, Row *row) {
   }
   for (int i = 0; i < t->ngrip; ++i) {
     Grip *gr = &t->grip[i];
-    scOdeClutch *oc = scs_clutch_ode(s, gr->clutch);
+    scOdeClutch *oc = gr->oc;
     dJointDisable(oc->motor);
     gr->torque = 0.0;
     double cap = oc->state.capacity;
@@ -747,7 +749,7 @@ static void train_apply(void *element, double dt) {
             M[j * n + i] += r->mass * sc_vec3_dot(e[i], e[j]);
     }
     // inertia and the velocity terms: b_k = I (wd + sum qd ad) + W x I W
-    rotor_inertia(t, r, Ik[k]);
+    rotor_inertia(r, Ik[k]);
     double acc[3] = {wd[0], wd[1], wd[2]}, Om[3], IW[3], WIW[3], Ia[3];
     for (int j = 0; j < n; ++j)
       if (r->chain & (1u << j))
@@ -869,7 +871,7 @@ static void train_after(Train *t, double dt) {
   scSim *s = t->sim;
   double slip_begin[SC_ROTORS_MAX];
   for (int i = 0; i < t->ngrip; ++i)
-    slip_begin[i] = scs_clutch_ode(s, t->grip[i].clutch)->slip_begin;
+    slip_begin[i] = t->grip[i].oc->slip_begin;
   for (int i = 0; i < t->n; ++i) {
     Rotor *r = &t->r[i];
     r->qd += dt * t->qdd[i];
@@ -885,7 +887,7 @@ static void train_after(Train *t, double dt) {
     scs_gear_set_torque(s, t->mesh[i].gear, t->mesh[i].torque);
   for (int i = 0; i < t->ngrip; ++i) {
     Grip *gr = &t->grip[i];
-    scOdeClutch *oc = scs_clutch_ode(s, gr->clutch);
+    scOdeClutch *oc = gr->oc;
     scClutchState *st = &oc->state;
     sc_ode_clutch_rates(oc, &st->w1, &st->w2);
     st->slip = st->w1 - st->w2;

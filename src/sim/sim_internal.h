@@ -129,9 +129,13 @@ scOdeClutch *scs_clutch_ode(scSim *s, int i);
 void scs_gear_set_torque(scSim *s, int g, double torque);
 /// Gear g's ODE transmission joint.
 dJointID scs_gear_joint(const scSim *s, int g);
-/// J(theta) [kg m^2] a reduced sidcar:engine adds to its crank's axial
-/// inertia in this step (0: no reduced engine on that crank joint).
-double scs_engine_crank_added_inertia(const scSim *s, int crank_joint);
+/// Where gear g's engagement lives (it changes with the input `gear`).
+const bool *scs_gear_engaged_flag(const scSim *s, int g);
+/// Where a reduced sidcar:engine keeps the J(theta) [kg m^2] it adds to
+/// its crank's axial inertia each step; NULL: no reduced engine on that
+/// crank joint.
+const double *scs_engine_crank_added_inertia(const scSim *s,
+                                            int crank_joint);
 // The road geoms tires collide with (contact.c): the static space.
 dSpaceID scs_collision_road(const scSim *s);
 // tire.c: tire i's contact point of the last step, its rolling direction
