@@ -295,8 +295,6 @@ static void solve_lcp(int m, const double *A, const double *b,
 
 // --- the train's geometry ----------------------------------------------------
 
-static void quat_to_R(const double q[4], double R[9]) { sc_quat_to_matrix(q, R); }
-
 // Places every rotor's ODE body (parents first) where the angles put it on
 // the housing as it is now, with its velocities; fills the rotors'
 // housing-frame quantities of this step.
@@ -314,7 +312,7 @@ static void place_rotors(Train *t) {
                  *pu = pr ? pr->u : kZero;
     double Rp[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, an[3], off[3], offr[3],
            pin[3];
-    if (pr) quat_to_R(pq, Rp);
+    if (pr) sc_quat_to_matrix(pq, Rp);
     mat_vec(Rp, r->axis, r->a);
     mat_vec(Rp, r->anchor, an);
     for (int k = 0; k < 3; ++k) r->A[k] = pp[k] + an[k];
@@ -335,7 +333,7 @@ static void place_rotors(Train *t) {
     }
     if (!r->invariant) {
       double Rr[9];
-      quat_to_R(r->rq, Rr);
+      sc_quat_to_matrix(r->rq, Rr);
       rotate_inertia(Rr, r->inertia, r->Ih);
     }
     // the world: pose, angular velocity, the COM's velocity
@@ -623,7 +621,8 @@ static int gather_rows(Train *t, double dt, Row *row) {
     r->cfm = cfm / (me->radius2 * me->radius2);
     if (e > 0.0) {
       r->target = -erp / dt * (e - b);
-      r->lo = b > 0.0 ? -HUGE_VAL : -HUGE_VAL;
+      // at the flank it pushes the phase back only (ODE's backlash rows)
+      r->lo = -HUGE_VAL;
       r->hi = b > 0.0 ? 0.0 : HUGE_VAL;
     } else {
       r->target = -erp / dt * (e + b);
