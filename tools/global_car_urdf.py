@@ -504,11 +504,12 @@ def main():
 BEVEL_RATIO = {"L": "0.714286", "R": "-0.714286"}
 
 # The gear train's model (sidcar:rotors): "reduced" or "multibody".
-# "reduced" passes tests/sim/reduced_rotors_test.c and every acceptance
-# item of global_car_test but the idle golden's 1e-9 check, which both
-# trains fail for some perturbations (docs/driveline.md): multibody until
-# that check is made robust.
-ROTORS_MODEL = "multibody"
+# "reduced" (since session 7) passes tests/sim/reduced_rotors_test.c and
+# every acceptance item of global_car_test with the tracking law (the
+# idle golden's 1e-9 check 0.179 of its 0.2; that check samples one
+# chaotic realisation and both trains straddle it over other
+# perturbations: docs/driveline.md).
+ROTORS_MODEL = "reduced"
 
 if __name__ == "__main__":
     main()

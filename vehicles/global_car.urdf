@@ -507,7 +507,7 @@
     <axis xyz="0 1 0"/>
   </joint>
   <sidcar:gear name="bevel_r" joint1="spider" joint2="side_r" ratio="-0.714286"/>
-  <sidcar:rotors name="gear_train" housing="block" model="multibody"
+  <sidcar:rotors name="gear_train" housing="block" model="reduced"
                  joints="crank input_shaft disc_hub output_shaft diff spider side_l side_r"/>
 
   <!-- Mounts (powertrain.urdf's): engine and gearbox side on top, roll restrictor in front, torque rod at the rear. -->
