@@ -30,6 +30,12 @@ struct scH5Writer {
   hsize_t rows;     // rows in the file
 };
 
+// sidcar reports HDF5's failures in its own words: no error stacks. The
+// setting is the calling thread's (HDF5's thread-safe build keeps one a
+// thread): set by each call that may be a thread's first (the recorder
+// makes the file on its writer thread and closes it on the caller's).
+static void quiet(void) { H5Eset_auto2(H5E_DEFAULT, NULL, NULL); }
+
 static bool h5_failed(scH5Writer *w, const char *call, scError *err) {
   sc_error_set(err, "cannot write '%s': HDF5's %s failed", w->out.path, call);
   return false;
@@ -91,6 +97,7 @@ static hid_t owner(const scH5Writer *w, int col) {
 
 static bool write_attr(scH5Writer *w, int col, const char *key, hid_t type,
                        hid_t space, const void *data, scError *err) {
+  quiet();
   hid_t a = H5Acreate2(owner(w, col), key, type, space, H5P_DEFAULT,
                        H5P_DEFAULT);
   // (no data: an empty array, nothing to write)
@@ -100,6 +107,7 @@ static bool write_attr(scH5Writer *w, int col, const char *key, hid_t type,
 }
 
 static hid_t text_type(void) {
+  quiet();
   hid_t t = H5Tcopy(H5T_C_S1);
   if (t >= 0 && (H5Tset_size(t, H5T_VARIABLE) < 0 ||
                  H5Tset_cset(t, H5T_CSET_UTF8) < 0)) {
@@ -139,6 +147,7 @@ bool sc_h5_attr_text(scH5Writer *w, int col, const char *key,
 static bool scalar_attr(scH5Writer *w, int col, const char *key,
                         hid_t file_type, hid_t mem_type, const void *v,
                         scError *err) {
+  quiet();
   hid_t s = H5Screate(H5S_SCALAR);
   if (s < 0) return h5_failed(w, "H5Screate", err);
   hid_t a = H5Acreate2(owner(w, col), key, file_type, s, H5P_DEFAULT,
@@ -157,6 +166,7 @@ bool sc_h5_attr_double(scH5Writer *w, int col, const char *key, double value,
 
 bool sc_h5_attr_doubles(scH5Writer *w, int col, const char *key, int n,
                         const double *values, scError *err) {
+  quiet();
   hsize_t dims[1] = {(hsize_t)n};
   hid_t s = H5Screate_simple(1, dims, NULL);
   if (s < 0) return h5_failed(w, "H5Screate", err);
@@ -238,8 +248,13 @@ static void end_creation(scH5Writer *w) {
 scH5Writer *sc_h5_create(const char *path, const char *option, int ncol,
                          const char *const *names,
                          const char *const *descriptions, scError *err) {
-  // sidcar reports HDF5's failures in its own words: no error stacks.
-  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  // No close of what is still open at the process's exit: a file whose
+  // close failed (a full disk) stays open in HDF5, which would try again
+  // and crash in its exit handler (SIGSEGV in H5F__close_cb, HDF5 1.10.8);
+  // its temporary file is removed anyway. Effective only as the process's
+  // first HDF5 call (its exit handler is registered by the first).
+  H5dont_atexit();
+  quiet();
   scH5Writer *w = calloc(1, sizeof *w);
   if (w) {
     w->file = w->text = w->scalar = w->group = -1;
@@ -369,6 +384,7 @@ static bool close_all(scH5Writer *w) {
 }
 
 bool sc_h5_commit(scH5Writer *w, scError *err) {
+  quiet();
   if (!flush_rows(w, err)) return false;
   if (!close_all(w)) return h5_failed(w, "H5Fclose", err);
   return sc_output_commit(&w->out, err);
@@ -376,6 +392,7 @@ bool sc_h5_commit(scH5Writer *w, scError *err) {
 
 void sc_h5_destroy(scH5Writer *w) {
   if (!w) return;
+  quiet();
   end_creation(w);
   close_all(w);
   sc_output_discard(&w->out);

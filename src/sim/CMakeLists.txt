@@ -8,7 +8,8 @@ add_library(sidcar_sim STATIC sim.c world.c structure.c loop_projection.c kinds.
   clutch.c damper.c vehicle.c shaft.c brake.c inputs.c linearise.c
   state.c)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
+find_package(Threads REQUIRED) # the recorder's writer thread
 target_link_libraries(sidcar_sim PUBLIC sidcar_ode sidcar_model sidcar_io
   sidcar_engine
-  PRIVATE PkgConfig::YAML)
+  PRIVATE PkgConfig::YAML Threads::Threads)
 target_compile_options(sidcar_sim PRIVATE ${SIDCAR_WARNINGS})

@@ -5,6 +5,8 @@
 #include <errno.h>
 #include <float.h>
 #include <math.h>
+#include <pthread.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -17,6 +19,39 @@
 #include "sidcar/sim_kind.h"
 
 enum { kCsvBuffer = 256 * 1024 }; // bytes
+
+// The ring of rows between the stepping thread and the writer: about
+// 4 MiB (the car's 932 columns: 562 rows, 0.17 s of its run at a row every
+// 20 steps of 30 us, more than channels.h5's creation, 0.1 s, which the
+// writer does first), 16 to 4096 rows.
+enum { kRingBytes = 4 << 20, kRingMin = 16, kRingMax = 4096 };
+
+// HDF5 as Debian builds it is not thread-safe: every call into it from a
+// recorder (its writer thread, or the caller once that has ended) holds
+// this lock, so that two recorders in one process (the benches) are
+// serialised.
+static pthread_mutex_t h5_lock = PTHREAD_MUTEX_INITIALIZER;
+
+// The writer thread and its ring (under mu): the stepping thread reads
+// and gathers a row into the ring's next free slot and queues it; the
+// writer thread updates summary.json's statistics with it and formats
+// and writes it (channels.csv's digits, channels.h5's chunks, and the
+// creation of channels.h5 before the first), in order. A full ring makes
+// the stepping thread wait (no row is dropped); the writer's first error
+// is returned at the next row or at the finish, which joins the thread.
+typedef struct Writer {
+  pthread_t thread;
+  bool started;          // the thread runs (else rows are written inline)
+  pthread_mutex_t mu;
+  pthread_cond_t more;   // rows queued, or closing
+  pthread_cond_t space;  // slots freed, or failed
+  double *ring;          // nslot rows of ncol values
+  int nslot;
+  int head, queued;      // ring row `head` is written next; `queued` in use
+  bool writer_waits, stepper_waits; // who may sleep on a condition
+  bool closing, failed;
+  scError error;         // the writer's first error
+} Writer;
 
 // A column as made: where its value lives, its name and description.
 typedef struct Column {
@@ -59,7 +94,11 @@ struct scRecorder {
   double t_last;        // the last row's time [s]
   char *line;           // a row's text, written with one fwrite
   char *csv_buf;        // channels.csv's stdio buffer (kCsvBuffer)
-  long rows;
+  char h5_path[4200];   // channels.h5, made by the writer thread
+  scRecordFormat format;
+  long rows;            // rows recorded (stepping thread)
+  long written;         // rows in the statistics (the writer's)
+  Writer wr;
 };
 
 static bool add_column(scRecorder *r, const double *src, const char *what,
@@ -288,6 +327,7 @@ static void free_columns(scRecorder *r) {
   free(r->line);
   free(r->stats_block);
   free(r->st.src);
+  free(r->wr.ring);
 }
 
 // The selected columns' row state (RowState): false when out of memory.
@@ -333,6 +373,8 @@ const char *sc_recorder_file_name(scRecordFormat format) {
   return format == SC_RECORD_HDF5 ? "channels.h5" : "channels.csv";
 }
 
+static bool start_writer(scRecorder *r);
+
 // channels.h5 with r's columns (their names and descriptions).
 static bool open_h5(scRecorder *r, const char *path, scError *err) {
   const char **names = malloc((size_t)r->ncol * sizeof *names);
@@ -344,7 +386,9 @@ static bool open_h5(scRecorder *r, const char *path, scError *err) {
       names[c] = r->col[c].name;
       what[c] = r->col[c].what;
     }
+    pthread_mutex_lock(&h5_lock);
     r->h5 = sc_h5_create(path, "output", r->ncol, names, what, err);
+    pthread_mutex_unlock(&h5_lock);
   }
   free(names);
   free(what);
@@ -380,8 +424,12 @@ scRecorder *sc_recorder_create_format(const scSim *sim, const char *dir,
     sc_recorder_destroy(r);
     return NULL;
   }
+  r->format = format;
   if (format == SC_RECORD_HDF5) {
-    if (!open_h5(r, path, err)) {
+    // Made by the writer thread before its first row (its creation, 0.1 s
+    // for the car, overlaps the steps); here when there is none.
+    snprintf(r->h5_path, sizeof r->h5_path, "%s", path);
+    if (!start_writer(r) && !open_h5(r, path, err)) {
       sc_recorder_destroy(r);
       return NULL;
     }
@@ -405,6 +453,7 @@ scRecorder *sc_recorder_create_format(const scSim *sim, const char *dir,
   for (int c = 0; c < r->ncol; ++c)
     fprintf(r->csv.fp, "%s%s", c ? "," : "", r->col[c].name);
   fputc('\n', r->csv.fp);
+  start_writer(r); // (else the rows are written inline)
   return r;
 }
 
@@ -419,17 +468,21 @@ int sc_recorder_columns(const scSim *sim, void (*fn)(void *user,
   return n;
 }
 
-// The row's values from their sources, and the statistics of
-// summary.json updated with them (the row at time t [s]). Branch-free
-// selects, so that the compiler vectorises the loop; the same results as
-// the branches (a peak is replaced by |v| when larger or not finite:
-// |v| <= DBL_MAX is false exactly for inf and NaN).
-static void gather_row(scRecorder *r, double t) {
+// The row's values from their sources into `row` (the stepping thread).
+static void gather_row(const scRecorder *r, double *restrict row) {
+  const double **src = r->st.src;
+  for (int c = 0; c < r->ncol; ++c) row[c] = *src[c];
+}
+
+// The statistics of summary.json updated with a row (its time row[0], the
+// column t[s]). Branch-free selects, so that the compiler vectorises the
+// loop; the same results as the branches (a peak is replaced by |v| when
+// larger or not finite: |v| <= DBL_MAX is false exactly for inf and NaN).
+static void update_statistics(scRecorder *r, const double *restrict row) {
   RowState *st = &r->st;
   const int n = r->ncol;
-  double *restrict row = st->row;
-  for (int c = 0; c < n; ++c) row[c] = *st->src[c];
-  if (r->rows == 0) {
+  const double t = row[0];
+  if (r->written == 0) {
     for (int c = 0; c < n; ++c) {
       st->first[c] = st->max[c] = st->min[c] = row[c];
       st->max_t[c] = st->min_t[c] = t;
@@ -448,7 +501,126 @@ static void gather_row(scRecorder *r, double t) {
     min_t[c] = down ? t : min_t[c];
     sumsq[c] += v * v;
   }
-  r->rows++;
+  r->written++;
+}
+
+// One row into the statistics and the file (the writer thread, or the
+// stepping thread when there is none).
+static bool write_row(scRecorder *r, const double *row, scError *err) {
+  update_statistics(r, row);
+  // channels.h5: exact doubles, buffered a chunk of rows.
+  if (r->format == SC_RECORD_HDF5) {
+    pthread_mutex_lock(&h5_lock);
+    bool ok = sc_h5_row(r->h5, row, err);
+    pthread_mutex_unlock(&h5_lock);
+    return ok;
+  }
+  FILE *fp = r->csv.fp;
+  char *end = r->line;
+  for (int c = 0; c < r->ncol; ++c) {
+    // "%.9g", several times faster than fprintf's (format_g9.h)
+    if (c) *end++ = ',';
+    end += sc_format_g9(row[c], end);
+  }
+  *end++ = '\n';
+  fwrite(r->line, 1, (size_t)(end - r->line), fp);
+  if (ferror(fp)) {
+    sc_error_set(err, "cannot write %s: %s", r->csv.path, strerror(errno));
+    return false;
+  }
+  return true;
+}
+
+// The writer thread: channels.h5 made first, then the queued rows written
+// in order, a batch at a time, until closed; after an error it only
+// empties the ring (the stepping thread returns the error at its next
+// row, or the finish does).
+static void *writer_thread(void *arg) {
+  scRecorder *r = arg;
+  Writer *w = &r->wr;
+  scError e = {{0}};
+  bool ok = r->format != SC_RECORD_HDF5 || open_h5(r, r->h5_path, &e);
+  pthread_mutex_lock(&w->mu);
+  for (;;) {
+    if (!ok && !w->failed) {
+      w->failed = true;
+      w->error = e;
+      if (w->stepper_waits) pthread_cond_signal(&w->space);
+    }
+    while (w->queued == 0 && !w->closing) {
+      w->writer_waits = true;
+      pthread_cond_wait(&w->more, &w->mu);
+      w->writer_waits = false;
+    }
+    int n = w->queued;
+    if (n == 0) break; // closing, and every row written
+    int head = w->head;
+    bool skip = w->failed;
+    pthread_mutex_unlock(&w->mu);
+    // The n rows from head on are the writer's until released below.
+    for (int k = 0; ok && !skip && k < n; ++k)
+      ok = write_row(r, w->ring + (size_t)((head + k) % w->nslot) *
+                                      (size_t)r->ncol, &e);
+    pthread_mutex_lock(&w->mu);
+    w->head = (head + n) % w->nslot;
+    w->queued -= n;
+    if (w->stepper_waits) pthread_cond_signal(&w->space);
+  }
+  pthread_mutex_unlock(&w->mu);
+  return NULL;
+}
+
+// Starts the writer thread; false (rows written inline) if it cannot be.
+// SIGINT and SIGTERM are blocked in it, so that they reach the stepping
+// thread (which stops the run) and never interrupt the writer's writes.
+static bool start_writer(scRecorder *r) {
+  Writer *w = &r->wr;
+  size_t row_bytes = (size_t)r->ncol * sizeof(double);
+  size_t n = kRingBytes / row_bytes;
+  w->nslot = n < kRingMin ? kRingMin : n > kRingMax ? kRingMax : (int)n;
+  if (!(w->ring = malloc((size_t)w->nslot * row_bytes))) return false;
+  if (pthread_mutex_init(&w->mu, NULL) != 0) return false;
+  if (pthread_cond_init(&w->more, NULL) != 0) {
+    pthread_mutex_destroy(&w->mu);
+    return false;
+  }
+  if (pthread_cond_init(&w->space, NULL) != 0) {
+    pthread_cond_destroy(&w->more);
+    pthread_mutex_destroy(&w->mu);
+    return false;
+  }
+  sigset_t block, old;
+  sigemptyset(&block);
+  sigaddset(&block, SIGINT);
+  sigaddset(&block, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &block, &old);
+  w->started = pthread_create(&w->thread, NULL, writer_thread, r) == 0;
+  pthread_sigmask(SIG_SETMASK, &old, NULL);
+  if (!w->started) {
+    pthread_cond_destroy(&w->space);
+    pthread_cond_destroy(&w->more);
+    pthread_mutex_destroy(&w->mu);
+  }
+  return w->started;
+}
+
+// Every queued row written, the thread joined: false with its first
+// error. (Nothing to do without a thread.)
+static bool stop_writer(scRecorder *r, scError *err) {
+  Writer *w = &r->wr;
+  if (!w->started) return true;
+  pthread_mutex_lock(&w->mu);
+  w->closing = true;
+  pthread_cond_signal(&w->more);
+  pthread_mutex_unlock(&w->mu);
+  pthread_join(w->thread, NULL);
+  w->started = false;
+  pthread_cond_destroy(&w->space);
+  pthread_cond_destroy(&w->more);
+  pthread_mutex_destroy(&w->mu);
+  if (!w->failed) return true;
+  if (err) *err = w->error;
+  return false;
 }
 
 bool sc_recorder_row(scRecorder *r, scError *err) {
@@ -464,23 +636,31 @@ bool sc_recorder_row(scRecorder *r, scError *err) {
   read_joints(r, t);
   r->t_last = t;
   r->t_now = t;
-  gather_row(r, t);
-  // channels.h5: exact doubles, buffered a chunk of rows.
-  if (r->h5) return sc_h5_row(r->h5, r->st.row, err);
-  FILE *fp = r->csv.fp;
-  char *end = r->line;
-  const double *row = r->st.row;
-  for (int c = 0; c < r->ncol; ++c) {
-    // "%.9g", several times faster than fprintf's (format_g9.h)
-    if (c) *end++ = ',';
-    end += sc_format_g9(row[c], end);
+  r->rows++;
+  Writer *w = &r->wr;
+  if (!w->started) {
+    gather_row(r, r->st.row);
+    return write_row(r, r->st.row, err);
   }
-  *end++ = '\n';
-  fwrite(r->line, 1, (size_t)(end - r->line), fp);
-  if (ferror(fp)) {
-    sc_error_set(err, "cannot write %s: %s", r->csv.path, strerror(errno));
+  pthread_mutex_lock(&w->mu);
+  while (w->queued == w->nslot && !w->failed) {
+    w->stepper_waits = true;
+    pthread_cond_wait(&w->space, &w->mu);
+    w->stepper_waits = false;
+  }
+  if (w->failed) {
+    *err = w->error;
+    pthread_mutex_unlock(&w->mu);
     return false;
   }
+  int slot = (w->head + w->queued) % w->nslot;
+  pthread_mutex_unlock(&w->mu);
+  // The slot is the stepping thread's until it is queued.
+  gather_row(r, w->ring + (size_t)slot * (size_t)r->ncol);
+  pthread_mutex_lock(&w->mu);
+  w->queued++;
+  if (w->writer_waits) pthread_cond_signal(&w->more);
+  pthread_mutex_unlock(&w->mu);
   return true;
 }
 
@@ -590,6 +770,8 @@ static void json_file(FILE *fp, const char *key, const char *path) {
 }
 
 bool sc_recorder_finish(scRecorder *r, const scRunFacts *f, scError *err) {
+  // Every row written first (the writer's error, if any, is the finish's).
+  if (!stop_writer(r, err)) return false;
   char path[4200];
   snprintf(path, sizeof path, "%s/summary.json", r->dir);
   scOutputFile js;
@@ -665,8 +847,14 @@ bool sc_recorder_finish(scRecorder *r, const scRunFacts *f, scError *err) {
   json_string(fp, host);
   fprintf(fp, "\n  }\n}\n");
   // The channels first, then the summary that describes them.
-  bool ok = r->h5 ? h5_summary(r, f, err) && sc_h5_commit(r->h5, err)
-                  : sc_output_commit(&r->csv, err);
+  bool ok;
+  if (r->h5) {
+    pthread_mutex_lock(&h5_lock);
+    ok = h5_summary(r, f, err) && sc_h5_commit(r->h5, err);
+    pthread_mutex_unlock(&h5_lock);
+  } else {
+    ok = sc_output_commit(&r->csv, err);
+  }
   if (!ok) {
     sc_output_discard(&js);
     return false;
@@ -676,8 +864,11 @@ bool sc_recorder_finish(scRecorder *r, const scRunFacts *f, scError *err) {
 
 void sc_recorder_destroy(scRecorder *r) {
   if (!r) return;
+  stop_writer(r, NULL); // (not finished: its rows are discarded below)
   sc_output_discard(&r->csv);
+  pthread_mutex_lock(&h5_lock);
   sc_h5_destroy(r->h5);
+  pthread_mutex_unlock(&h5_lock);
   free_columns(r);
   free(r->csv_buf); // after the stream's close (setvbuf's rule)
   free(r);

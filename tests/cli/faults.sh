@@ -303,4 +303,37 @@ else
 fi
 no_tmp "rig"
 
+# --- 7. a full disk while recording (issue 13's writer thread) ----------
+# The file size limit (RLIMIT_FSIZE, SIGXFSZ ignored) makes a write fail
+# with EFBIG as a full disk's fails with ENOSPC: the rows' writer (a thread
+# of its own) reports it at the next row, or the finish does, and the run
+# stops: exit 1, the file named in one line, nothing left of the run. The
+# rig records 1000 rows a simulated second, 2 MB of CSV and 1.4 MB of HDF5,
+# far over the 100 KiB allowed; channels.h5 writes its chunks at its
+# 1024th row (3 s: the error at a row) or at its close (0.5 s: at the
+# finish). (Before the writer thread a failed HDF5 close crashed the
+# process at its exit, SIGSEGV: sidcar/hdf5_writer.c, H5dont_atexit.)
+D="$WORK/full"
+mkdir -p "$D"
+for c in "csv 3" "hdf5 3" "hdf5 0.5"; do
+  set -- $c
+  fmt=$1 dur=$2 name="full disk ($1, $2 s)" out="$D/$1_$2"
+  file=channels.$([ "$fmt" = csv ] && echo csv || echo h5)
+  ( trap '' XFSZ; ulimit -f 100
+    exec timeout 120 "$EXE" run "$MOUNT" --shake-freq 12 --shake-amp 5e-4 \
+      --duration "$dur" --quiet --format "$fmt" --output "$out" ) \
+    >"$out.out" 2>"$out.err"
+  rc=$?
+  if [ $rc -eq 1 ] && grep -qF "cannot write" "$out.err" &&
+     grep -qF "$out/$file" "$out.err" && [ "$(wc -l <"$out.err")" -eq 1 ]
+  then
+    ok "$name: exit 1, $(head -c 160 "$out.err")"
+  else
+    bad "$name: rc $rc, stderr: $(head -c 400 "$out.err")"
+  fi
+  left=$(ls -A "$out")
+  [ -z "$left" ] && ok "$name: nothing left in the folder" ||
+    bad "$name: left $left"
+done
+
 sc_done
