@@ -25,6 +25,11 @@ enum { kCsvBuffer = 256 * 1024 }; // bytes
 // 20 steps of 30 us, more than channels.h5's creation, 0.1 s, which the
 // writer does first), 16 to 4096 rows.
 enum { kRingBytes = 4 << 20, kRingMin = 16, kRingMax = 4096 };
+// The writer, once it has emptied the ring, sleeps until 32 rows are
+// queued (or the finish): a wake a row cost the stepping thread more than
+// the writing it moved (the woken writer preempting it on its own core,
+// a CSV row 43-46 us against 5.5-6 with 32, docs/benchmarks.md).
+enum { kWakeRows = 32 };
 
 // HDF5 as Debian builds it is not thread-safe: every call into it from a
 // recorder (its writer thread, or the caller once that has ended) holds
@@ -47,6 +52,7 @@ typedef struct Writer {
   pthread_cond_t space;  // slots freed, or failed
   double *ring;          // nslot rows of ncol values
   int nslot;
+  int wake_rows;         // the writer is woken when this many are queued
   int head, queued;      // ring row `head` is written next; `queued` in use
   bool writer_waits, stepper_waits; // who may sleep on a condition
   bool closing, failed;
@@ -578,6 +584,7 @@ static bool start_writer(scRecorder *r) {
   size_t row_bytes = (size_t)r->ncol * sizeof(double);
   size_t n = kRingBytes / row_bytes;
   w->nslot = n < kRingMin ? kRingMin : n > kRingMax ? kRingMax : (int)n;
+  w->wake_rows = kWakeRows < w->nslot ? kWakeRows : w->nslot;
   if (!(w->ring = malloc((size_t)w->nslot * row_bytes))) return false;
   if (pthread_mutex_init(&w->mu, NULL) != 0) return false;
   if (pthread_cond_init(&w->more, NULL) != 0) {
@@ -659,7 +666,8 @@ bool sc_recorder_row(scRecorder *r, scError *err) {
   gather_row(r, w->ring + (size_t)slot * (size_t)r->ncol);
   pthread_mutex_lock(&w->mu);
   w->queued++;
-  if (w->writer_waits) pthread_cond_signal(&w->more);
+  if (w->writer_waits && w->queued >= w->wake_rows)
+    pthread_cond_signal(&w->more);
   pthread_mutex_unlock(&w->mu);
   return true;
 }
