@@ -319,7 +319,9 @@ for c in "csv 3" "hdf5 3" "hdf5 0.5"; do
   set -- $c
   fmt=$1 dur=$2 name="full disk ($1, $2 s)" out="$D/$1_$2"
   file=channels.$([ "$fmt" = csv ] && echo csv || echo h5)
+  # (under the sanitizers: HDF5's own leak after its failed close ignored)
   ( trap '' XFSZ; ulimit -f 100
+    export LSAN_OPTIONS="suppressions=$SRC/tests/cli/lsan-hdf5.supp:print_suppressions=0"
     exec timeout 120 "$EXE" run "$MOUNT" --shake-freq 12 --shake-amp 5e-4 \
       --duration "$dur" --quiet --format "$fmt" --output "$out" ) \
     >"$out.out" 2>"$out.err"
