@@ -27,8 +27,9 @@ enum { kCsvBuffer = 256 * 1024 }; // bytes
 enum { kRingBytes = 4 << 20, kRingMin = 16, kRingMax = 4096 };
 // The writer, once it has emptied the ring, sleeps until 32 rows are
 // queued (or the finish): a wake a row cost the stepping thread more than
-// the writing it moved (the woken writer preempting it on its own core,
-// a CSV row 43-46 us against 5.5-6 with 32, docs/benchmarks.md).
+// the writing it moved (the woken writer preempting it on its own core:
+// the car's CSV row 45-102 us on the stepper, every 16 rows 43-46, every
+// 32 rows 5.0-6.0; global_car_bench, docs/benchmarks.md).
 enum { kWakeRows = 32 };
 
 // HDF5 as Debian builds it is not thread-safe: every call into it from a
