@@ -44,25 +44,9 @@ static void test_loop_energy_at_every_frequency_from_rest(void) {
 }
 
 static void test_appendix_case_against_the_paper(void) {
-  scRigSine g = {20.0, 0.1, 0.0, 0.5, 1.0, 4096.0};
-  size_t n = sc_rig_sine_count(&g);
-  static double t[8192], x[8192], v[8192], f[8192];
-  ENSURE(n <= 8192);
-  sc_rig_sine_fill(&g, t, x);
-  double e[2];
-  for (int k = 0; k < 2; ++k) {
-    scSidParams p = sc_sid_default(63165.468, 0.4, 0.2);
-    p.omega2 = 1e-4;
-    p.curve.compression = (scStop){true, 0.03, 2e6, 2.0};
-    p.curve.rebound = p.curve.compression;
-    p.scheme = k ? SC_SID_REVERSAL : SC_SID_PAPER;
-    scError err = {{0}};
-    ENSURE(sc_sid_validate(&p, &err));
-    ENSURE(sc_rig_drive(&p, t, x, n, v, f, NULL, &err));
-    scRigSummary sum;
-    ENSURE(sc_rig_analyze(&p, t, x, f, n, 0.5, g.freq_hz, &sum, &err));
-    e[k] = sum.loop_energy;
-  }
+  double e[2] = {sid_appendix_loop_energy(SC_SID_PAPER),
+                 sid_appendix_loop_energy(SC_SID_REVERSAL)};
+  ENSURE(isfinite(e[0]) && isfinite(e[1]));
   printf("  appendix case: loop energy paper %.2f J, reversal %.2f J (%.2f %%)\n",
          e[0], e[1], 100 * (e[1] / e[0] - 1));
   ENSURE_REL(e[1], e[0], 0.01);
