@@ -328,6 +328,7 @@ static double tracking_step(const scSidParams *p, scSidState *s, double x,
                             double v, double dt) {
   double w = s->west > p->omega1 ? s->west : p->omega1;
   double wdt = w * dt;
+  if (wdt > 0.5) wdt = 0.5; // an omega_1 above 0.5 / dt: rates held stable
   s->z += SC_SID_TRACKING_MEAN_RATE * wdt * (x - s->z);
   s->y = (1.0 - SC_SID_TRACKING_LEAK_RATE * wdt) * s->y + dt * (x - s->z);
   double b = SC_SID_TRACKING_ESTIMATE_RATE * wdt;
