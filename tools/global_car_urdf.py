@@ -492,6 +492,11 @@ def main():
     text = "".join(out)
     for side in ("L", "R"):
         text = text.replace(f"BEVEL_RATIO_{side}", BEVEL_RATIO[side])
+    if len(sys.argv) > 2 or (len(sys.argv) == 2 and sys.argv[1].startswith("-")):
+        # an option is no output path (a --help once wrote a file of that name)
+        sys.stderr.write("usage: global_car_urdf.py [OUTPUT.urdf] (default: "
+                         "vehicles/global_car.urdf)\n")
+        sys.exit(2)
     path = sys.argv[1] if len(sys.argv) > 1 else os.path.join(
         os.path.dirname(__file__), "..", "vehicles", "global_car.urdf")
     with open(path, "w") as f:
