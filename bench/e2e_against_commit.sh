@@ -14,6 +14,18 @@ commit=${1:-bbc3878}
 repeats=${2:-3}
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${3:-$here/build}
+if ! git -C "$here" rev-parse -q --verify "$commit^{commit}" >/dev/null; then
+  echo "e2e_against_commit.sh: COMMIT '$commit' is not a commit of $here" >&2
+  exit 2
+fi
+if ! [[ $repeats =~ ^[1-9][0-9]*$ ]]; then
+  echo "e2e_against_commit.sh: REPEATS must be a whole number >= 1 (got '$repeats')" >&2
+  exit 2
+fi
+if [[ ! -x $build/sidcar ]]; then
+  echo "e2e_against_commit.sh: BUILD_DIR $build has no sidcar (build it first)" >&2
+  exit 2
+fi
 scratch=$(mktemp -d /tmp/sidcar-e2e.XXXXXX)
 trap 'git -C "$here" worktree remove --force "$scratch/old" >/dev/null 2>&1 || true; rm -rf "$scratch"' EXIT
 git -C "$here" worktree add -q --detach "$scratch/old" "$commit"
