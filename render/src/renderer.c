@@ -682,6 +682,13 @@ static double det3(const double m[16]) {
 // Draws an item; `cull`: closed primitives lose their back faces (a
 // mirroring scale turns the winding over), and the pass is the lit one (a
 // mesh file's own colours apply; the shadow's pass has none).
+// The item at its round shape's coarsest level: shadows need no detail.
+static Item coarsest(const scRenderer *r, const Item *it) {
+  Item c = *it;
+  if (c.round) c.mesh = c.round == 1 ? &r->cylinder[0] : &r->sphere[0];
+  return c;
+}
+
 static void draw_item(const Item *it, bool cull) {
   if (cull && it->closed) {
     glEnable(GL_CULL_FACE);
@@ -1158,9 +1165,7 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
     glPushMatrix();
     glMultMatrixd(sm);
     for (int i = 0; i < count; ++i) {
-      Item coarse = items[i];
-      if (coarse.round)
-        coarse.mesh = coarse.round == 1 ? &r->cylinder[0] : &r->sphere[0];
+      Item coarse = coarsest(r, &items[i]);
       if (coarse.closed) {
         glEnable(GL_CULL_FACE);
         glFrontFace(det3(coarse.m) < 0.0 ? GL_CW : GL_CCW);
@@ -1201,9 +1206,7 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
       glMultMatrixd(sm);
       for (int i = 0; i < count; ++i) {
         // Shadows need no detail: the coarsest level.
-        Item coarse = items[i];
-        if (coarse.round)
-          coarse.mesh = coarse.round == 1 ? &r->cylinder[0] : &r->sphere[0];
+        Item coarse = coarsest(r, &items[i]);
         draw_item(&coarse, false);
       }
       glPopMatrix();
