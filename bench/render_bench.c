@@ -190,7 +190,7 @@ int main(int argc, char **argv) {
       {"libpng level 1, up", {1, SC_PNG_FILTER_UP, SC_PNG_LIBPNG}, 1e30, 0},
       {"libpng level 6, none", {6, SC_PNG_FILTER_NONE, SC_PNG_LIBPNG}, 1e30,
        0},
-      {"libdeflate level 1, none (chosen)",
+      {"libdeflate level 1, none",
        {1, SC_PNG_FILTER_NONE, SC_PNG_LIBDEFLATE},
        1e30,
        0},
@@ -200,6 +200,12 @@ int main(int argc, char **argv) {
        1e30, 0},
       {"libdeflate level 6, none", {6, SC_PNG_FILTER_NONE, SC_PNG_LIBDEFLATE},
        1e30, 0},
+      {"ISA-L level 0, none", {0, SC_PNG_FILTER_NONE, SC_PNG_ISAL}, 1e30, 0},
+      {"ISA-L level 1, none (chosen)", {1, SC_PNG_FILTER_NONE, SC_PNG_ISAL},
+       1e30, 0},
+      {"ISA-L level 1, sub", {1, SC_PNG_FILTER_SUB, SC_PNG_ISAL}, 1e30, 0},
+      {"ISA-L level 2, none", {2, SC_PNG_FILTER_NONE, SC_PNG_ISAL}, 1e30, 0},
+      {"ISA-L level 3, none", {3, SC_PNG_FILTER_NONE, SC_PNG_ISAL}, 1e30, 0},
   };
   enum { npc = sizeof pc / sizeof pc[0] };
 

@@ -305,17 +305,9 @@ scFrameWriter *sc_frame_writer_create(const scFrameWriterDef *def,
                       "was given");
     return NULL;
   }
-  if (def->png.level < 0 || def->png.level > 9 ||
-      def->png.filter < SC_PNG_FILTER_NONE ||
-      def->png.filter > SC_PNG_FILTER_ADAPTIVE ||
-      (def->png.deflater != SC_PNG_LIBPNG &&
-       def->png.deflater != SC_PNG_LIBDEFLATE) ||
-      (def->png.deflater == SC_PNG_LIBDEFLATE &&
-       def->png.filter == SC_PNG_FILTER_ADAPTIVE)) {
-    sc_error_set(err,
-                 "frames: bad PNG settings (level %d, filter %d, deflater "
-                 "%d)",
-                 def->png.level, (int)def->png.filter, (int)def->png.deflater);
+  char why[160];
+  if (!sc_png_check_settings(&def->png, why, sizeof why)) {
+    sc_error_set(err, "frames: bad PNG settings (%s)", why);
     return NULL;
   }
   scFrameWriter *w = calloc(1, sizeof *w);

@@ -39,11 +39,18 @@ static inline float max2(float a, float b) { return a > b ? a : b; }
 static inline float absf(float a) { return a < 0.0f ? -a : a; }
 
 // The pixels x0 <= x < x1 of row y (0 < y < h - 1, 0 < x0, x1 < w) whose
-// contrast makes them candidates, as flags; plain integer loops the
-// compiler vectorises.
-static void candidates(const unsigned char *L, int w, int y, int x0, int x1,
-                       unsigned char *flag) {
+// contrast makes them candidates, as flags, and with `drawn` only those
+// with a drawn pixel in their cross; plain integer loops the compiler
+// vectorises.
+static void candidates(const unsigned char *L, const unsigned char *drawn,
+                       int w, int y, int x0, int x1, unsigned char *flag) {
   const unsigned char *r0 = L + (size_t)(y - 1) * w, *r1 = r0 + w, *r2 = r1 + w;
+  if (drawn) {
+    const unsigned char *d0 = drawn + (size_t)(y - 1) * w, *d1 = d0 + w,
+                        *d2 = d1 + w;
+    for (int x = x0; x < x1; ++x)
+      flag[x] = d0[x] | d1[x - 1] | d1[x] | d1[x + 1] | d2[x];
+  }
   for (int x = x0; x < x1; ++x) {
     unsigned m = r1[x], nn = r0[x], s = r2[x], e = r1[x + 1], ww = r1[x - 1];
     unsigned lo = m < nn ? m : nn, hi = m > nn ? m : nn;
@@ -55,7 +62,8 @@ static void candidates(const unsigned char *L, int w, int y, int x0, int x1,
     hi = hi > ww ? hi : ww;
     unsigned th = hi >> kThresholdShift;
     th = th > kThresholdMin ? th : kThresholdMin;
-    flag[x] = (unsigned char)(hi - lo >= th);
+    unsigned edge = hi - lo >= th;
+    flag[x] = (unsigned char)(drawn ? flag[x] & edge : edge);
   }
 }
 
@@ -86,7 +94,7 @@ void FXAA_KERNEL(SC_FXAA_ARGS) {
   unsigned char flag_row[kMaxWidth];
   unsigned char *flag = flag_row;
   for (int y = y0; y < y1; ++y) {
-    candidates(luma, w, y, x0, x1, flag);
+    candidates(luma, drawn, w, y, x0, x1, flag);
     for (int x = x0; x < x1; ++x) {
       if (!flag[x])
         continue;

@@ -95,7 +95,8 @@ void GROUND_ROW(SC_GROUND_ROW_ARGS) {
 static inline void under(const unsigned char *rgba, const float *restrict col_r,
                          const float *restrict col_g,
                          const float *restrict col_b, unsigned char *out,
-                         unsigned char *restrict luma, int w, int step) {
+                         unsigned char *restrict luma,
+                         unsigned char *restrict drawn, int w, int step) {
   for (int x = 0; x < w; ++x) {
     uint32_t rest = 255u - rgba[4 * x + 3];
     uint32_t gr = (uint32_t)(col_r[x] * 255.0f + 0.5f);
@@ -115,14 +116,18 @@ static inline void under(const unsigned char *rgba, const float *restrict col_r,
       out[4 * x + 3] = 255;
     else if (luma)
       luma[x] = (unsigned char)((77u * r + 150u * g + 29u * b) >> 8);
+    if (step == 3 && drawn)
+      drawn[x] = rest != 255u;
   }
 }
 
 void GROUND_UNDER(SC_GROUND_UNDER_ARGS) {
-  if (rgb && luma)
-    under(rgba, col_r, col_g, col_b, rgb, luma, w, 3);
+  if (rgb && luma && drawn)
+    under(rgba, col_r, col_g, col_b, rgb, luma, drawn, w, 3);
+  else if (rgb && luma)
+    under(rgba, col_r, col_g, col_b, rgb, luma, NULL, w, 3);
   else if (rgb)
-    under(rgba, col_r, col_g, col_b, rgb, NULL, w, 3);
+    under(rgba, col_r, col_g, col_b, rgb, NULL, NULL, w, 3);
   else
-    under(rgba, col_r, col_g, col_b, rgba, NULL, w, 4);
+    under(rgba, col_r, col_g, col_b, rgba, NULL, NULL, w, 4);
 }

@@ -1,8 +1,9 @@
-// PNG encoding through libpng (and its zlib) or libdeflate, to memory or to
-// a file that appears whole. The settings (compressor, level, row filter)
+// PNG encoding through libpng (and its zlib), libdeflate or ISA-L's igzip,
+// to memory or to a file that appears whole. The settings (compressor, level, row filter)
 // were chosen by measurement: see docs/render.md and bench/render_bench.c.
 #include <errno.h>
 #include <fcntl.h>
+#include <isa-l/igzip_lib.h>
 #include <libdeflate.h>
 #include <png.h>
 #include <setjmp.h>
@@ -18,7 +19,7 @@
 #include "render_internal.h"
 
 scPngSettings sc_png_default_settings(void) {
-  scPngSettings s = {1, SC_PNG_FILTER_NONE, SC_PNG_LIBDEFLATE};
+  scPngSettings s = {1, SC_PNG_FILTER_NONE, SC_PNG_ISAL};
   return s;
 }
 
@@ -74,6 +75,30 @@ static void on_write(png_structp png, png_bytep data, size_t len) {
 
 static void on_flush(png_structp png) { (void)png; }
 
+bool sc_png_check_settings(const scPngSettings *st, char *why, size_t cap) {
+  int top = st->deflater == SC_PNG_ISAL ? ISAL_DEF_MAX_LEVEL : 9;
+  if (st->deflater != SC_PNG_LIBPNG && st->deflater != SC_PNG_LIBDEFLATE &&
+      st->deflater != SC_PNG_ISAL) {
+    snprintf(why, cap, "deflater %d must be 0..2", (int)st->deflater);
+    return false;
+  }
+  if (st->level < 0 || st->level > top) {
+    snprintf(why, cap, "level %d must be 0..%d for this deflater", st->level,
+             top);
+    return false;
+  }
+  if (st->filter < SC_PNG_FILTER_NONE || st->filter > SC_PNG_FILTER_ADAPTIVE) {
+    snprintf(why, cap, "filter %d must be 0..5", (int)st->filter);
+    return false;
+  }
+  if (st->deflater != SC_PNG_LIBPNG && st->filter == SC_PNG_FILTER_ADAPTIVE) {
+    snprintf(why, cap, "adaptive filtering is libpng's; with libdeflate or "
+                       "ISA-L choose a fixed filter");
+    return false;
+  }
+  return true;
+}
+
 static bool check_args(int width, int height, size_t stride,
                        const scPngSettings *st, scError *err) {
   if (width < 1 || height < 1 || width > 65535 || height > 65535 ||
@@ -82,26 +107,17 @@ static bool check_args(int width, int height, size_t stride,
                  stride);
     return false;
   }
-  if (st->level < 0 || st->level > 9 || st->filter < SC_PNG_FILTER_NONE ||
-      st->filter > SC_PNG_FILTER_ADAPTIVE ||
-      (st->deflater != SC_PNG_LIBPNG && st->deflater != SC_PNG_LIBDEFLATE)) {
-    sc_error_set(err,
-                 "PNG: bad settings (level %d must be 0..9, filter %d "
-                 "0..5, deflater %d 0..1)",
-                 st->level, (int)st->filter, (int)st->deflater);
-    return false;
-  }
-  if (st->deflater == SC_PNG_LIBDEFLATE &&
-      st->filter == SC_PNG_FILTER_ADAPTIVE) {
-    sc_error_set(err, "PNG: bad settings (adaptive filtering is libpng's; "
-                      "with libdeflate choose a fixed filter)");
+  char why[160];
+  if (!sc_png_check_settings(st, why, sizeof why)) {
+    sc_error_set(err, "PNG: bad settings (%s)", why);
     return false;
   }
   return true;
 }
 
-// --- libdeflate: the PNG's chunks written here, the image data compressed
-// whole (PNG 1.2, ISO/IEC 15948: signature, IHDR, one IDAT, IEND).
+// --- libdeflate, ISA-L: the PNG's chunks written here, the image data
+// compressed whole (PNG 1.2, ISO/IEC 15948: signature, IHDR, one IDAT,
+// IEND).
 
 static void put_be32(unsigned char *p, uint32_t v) {
   p[0] = (unsigned char)(v >> 24);
@@ -164,29 +180,88 @@ static bool reserve(unsigned char **buf, size_t *cap, size_t n) {
 void sc_png_scratch_free(scPngScratch *s) {
   free(s->raw);
   free(s->png);
+  free(s->isal_level_buf);
   libdeflate_free_compressor(s->compressor);
   memset(s, 0, sizeof *s);
 }
 
-// The whole PNG in s->png (*len bytes), the buffers and the compressor
-// kept for the next image.
-static bool encode_libdeflate(const unsigned char *rgb, int width, int height,
-                              size_t stride, const scPngSettings *st,
-                              scPngScratch *s, size_t *len, char *message,
-                              size_t cap) {
-  size_t row = (size_t)width * 3, nraw = (row + 1) * (size_t)height;
-  if (s->compressor && s->level != st->level) {
+// The zlib stream of raw[0..nraw) at out (cap bytes): its length, 0 if it
+// did not fit or the compressor could not be made (message set).
+static size_t compress_libdeflate(const unsigned char *raw, size_t nraw,
+                                  int level, scPngScratch *s,
+                                  unsigned char *out, size_t cap,
+                                  char *message, size_t mcap) {
+  if (s->compressor && s->level != level) {
     libdeflate_free_compressor(s->compressor);
     s->compressor = NULL;
   }
   if (!s->compressor) {
-    s->compressor = libdeflate_alloc_compressor(st->level);
-    s->level = st->level;
+    s->compressor = libdeflate_alloc_compressor(level);
+    s->level = level;
   }
-  struct libdeflate_compressor *c = s->compressor;
-  size_t bound = c ? libdeflate_zlib_compress_bound(c, nraw) : 0;
+  size_t n = s->compressor
+                 ? libdeflate_zlib_compress(s->compressor, raw, nraw, out, cap)
+                 : 0;
+  if (n == 0) snprintf(message, mcap, "libdeflate could not compress the image");
+  return n;
+}
+
+// ISA-L's level buffer (its hash table and tokens) by level; the
+// library's default sizes.
+static size_t isal_level_buf_size(int level) {
+  static const size_t size[ISAL_DEF_MAX_LEVEL + 1] = {
+      ISAL_DEF_LVL0_DEFAULT, ISAL_DEF_LVL1_DEFAULT, ISAL_DEF_LVL2_DEFAULT,
+      ISAL_DEF_LVL3_DEFAULT};
+  return size[level];
+}
+
+static size_t compress_isal(const unsigned char *raw, size_t nraw, int level,
+                            scPngScratch *s, unsigned char *out, size_t cap,
+                            char *message, size_t mcap) {
+  size_t need = isal_level_buf_size(level);
+  if (need > 0 && !reserve(&s->isal_level_buf, &s->isal_level_cap, need)) {
+    snprintf(message, mcap, "out of memory");
+    return 0;
+  }
+  // Stateless: one call, the whole image; its hash tables are reset at the
+  // start, so the output depends on the input and the level only.
+  struct isal_zstream z;
+  isal_deflate_stateless_init(&z);
+  z.level = (uint32_t)level;
+  z.level_buf = need > 0 ? s->isal_level_buf : NULL;
+  z.level_buf_size = (uint32_t)need;
+  z.gzip_flag = IGZIP_ZLIB;
+  z.end_of_stream = 1;
+  z.flush = NO_FLUSH;
+  z.next_in = (uint8_t *)raw;
+  z.avail_in = (uint32_t)nraw;
+  z.next_out = out;
+  z.avail_out = (uint32_t)cap;
+  int rc = isal_deflate_stateless(&z);
+  if (rc != COMP_OK) {
+    snprintf(message, mcap, "ISA-L could not compress the image (error %d)",
+             rc);
+    return 0;
+  }
+  return (size_t)z.total_out;
+}
+
+// A bound on the zlib stream of n bytes from either compressor: the data
+// stored, with a block header of 5 bytes each 5 000 bytes (libdeflate's
+// shortest block; ISA-L's stored blocks are 65 535), the zlib header and
+// check, and room for a Huffman header (ISA-L's at most 328 bytes).
+static size_t zlib_bound(size_t n) { return n + 5 * (n / 5000 + 1) + 1024; }
+
+// The whole PNG in s->png (*len bytes), the buffers and the compressor
+// kept for the next image.
+static bool encode_whole(const unsigned char *rgb, int width, int height,
+                         size_t stride, const scPngSettings *st,
+                         scPngScratch *s, size_t *len, char *message,
+                         size_t cap) {
+  size_t row = (size_t)width * 3, nraw = (row + 1) * (size_t)height;
+  size_t bound = zlib_bound(nraw);
   enum { kHead = 8 + 25 + 8, kTail = 4 + 12 }; // signature, IHDR, IDAT head
-  if (!c || bound >= 0x7fffffffu - kHead - kTail ||
+  if (bound >= 0x7fffffffu - kHead - kTail ||
       !reserve(&s->raw, &s->raw_cap, nraw) ||
       !reserve(&s->png, &s->png_cap, kHead + bound + kTail)) {
     snprintf(message, cap, "out of memory");
@@ -196,11 +271,12 @@ static bool encode_libdeflate(const unsigned char *rgb, int width, int height,
   for (int y = 0; y < height; ++y)
     filter_row(rgb + (size_t)y * stride, y ? rgb + (size_t)(y - 1) * stride : NULL,
                row, st->filter, raw + (size_t)y * (row + 1));
-  size_t n = libdeflate_zlib_compress(c, raw, nraw, png + kHead, bound);
-  if (n == 0) {
-    snprintf(message, cap, "libdeflate could not compress the image");
-    return false;
-  }
+  size_t n = st->deflater == SC_PNG_ISAL
+                 ? compress_isal(raw, nraw, st->level, s, png + kHead, bound,
+                                 message, cap)
+                 : compress_libdeflate(raw, nraw, st->level, s, png + kHead,
+                                       bound, message, cap);
+  if (n == 0) return false;
   static const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a,
                                        '\n'};
   memcpy(png, sig, 8);
@@ -271,10 +347,10 @@ bool sc_png_encode(const unsigned char *rgb, int width, int height,
   *len = 0;
   if (!check_args(width, height, stride, settings, err))
     return false;
-  if (settings->deflater == SC_PNG_LIBDEFLATE) {
+  if (settings->deflater != SC_PNG_LIBPNG) {
     char why[256];
     scPngScratch scratch = {0};
-    bool ok = encode_libdeflate(rgb, width, height, stride, settings, &scratch,
+    bool ok = encode_whole(rgb, width, height, stride, settings, &scratch,
                                 len, why, sizeof why);
     if (ok) {
       *out = scratch.png; // the caller's now
@@ -355,9 +431,9 @@ bool sc_png_write_with(const char *path, const unsigned char *rgb, int width,
   }
   bool ok;
   char why[256] = "";
-  if (settings->deflater == SC_PNG_LIBDEFLATE) {
+  if (settings->deflater != SC_PNG_LIBPNG) {
     size_t len = 0;
-    ok = encode_libdeflate(rgb, width, height, stride, settings, scratch, &len,
+    ok = encode_whole(rgb, width, height, stride, settings, scratch, &len,
                            why, sizeof why);
     if (ok && fwrite(scratch->png, 1, len, s->fp) != len) {
       ok = false;

@@ -76,15 +76,21 @@ void sc_render_view_matrices(const scRenderView *v, double view[16],
 
 // --- PNG (png_write.c) -------------------------------------------------------
 
-// What libdeflate encoding keeps between images of one thread: the
-// filtered rows, the PNG, the compressor (malloc'd anew for every frame,
-// the buffers cost page faults worth a third of the encoding).
+// What libdeflate and ISA-L encoding keep between images of one thread:
+// the filtered rows, the PNG, the compressor or its level buffer (malloc'd
+// anew for every frame, the buffers cost page faults worth a third of the
+// encoding).
 typedef struct scPngScratch {
   unsigned char *raw, *png;
   size_t raw_cap, png_cap;
   struct libdeflate_compressor *compressor;
   int level; // the compressor's
+  unsigned char *isal_level_buf;
+  size_t isal_level_cap;
 } scPngScratch;
+
+// Whether the settings can be used; if not, why (a phrase) in why.
+bool sc_png_check_settings(const scPngSettings *st, char *why, size_t cap);
 
 // sc_png_write with the scratch (zeroed the first time) kept by the caller.
 bool sc_png_write_with(const char *path, const unsigned char *rgb, int width,
@@ -121,9 +127,11 @@ typedef struct scGroundLook {
 // isa: SC_ISA_BEST, or the kernel to use (false when the CPU lacks it).
 // rgb: NULL, or an RGB image (rw x rh, top row first) that receives the
 // result instead of the drawing, and luma (NULL, or rw x rh) its luma as
-// sc_render_fxaa computes it.
+// sc_render_fxaa computes it, and with luma, drawn (NULL, or rw x rh) 1
+// where OpenGL drew (alpha above 0), else 0.
 bool sc_render_ground_under(unsigned char *rgba, unsigned char *rgb,
-                            unsigned char *luma, int rw, int rh,
+                            unsigned char *luma, unsigned char *drawn, int rw,
+                            int rh,
                             const scRenderGround *g, const scRenderView *v,
                             const scGroundLook *look, int isa);
 
@@ -158,7 +166,8 @@ void sc_render_ground_row_avx512(SC_GROUND_ROW_ARGS);
 #define SC_GROUND_UNDER_ARGS                                                   \
   unsigned char *rgba, const float *restrict col_r,                            \
       const float *restrict col_g, const float *restrict col_b,                \
-      unsigned char *restrict rgb, unsigned char *restrict luma, int w
+      unsigned char *restrict rgb, unsigned char *restrict luma,               \
+      unsigned char *restrict drawn, int w
 void sc_render_ground_under_sse2(SC_GROUND_UNDER_ARGS);
 void sc_render_ground_under_avx2(SC_GROUND_UNDER_ARGS);
 void sc_render_ground_under_avx512(SC_GROUND_UNDER_ARGS);
@@ -170,18 +179,24 @@ void sc_render_ground_under_avx512(SC_GROUND_UNDER_ARGS);
 // Reads the RGB image `in`, writes it to `out` (not the same buffer) with
 // the pixels of the rectangle x0 <= x < x1, y0 <= y < y1 smoothed; luma
 // is scratch of w * h bytes, or `in`'s luma already (luma_ready: made by
-// sc_render_ground_under).
+// sc_render_ground_under). drawn: NULL, or w * h flags (top row first)
+// of where OpenGL drew over the CPU's ground: only a pixel with a drawn
+// one among itself and its four neighbours is smoothed (the ground is
+// anti-aliased already: its lines' contrast is no staircase).
 void sc_render_fxaa(const unsigned char *in, unsigned char *out,
-                    unsigned char *luma, bool luma_ready, int w, int h, int x0,
-                    int y0, int x1, int y1);
+                    unsigned char *luma, bool luma_ready,
+                    const unsigned char *drawn, int w, int h, int x0, int y0,
+                    int x1, int y1);
 // ... with a given kernel (fxaa.c built for each; false when the CPU
 // lacks it).
 bool sc_render_fxaa_isa(const unsigned char *in, unsigned char *out,
-                        unsigned char *luma, bool luma_ready, int w, int h,
-                        int x0, int y0, int x1, int y1, int isa);
+                        unsigned char *luma, bool luma_ready,
+                        const unsigned char *drawn, int w, int h, int x0,
+                        int y0, int x1, int y1, int isa);
 #define SC_FXAA_ARGS                                                           \
   const unsigned char *in, unsigned char *out, unsigned char *luma,            \
-      bool luma_ready, int w, int h, int rx0, int ry0, int rx1, int ry1
+      bool luma_ready, const unsigned char *drawn, int w, int h, int rx0,      \
+      int ry0, int rx1, int ry1
 void sc_render_fxaa_sse2(SC_FXAA_ARGS);
 void sc_render_fxaa_avx2(SC_FXAA_ARGS);
 void sc_render_fxaa_avx512(SC_FXAA_ARGS);

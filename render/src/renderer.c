@@ -47,6 +47,8 @@ static const GLfloat kAmbient[4] = {0.30f, 0.30f, 0.32f, 1.0f};
 static const GLfloat kSpecular[4] = {0.22f, 0.22f, 0.22f, 1.0f};
 static const GLfloat kShininess = 24.0f;
 static const GLfloat kShadowAlpha = 0.30f;
+// Where the scene's depths start in the depth buffer (the arrows' before).
+static const GLclampd kSceneDepth = 0.5;
 
 typedef struct GpuMesh {
   GLuint vbo;
@@ -71,6 +73,7 @@ struct scRenderer {
   unsigned char *pixels; // width * height * 3, RGB, top row first
   unsigned char *pre;    // the image before fxaa (NULL without it)
   unsigned char *luma;   // fxaa's scratch
+  unsigned char *drawn_mask; // fxaa's: where OpenGL drew over the CPU's ground
   GpuMesh box, cone;
   GpuMesh cylinder[kLevels], sphere[kLevels]; // coarse to fine
   GLuint ground_prog;
@@ -314,8 +317,10 @@ scRenderer *sc_renderer_create(const scRendererDef *def, scError *err) {
   if (def->fxaa) {
     r->pre = malloc((size_t)def->width * def->height * 3);
     r->luma = malloc((size_t)def->width * def->height);
+    r->drawn_mask = malloc((size_t)def->width * def->height);
   }
-  if (!r->buffer || !r->pixels || (def->fxaa && (!r->pre || !r->luma))) {
+  if (!r->buffer || !r->pixels || (def->fxaa && (!r->pre || !r->luma ||
+                                          !r->drawn_mask))) {
     sc_error_set(err, "render: out of memory for a %d x %d image", r->rw,
                  r->rh);
     sc_renderer_free(r);
@@ -384,6 +389,7 @@ void sc_renderer_free(scRenderer *r) {
   free(r->pixels);
   free(r->pre);
   free(r->luma);
+  free(r->drawn_mask);
   free(r);
 }
 
@@ -821,6 +827,36 @@ static bool light_above(const scRenderGround *g) {
   return -sin(g->slope_rad) * kKeyDir[0] + cos(g->slope_rad) * kKeyDir[2] > 0.1;
 }
 
+// The farthest distance from the eye [m] of anything OpenGL's fixed
+// function draws: the corners of the visuals' box lo..hi and, with the
+// shadow, their projections onto the ground along the key light (the
+// shadow of the box contains every visual's).
+static double farthest_drawn(const double lo[3], const double hi[3],
+                             const scRenderGround *g, bool shadow,
+                             const double eye[3]) {
+  double sm[16], far = 0.0;
+  shadow_matrix(g, sm);
+  for (int corner = 0; corner < 8; ++corner) {
+    double p[4] = {corner & 1 ? hi[0] : lo[0], corner & 2 ? hi[1] : lo[1],
+                   corner & 4 ? hi[2] : lo[2], 1.0};
+    for (int pass = 0; pass < (shadow ? 2 : 1); ++pass) {
+      double q[4] = {p[0], p[1], p[2], 1.0};
+      if (pass == 1) {
+        for (int row = 0; row < 4; ++row)
+          q[row] = sm[row] * p[0] + sm[4 + row] * p[1] + sm[8 + row] * p[2] +
+                   sm[12 + row];
+        for (int i = 0; i < 3; ++i)
+          q[i] /= q[3];
+      }
+      double d = 0.0;
+      for (int i = 0; i < 3; ++i)
+        d += (q[i] - eye[i]) * (q[i] - eye[i]);
+      far = fmax(far, sqrt(d));
+    }
+  }
+  return far;
+}
+
 static void draw_arrows(scRenderer *r, const scRenderOverlay *o,
                         double radius) {
   double rs = 0.008 * radius, rh = 0.022 * radius;
@@ -1098,6 +1134,11 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
 
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
+  // The scene's depths in the far half of the depth buffer, the force
+  // arrows' in the near half: the arrows are drawn over everything with
+  // their own depth test and no clear of the depth buffer in between
+  // (a clear costs llvmpipe as much as 0.6 ms a 1280 x 720 frame).
+  glDepthRange(kSceneDepth, 1.0);
   glDisable(GL_CULL_FACE);
   glShadeModel(GL_SMOOTH);
   glEnable(GL_NORMALIZE);
@@ -1110,7 +1151,6 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
   glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
   glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, kSpecular);
   glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, kShininess);
-  glEnable(GL_FOG);
   glFogi(GL_FOG_MODE, GL_LINEAR);
   glFogfv(GL_FOG_COLOR, kBackground);
   double d_target = 0.0;
@@ -1118,6 +1158,16 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
     d_target += (v.target[i] - v.eye[i]) * (v.target[i] - v.eye[i]);
   d_target = sqrt(d_target);
   double fog_start = d_target + 2.0 * radius, fog_end = v.far_m / 1.5;
+  // Fog only where something drawn may lie beyond its start (a camera far
+  // from the model): nearer, its factor is 1 and it changes no pixel, but
+  // llvmpipe's per-fragment fog costs about 1 ms a 1280 x 720 car frame.
+  // (The ground's fog is the CPU's or the shader's own.)
+  bool shadow_cast = g->show && g->shadow && count > 0 && light_above(g);
+  if (count == 0 ||
+      farthest_drawn(lo, hi, g, shadow_cast, v.eye) >= 0.999 * fog_start)
+    glEnable(GL_FOG);
+  else
+    glDisable(GL_FOG);
   glFogf(GL_FOG_START, (GLfloat)fog_start);
   glFogf(GL_FOG_END, (GLfloat)fog_end);
   glEnableClientState(GL_VERTEX_ARRAY);
@@ -1160,7 +1210,10 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
     fog_shadow[3] = kShadowAlpha;
     glFogfv(GL_FOG_COLOR, fog_shadow);
     glDisable(GL_LIGHTING);
-    glDepthMask(GL_FALSE);
+    // The shadow writes its depth (the ground's) and passes only in front
+    // of what is there: where one shadow has been written, another at the
+    // same depth fails the test and costs llvmpipe no write.
+    glDepthFunc(GL_LESS);
     glColor4f(0.0f, 0.0f, 0.0f, kShadowAlpha);
     glPushMatrix();
     glMultMatrixd(sm);
@@ -1181,7 +1234,7 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
     glDisable(GL_CULL_FACE);
     glFogfv(GL_FOG_COLOR, kBackground);
     glEnable(GL_LIGHTING);
-    glDepthMask(GL_TRUE);
+    glDepthFunc(GL_LEQUAL);
   }
   if (g->show && !cpu_ground) {
     // The ground marks the stencil where it is seen, so that shadows fall
@@ -1254,7 +1307,7 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
   // Force arrows over everything (a mount is inside the body).
   const scRenderOverlay *o = &s->overlay;
   if (o->show_arrows && o->narrow > 0) {
-    glClear(GL_DEPTH_BUFFER_BIT);
+    glDepthRange(0.0, kSceneDepth);
     glDisable(GL_FOG);
     glEnable(GL_CULL_FACE);
     glFrontFace(GL_CCW);
@@ -1276,7 +1329,8 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
   bool direct = cpu_ground && r->def.supersample == 1;
   if (cpu_ground &&
       !sc_render_ground_under(r->buffer, direct ? image : NULL,
-                              direct ? r->luma : NULL, r->rw, r->rh, g, &v,
+                              direct ? r->luma : NULL,
+                              direct ? r->drawn_mask : NULL, r->rw, r->rh, g, &v,
                               &look, SC_ISA_BEST)) {
     sc_error_set(err, "render: the ground cannot be drawn (out of memory, "
                       "or the target too far out for its grid)");
@@ -1292,7 +1346,8 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
       rect[2] = r->def.width;
       rect[3] = r->def.height;
     }
-    sc_render_fxaa(r->pre, r->pixels, r->luma, direct, r->def.width,
+    sc_render_fxaa(r->pre, r->pixels, r->luma, direct,
+                   direct ? r->drawn_mask : NULL, r->def.width,
                    r->def.height,
                    rect[0], rect[1], rect[2], rect[3]);
   }

@@ -13,11 +13,12 @@
 
 enum { kW = 640, kH = 360 };
 
-static scRenderer *make(bool shader) {
+static scRenderer *make(bool shader, bool fxaa) {
   scRendererDef d = sc_renderer_default_def();
   d.width = kW;
   d.height = kH;
   d.ground_shader = shader;
+  d.fxaa = fxaa;
   scError err = {{0}};
   scRenderer *r = sc_renderer_create(&d, &err);
   if (!r)
@@ -81,9 +82,12 @@ static Diff diff(const unsigned char *a, const unsigned char *b) {
 // width, or the checker's phase wrong, is several levels on average), and
 // under 0.1 % of the pixels more than 8 levels apart (measured under
 // 0.015 %; the grid's lines alone cover about 4 % of the image, so a
-// misplaced grid fails).
+// misplaced grid fails). Compared without FXAA: over the CPU's ground it
+// smooths only where OpenGL drew (the ground's lines are anti-aliased
+// already), over the shader's everywhere (test_fxaa_kernels_agree checks
+// the mask).
 static void test_cpu_ground_is_the_shader_ground(void) {
-  scRenderer *cpu = make(false), *ref = make(true);
+  scRenderer *cpu = make(false, false), *ref = make(true, false);
   ENSURE(cpu && ref);
   const double slopes[2] = {0.0, 0.15}, elevs[2] = {20.0, 35.0};
   for (int k = 0; k < 2; ++k) {
@@ -106,7 +110,7 @@ static void test_cpu_ground_is_the_shader_ground(void) {
 // shader draws that (the CPU path is for an eye above); the bytes are the
 // reference's.
 static void test_below_the_ground_is_the_shader(void) {
-  scRenderer *cpu = make(false), *ref = make(true);
+  scRenderer *cpu = make(false, true), *ref = make(true, true);
   ENSURE(cpu && ref);
   scRenderScene s = scene(0.0, -10.0);
   scError err = {{0}};
@@ -125,8 +129,9 @@ static void test_kernels_agree(void) {
   const int rw = 333, rh = 201; // odd: the vector loops' remainders run
   size_t n = (size_t)rw * rh * 4;
   unsigned char *base = malloc(n), *other = malloc(n), *in = malloc(n),
-                *rgb = malloc((size_t)rw * rh * 3), *luma = malloc((size_t)rw * rh);
-  ENSURE(base && other && in && rgb && luma);
+                *rgb = malloc((size_t)rw * rh * 3), *luma = malloc((size_t)rw * rh),
+                *drawn = malloc((size_t)rw * rh);
+  ENSURE(base && other && in && rgb && luma && drawn);
   uint32_t seed = 7u;
   for (size_t i = 0; i < n; i += 4) {
     seed = seed * 1664525u + 1013904223u;
@@ -155,7 +160,7 @@ static void test_kernels_agree(void) {
                        {0.44f, 0.44f, 0.44f},  {0.8f, 0.84f, 0.88f},
                        0.018f, 1.0, 12.0, 100.0};
   memcpy(base, in, n);
-  ENSURE(sc_render_ground_under(base, NULL, NULL, rw, rh, &g, &v, &look,
+  ENSURE(sc_render_ground_under(base, NULL, NULL, NULL, rw, rh, &g, &v, &look,
                                 SC_ISA_SSE2));
   const char *names[] = {"sse2", "avx2", "avx512"};
   for (int isa = SC_ISA_SSE2; isa <= SC_ISA_AVX512; ++isa) {
@@ -164,12 +169,14 @@ static void test_kernels_agree(void) {
       continue;
     }
     memcpy(other, in, n);
-    ENSURE(sc_render_ground_under(other, NULL, NULL, rw, rh, &g, &v, &look, isa));
+    ENSURE(sc_render_ground_under(other, NULL, NULL, NULL, rw, rh, &g, &v,
+                                  &look, isa));
     ENSURE(memcmp(base, other, n) == 0);
     // ... and into an RGB image, top row first, the same colours
     memcpy(other, in, n);
-    ENSURE(sc_render_ground_under(other, rgb, luma, rw, rh, &g, &v, &look,
-                                  isa));
+    memset(drawn, 7, (size_t)rw * rh);
+    ENSURE(sc_render_ground_under(other, rgb, luma, drawn, rw, rh, &g, &v,
+                                  &look, isa));
     bool same = true;
     for (int y = 0; y < rh; ++y)
       for (int x = 0; x < rw; ++x) {
@@ -180,6 +187,9 @@ static void test_kernels_agree(void) {
         same = same && luma[(size_t)y * rw + x] ==
                            (unsigned char)((77u * b[0] + 150u * b[1] +
                                             29u * b[2]) >> 8);
+        // ... and where OpenGL drew: the drawing's alpha above 0
+        const unsigned char *d = in + ((size_t)(rh - 1 - y) * rw + x) * 4;
+        same = same && drawn[(size_t)y * rw + x] == (d[3] != 0);
       }
     ENSURE(same);
     printf("  %s: the baseline's bytes\n", names[isa]);
@@ -189,6 +199,7 @@ static void test_kernels_agree(void) {
   free(in);
   free(rgb);
   free(luma);
+  free(drawn);
 }
 
 // fxaa.c's kernels (built for each instruction set) give the baseline's
@@ -210,30 +221,66 @@ static void test_fxaa_kernels_agree(void) {
   unsigned char *base = malloc(n), *other = malloc(n),
                 *luma = malloc((size_t)kW * kH);
   ENSURE(base && other && luma);
-  ENSURE(sc_render_fxaa_isa(in, base, luma, false, kW, kH, 0, 0, kW, kH,
-                            SC_ISA_SSE2));
+  ENSURE(sc_render_fxaa_isa(in, base, luma, false, NULL, kW, kH, 0, 0, kW,
+                            kH, SC_ISA_SSE2));
   ENSURE(memcmp(base, in, n) != 0); // it smoothed something
+  // With the drawn pixels given: a half of the image marked drawn (a
+  // diagonal band, so edges of both directions cross its border).
+  unsigned char *drawn = malloc((size_t)kW * kH), *all = malloc((size_t)kW * kH),
+                *masked = malloc(n), *with_all = malloc(n);
+  ENSURE(drawn && all && masked && with_all);
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x)
+      drawn[(size_t)y * kW + x] = (unsigned char)((x + 2 * y) % 200 < 100);
+  memset(all, 1, (size_t)kW * kH);
+  ENSURE(sc_render_fxaa_isa(in, masked, luma, false, drawn, kW, kH, 0, 0, kW,
+                            kH, SC_ISA_SSE2));
+  ENSURE(sc_render_fxaa_isa(in, with_all, luma, false, all, kW, kH, 0, 0, kW,
+                            kH, SC_ISA_SSE2));
+  ENSURE(memcmp(with_all, base, n) == 0); // all drawn: as no mask
+  long kept = 0, smoothed = 0;
+  for (int y = 1; y < kH - 1; ++y)
+    for (int x = 1; x < kW - 1; ++x) {
+      size_t i = (size_t)y * kW + x;
+      bool near = drawn[i] | drawn[i - 1] | drawn[i + 1] | drawn[i - kW] |
+                  drawn[i + kW];
+      bool changed = memcmp(masked + 3 * i, in + 3 * i, 3) != 0;
+      // nothing drawn in its cross: the pixel as it was; else as unmasked
+      ENSURE(near || !changed);
+      if (near)
+        ENSURE(memcmp(masked + 3 * i, base + 3 * i, 3) == 0);
+      kept += !near && memcmp(base + 3 * i, in + 3 * i, 3) != 0;
+      smoothed += changed;
+    }
+  ENSURE(kept > 0 && smoothed > 0); // the mask decided some pixels
   const char *names[] = {"sse2", "avx2", "avx512"};
   for (int isa = SC_ISA_SSE2; isa <= SC_ISA_AVX512; ++isa) {
     if (!sc_render_isa_has(isa)) {
       printf("  fxaa %s: not on this CPU\n", names[isa]);
       continue;
     }
-    ENSURE(sc_render_fxaa_isa(in, other, luma, false, kW, kH, 0, 0, kW, kH,
-                              isa));
+    ENSURE(sc_render_fxaa_isa(in, other, luma, false, NULL, kW, kH, 0, 0, kW,
+                              kH, isa));
     ENSURE(memcmp(base, other, n) == 0);
+    ENSURE(sc_render_fxaa_isa(in, other, luma, false, drawn, kW, kH, 0, 0, kW,
+                              kH, isa));
+    ENSURE(memcmp(masked, other, n) == 0);
     for (size_t i = 0; i < (size_t)kW * kH; ++i)
       luma[i] = (unsigned char)((77u * in[3 * i] + 150u * in[3 * i + 1] +
                                  29u * in[3 * i + 2]) >> 8);
     memset(other, 0, n);
-    ENSURE(sc_render_fxaa_isa(in, other, luma, true, kW, kH, 0, 0, kW, kH,
-                              isa));
+    ENSURE(sc_render_fxaa_isa(in, other, luma, true, NULL, kW, kH, 0, 0, kW,
+                              kH, isa));
     ENSURE(memcmp(base, other, n) == 0);
     printf("  fxaa %s: the baseline's bytes\n", names[isa]);
   }
   free(base);
   free(other);
   free(luma);
+  free(drawn);
+  free(all);
+  free(masked);
+  free(with_all);
   sc_renderer_free(r);
 }
 

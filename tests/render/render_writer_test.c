@@ -64,18 +64,20 @@ static bool decode(const unsigned char *png, size_t len, unsigned char *rgb,
 static void test_png_settings_round_trip(void) {
   unsigned char rgb[kW * kH * 3], back[kW * kH * 3];
   make_frame(rgb, 0);
-  // Both compressors, every level step and filter (libdeflate's PNG
-  // chunks are written by png_write.c: libpng decoding them, CRCs checked,
-  // is the test of their layout).
-  for (int d = SC_PNG_LIBPNG; d <= SC_PNG_LIBDEFLATE; ++d)
-    for (int level = 0; level <= 9; level += 3)
+  // The three compressors, every level step (ISA-L: each of its 0..3) and
+  // filter (libdeflate's and ISA-L's PNG chunks are written by
+  // png_write.c: libpng decoding them, CRCs checked, is the test of their
+  // layout).
+  for (int d = SC_PNG_LIBPNG; d <= SC_PNG_ISAL; ++d)
+    for (int level = 0; level <= (d == SC_PNG_ISAL ? 3 : 9);
+         level += d == SC_PNG_ISAL ? 1 : 3)
       for (int f = SC_PNG_FILTER_NONE; f <= SC_PNG_FILTER_ADAPTIVE; ++f) {
         scPngSettings st = {level, (scPngFilter)f, (scPngDeflater)d};
         unsigned char *png = NULL;
         size_t len = 0;
         scError err = {{0}};
         bool encoded = sc_png_encode(rgb, kW, kH, kW * 3, &st, &png, &len, &err);
-        if (d == SC_PNG_LIBDEFLATE && f == SC_PNG_FILTER_ADAPTIVE) {
+        if (d != SC_PNG_LIBPNG && f == SC_PNG_FILTER_ADAPTIVE) {
           // adaptive filtering is libpng's: refused with a message
           ENSURE(!encoded);
           ENSURE(strstr(err.message, "adaptive") != NULL);
@@ -94,6 +96,57 @@ static void test_png_settings_round_trip(void) {
   scError err = {{0}};
   ENSURE(!sc_png_encode(rgb, kW, kH, kW * 3, &bad, &png, &len, &err));
   ENSURE(strstr(err.message, "level") != NULL);
+  scPngSettings bad_isal = {4, SC_PNG_FILTER_NONE, SC_PNG_ISAL};
+  ENSURE(!sc_png_encode(rgb, kW, kH, kW * 3, &bad_isal, &png, &len, &err));
+  ENSURE(strstr(err.message, "level 4 must be 0..3") != NULL);
+  scPngSettings bad_deflater = {1, SC_PNG_FILTER_NONE, (scPngDeflater)3};
+  ENSURE(!sc_png_encode(rgb, kW, kH, kW * 3, &bad_deflater, &png, &len, &err));
+  ENSURE(strstr(err.message, "deflater 3") != NULL);
+}
+
+// Incompressible pixels (white noise) need stored blocks: the output bound
+// must hold them; and a compressor's state kept between images (the
+// frame writer's scratch) must not leak from one image into the next: the
+// same image encoded after another gives the same bytes as the first time.
+static void test_png_noise_and_scratch_reuse(void) {
+  enum { kNW = 301, kNH = 203 }; // > 64 KiB of noise: several stored blocks
+  static unsigned char noise[kNW * kNH * 3], back[kNW * kNH * 3];
+  unsigned s = 2463534242u;
+  for (size_t i = 0; i < sizeof noise; ++i) {
+    s ^= s << 13, s ^= s >> 17, s ^= s << 5; // xorshift32
+    noise[i] = (unsigned char)(s >> 24);
+  }
+  unsigned char frame[kW * kH * 3];
+  make_frame(frame, 2);
+  for (int d = SC_PNG_LIBDEFLATE; d <= SC_PNG_ISAL; ++d)
+    for (int level = 0; level <= 3; ++level) {
+      scPngSettings st = {level, SC_PNG_FILTER_NONE, (scPngDeflater)d};
+      scPngScratch scratch = {0};
+      char path[128];
+      snprintf(path, sizeof path, "%s/noise.png", g_dir);
+      scError err = {{0}};
+      ENSURE(sc_png_write_with(path, noise, kNW, kNH, kNW * 3, &st, &scratch,
+                               &err));
+      size_t len = 0;
+      unsigned char *png = read_file(path, &len);
+      ENSURE(png != NULL && decode(png, len, back, kNW, kNH));
+      ENSURE(memcmp(noise, back, sizeof noise) == 0);
+      // the frame, then the noise again, then the frame: same bytes
+      snprintf(path, sizeof path, "%s/frame_a.png", g_dir);
+      ENSURE(sc_png_write_with(path, frame, kW, kH, kW * 3, &st, &scratch,
+                               &err));
+      ENSURE(sc_png_write_with(path, noise, kNW, kNH, kNW * 3, &st, &scratch,
+                               &err));
+      size_t len2 = 0;
+      unsigned char *png2 = read_file(path, &len2);
+      ENSURE(png2 != NULL && len2 == len && memcmp(png, png2, len) == 0);
+      free(png);
+      free(png2);
+      sc_png_scratch_free(&scratch);
+      unlink(path);
+      snprintf(path, sizeof path, "%s/noise.png", g_dir);
+      unlink(path);
+    }
 }
 
 // sc_png_write: the file appears whole; a bad path leaves nothing.
@@ -296,6 +349,7 @@ int main(int argc, char **argv) {
     return 1;
   }
   RUN_TEST(test_png_settings_round_trip, filter);
+  RUN_TEST(test_png_noise_and_scratch_reuse, filter);
   RUN_TEST(test_png_write, filter);
   RUN_TEST(test_frames_in_order_and_identical, filter);
   RUN_TEST(test_first_index_and_bad_dir, filter);

@@ -253,18 +253,19 @@ typedef enum scPngFilter {
 typedef enum scPngDeflater {
   SC_PNG_LIBPNG = 0,     ///< libpng and its zlib: every filter, adaptive too
   SC_PNG_LIBDEFLATE = 1, ///< libdeflate (whole-buffer): the fixed filters
+  SC_PNG_ISAL = 2,       ///< ISA-L's igzip (whole-buffer): the fixed filters
 } scPngDeflater;
 
 typedef struct scPngSettings {
-  int level;          ///< compression level, 0..9 (libpng's default 6)
-  scPngFilter filter; ///< row filter (libdeflate: not adaptive)
+  int level;          ///< compression level: 0..9 (libpng, libdeflate;
+                      ///< libpng's default 6), 0..3 (ISA-L)
+  scPngFilter filter; ///< row filter (libdeflate, ISA-L: not adaptive)
   scPngDeflater deflater; ///< default (0) libpng
 } scPngSettings;
 
-/// The settings chosen by measurement (docs/render.md): level 1, no row
-/// filter, libdeflate (7x faster than libpng's defaults, 1.4x faster than
-/// libpng at level 1; on rendered frames the files are smaller than
-/// libpng's at level 1).
+/// The settings chosen by measurement (docs/render.md): ISA-L's igzip at
+/// its level 1, no row filter (on rendered car frames 3.3x faster than
+/// libdeflate's fastest level, the file 15 % larger).
 scPngSettings sc_png_default_settings(void);
 
 /// libpng's own defaults: level 6, adaptive filtering.
