@@ -14,6 +14,7 @@
 // operations in each (no fused multiply-add), so the same bytes
 // (render_ground_test). isa.c picks one.
 #include <stdint.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "render_internal.h"
@@ -27,6 +28,9 @@ static const float kSubpixel = 0.75f; // strength of the sub-pixel blend
 static const int kStride[] = {1, 2, 3, 5, 8};
 enum { kSteps = sizeof kStride / sizeof kStride[0], kSearch = 8 };
 enum { kMaxWidth = 8192 }; // the renderer's largest image
+// With OpenGL's layer given: an edge of the drawing has at least this
+// range of its key (of 255) in the pixel's cross.
+enum { kLayerEdge = 8 };
 
 static inline int clampi(int v, int lo, int hi) {
   return v < lo ? lo : v > hi ? hi : v;
@@ -38,32 +42,44 @@ static inline float min2(float a, float b) { return a < b ? a : b; }
 static inline float max2(float a, float b) { return a > b ? a : b; }
 static inline float absf(float a) { return a < 0.0f ? -a : a; }
 
+// The range of the five values of a pixel's cross (centre, north, south,
+// east, west).
+static inline unsigned cross_range(unsigned m, unsigned nn, unsigned s,
+                                   unsigned e, unsigned ww, unsigned *top) {
+  unsigned lo = m < nn ? m : nn, hi = m > nn ? m : nn;
+  lo = lo < s ? lo : s;
+  hi = hi > s ? hi : s;
+  lo = lo < e ? lo : e;
+  hi = hi > e ? hi : e;
+  lo = lo < ww ? lo : ww;
+  hi = hi > ww ? hi : ww;
+  *top = hi;
+  return hi - lo;
+}
+
 // The pixels x0 <= x < x1 of row y (0 < y < h - 1, 0 < x0, x1 < w) whose
-// contrast makes them candidates, as flags, and with `drawn` only those
-// with a drawn pixel in their cross; plain integer loops the compiler
-// vectorises.
-static void candidates(const unsigned char *L, const unsigned char *drawn,
+// contrast makes them candidates, as flags, and with `layer` only those
+// where OpenGL's drawing has an edge too; plain integer loops the
+// compiler vectorises.
+static void candidates(const unsigned char *L, const unsigned char *layer,
                        int w, int y, int x0, int x1, unsigned char *flag) {
   const unsigned char *r0 = L + (size_t)(y - 1) * w, *r1 = r0 + w, *r2 = r1 + w;
-  if (drawn) {
-    const unsigned char *d0 = drawn + (size_t)(y - 1) * w, *d1 = d0 + w,
+  if (layer) {
+    const unsigned char *d0 = layer + (size_t)(y - 1) * w, *d1 = d0 + w,
                         *d2 = d1 + w;
-    for (int x = x0; x < x1; ++x)
-      flag[x] = d0[x] | d1[x - 1] | d1[x] | d1[x + 1] | d2[x];
+    for (int x = x0; x < x1; ++x) {
+      unsigned top;
+      flag[x] = (unsigned char)(cross_range(d1[x], d0[x], d2[x], d1[x + 1],
+                                            d1[x - 1], &top) >= kLayerEdge);
+    }
   }
   for (int x = x0; x < x1; ++x) {
-    unsigned m = r1[x], nn = r0[x], s = r2[x], e = r1[x + 1], ww = r1[x - 1];
-    unsigned lo = m < nn ? m : nn, hi = m > nn ? m : nn;
-    lo = lo < s ? lo : s;
-    hi = hi > s ? hi : s;
-    lo = lo < e ? lo : e;
-    hi = hi > e ? hi : e;
-    lo = lo < ww ? lo : ww;
-    hi = hi > ww ? hi : ww;
+    unsigned hi,
+        range = cross_range(r1[x], r0[x], r2[x], r1[x + 1], r1[x - 1], &hi);
     unsigned th = hi >> kThresholdShift;
     th = th > kThresholdMin ? th : kThresholdMin;
-    unsigned edge = hi - lo >= th;
-    flag[x] = (unsigned char)(drawn ? flag[x] & edge : edge);
+    unsigned edge = range >= th;
+    flag[x] = (unsigned char)(layer ? flag[x] & edge : edge);
   }
 }
 
@@ -71,8 +87,23 @@ static void candidates(const unsigned char *L, const unsigned char *drawn,
 #define FXAA_KERNEL sc_render_fxaa_sse2
 #endif
 
+// A blended pixel, kept until its row and the next are done (in place).
+typedef struct Blend {
+  int x;
+  unsigned char rgb[3];
+} Blend;
+
+static void apply(unsigned char *out, int w, int y, const Blend *b, int n) {
+  for (int k = 0; k < n; ++k)
+    memcpy(out + 3 * ((size_t)y * w + b[k].x), b[k].rgb, 3);
+}
+
 void FXAA_KERNEL(SC_FXAA_ARGS) {
-  memcpy(out, in, (size_t)w * h * 3);
+  // In place (out == in), each row's blends are written once the next row
+  // is done: until then the rows on either side read its pixels as they
+  // were drawn.
+  if (out != in)
+    memcpy(out, in, (size_t)w * h * 3);
   // Pixels on the image's border are left as they are.
   int x0 = rx0 > 1 ? rx0 : 1, y0 = ry0 > 1 ? ry0 : 1;
   int x1 = rx1 < w - 1 ? rx1 : w - 1, y1 = ry1 < h - 1 ? ry1 : h - 1;
@@ -93,13 +124,26 @@ void FXAA_KERNEL(SC_FXAA_ARGS) {
   }
   unsigned char flag_row[kMaxWidth];
   unsigned char *flag = flag_row;
+  Blend *pending[2] = {malloc(2 * sizeof(Blend) * (size_t)w), NULL};
+  if (!pending[0])
+    return; // (out of memory: the image as drawn)
+  pending[1] = pending[0] + w;
+  int npending[2] = {0, 0}, cur = 0;
   for (int y = y0; y < y1; ++y) {
-    candidates(luma, drawn, w, y, x0, x1, flag);
+    // row y - 2's blends: no row still to do reads them
+    apply(out, w, y - 2, pending[cur], npending[cur]);
+    npending[cur] = 0;
+    candidates(luma, layer, w, y, x0, x1, flag);
     for (int x = x0; x < x1; ++x) {
+      // Most pixels are no candidates: skip eight flags at a time.
+      uint64_t eight;
+      if (x + 8 <= x1 && (memcpy(&eight, flag + x, 8), eight == 0)) {
+        x += 7;
+        continue;
+      }
       if (!flag[x])
         continue;
       size_t i = (size_t)y * w + x;
-      unsigned char *o = out + 3 * i;
       const unsigned char *c = in + 3 * i;
       const unsigned char *L = luma;
       float m = L[i], nn = L[i - w], s = L[i + w], e = L[i + 1], ww = L[i - 1];
@@ -162,8 +206,15 @@ void FXAA_KERNEL(SC_FXAA_ARGS) {
         continue;
       const unsigned char *a = in + 3 * (size_t)((ptrdiff_t)i + across);
       int f = clampi((int)(blend * 256.0f + 0.5f), 0, 256);
+      Blend *b = &pending[cur][npending[cur]++];
+      b->x = x;
       for (int k = 0; k < 3; ++k)
-        o[k] = (unsigned char)((c[k] * (256 - f) + a[k] * f + 128) >> 8);
+        b->rgb[k] = (unsigned char)((c[k] * (256 - f) + a[k] * f + 128) >> 8);
     }
+    cur ^= 1; // the row's blends wait while the next row is done
   }
+  // the last two rows' (the older first)
+  apply(out, w, y1 - 2, pending[cur], npending[cur]);
+  apply(out, w, y1 - 1, pending[cur ^ 1], npending[cur ^ 1]);
+  free(pending[0]);
 }

@@ -39,7 +39,7 @@ static bool kernels(int isa, Kernels *k) {
 }
 
 bool sc_render_ground_under(unsigned char *rgba, unsigned char *rgb,
-                            unsigned char *luma, unsigned char *drawn, int rw,
+                            unsigned char *luma, unsigned char *layer, int rw,
                             int rh,
                             const scRenderGround *g, const scRenderView *v,
                             const scGroundLook *look, int isa) {
@@ -122,7 +122,7 @@ bool sc_render_ground_under(unsigned char *rgba, unsigned char *rgb,
     size_t top = (size_t)(rh - 1 - row) * rw; // the row's, top first
     kern.under(rgba + (size_t)row * rw * 4, colr, colg, colb,
                rgb ? rgb + top * 3 : NULL, rgb && luma ? luma + top : NULL,
-               rgb && luma && drawn ? drawn + top : NULL, rw);
+               rgb && luma && layer ? layer + top : NULL, rw);
   }
   free(col);
   return true;

@@ -96,7 +96,7 @@ static inline void under(const unsigned char *rgba, const float *restrict col_r,
                          const float *restrict col_g,
                          const float *restrict col_b, unsigned char *out,
                          unsigned char *restrict luma,
-                         unsigned char *restrict drawn, int w, int step) {
+                         unsigned char *restrict layer, int w, int step) {
   for (int x = 0; x < w; ++x) {
     uint32_t rest = 255u - rgba[4 * x + 3];
     uint32_t gr = (uint32_t)(col_r[x] * 255.0f + 0.5f);
@@ -116,14 +116,17 @@ static inline void under(const unsigned char *rgba, const float *restrict col_r,
       out[4 * x + 3] = 255;
     else if (luma)
       luma[x] = (unsigned char)((77u * r + 150u * g + 29u * b) >> 8);
-    if (step == 3 && drawn)
-      drawn[x] = rest != 255u;
+    if (step == 3 && layer) {
+      unsigned d = (77u * rgba[4 * x] + 150u * rgba[4 * x + 1] +
+                    29u * rgba[4 * x + 2]) >> 8;
+      layer[x] = (unsigned char)((rgba[4 * x + 3] + d + 1u) >> 1);
+    }
   }
 }
 
 void GROUND_UNDER(SC_GROUND_UNDER_ARGS) {
-  if (rgb && luma && drawn)
-    under(rgba, col_r, col_g, col_b, rgb, luma, drawn, w, 3);
+  if (rgb && luma && layer)
+    under(rgba, col_r, col_g, col_b, rgb, luma, layer, w, 3);
   else if (rgb && luma)
     under(rgba, col_r, col_g, col_b, rgb, luma, NULL, w, 3);
   else if (rgb)

@@ -29,15 +29,15 @@ int sc_render_isa_best(void) {
 
 void sc_render_fxaa(const unsigned char *in, unsigned char *out,
                     unsigned char *luma, bool luma_ready,
-                    const unsigned char *drawn, int w, int h, int x0, int y0,
+                    const unsigned char *layer, int w, int h, int x0, int y0,
                     int x1, int y1) {
-  sc_render_fxaa_isa(in, out, luma, luma_ready, drawn, w, h, x0, y0, x1, y1,
+  sc_render_fxaa_isa(in, out, luma, luma_ready, layer, w, h, x0, y0, x1, y1,
                      SC_ISA_BEST);
 }
 
 bool sc_render_fxaa_isa(const unsigned char *in, unsigned char *out,
                         unsigned char *luma, bool luma_ready,
-                        const unsigned char *drawn, int w, int h, int x0,
+                        const unsigned char *layer, int w, int h, int x0,
                         int y0, int x1, int y1, int isa) {
   if (isa == SC_ISA_BEST)
     isa = sc_render_isa_best();
@@ -45,17 +45,17 @@ bool sc_render_fxaa_isa(const unsigned char *in, unsigned char *out,
     return false;
 #ifdef SIDCAR_RENDER_X86
   if (isa == SC_ISA_AVX512) {
-    sc_render_fxaa_avx512(in, out, luma, luma_ready, drawn, w, h, x0, y0, x1,
+    sc_render_fxaa_avx512(in, out, luma, luma_ready, layer, w, h, x0, y0, x1,
                           y1);
     return true;
   }
   if (isa == SC_ISA_AVX2) {
-    sc_render_fxaa_avx2(in, out, luma, luma_ready, drawn, w, h, x0, y0, x1,
+    sc_render_fxaa_avx2(in, out, luma, luma_ready, layer, w, h, x0, y0, x1,
                           y1);
     return true;
   }
 #endif
-  sc_render_fxaa_sse2(in, out, luma, luma_ready, drawn, w, h, x0, y0, x1,
+  sc_render_fxaa_sse2(in, out, luma, luma_ready, layer, w, h, x0, y0, x1,
                           y1);
   return true;
 }

@@ -127,10 +127,11 @@ typedef struct scGroundLook {
 // isa: SC_ISA_BEST, or the kernel to use (false when the CPU lacks it).
 // rgb: NULL, or an RGB image (rw x rh, top row first) that receives the
 // result instead of the drawing, and luma (NULL, or rw x rh) its luma as
-// sc_render_fxaa computes it, and with luma, drawn (NULL, or rw x rh) 1
-// where OpenGL drew (alpha above 0), else 0.
+// sc_render_fxaa computes it, and with luma, layer (NULL, or rw x rh) the
+// drawing's key for fxaa: (alpha + the luma of its premultiplied colour +
+// 1) / 2, 0 where nothing was layer.
 bool sc_render_ground_under(unsigned char *rgba, unsigned char *rgb,
-                            unsigned char *luma, unsigned char *drawn, int rw,
+                            unsigned char *luma, unsigned char *layer, int rw,
                             int rh,
                             const scRenderGround *g, const scRenderView *v,
                             const scGroundLook *look, int isa);
@@ -167,7 +168,7 @@ void sc_render_ground_row_avx512(SC_GROUND_ROW_ARGS);
   unsigned char *rgba, const float *restrict col_r,                            \
       const float *restrict col_g, const float *restrict col_b,                \
       unsigned char *restrict rgb, unsigned char *restrict luma,               \
-      unsigned char *restrict drawn, int w
+      unsigned char *restrict layer, int w
 void sc_render_ground_under_sse2(SC_GROUND_UNDER_ARGS);
 void sc_render_ground_under_avx2(SC_GROUND_UNDER_ARGS);
 void sc_render_ground_under_avx512(SC_GROUND_UNDER_ARGS);
@@ -176,26 +177,28 @@ void sc_render_ground_under_avx512(SC_GROUND_UNDER_ARGS);
 
 // --- edge anti-aliasing (fxaa.c) --------------------------------------------
 
-// Reads the RGB image `in`, writes it to `out` (not the same buffer) with
-// the pixels of the rectangle x0 <= x < x1, y0 <= y < y1 smoothed; luma
-// is scratch of w * h bytes, or `in`'s luma already (luma_ready: made by
-// sc_render_ground_under). drawn: NULL, or w * h flags (top row first)
-// of where OpenGL drew over the CPU's ground: only a pixel with a drawn
-// one among itself and its four neighbours is smoothed (the ground is
-// anti-aliased already: its lines' contrast is no staircase).
+// Reads the RGB image `in`, writes it to `out` (the same buffer: in place)
+// with the pixels of the rectangle x0 <= x < x1, y0 <= y < y1 smoothed;
+// luma is scratch of w * h bytes, or `in`'s luma already (luma_ready: made
+// by sc_render_ground_under). layer: NULL, or w * h keys (top row first)
+// of OpenGL's drawing over the CPU's ground (sc_render_ground_under): only
+// a pixel whose cross (itself and its four neighbours) spans an edge of
+// the drawing, kLayerEdge of the key or more, is smoothed (the ground is
+// anti-aliased already: its lines, also seen through a translucent
+// visual, are no staircase).
 void sc_render_fxaa(const unsigned char *in, unsigned char *out,
                     unsigned char *luma, bool luma_ready,
-                    const unsigned char *drawn, int w, int h, int x0, int y0,
+                    const unsigned char *layer, int w, int h, int x0, int y0,
                     int x1, int y1);
 // ... with a given kernel (fxaa.c built for each; false when the CPU
 // lacks it).
 bool sc_render_fxaa_isa(const unsigned char *in, unsigned char *out,
                         unsigned char *luma, bool luma_ready,
-                        const unsigned char *drawn, int w, int h, int x0,
+                        const unsigned char *layer, int w, int h, int x0,
                         int y0, int x1, int y1, int isa);
 #define SC_FXAA_ARGS                                                           \
   const unsigned char *in, unsigned char *out, unsigned char *luma,            \
-      bool luma_ready, const unsigned char *drawn, int w, int h, int rx0,      \
+      bool luma_ready, const unsigned char *layer, int w, int h, int rx0,      \
       int ry0, int rx1, int ry1
 void sc_render_fxaa_sse2(SC_FXAA_ARGS);
 void sc_render_fxaa_avx2(SC_FXAA_ARGS);

@@ -71,9 +71,8 @@ struct scRenderer {
   OSMesaContext ctx;
   unsigned char *buffer; // rw * rh * 4, RGBA, bottom row first
   unsigned char *pixels; // width * height * 3, RGB, top row first
-  unsigned char *pre;    // the image before fxaa (NULL without it)
   unsigned char *luma;   // fxaa's scratch
-  unsigned char *drawn_mask; // fxaa's: where OpenGL drew over the CPU's ground
+  unsigned char *layer;  // fxaa's: OpenGL's drawing over the CPU's ground
   GpuMesh box, cone;
   GpuMesh cylinder[kLevels], sphere[kLevels]; // coarse to fine
   GLuint ground_prog;
@@ -315,12 +314,10 @@ scRenderer *sc_renderer_create(const scRendererDef *def, scError *err) {
   r->buffer = malloc((size_t)r->rw * r->rh * 4);
   r->pixels = calloc((size_t)def->width * def->height, 3);
   if (def->fxaa) {
-    r->pre = malloc((size_t)def->width * def->height * 3);
     r->luma = malloc((size_t)def->width * def->height);
-    r->drawn_mask = malloc((size_t)def->width * def->height);
+    r->layer = malloc((size_t)def->width * def->height);
   }
-  if (!r->buffer || !r->pixels || (def->fxaa && (!r->pre || !r->luma ||
-                                          !r->drawn_mask))) {
+  if (!r->buffer || !r->pixels || (def->fxaa && (!r->luma || !r->layer))) {
     sc_error_set(err, "render: out of memory for a %d x %d image", r->rw,
                  r->rh);
     sc_renderer_free(r);
@@ -387,9 +384,8 @@ void sc_renderer_free(scRenderer *r) {
     OSMesaDestroyContext(r->ctx);
   free(r->buffer);
   free(r->pixels);
-  free(r->pre);
   free(r->luma);
-  free(r->drawn_mask);
+  free(r->layer);
   free(r);
 }
 
@@ -1325,13 +1321,13 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
   }
   // Drawn at the image's size, the ground goes straight into the RGB image
   // (no downsampling to do); supersampled, into the drawing.
-  unsigned char *image = r->def.fxaa ? r->pre : r->pixels;
+  unsigned char *image = r->pixels;
   bool direct = cpu_ground && r->def.supersample == 1;
   if (cpu_ground &&
       !sc_render_ground_under(r->buffer, direct ? image : NULL,
-                              direct ? r->luma : NULL,
-                              direct ? r->drawn_mask : NULL, r->rw, r->rh, g, &v,
-                              &look, SC_ISA_BEST)) {
+                              direct && r->def.fxaa ? r->luma : NULL,
+                              direct && r->def.fxaa ? r->layer : NULL, r->rw,
+                              r->rh, g, &v, &look, SC_ISA_BEST)) {
     sc_error_set(err, "render: the ground cannot be drawn (out of memory, "
                       "or the target too far out for its grid)");
     return false;
@@ -1346,10 +1342,10 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
       rect[2] = r->def.width;
       rect[3] = r->def.height;
     }
-    sc_render_fxaa(r->pre, r->pixels, r->luma, direct,
-                   direct ? r->drawn_mask : NULL, r->def.width,
-                   r->def.height,
-                   rect[0], rect[1], rect[2], rect[3]);
+    // in place: the image as drawn is read until each row's blends land
+    sc_render_fxaa(image, image, r->luma, direct, direct ? r->layer : NULL,
+                   r->def.width, r->def.height, rect[0], rect[1], rect[2],
+                   rect[3]);
   }
   if (o->show_text)
     draw_overlay_text(r, s);

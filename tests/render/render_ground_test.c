@@ -187,9 +187,10 @@ static void test_kernels_agree(void) {
         same = same && luma[(size_t)y * rw + x] ==
                            (unsigned char)((77u * b[0] + 150u * b[1] +
                                             29u * b[2]) >> 8);
-        // ... and where OpenGL drew: the drawing's alpha above 0
+        // ... and the drawing's key for fxaa: (alpha + luma + 1) / 2
         const unsigned char *d = in + ((size_t)(rh - 1 - y) * rw + x) * 4;
-        same = same && drawn[(size_t)y * rw + x] == (d[3] != 0);
+        unsigned dl = (77u * d[0] + 150u * d[1] + 29u * d[2]) >> 8;
+        same = same && drawn[(size_t)y * rw + x] == (d[3] + dl + 1u) / 2u;
       }
     ENSURE(same);
     printf("  %s: the baseline's bytes\n", names[isa]);
@@ -224,35 +225,47 @@ static void test_fxaa_kernels_agree(void) {
   ENSURE(sc_render_fxaa_isa(in, base, luma, false, NULL, kW, kH, 0, 0, kW,
                             kH, SC_ISA_SSE2));
   ENSURE(memcmp(base, in, n) != 0); // it smoothed something
-  // With the drawn pixels given: a half of the image marked drawn (a
-  // diagonal band, so edges of both directions cross its border).
+  // With OpenGL's layer given: its key is the image's own luma in a
+  // diagonal band (edges of both directions cross its border) and flat
+  // elsewhere; a pixel is smoothed only where the key's range over its
+  // cross reaches 8 (fxaa.c's kLayerEdge).
   unsigned char *drawn = malloc((size_t)kW * kH), *all = malloc((size_t)kW * kH),
-                *masked = malloc(n), *with_all = malloc(n);
-  ENSURE(drawn && all && masked && with_all);
+                *masked = malloc(n), *with_all = malloc(n), *inplace = malloc(n);
+  ENSURE(drawn && all && masked && with_all && inplace);
   for (int y = 0; y < kH; ++y)
-    for (int x = 0; x < kW; ++x)
-      drawn[(size_t)y * kW + x] = (unsigned char)((x + 2 * y) % 200 < 100);
-  memset(all, 1, (size_t)kW * kH);
+    for (int x = 0; x < kW; ++x) {
+      size_t i = (size_t)y * kW + x;
+      unsigned l = (77u * in[3 * i] + 150u * in[3 * i + 1] + 29u * in[3 * i + 2]) >> 8;
+      all[i] = (unsigned char)l;
+      drawn[i] = (unsigned char)((x + 2 * y) % 200 < 100 ? l : 40);
+    }
   ENSURE(sc_render_fxaa_isa(in, masked, luma, false, drawn, kW, kH, 0, 0, kW,
                             kH, SC_ISA_SSE2));
   ENSURE(sc_render_fxaa_isa(in, with_all, luma, false, all, kW, kH, 0, 0, kW,
                             kH, SC_ISA_SSE2));
-  ENSURE(memcmp(with_all, base, n) == 0); // all drawn: as no mask
+  // every edge of the image an edge of the layer: as no layer
+  ENSURE(memcmp(with_all, base, n) == 0);
   long kept = 0, smoothed = 0;
   for (int y = 1; y < kH - 1; ++y)
     for (int x = 1; x < kW - 1; ++x) {
       size_t i = (size_t)y * kW + x;
-      bool near = drawn[i] | drawn[i - 1] | drawn[i + 1] | drawn[i - kW] |
-                  drawn[i + kW];
+      const unsigned char c[5] = {drawn[i], drawn[i - 1], drawn[i + 1],
+                                  drawn[i - kW], drawn[i + kW]};
+      int lo = 255, hi = 0;
+      for (int k = 0; k < 5; ++k) {
+        lo = c[k] < lo ? c[k] : lo;
+        hi = c[k] > hi ? c[k] : hi;
+      }
+      bool edge = hi - lo >= 8;
       bool changed = memcmp(masked + 3 * i, in + 3 * i, 3) != 0;
-      // nothing drawn in its cross: the pixel as it was; else as unmasked
-      ENSURE(near || !changed);
-      if (near)
+      // no edge of the layer in its cross: as drawn; else as with none
+      ENSURE(edge || !changed);
+      if (edge)
         ENSURE(memcmp(masked + 3 * i, base + 3 * i, 3) == 0);
-      kept += !near && memcmp(base + 3 * i, in + 3 * i, 3) != 0;
+      kept += !edge && memcmp(base + 3 * i, in + 3 * i, 3) != 0;
       smoothed += changed;
     }
-  ENSURE(kept > 0 && smoothed > 0); // the mask decided some pixels
+  ENSURE(kept > 0 && smoothed > 0); // the layer decided some pixels
   const char *names[] = {"sse2", "avx2", "avx512"};
   for (int isa = SC_ISA_SSE2; isa <= SC_ISA_AVX512; ++isa) {
     if (!sc_render_isa_has(isa)) {
@@ -265,6 +278,15 @@ static void test_fxaa_kernels_agree(void) {
     ENSURE(sc_render_fxaa_isa(in, other, luma, false, drawn, kW, kH, 0, 0, kW,
                               kH, isa));
     ENSURE(memcmp(masked, other, n) == 0);
+    // in place: the same bytes as into another image
+    memcpy(inplace, in, n);
+    ENSURE(sc_render_fxaa_isa(inplace, inplace, luma, false, NULL, kW, kH, 0,
+                              0, kW, kH, isa));
+    ENSURE(memcmp(base, inplace, n) == 0);
+    memcpy(inplace, in, n);
+    ENSURE(sc_render_fxaa_isa(inplace, inplace, luma, false, drawn, kW, kH, 0,
+                              0, kW, kH, isa));
+    ENSURE(memcmp(masked, inplace, n) == 0);
     for (size_t i = 0; i < (size_t)kW * kH; ++i)
       luma[i] = (unsigned char)((77u * in[3 * i] + 150u * in[3 * i + 1] +
                                  29u * in[3 * i + 2]) >> 8);
@@ -281,6 +303,7 @@ static void test_fxaa_kernels_agree(void) {
   free(all);
   free(masked);
   free(with_all);
+  free(inplace);
   sc_renderer_free(r);
 }
 
