@@ -542,6 +542,60 @@ static void grow_box(const Item *it, double lo[3], double hi[3]) {
   }
 }
 
+// Whether item a lies inside the box item b: the corners of a's mesh
+// bounds, in b's frame, within b's (a box is convex: a's mesh lies in its
+// bounds, so a lies in b).
+static bool inside_box(const Item *a, const Item *b) {
+  const double *m = b->m;
+  // b's columns x, y, z (its size in them) and origin: invert the 3 x 3.
+  double c00 = m[5] * m[10] - m[9] * m[6], c01 = m[9] * m[2] - m[1] * m[10],
+         c02 = m[1] * m[6] - m[5] * m[2];
+  double det = m[0] * c00 + m[4] * c01 + m[8] * c02;
+  if (!(fabs(det) > 1e-300))
+    return false;
+  double inv[9] = {c00 / det,
+                   c01 / det,
+                   c02 / det,
+                   (m[8] * m[6] - m[4] * m[10]) / det,
+                   (m[0] * m[10] - m[8] * m[2]) / det,
+                   (m[4] * m[2] - m[0] * m[6]) / det,
+                   (m[4] * m[9] - m[8] * m[5]) / det,
+                   (m[8] * m[1] - m[0] * m[9]) / det,
+                   (m[0] * m[5] - m[4] * m[1]) / det};
+  for (int c = 0; c < 8; ++c) {
+    double v[3] = {c & 1 ? a->mesh->hi[0] : a->mesh->lo[0],
+                   c & 2 ? a->mesh->hi[1] : a->mesh->lo[1],
+                   c & 4 ? a->mesh->hi[2] : a->mesh->lo[2]};
+    double w[3];
+    for (int i = 0; i < 3; ++i)
+      w[i] = a->m[i] * v[0] + a->m[4 + i] * v[1] + a->m[8 + i] * v[2] +
+             a->m[12 + i] - m[12 + i];
+    for (int i = 0; i < 3; ++i) {
+      // row i of the inverse: inv[i], inv[3 + i], inv[6 + i] (column-major)
+      double u = inv[i] * w[0] + inv[3 + i] * w[1] + inv[6 + i] * w[2];
+      if (!(u >= b->mesh->lo[i] && u <= b->mesh->hi[i]))
+        return false;
+    }
+  }
+  return true;
+}
+
+// Items whose shadow another's covers: those inside a box item (of two
+// boxes inside each other, the later one). The shadow is written, not
+// blended, so leaving them out changes no pixel.
+static bool *shadowed_by_others(const scRenderer *r, const Item *items,
+                                int count) {
+  bool *skip = calloc((size_t)(count > 0 ? count : 1), sizeof *skip);
+  if (!skip)
+    return NULL;
+  for (int a = 0; a < count; ++a)
+    for (int b = 0; b < count && !skip[a]; ++b)
+      if (b != a && items[b].mesh == &r->box && inside_box(&items[a], &items[b]))
+        skip[a] = items[a].mesh != &r->box || b < a ||
+                  !inside_box(&items[b], &items[a]);
+  return skip;
+}
+
 static bool check_scene(const scRenderScene *s, scError *err) {
   if (s->model) {
     if (!s->link_pose || s->nlink != s->model->nlink) {
@@ -1213,7 +1267,10 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
     glColor4f(0.0f, 0.0f, 0.0f, kShadowAlpha);
     glPushMatrix();
     glMultMatrixd(sm);
+    bool *skip = shadowed_by_others(r, items, count);
     for (int i = 0; i < count; ++i) {
+      if (skip && skip[i])
+        continue;
       Item coarse = coarsest(r, &items[i]);
       if (coarse.closed) {
         glEnable(GL_CULL_FACE);
@@ -1226,6 +1283,7 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
       draw_mesh(coarse.mesh);
       glPopMatrix();
     }
+    free(skip);
     glPopMatrix();
     glDisable(GL_CULL_FACE);
     glFogfv(GL_FOG_COLOR, kBackground);
