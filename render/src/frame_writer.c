@@ -383,8 +383,7 @@ scFrameWriter *sc_frame_writer_create(const scFrameWriterDef *def,
   return w;
 }
 
-bool sc_frame_writer_push(scFrameWriter *w, const unsigned char *rgb,
-                          scError *err) {
+unsigned char *sc_frame_writer_slot(scFrameWriter *w, scError *err) {
   pthread_mutex_lock(&w->mu);
   while (w->queued == w->nslot && !w->failed)
     pthread_cond_wait(&w->not_full, &w->mu);
@@ -392,19 +391,32 @@ bool sc_frame_writer_push(scFrameWriter *w, const unsigned char *rgb,
     if (err)
       *err = w->err;
     pthread_mutex_unlock(&w->mu);
-    return false;
+    return NULL;
   }
   int at = (w->head + w->queued) % w->nslot;
   pthread_mutex_unlock(&w->mu);
   // The slot is free: the worker only reads queued slots, and only this
   // (the one pushing) thread adds them.
-  memcpy(w->slot[at], rgb, w->frame_bytes);
+  return w->slot[at];
+}
+
+void sc_frame_writer_queue(scFrameWriter *w) {
+  pthread_mutex_lock(&w->mu);
+  int at = (w->head + w->queued) % w->nslot;
   w->slot_index[at] = w->def.first_index + w->pushed;
   w->pushed++;
-  pthread_mutex_lock(&w->mu);
   w->queued++;
   pthread_cond_signal(&w->not_empty);
   pthread_mutex_unlock(&w->mu);
+}
+
+bool sc_frame_writer_push(scFrameWriter *w, const unsigned char *rgb,
+                          scError *err) {
+  unsigned char *slot = sc_frame_writer_slot(w, err);
+  if (!slot)
+    return false;
+  memcpy(slot, rgb, w->frame_bytes);
+  sc_frame_writer_queue(w);
   return true;
 }
 

@@ -1046,7 +1046,8 @@ int sc_render_overlay_lines(const scRenderOverlay *o,
   return n;
 }
 
-static void draw_overlay_text(scRenderer *r, const scRenderScene *s) {
+static void draw_overlay_text(const scRenderer *r, const scRenderScene *s,
+                              unsigned char *image) {
   char lines[SC_RENDER_MAX_LINES][SC_RENDER_LINE];
   int n = sc_render_overlay_lines(&s->overlay, lines);
   if (n == 0)
@@ -1064,11 +1065,11 @@ static void draw_overlay_text(scRenderer *r, const scRenderScene *s) {
       longest = len;
   }
   static const unsigned char panel[3] = {16, 18, 22}, ink[3] = {242, 242, 242};
-  sc_render_fill_rect(r->pixels, w, h, margin, margin,
+  sc_render_fill_rect(image, w, h, margin, margin,
                       longest * cw - scale + 2 * pad,
                       n * lh - 3 * scale + 2 * pad, panel, 0.6);
   for (int i = 0; i < n; ++i)
-    sc_render_draw_text(r->pixels, w, h, margin + pad, margin + pad + i * lh,
+    sc_render_draw_text(image, w, h, margin + pad, margin + pad + i * lh,
                         scale, ink, lines[i]);
 }
 
@@ -1134,6 +1135,11 @@ static bool edge_rect(const scRenderScene *s, const scRenderView *v,
 }
 
 bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
+  return sc_render_frame_into(r, s, r->pixels, err);
+}
+
+bool sc_render_frame_into(scRenderer *r, const scRenderScene *s,
+                          unsigned char *image, scError *err) {
   if (!check_scene(s, err) || !make_current(r, err))
     return false;
   int count = 0;
@@ -1379,7 +1385,6 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
   }
   // Drawn at the image's size, the ground goes straight into the RGB image
   // (no downsampling to do); supersampled, into the drawing.
-  unsigned char *image = r->pixels;
   bool direct = cpu_ground && r->def.supersample == 1;
   if (cpu_ground &&
       !sc_render_ground_under(r->buffer, direct ? image : NULL,
@@ -1406,7 +1411,7 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
                    rect[3]);
   }
   if (o->show_text)
-    draw_overlay_text(r, s);
+    draw_overlay_text(r, s, image);
   return true;
 }
 

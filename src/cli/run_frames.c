@@ -102,9 +102,12 @@ static bool draw(scRunFrames *f, const Snapshot *snap, scError *err) {
     f->camera_fixed = true;
     s.camera = f->camera;
   }
-  if (!sc_render_frame(f->renderer, &s, err)) return false;
+  // Drawn straight into the writer's next slot: no copy of the image.
+  unsigned char *slot = sc_frame_writer_slot(f->writer, err);
+  if (!slot || !sc_render_frame_into(f->renderer, &s, slot, err)) return false;
+  sc_frame_writer_queue(f->writer);
   f->drawn++;
-  return sc_frame_writer_push(f->writer, sc_renderer_pixels(f->renderer), err);
+  return true;
 }
 
 // The render thread: draws the queued snapshots in order until closed;

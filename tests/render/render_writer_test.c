@@ -172,7 +172,10 @@ static void test_png_write(void) {
   ENSURE(strstr(err.message, "x.png") != NULL);
 }
 
-static bool write_frames(const char *dir, int n, int first, scError *err) {
+// Frames 0..n-1 (make_frame), pushed; with in_slot, every other one made
+// in the writer's slot instead (sc_frame_writer_slot, _queue).
+static bool write_frames_by(const char *dir, int n, int first, bool in_slot,
+                            scError *err) {
   scFrameWriterDef def = sc_frame_writer_default_def(kW, kH);
   def.frames_dir = dir;
   def.first_index = first;
@@ -183,6 +186,15 @@ static bool write_frames(const char *dir, int n, int first, scError *err) {
   unsigned char rgb[kW * kH * 3];
   bool ok = true;
   for (int i = 0; i < n && ok; ++i) {
+    if (in_slot && i % 2 == 0) {
+      unsigned char *slot = sc_frame_writer_slot(w, err);
+      ok = slot != NULL;
+      if (ok) {
+        make_frame(slot, i);
+        sc_frame_writer_queue(w);
+      }
+      continue;
+    }
     make_frame(rgb, i);
     ok = sc_frame_writer_push(w, rgb, err);
   }
@@ -190,12 +202,17 @@ static bool write_frames(const char *dir, int n, int first, scError *err) {
   return sc_frame_writer_close(w, err) && ok;
 }
 
+static bool write_frames(const char *dir, int n, int first, scError *err) {
+  return write_frames_by(dir, n, first, false, err);
+}
+
 static void test_frames_in_order_and_identical(void) {
   char a[128], b[128];
   snprintf(a, sizeof a, "%s/run_a", g_dir);
   snprintf(b, sizeof b, "%s/run_b/", g_dir); // a trailing slash is fine
   scError err = {{0}};
-  bool ok = write_frames(a, 7, 0, &err) && write_frames(b, 7, 0, &err);
+  // (the second run fills every other frame in the writer's own slot)
+  bool ok = write_frames(a, 7, 0, &err) && write_frames_by(b, 7, 0, true, &err);
   if (!ok)
     fprintf(stderr, "%s\n", err.message);
   ENSURE(ok);

@@ -217,6 +217,13 @@ typedef struct scRenderView {
 /// undefined.
 bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err);
 
+/// sc_render_frame with the image written to `rgb` (width * height * 3
+/// bytes, RGB, top row first) instead: a frame writer's slot
+/// (sc_frame_writer_slot) takes it without a copy. sc_renderer_pixels is
+/// left as it was.
+bool sc_render_frame_into(scRenderer *r, const scRenderScene *s,
+                          unsigned char *rgb, scError *err);
+
 /// The view sc_render_frame would use for `s` (it loads meshes, as their
 /// size counts in the framing).
 bool sc_render_view(scRenderer *r, const scRenderScene *s, scRenderView *out,
@@ -319,6 +326,14 @@ scFrameWriter *sc_frame_writer_create(const scFrameWriterDef *def,
 /// first). False with the worker's message once writing has failed.
 bool sc_frame_writer_push(scFrameWriter *w, const unsigned char *rgb,
                           scError *err);
+
+/// The same as push without the copy: the next free slot (waits while the
+/// queue is full) to be filled with one frame and handed over by
+/// sc_frame_writer_queue; NULL with the worker's message once writing has
+/// failed. Between the two calls nothing else may push.
+unsigned char *sc_frame_writer_slot(scFrameWriter *w, scError *err);
+/// Queues the slot that sc_frame_writer_slot gave, filled.
+void sc_frame_writer_queue(scFrameWriter *w);
 
 /// Frames pushed so far.
 long sc_frame_writer_count(const scFrameWriter *w);
