@@ -68,18 +68,24 @@ static void candidates(const unsigned char *L, const unsigned char *layer,
     const unsigned char *d0 = layer + (size_t)(y - 1) * w, *d1 = d0 + w,
                         *d2 = d1 + w;
     for (int x = x0; x < x1; ++x) {
-      unsigned top;
-      flag[x] = (unsigned char)(cross_range(d1[x], d0[x], d2[x], d1[x + 1],
-                                            d1[x - 1], &top) >= kLayerEdge);
+      unsigned top, hi;
+      unsigned edge_drawn =
+          cross_range(d1[x], d0[x], d2[x], d1[x + 1], d1[x - 1], &top) >=
+          kLayerEdge;
+      unsigned range =
+          cross_range(r1[x], r0[x], r2[x], r1[x + 1], r1[x - 1], &hi);
+      unsigned th = hi >> kThresholdShift;
+      th = th > kThresholdMin ? th : kThresholdMin;
+      flag[x] = (unsigned char)(edge_drawn & (range >= th));
     }
+    return;
   }
   for (int x = x0; x < x1; ++x) {
     unsigned hi,
         range = cross_range(r1[x], r0[x], r2[x], r1[x + 1], r1[x - 1], &hi);
     unsigned th = hi >> kThresholdShift;
     th = th > kThresholdMin ? th : kThresholdMin;
-    unsigned edge = range >= th;
-    flag[x] = (unsigned char)(layer ? flag[x] & edge : edge);
+    flag[x] = (unsigned char)(range >= th);
   }
 }
 
