@@ -37,6 +37,8 @@ static const double kEdgePx = 6.0;
 static const GLfloat kBackground[4] = {0.80f, 0.84f, 0.88f, 1.0f};
 static const double kDefaultColour[4] = {0.72, 0.72, 0.74, 1.0};
 static const double kArrowColour[4] = {1.0, 0.55, 0.05, 1.0};
+// Force arrows' shaft and head radii, as fractions of the model's radius.
+static const double kArrowShaft = 0.008, kArrowHead = 0.022;
 // The key light comes from above the default camera's side (azimuth 60
 // deg), the fill from its right, so that the faces in view differ.
 static const double kKeyDir[3] = {0.45, 0.55, 1.0};
@@ -909,7 +911,7 @@ static double farthest_drawn(const double lo[3], const double hi[3],
 
 static void draw_arrows(scRenderer *r, const scRenderOverlay *o,
                         double radius) {
-  double rs = 0.008 * radius, rh = 0.022 * radius;
+  double rs = kArrowShaft * radius, rh = kArrowHead * radius;
   glColor4dv(kArrowColour);
   for (int a = 0; a < o->narrow; ++a) {
     const double *p = o->arrow[a].point, *f = o->arrow[a].force;
@@ -1073,24 +1075,27 @@ static void draw_overlay_text(const scRenderer *r, const scRenderScene *s,
                         scale, ink, lines[i]);
 }
 
-// The image rectangle [px] that holds everything that can have hard
-// edges: the visuals' bounding box, its shadow on the ground and the
-// arrows (the ground's grid is smooth already, the sky flat). fxaa works
-// only there. False when a point is behind the camera: the whole image.
+// The image rectangle [px] that holds everything OpenGL draws, the hard
+// edges that fxaa smooths: the visuals' box lo..hi, with the shadow its
+// projection onto the ground along the key light, and each force arrow
+// within a capsule of radius head_m about its ends (the cubes of that
+// half-size about them), with 3 px for rounding. Points in front of the
+// eye project to the hull of their corners; false (use the whole image)
+// if one is not in front.
 static bool edge_rect(const scRenderScene *s, const scRenderView *v,
                       const double lo[3], const double hi[3], bool shadow,
-                      int rect[4]) {
+                      double head_m, int rect[4]) {
   double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
   double sm[16];
   if (shadow)
     shadow_matrix(&s->ground, sm);
-  int npoint = lo[0] <= hi[0] ? 8 : 0;
+  int nbox = lo[0] <= hi[0] ? 8 * (shadow ? 2 : 1) : 0;
   const scRenderOverlay *o = &s->overlay;
   int narrow = o->show_arrows ? o->narrow : 0;
-  for (int k = 0; k < npoint * (shadow ? 2 : 1) + 2 * narrow; ++k) {
+  for (int k = 0; k < nbox + 16 * narrow; ++k) {
     double p[3];
-    if (k < npoint * (shadow ? 2 : 1)) {
-      int c = k % 8;
+    int c = k % 8;
+    if (k < nbox) {
       p[0] = c & 1 ? hi[0] : lo[0];
       p[1] = c & 2 ? hi[1] : lo[1];
       p[2] = c & 4 ? hi[2] : lo[2];
@@ -1103,11 +1108,12 @@ static bool edge_rect(const scRenderScene *s, const scRenderView *v,
           p[i] = q[i] / q[3];
       }
     } else {
-      int a = (k - npoint * (shadow ? 2 : 1)) / 2;
-      bool tip = (k - npoint * (shadow ? 2 : 1)) % 2;
+      int a = (k - nbox) / 16;
+      bool tip = (k - nbox) / 8 % 2;
       for (int i = 0; i < 3; ++i)
         p[i] = o->arrow[a].point[i] +
-               (tip ? o->arrow_m_per_n * o->arrow[a].force[i] : 0.0);
+               (tip ? o->arrow_m_per_n * o->arrow[a].force[i] : 0.0) +
+               (c & (1 << i) ? head_m : -head_m);
     }
     double q[2];
     if (!sc_render_project(v, p, q) || !isfinite(q[0]) || !isfinite(q[1]))
@@ -1117,14 +1123,13 @@ static bool edge_rect(const scRenderScene *s, const scRenderView *v,
     x1 = fmax(x1, q[0]);
     y1 = fmax(y1, q[1]);
   }
-  // A margin for the arrows' thickness and rounding.
-  const double m = 0.05 * (v->width + v->height) * (narrow > 0) + 3.0;
+  const double m = 3.0; // rounding, and a pixel's reach
   x0 = fmax(x0 - m, 0.0);
   y0 = fmax(y0 - m, 0.0);
   x1 = fmin(x1 + m, (double)v->width);
   y1 = fmin(y1 + m, (double)v->height);
   if (!(x0 < x1 && y0 < y1)) {
-    rect[0] = rect[1] = rect[2] = rect[3] = 0; // nothing to smooth
+    rect[0] = rect[1] = rect[2] = rect[3] = 0; // nothing drawn in view
     return true;
   }
   rect[0] = (int)floor(x0);
@@ -1182,6 +1187,17 @@ bool sc_render_frame_into(scRenderer *r, const scRenderScene *s,
   glClearStencil(0);
   glClearDepth(1.0);
   glDepthMask(GL_TRUE);
+  // Everything OpenGL draws this frame lies in rect (image pixels): fxaa
+  // works there. The clear is of all of it: a scissored clear, of only
+  // where this frame and the last drew, cost llvmpipe more than a whole
+  // one (4.3 against 3.1 ms of its thread a car frame).
+  bool shadow_cast = g->show && g->shadow && count > 0 && light_above(g);
+  int rect[4] = {0, 0, r->def.width, r->def.height};
+  if (!edge_rect(s, &v, lo, hi, shadow_cast, kArrowHead * radius, rect)) {
+    rect[0] = rect[1] = 0;
+    rect[2] = r->def.width;
+    rect[3] = r->def.height;
+  }
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   glMatrixMode(GL_PROJECTION);
   glLoadMatrixd(proj);
@@ -1218,7 +1234,6 @@ bool sc_render_frame_into(scRenderer *r, const scRenderScene *s,
   // from the model): nearer, its factor is 1 and it changes no pixel, but
   // llvmpipe's per-fragment fog costs about 1 ms a 1280 x 720 car frame.
   // (The ground's fog is the CPU's or the shader's own.)
-  bool shadow_cast = g->show && g->shadow && count > 0 && light_above(g);
   if (count == 0 ||
       farthest_drawn(lo, hi, g, shadow_cast, v.eye) >= 0.999 * fog_start)
     glEnable(GL_FOG);
@@ -1398,13 +1413,6 @@ bool sc_render_frame_into(scRenderer *r, const scRenderScene *s,
   if (!direct)
     downsample(r, image);
   if (r->def.fxaa) {
-    int rect[4] = {0, 0, r->def.width, r->def.height};
-    bool shadow = g->show && g->shadow && count > 0 && light_above(g);
-    if (!edge_rect(s, &v, lo, hi, shadow, rect)) {
-      rect[0] = rect[1] = 0;
-      rect[2] = r->def.width;
-      rect[3] = r->def.height;
-    }
     // in place: the image as drawn is read until each row's blends land
     sc_render_fxaa(image, image, r->luma, direct, direct ? r->layer : NULL,
                    r->def.width, r->def.height, rect[0], rect[1], rect[2],
