@@ -104,17 +104,6 @@ typedef enum scSidScheme {
 /// frequency (and less below, more above it).
 #define SC_SID_VISCOUS_OMEGA (2.0 * 3.14159265358979323846 * 10.0)
 
-/// The settle's least omega_1 [rad/s] (sc_sid_relax_step). y follows x - z
-/// with the lag 1 / omega_1, so a low omega_1 keeps y, and the damping
-/// sqrt(|y v|) with it, for 1 / omega_1 after the motion: the creep that
-/// a settle's tail then decays at about omega_1 (the global car's bushings
-/// have 2 rad/s: its front arms crept at 1.7 1/s for the last 4 s of a 6 s
-/// settle). 50 rad/s lets y fade 15 times faster than the settle's own
-/// damping (time constant 0.3 s, src/sim/sim.c) takes the motion; measured
-/// on startup_flat (simulated time to rest): 6.03 s at the car's own
-/// 2 rad/s, 4.15, 3.97, 3.96 and 4.35 s at 10, 30, 50 and 100 rad/s
-/// (docs/architecture.md).
-#define SC_SID_RELAX_OMEGA1 50.0
 
 /// Parameters of one SID channel (part of the model: never written by a run).
 typedef struct scSidParams {
@@ -258,15 +247,20 @@ scSidForce sc_sid_step(const scSidParams *p, scSidState *s, double x,
                        double v, double dt);
 
 /// The step of a search of the static equilibrium (a settle), whatever the
-/// scheme: the paper's law (the exact scheme; the paper scheme stays
-/// itself) on the state s, with omega_1 at least SC_SID_RELAX_OMEGA1. The
-/// equilibrium is the springs' whatever the damping; the paper's y decays
-/// to 0 at rest, so its sqrt(|y v|) term fades as the motion does and the
-/// search converges where another scheme's persisting y would hold a slow
-/// creep. Afterwards the state is put at rest there for the element's own
-/// scheme (sc_sid_state_settled).
+/// scheme: a viscous damper, the backbone spl(x) and c v with
+/// c = k_s(x) tg(phi) / SC_SID_VISCOUS_OMEGA, the loss factor tg(phi) at
+/// 10 Hz (as SC_SID_VISCOUS, but with k_s at the deflection, as SID's
+/// damping has it: a strut spring's k_s(0) is its rebound stop's). The equilibrium is the springs' whatever the
+/// damping, and a viscous damper holds no memory: the paper's
+/// sqrt(|y v|), whose y lags the motion by 1 / omega_1, kept a creep of the
+/// global car's strut rods on their top mounts that decayed at 2 1/s
+/// (docs/architecture.md). The state s is not stepped (only its table
+/// search hint moves): afterwards it is put at rest for the element's own scheme
+/// (sc_sid_state_settled). The caller limits the damping to the one-step
+/// stop (src/ode/damping_cap.h, sc_ode_damping_limit): at k dt^2 / m near
+/// its bound of 4, c dt / m alone would be far above 2.
 scSidForce sc_sid_relax_step(const scSidParams *p, scSidState *s, double x,
-                             double v, double dt);
+                             double v);
 
 /// Damping stiffness k_s [N/m] at x for these parameters.
 double sc_sid_damping_stiffness(const scSidParams *p, double x);

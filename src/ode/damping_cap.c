@@ -55,9 +55,13 @@ double sc_ode_point_mobility(dBodyID b, const double p[3], const double d[3]) {
 
 double sc_ode_damping_cap(const scSidParams *p, double f_d, double v,
                           double mobility, double dt) {
-  if ((p->scheme != SC_SID_REVERSAL && p->scheme != SC_SID_TRACKING) ||
-      !(mobility > 0.0) || !(dt > 0.0))
+  if (p->scheme != SC_SID_REVERSAL && p->scheme != SC_SID_TRACKING)
     return f_d;
+  return sc_ode_damping_limit(f_d, v, mobility, dt);
+}
+
+double sc_ode_damping_limit(double f_d, double v, double mobility, double dt) {
+  if (!(mobility > 0.0) || !(dt > 0.0)) return f_d;
   double limit = fabs(v) / (mobility * dt);
   return f_d > limit ? limit : f_d < -limit ? -limit : f_d;
 }

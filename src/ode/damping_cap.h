@@ -37,4 +37,8 @@ double sc_ode_turn_mobility(dBodyID b, const double a[3]);
 double sc_ode_damping_cap(const scSidParams *p, double f_d, double v,
                           double mobility, double dt);
 
+/// f_d limited to |v| / (mobility dt) whatever the scheme: the cap of a
+/// settle's viscous step (sc_sid_relax_step), f_d itself for mobility 0.
+double sc_ode_damping_limit(double f_d, double v, double mobility, double dt);
+
 #endif

@@ -414,12 +414,12 @@ scSidForce sc_sid_step(const scSidParams *p, scSidState *s, double x,
 }
 
 scSidForce sc_sid_relax_step(const scSidParams *p, scSidState *s, double x,
-                             double v, double dt) {
-  if ((p->scheme == SC_SID_EXACT || p->scheme == SC_SID_PAPER) &&
-      p->omega1 >= SC_SID_RELAX_OMEGA1)
-    return sc_sid_step(p, s, x, v, dt);
-  scSidParams relax = *p;
-  if (p->scheme != SC_SID_PAPER) relax.scheme = SC_SID_EXACT;
-  relax.omega1 = fmax(p->omega1, SC_SID_RELAX_OMEGA1);
-  return sc_sid_step(&relax, s, x, v, dt);
+                             double v) {
+  scSidForce out;
+  double tangent;
+  out.spring = sc_curve_eval_hint(&p->curve, x, &tangent, &s->c_table_hint);
+  out.damping = sc_sid_damping_stiffness(p, x) * p->loss /
+                SC_SID_VISCOUS_OMEGA * v;
+  out.total = out.spring + out.damping;
+  return out;
 }

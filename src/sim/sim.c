@@ -351,13 +351,14 @@ static void settle_hooks(scSim *s, bool begin) {
 // decays with this time constant [s], at any speed (threshold 0; ODE's
 // default leaves speeds under 0.01 undamped, where a settle ends). A free
 // rotor (a gearbox shaft in neutral) and a tire's lateral spring (undamped
-// at rest) would else creep for seconds; near the critical damping of the
-// car's slowest modes (about 1 Hz): 0.1 s and 1 s settle slower
-// (docs/architecture.md). With the settle's SID memory at 50 rad/s
-// (SC_SID_RELAX_OMEGA1) 0.2 s settles startup_flat in 3.08 s against
-// 3.97 s, but makes the idle after it sensitive to a 1e-9 change of the
-// block's mass (0.33 of the idle golden's tolerance against 0.07).
-static const double kSettleDampingTime = 0.3;
+// at rest) would else creep for seconds. With the SID elements viscous in
+// the settle (sc_sid_relax_step) 0.1 s is near the critical damping of the
+// global car's slowest mode (1.3 Hz: zeta = 1 / (2 tau omega) = 0.6 from
+// this damping alone): startup_flat rests after 2.18 s simulated, against
+// 2.98, 2.29, 2.61 and 3.95 s with 0.08, 0.12, 0.15 and 0.3 s (below 0.1 s
+// the overdamped motions, decaying at about omega^2 tau, take over;
+// docs/architecture.md).
+static const double kSettleDampingTime = 0.1;
 
 // Each body's own damping (linear, angular and their thresholds), kept
 // while the settle's is on: `saved` holds 4 values a body, or is NULL when

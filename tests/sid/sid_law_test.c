@@ -364,6 +364,32 @@ static void test_viscous_baseline(void) {
   ENSURE(f.damping == 0.0);
 }
 
+// The settle's step (sc_sid_relax_step): whatever the scheme, the
+// backbone and a viscous c v with c = k_s(x) tg(phi) / (2 pi 10 Hz), k_s
+// at the deflection (in a stop the secant's); the state is not stepped
+// (y, z and the element time stay), so the settle leaves no memory.
+static void test_relax_step_is_viscous(void) {
+  const scSidScheme schemes[] = {SC_SID_EXACT, SC_SID_TRACKING,
+                                 SC_SID_REVERSAL, SC_SID_LADDER};
+  for (size_t i = 0; i < sizeof schemes / sizeof *schemes; ++i) {
+    scSidParams p = appendix_params(schemes[i]);
+    scSidState s = sc_sid_state_settled(&p, 0.01);
+    s.y = 1e-3; // a memory the paper's law would damp with
+    scSidState before = s;
+    double x = 0.05, v = -0.2; // 0.02 into the stop
+    double spring = sc_curve_force(&p.curve, x);
+    double ks = spring / x; // the secant (the curve has no force at 0)
+    scSidForce f = sc_sid_relax_step(&p, &s, x, v);
+    ENSURE_NEAR(f.spring, spring, 1e-9 * fabs(spring));
+    ENSURE_NEAR(f.damping, ks * p.loss / SC_SID_VISCOUS_OMEGA * v,
+                1e-12 * ks);
+    ENSURE_NEAR(f.total, f.spring + f.damping, 1e-12 * fabs(spring));
+    ENSURE(s.y == before.y && s.z == before.z && s.t == before.t);
+    f = sc_sid_relax_step(&p, &s, x, 0.0); // at rest: the spring only
+    ENSURE(f.damping == 0.0);
+  }
+}
+
 int main(int argc, char **argv) {
   const char *filter = argc > 1 ? argv[1] : NULL;
   RUN_TEST(test_frequency_independence_of_nonlinear_loop, filter);
@@ -375,6 +401,7 @@ int main(int argc, char **argv) {
   RUN_TEST(test_settled_and_constant_preload, filter);
   RUN_TEST(test_invalid_parameters_are_named, filter);
   RUN_TEST(test_viscous_baseline, filter);
+  RUN_TEST(test_relax_step_is_viscous, filter);
   RUN_TEST(test_names_defaults_and_naming, filter);
   TEST_MAIN_END();
 }

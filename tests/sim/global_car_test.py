@@ -676,7 +676,8 @@ def slope_checks(flat, slopes, root, masses, m_pt):
                   f"{got * 1000:+.3f} mm over the road, the corners' model "
                   f"{want * 1000:+.3f} mm (within {tol * 1000:.3f} mm: "
                   + ("the strut's rubber" if axle == "front" else
-                     "the twist beam's second order") + ")")
+                     "the twist beam: first order in the corners' "
+                     "asymmetry, second in the arms' difference") + ")")
         got, want, tol = out["pitch"]
         check(abs(got - want) <= tol,
               f"{name}: the body's pitch relative to the road moved "
