@@ -26,7 +26,6 @@ startup_flat again, then checks the physics in their channels.csv:
   6 every value finite.
 Usage: global_car_test.py SIDCAR SOURCE_DIR WORKDIR [--update-golden]
 """
-import concurrent.futures
 import csv
 import math
 import os
@@ -917,7 +916,7 @@ def idle_golden(exe, src, work, root, masses, update):
           f"it: {where})")
     # What the golden sees: each mount 5 % stiffer (every channel's k); and
     # what it must not see: the noise of IDLE_NOISE's tiny perturbations.
-    # Two runs at a time (the machine's two cores).
+    # One run at a time: two at a time were slower on the shared 2 cores.
     jobs = []
     for m in MOUNTS:
         b = find(root, "bushing", m)
@@ -927,9 +926,8 @@ def idle_golden(exe, src, work, root, masses, update):
     for i, e in enumerate(IDLE_NOISE):
         mass = masses["block"] * (1 + e)
         jobs.append((f"idle_mass{i}", [f"link:block.mass={mass:.12g}"]))
-    with concurrent.futures.ThreadPoolExecutor(2) as pool:
-        runs = list(pool.map(lambda j: idle_run(exe, src, os.path.join(
-            work, j[0]), j[1]), jobs))
+    runs = [idle_run(exe, src, os.path.join(work, name), sets)
+            for name, sets in jobs]
     for m, r in zip(MOUNTS, runs):
         if r:
             d, where = idle_distance(idle_stats(r), stats)
