@@ -34,11 +34,28 @@ typedef struct scH5Writer scH5Writer;
 enum { SC_H5_CHUNK_ROWS = 1024, SC_H5_BUFFER_ROWS = SC_H5_CHUNK_ROWS };
 
 /// Creates the temporary file for `path` with one dataset per column
-/// (`descriptions[c]` may be NULL). `option` names the option in messages,
-/// as sc_output_open's does. NULL with err set on failure.
+/// (`descriptions[c]` may be NULL), empty and grown as rows come.
+/// `option` names the option in messages, as sc_output_open's does. NULL
+/// with err set on failure.
 scH5Writer *sc_h5_create(const char *path, const char *option, int ncol,
                          const char *const *names,
                          const char *const *descriptions, scError *err);
+
+/// Plans above this many rows are not made (their chunk index, 8 bytes a
+/// chunk a dataset, would be made whole for a run that may stop early):
+/// such a file is grown as sc_h5_create's.
+enum { SC_H5_MAX_PLANNED_ROWS = 128 * SC_H5_CHUNK_ROWS };
+
+/// sc_h5_create for a file of `rows` rows at most, known in advance (a run
+/// of a fixed duration): each dataset made at that length, fixed (its
+/// maximum length too), so that no row changes the datasets' headers; a
+/// row past `rows` fails; a file committed with fewer rows (a run stopped
+/// early) has its datasets cut to the rows written. rows <= 0 (unknown)
+/// or above SC_H5_MAX_PLANNED_ROWS: sc_h5_create's file.
+scH5Writer *sc_h5_create_planned(const char *path, const char *option,
+                                 int ncol, const char *const *names,
+                                 const char *const *descriptions,
+                                 long rows, scError *err);
 
 /// Appends one row: `values[c]` for column c.
 bool sc_h5_row(scH5Writer *w, const double *values, scError *err);

@@ -48,6 +48,16 @@ scRecorder *sc_recorder_create_format(const scSim *sim, const char *dir,
                                       const char *patterns,
                                       scRecordFormat format, scError *err);
 
+/// sc_recorder_create_format for a run of `rows` rows at most, known in
+/// advance (sc_run_rows): channels.h5's datasets are made at that length
+/// (sc_h5_create_planned: less to write at the finish) and cut to the rows
+/// recorded if the run stops early; a row past `rows` fails. rows <= 0:
+/// unknown (sc_recorder_create_format). The CSV is the same either way.
+scRecorder *sc_recorder_create_planned(const scSim *sim, const char *dir,
+                                       const char *patterns,
+                                       scRecordFormat format, long rows,
+                                       scError *err);
+
 /// "channels.csv" or "channels.h5".
 const char *sc_recorder_file_name(scRecordFormat format);
 

@@ -93,6 +93,11 @@ void sc_run_defaults(const scScenario *sc, scSimOptions *so,
 /// previous one (a boxcar: motion faster than the rows does not alias).
 void sc_run_couple(scSimOptions *so, const scRunOptions *ro);
 
+/// The rows a whole run of `o` at time step dt_s records: the one at t = 0
+/// and one every record_every of its llround(duration_s / dt_s) steps
+/// (fewer if it stops early).
+long sc_run_rows(const scRunOptions *o, double dt_s);
+
 /// Runs `s` (made with the coupled options). A profile set on the sim
 /// (sc_sim_set_profile) is zeroed after the settle: it times the run. True for SC_RUN_OK; else
 /// r->status and r->error say what ended it (a diverged run's rows up to

@@ -371,6 +371,7 @@ typedef struct RunOutput {
   const char *dir;
   const char *channels; // --channels, or NULL
   scRecordFormat format; // --format
+  long rows;             // the run's rows, if it runs to its end
   scRecorder *rec;
   const struct Progress *progress; // NULL: --quiet
   const char *save_state;          // --save-state FILE, or NULL
@@ -391,8 +392,8 @@ static void on_run_progress(void *user, const scRunProgress *p) {
 static bool on_row(void *user, const scSim *s, scError *err) {
   RunOutput *o = user;
   if (!o->rec &&
-      !(o->rec = sc_recorder_create_format(s, o->dir, o->channels, o->format,
-                                           err)))
+      !(o->rec = sc_recorder_create_planned(s, o->dir, o->channels,
+                                            o->format, o->rows, err)))
     return false;
   return sc_recorder_row(o->rec, err);
 }
@@ -704,6 +705,7 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen,
   }
   out.channels = a.channels;
   out.format = a.format == 1 ? SC_RECORD_HDF5 : SC_RECORD_CSV;
+  out.rows = sc_run_rows(&ro, so.dt);
   const char *channels_file = sc_recorder_file_name(out.format);
   if (!sc_recorder_check_patterns(sim, a.channels, &err)) goto done;
   // The saved state (sidcar/sim_state.h): refused before any folder is

@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "sidcar/output_file.h"
 
@@ -28,6 +29,8 @@ struct scH5Writer {
   double *stage;    // kStageRows rows, row after row (sc_h5_row's copy)
   int nstage;       // rows staged
   hsize_t rows;     // rows in the file
+  hsize_t planned;  // the datasets' fixed length (0: grown as rows come)
+  int chunk_rows;   // SC_H5_CHUNK_ROWS, or `planned` when that is fewer
 };
 
 // sidcar reports HDF5's failures in its own words: no error stacks. The
@@ -220,7 +223,10 @@ static bool make_dataset(scH5Writer *w, int c, const char *name,
                  "column '%s'", w->out.path, group, name);
     return false;
   }
-  hsize_t dims[1] = {0}, maxdims[1] = {H5S_UNLIMITED};
+  // Planned: made at their length, fixed (HDF5's fixed-array chunk index,
+  // no extent to change a flush); else empty and extendible.
+  hsize_t dims[1] = {w->planned};
+  hsize_t maxdims[1] = {w->planned ? w->planned : H5S_UNLIMITED};
   hid_t space = H5Screate_simple(1, dims, maxdims);
   w->dset[c] = space < 0 ? -1 : H5Dcreate2(g, dataset, H5T_IEEE_F64LE, space,
                                            H5P_DEFAULT, dcpl, dapl);
@@ -248,6 +254,14 @@ static void end_creation(scH5Writer *w) {
 scH5Writer *sc_h5_create(const char *path, const char *option, int ncol,
                          const char *const *names,
                          const char *const *descriptions, scError *err) {
+  return sc_h5_create_planned(path, option, ncol, names, descriptions, 0,
+                              err);
+}
+
+scH5Writer *sc_h5_create_planned(const char *path, const char *option,
+                                 int ncol, const char *const *names,
+                                 const char *const *descriptions,
+                                 long rows, scError *err) {
   // No close of what is still open at the process's exit: a file whose
   // close failed (a full disk) stays open in HDF5, which would try again
   // and crash in its exit handler (SIGSEGV in H5F__close_cb, HDF5 1.10.8);
@@ -259,6 +273,11 @@ scH5Writer *sc_h5_create(const char *path, const char *option, int ncol,
   if (w) {
     w->file = w->text = w->scalar = w->group = -1;
     w->ncol = ncol;
+    w->planned = rows > 0 && rows <= SC_H5_MAX_PLANNED_ROWS ? (hsize_t)rows
+                                                            : 0;
+    // (a chunk is at most a fixed length long: HDF5's rule)
+    w->chunk_rows = w->planned && w->planned < SC_H5_CHUNK_ROWS
+                        ? (int)w->planned : SC_H5_CHUNK_ROWS;
     w->dset = malloc((size_t)ncol * sizeof *w->dset);
     w->buf = malloc((size_t)ncol * SC_H5_BUFFER_ROWS * sizeof *w->buf);
     w->stage = malloc((size_t)ncol * kStageRows * sizeof *w->stage);
@@ -269,13 +288,19 @@ scH5Writer *sc_h5_create(const char *path, const char *option, int ncol,
     return NULL;
   }
   for (int c = 0; c < ncol; ++c) w->dset[c] = -1;
-  // The temporary name (mkstemp, beside the target); HDF5 writes it anew.
+  // The temporary name (mkstemp, beside the target), made anew by HDF5
+  // under that name: removed first and created exclusively (O_EXCL), not
+  // truncated (O_TRUNC): ext4 writes back a file truncated to 0 when it is
+  // closed (its auto_da_alloc), which made the file's close 0.01-0.06 s of
+  // the finish, the data written back while the caller waited. (Should
+  // another process take the name in between, the create fails.)
   if (!sc_output_open(&w->out, path, option, err)) {
     sc_h5_destroy(w);
     return NULL;
   }
   fclose(w->out.fp);
   w->out.fp = NULL;
+  unlink(w->out.tmp_path);
   // No time stamps in object headers (byte-identical files), the file and
   // every object closed together, no chunk cache: whole chunks go to the
   // file as they are written (else HDF5 keeps up to 1 MB a dataset, the
@@ -290,7 +315,7 @@ scH5Writer *sc_h5_create(const char *path, const char *option, int ncol,
   hid_t gcpl = H5Pcreate(H5P_GROUP_CREATE);
   hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
   hid_t dapl = H5Pcreate(H5P_DATASET_ACCESS);
-  hsize_t chunk[1] = {SC_H5_CHUNK_ROWS};
+  hsize_t chunk[1] = {(hsize_t)w->chunk_rows};
   bool ok = fcpl >= 0 && fapl >= 0 && gcpl >= 0 && dcpl >= 0 && dapl >= 0 &&
             H5Pset_obj_track_times(fcpl, 0) >= 0 &&
             H5Pset_obj_track_times(gcpl, 0) >= 0 &&
@@ -301,7 +326,7 @@ scH5Writer *sc_h5_create(const char *path, const char *option, int ncol,
             H5Pset_libver_bounds(fapl, H5F_LIBVER_V110, H5F_LIBVER_V110) >=
                 0;
   if (!ok) h5_failed(w, "H5Pcreate", err);
-  if (ok && (w->file = H5Fcreate(w->out.tmp_path, H5F_ACC_TRUNC, fcpl,
+  if (ok && (w->file = H5Fcreate(w->out.tmp_path, H5F_ACC_EXCL, fcpl,
                                  fapl)) < 0)
     ok = h5_failed(w, "H5Fcreate", err);
   if (ok && ((w->text = text_type()) < 0 ||
@@ -311,6 +336,12 @@ scH5Writer *sc_h5_create(const char *path, const char *option, int ncol,
     ok = make_dataset(w, c, names[c], descriptions ? descriptions[c] : NULL,
                       gcpl, dcpl, dapl, err);
   end_creation(w);
+  // The datasets' headers and attributes to the file now (on the
+  // recorder's writer thread, while the run steps): with planned lengths
+  // they do not change again, and the close has less to write (the car's:
+  // 932 datasets, the close 0.011 against 0.007 s).
+  if (ok && H5Fflush(w->file, H5F_SCOPE_LOCAL) < 0)
+    ok = h5_failed(w, "H5Fflush", err);
   H5Pclose(fcpl);
   H5Pclose(fapl);
   H5Pclose(gcpl);
@@ -341,19 +372,21 @@ static void unstage(scH5Writer *w) {
 static bool flush_rows(scH5Writer *w, scError *err) {
   unstage(w);
   if (w->nbuf == 0) return true;
-  int nchunk = (w->nbuf + SC_H5_CHUNK_ROWS - 1) / SC_H5_CHUNK_ROWS;
-  size_t pad = (size_t)nchunk * SC_H5_CHUNK_ROWS - (size_t)w->nbuf;
+  const int n = w->chunk_rows; // (the buffer's rows, or all the planned)
+  int nchunk = (w->nbuf + n - 1) / n;
+  size_t pad = (size_t)nchunk * (size_t)n - (size_t)w->nbuf;
   hsize_t size[1] = {w->rows + (hsize_t)w->nbuf};
   bool ok = true;
   for (int c = 0; ok && c < w->ncol; ++c) {
     double *col = w->buf + (size_t)c * SC_H5_BUFFER_ROWS;
     if (pad) memset(col + w->nbuf, 0, pad * sizeof *col);
-    ok = H5Dset_extent(w->dset[c], size) >= 0;
+    // (a planned dataset has its length already)
+    ok = w->planned || H5Dset_extent(w->dset[c], size) >= 0;
     for (int k = 0; ok && k < nchunk; ++k) {
-      hsize_t offset[1] = {w->rows + (hsize_t)k * SC_H5_CHUNK_ROWS};
+      hsize_t offset[1] = {w->rows + (hsize_t)k * (hsize_t)n};
       ok = H5Dwrite_chunk(w->dset[c], H5P_DEFAULT, 0, offset,
-                          SC_H5_CHUNK_ROWS * sizeof *col,
-                          col + (size_t)k * SC_H5_CHUNK_ROWS) >= 0;
+                          (size_t)n * sizeof *col,
+                          col + (size_t)k * (size_t)n) >= 0;
     }
   }
   if (!ok) return h5_failed(w, "H5Dwrite_chunk", err);
@@ -363,6 +396,12 @@ static bool flush_rows(scH5Writer *w, scError *err) {
 }
 
 bool sc_h5_row(scH5Writer *w, const double *values, scError *err) {
+  if (w->planned &&
+      w->rows + (hsize_t)w->nbuf + (hsize_t)w->nstage == w->planned) {
+    sc_error_set(err, "cannot write '%s': more rows than the %llu planned",
+                 w->out.path, (unsigned long long)w->planned);
+    return false;
+  }
   memcpy(w->stage + (size_t)w->nstage * (size_t)w->ncol, values,
          (size_t)w->ncol * sizeof *values);
   if (++w->nstage < kStageRows) return true;
@@ -383,9 +422,20 @@ static bool close_all(scH5Writer *w) {
   return ok;
 }
 
+// A planned file that got fewer rows (a run stopped early): its datasets
+// cut to the rows written (the chunks past them were never written).
+static bool cut_to_rows(scH5Writer *w, scError *err) {
+  if (!w->planned || w->rows == w->planned) return true;
+  hsize_t size[1] = {w->rows};
+  bool ok = true;
+  for (int c = 0; ok && c < w->ncol; ++c)
+    ok = H5Dset_extent(w->dset[c], size) >= 0;
+  return ok || h5_failed(w, "H5Dset_extent", err);
+}
+
 bool sc_h5_commit(scH5Writer *w, scError *err) {
   quiet();
-  if (!flush_rows(w, err)) return false;
+  if (!flush_rows(w, err) || !cut_to_rows(w, err)) return false;
   if (!close_all(w)) return h5_failed(w, "H5Fclose", err);
   return sc_output_commit(&w->out, err);
 }

@@ -102,6 +102,7 @@ struct scRecorder {
   char *line;           // a row's text, written with one fwrite
   char *csv_buf;        // channels.csv's stdio buffer (kCsvBuffer)
   char h5_path[4200];   // channels.h5, made by the writer thread
+  long planned;         // its rows, known in advance (0: not known)
   scRecordFormat format;
   long rows;            // rows recorded (stepping thread)
   long written;         // rows in the statistics (the writer's)
@@ -394,7 +395,8 @@ static bool open_h5(scRecorder *r, const char *path, scError *err) {
       what[c] = r->col[c].what;
     }
     pthread_mutex_lock(&h5_lock);
-    r->h5 = sc_h5_create(path, "output", r->ncol, names, what, err);
+    r->h5 = sc_h5_create_planned(path, "output", r->ncol, names, what,
+                                 r->planned, err);
     pthread_mutex_unlock(&h5_lock);
   }
   free(names);
@@ -405,12 +407,20 @@ static bool open_h5(scRecorder *r, const char *path, scError *err) {
 scRecorder *sc_recorder_create_format(const scSim *sim, const char *dir,
                                       const char *patterns,
                                       scRecordFormat format, scError *err) {
+  return sc_recorder_create_planned(sim, dir, patterns, format, 0, err);
+}
+
+scRecorder *sc_recorder_create_planned(const scSim *sim, const char *dir,
+                                       const char *patterns,
+                                       scRecordFormat format, long rows,
+                                       scError *err) {
   scRecorder *r = calloc(1, sizeof *r);
   if (!r) {
     sc_error_set(err, "out of memory");
     return NULL;
   }
   r->sim = sim;
+  r->planned = rows > 0 ? rows : 0;
   snprintf(r->dir, sizeof r->dir, "%s", dir);
   char path[4200];
   snprintf(path, sizeof path, "%s/%s", dir, sc_recorder_file_name(format));

@@ -71,6 +71,16 @@ static bool row(const scRunOptions *o, scSim *s, long *rows, scError *err) {
   return ok;
 }
 
+static long run_steps(const scRunOptions *o, double dt_s) {
+  return (long)llround(o->duration_s / dt_s);
+}
+
+long sc_run_rows(const scRunOptions *o, double dt_s) {
+  if (!(o->duration_s > 0.0) || o->record_every < 1 || !(dt_s > 0.0))
+    return 0;
+  return 1 + run_steps(o, dt_s) / o->record_every;
+}
+
 bool sc_run(scSim *s, const scRunOptions *o, scRunResult *r) {
   memset(r, 0, sizeof *r);
   r->status = SC_RUN_FAILED;
@@ -103,7 +113,7 @@ bool sc_run(scSim *s, const scRunOptions *o, scRunResult *r) {
   if (o->inputs && !sc_sim_inputs_spin(o->inputs, s, &r->error)) return false;
   if (!row(o, s, &r->rows, &r->error)) return false;
   if (o->step && !o->step(o->user, s, &r->error)) return false;
-  long steps = (long)llround(o->duration_s / s->opt.dt);
+  long steps = run_steps(o, s->opt.dt);
   double next_progress = every;
   for (long i = 1; i <= steps; ++i) {
     if (o->inputs) sc_sim_inputs_apply(o->inputs, s, sc_sim_time(s));
