@@ -57,7 +57,8 @@ endif()
 # does not use); without it the bench says its baseline is missing.
 option(SIDCAR_BENCH_MUJOCO "time MuJoCo's baseline in global_car_bench" ON)
 if(TARGET sidcar_sim)
-  add_executable(global_car_bench global_car_bench.c baselines.c cli_job.c)
+  add_executable(global_car_bench global_car_bench.c baselines.c cli_job.c
+                 recording_timing.c)
   target_link_libraries(global_car_bench PRIVATE sidcar_sim)
   target_include_directories(global_car_bench PRIVATE
     ${PROJECT_SOURCE_DIR}/src/sim)
@@ -83,7 +84,7 @@ endif()
 # The recorder alone on the car's states: us a row of CSV and of HDF5, and
 # their finish (needs sidcar_sim).
 if(TARGET sidcar_sim)
-  add_executable(recorder_bench recorder_bench.c)
+  add_executable(recorder_bench recorder_bench.c recording_timing.c)
   target_link_libraries(recorder_bench PRIVATE sidcar_sim)
   target_compile_options(recorder_bench PRIVATE ${SIDCAR_WARNINGS})
   target_compile_definitions(recorder_bench PRIVATE

@@ -22,18 +22,17 @@
 // is the run as `sidcar run` makes it, with the CSV) and channels.h5
 // (`--format hdf5`), then both finished (summary.json, the files in
 // place): the cost of each as a share of the step and the files' sizes,
-// issue 13's recording goal. Recorded in docs/benchmarks.md.
+// issue 13's recording goal (recording_timing.h). Recorded in
+// docs/benchmarks.md.
 // Usage: global_car_bench [repeats [duration_s [sid|linear]]]
 //   (defaults 3, the scenario's duration, both cases; one case only is
 //   for profiling it, perf record ..., and runs no CLI job; a short
 //   duration is a smoke run of everything, the CLI jobs included)
 #include <math.h>
 #include <stdio.h>
-#include <sys/stat.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
-#include <unistd.h>
 
 #include <ode/ode.h>
 
@@ -46,6 +45,7 @@
 
 #include "baselines.h"
 #include "cli_job.h"
+#include "recording_timing.h"
 
 // The ODE body of model body b (0 for the world's).
 static dBodyID ode_body(const scSim *s, int b) {
@@ -210,75 +210,21 @@ static void census(const scSim *s, Census *c) {
 }
 
 // ---------------------------------------------------------------- one run
-// The rows twice: channels.csv in dir_csv, channels.h5 in dir_h5, each
-// timed (the files made at the first row, as `sidcar run` does).
-typedef struct BenchRows {
-  const char *dir_csv, *dir_h5;
-  scRecorder *csv, *h5;
-  double csv_s, h5_s; // wall time of each one's rows [s]
-  long rows;
-} BenchRows;
-
-static bool bench_row(void *user, const scSim *s, scError *err) {
-  BenchRows *b = user;
-  double t0 = now();
-  if (!b->csv && !(b->csv = sc_recorder_create(s, b->dir_csv, err)))
-    return false;
-  bool ok = sc_recorder_row(b->csv, err);
-  double t1 = now();
-  if (ok && !b->h5 &&
-      !(b->h5 = sc_recorder_create_format(s, b->dir_h5, NULL, SC_RECORD_HDF5,
-                                          err)))
-    return false;
-  ok = ok && sc_recorder_row(b->h5, err);
-  b->csv_s += t1 - t0;
-  b->h5_s += now() - t1;
-  b->rows++;
-  return ok;
-}
-
-// Finishes rec (summary.json, the file in place): its wall time [s] and
-// the channels file's size [bytes] in *bytes, then removes both files.
-static double finish(scRecorder *rec, const char *dir, scRecordFormat f,
-                     double *bytes, scError *err) {
-  scRunFacts facts = {.status = "ok"};
-  double t0 = now();
-  if (!sc_recorder_finish(rec, &facts, err)) return -1.0;
-  double wall = now() - t0;
-  char path[512];
-  snprintf(path, sizeof path, "%s/%s", dir, sc_recorder_file_name(f));
-  struct stat st;
-  *bytes = stat(path, &st) == 0 ? (double)st.st_size : NAN;
-  unlink(path);
-  snprintf(path, sizeof path, "%s/summary.json", dir);
-  unlink(path);
-  return wall;
-}
-
 static int run(const scModel *m, const scScenario *sc, double duration,
                Result *res, Census *cen) {
   scError err = {{0}};
   memset(res, 0, sizeof *res);
-  scSimOptions o = sc_sim_default_options();
-  char dir[] = "/tmp/global_car_bench.XXXXXX";
-  char dir_h5[] = "/tmp/global_car_bench_h5.XXXXXX";
-  if (!mkdtemp(dir) || !mkdtemp(dir_h5)) {
-    perror("mkdtemp");
-    return 1;
-  }
   int rc = 1;
+  scSimOptions o;
   scRunOptions ro;
-  sc_run_defaults(sc, &o, &ro);
-  ro.duration_s = duration;
-  ro.record_every = kRecordEvery;
-  sc_run_couple(&o, &ro); // as `sidcar run --record-every` does
+  bench_run_options(sc, duration, kRecordEvery, &o, &ro);
+  BenchRecording rows;
+  if (!bench_recording_open(&rows, "global_car_bench", now, &ro, o.dt))
+    return 1;
   scSim *s = sc_sim_create(m, &o, &err);
   scSimInputs *in = s ? sc_sim_inputs_create(s, sc, &err) : NULL;
-  BenchRows rows = {dir, dir_h5, NULL, NULL, 0.0, 0.0, 0};
   if (!in) goto done;
   ro.inputs = in;
-  ro.row = bench_row;
-  ro.user = &rows;
   sc_sim_set_profile(s, &res->p);
   scRunResult rr;
   if (!sc_run(s, &ro, &rr)) {
@@ -289,17 +235,18 @@ static int run(const scModel *m, const scScenario *sc, double duration,
   res->settle = rr.settle_wall_s;
   sc_sim_settle_result(s, &res->settle_sim, &res->settle_speed);
   res->settle_force = sc_sim_settle_force_residual(s);
-  // The run as `sidcar run` makes it (the CSV's rows, not the HDF5's).
-  res->total = rr.run_wall_s - rows.h5_s;
-  res->record = rows.csv_s;
-  res->record_h5 = rows.h5_s;
+  // The run as `sidcar run` makes it (the CSV's rows, not the HDF5's);
+  // each recorder's creation, at its first row, counted in its rows.
+  res->record = rows.csv_s + rows.csv_create;
+  res->record_h5 = rows.h5_s + rows.h5_create;
+  res->total = rr.run_wall_s - res->record_h5;
   res->rows = rows.rows;
   res->columns = sc_recorder_columns(s, NULL, NULL, &err);
-  if ((res->finish_csv = finish(rows.csv, dir, SC_RECORD_CSV, &res->bytes_csv,
-                                &err)) < 0.0 ||
-      (res->finish_h5 = finish(rows.h5, dir_h5, SC_RECORD_HDF5,
-                               &res->bytes_h5, &err)) < 0.0)
-    goto done;
+  if (!bench_recording_finish(&rows, &err)) goto done;
+  res->finish_csv = rows.finish_csv;
+  res->finish_h5 = rows.finish_h5;
+  res->bytes_csv = rows.bytes_csv;
+  res->bytes_h5 = rows.bytes_h5;
   res->other = res->total - res->p.before - res->p.forces - res->p.step -
                res->p.after - res->record;
   // The force elements alone, at the end state held (the same state for
@@ -321,12 +268,9 @@ static int run(const scModel *m, const scScenario *sc, double duration,
   rc = 0;
 done:
   if (rc) fprintf(stderr, "global_car_bench: %s\n", err.message);
-  sc_recorder_destroy(rows.csv); // finished or discarded
-  sc_recorder_destroy(rows.h5);
+  bench_recording_close(&rows); // finished or discarded
   sc_sim_destroy(s);
   sc_sim_inputs_free(in);
-  rmdir(dir);
-  rmdir(dir_h5);
   return rc;
 }
 

@@ -7,19 +7,21 @@
 // car's bench (global_car_bench) gives the same figures as a share of the
 // step; this one runs only the car, for profiling (perf record) and for
 // comparing builds of the recorder run after run (docs/benchmarks.md).
+// The rows' and the finish's timing: recording_timing.h (shared with
+// global_car_bench).
 // Usage: recorder_bench [repeats [duration_s]]  (defaults 3, 12.5 s)
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <sys/stat.h>
 #include <time.h>
-#include <unistd.h>
 
 #include "sidcar/recorder.h"
 #include "sidcar/run.h"
 #include "sidcar/scenario.h"
 #include "sidcar/sim.h"
 #include "sidcar/sim_inputs.h"
+
+#include "recording_timing.h"
 
 enum { kRecordEvery = 20 };
 
@@ -29,54 +31,6 @@ static double now(void) {
   struct timespec t;
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
   return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-typedef struct Rows {
-  const char *dir_csv, *dir_h5;
-  scRecorder *csv, *h5;
-  double csv_s, h5_s; // CPU time of each one's rows [s]
-  double csv_create, h5_create; // CPU time of each one's creation [s]
-  long rows;
-} Rows;
-
-static bool bench_row(void *user, const scSim *s, scError *err) {
-  Rows *b = user;
-  // Made at the first row, as `sidcar run` does; timed apart.
-  if (!b->csv) {
-    double c0 = now();
-    if (!(b->csv = sc_recorder_create(s, b->dir_csv, err))) return false;
-    double c1 = now();
-    b->h5 = sc_recorder_create_format(s, b->dir_h5, NULL, SC_RECORD_HDF5,
-                                      err);
-    b->csv_create = c1 - c0;
-    b->h5_create = now() - c1;
-    if (!b->h5) return false;
-  }
-  double t0 = now();
-  bool ok = sc_recorder_row(b->csv, err);
-  double t1 = now();
-  ok = ok && sc_recorder_row(b->h5, err);
-  b->csv_s += t1 - t0;
-  b->h5_s += now() - t1;
-  b->rows++;
-  return ok;
-}
-
-// Finishes rec and removes its files: its CPU time [s], -1 on failure.
-static double finish(scRecorder *rec, const char *dir, scRecordFormat f,
-                     double *bytes, scError *err) {
-  scRunFacts facts = {.status = "ok"};
-  double t0 = now();
-  if (!sc_recorder_finish(rec, &facts, err)) return -1.0;
-  double wall = now() - t0;
-  char path[512];
-  snprintf(path, sizeof path, "%s/%s", dir, sc_recorder_file_name(f));
-  struct stat st;
-  *bytes = stat(path, &st) == 0 ? (double)st.st_size : NAN;
-  unlink(path);
-  snprintf(path, sizeof path, "%s/summary.json", dir);
-  unlink(path);
-  return wall;
 }
 
 int main(int argc, char **argv) {
@@ -98,52 +52,38 @@ int main(int argc, char **argv) {
   long rows = 0;
   int columns = 0;
   for (int k = 0; k < repeats; ++k) {
-    char dir[] = "/tmp/recorder_bench.XXXXXX";
-    char dir_h5[] = "/tmp/recorder_bench_h5.XXXXXX";
-    if (!mkdtemp(dir) || !mkdtemp(dir_h5)) {
-      perror("mkdtemp");
-      return 1;
-    }
-    scSimOptions o = sc_sim_default_options();
+    scSimOptions o;
     scRunOptions ro;
-    sc_run_defaults(sc, &o, &ro);
-    ro.duration_s = duration;
-    ro.record_every = kRecordEvery;
-    sc_run_couple(&o, &ro); // as `sidcar run --record-every` does
+    bench_run_options(sc, duration, kRecordEvery, &o, &ro);
+    BenchRecording r;
+    if (!bench_recording_open(&r, "recorder_bench", now, &ro, o.dt))
+      return 1;
     scSim *s = sc_sim_create(m, &o, &err);
     scSimInputs *in = s ? sc_sim_inputs_create(s, sc, &err) : NULL;
-    Rows r = {dir, dir_h5, NULL, NULL, 0.0, 0.0, 0.0, 0.0, 0};
     scRunResult rr;
     bool ok = in != NULL;
     if (ok) {
       ro.inputs = in;
-      ro.row = bench_row;
-      ro.user = &r;
       ok = sc_run(s, &ro, &rr);
       if (!ok) err = rr.error;
     }
-    double fin[2] = {-1.0, -1.0};
     if (ok) {
       columns = sc_recorder_columns(s, NULL, NULL, &err);
-      fin[0] = finish(r.csv, dir, SC_RECORD_CSV, &bytes[0], &err);
-      fin[1] = fin[0] < 0.0 ? -1.0
-                            : finish(r.h5, dir_h5, SC_RECORD_HDF5, &bytes[1],
-                                     &err);
-      ok = fin[1] >= 0.0;
+      ok = bench_recording_finish(&r, &err);
     }
-    sc_recorder_destroy(r.csv);
-    sc_recorder_destroy(r.h5);
+    bench_recording_close(&r);
     sc_sim_inputs_free(in);
     sc_sim_destroy(s);
-    rmdir(dir);
-    rmdir(dir_h5);
     if (!ok) {
       fprintf(stderr, "recorder_bench: %s\n", err.message);
       return 1;
     }
     rows = r.rows;
+    bytes[0] = r.bytes_csv;
+    bytes[1] = r.bytes_h5;
     const double t[6] = {r.csv_s / (double)rows, r.h5_s / (double)rows,
-                         fin[0], fin[1], r.csv_create, r.h5_create};
+                         r.finish_csv, r.finish_h5, r.csv_create,
+                         r.h5_create};
     for (int i = 0; i < 6; ++i) best[i] = fmin(best[i], t[i]);
   }
   printf("recorder_bench: %ld rows of %d columns (a row every %d steps, "

@@ -54,10 +54,11 @@ rc=$?
   && ok "--format xml: exit 2, $(cat "$work/xml.err")" \
   || bad "--format xml: rc $rc, $(cat "$work/xml.err")"
 
-# 5. SIGINT in the run: a complete, closed file, status interrupted. The
-# signal once the settle's last progress line is out (a sanitized build
-# settles slower), and a few rows later.
-"$exe" run "$rig" --shake-freq 12 --shake-amp 5e-4 --duration 200 \
+# 5. SIGINT in the run: a complete, closed file, status interrupted, its
+# datasets made for the whole run's rows (1 + 1e6 steps / 10) and cut to
+# those recorded. The signal once the settle's last progress line is out
+# (a sanitized build settles slower), and a few rows later.
+"$exe" run "$rig" --shake-freq 12 --shake-amp 5e-4 --duration 100 \
   --format hdf5 --output "$work/int" > /dev/null 2> "$work/int.err" &
 pid=$!
 for _ in $(seq 300); do
@@ -70,7 +71,7 @@ wait $pid
 rc=$?
 [[ $rc -eq 130 ]] && no_temp "$work/int" \
   && grep -q "rows up to then kept in $work/int/channels.h5" "$work/int.err" \
-  && out=$("$py" "$check" complete "$work/int" interrupted 2>&1) \
+  && out=$("$py" "$check" complete "$work/int" interrupted 100001 2>&1) \
   && ok "SIGINT in the run: exit 130, $out" \
   || bad "SIGINT in the run: rc $rc: ${out:-} $(cat "$work/int.err")"
 
@@ -97,7 +98,8 @@ rc=$?
   && ok "SIGTERM while settling: exit 143, nothing left, old results removed" \
   || bad "SIGTERM while settling: rc $rc: $(ls "$work/term") $(cat "$work/term.err")"
 
-# 7. A diverged run keeps its rows (tests/cli/faults.sh's torque ramp).
+# 7. A diverged run keeps its rows (tests/cli/faults.sh's torque ramp),
+# its datasets cut from the 0.5 s run's 501 planned.
 printf 'duration: 0.5\ninputs:\n  torque.block.y:\n    points: [[0.0, 0.0], [0.2, 1e308]]\n' \
   > "$work/ramp.yaml"
 "$exe" run "$rig" --scenario "$work/ramp.yaml" --format hdf5 --quiet \
@@ -105,7 +107,7 @@ printf 'duration: 0.5\ninputs:\n  torque.block.y:\n    points: [[0.0, 0.0], [0.2
 rc=$?
 [[ $rc -eq 1 ]] && no_temp "$work/div" \
   && grep -q "rows up to then kept in $work/div/channels.h5" "$work/div.err" \
-  && out=$("$py" "$check" complete "$work/div" diverged 2>&1) \
+  && out=$("$py" "$check" complete "$work/div" diverged 501 2>&1) \
   && ok "diverged: exit 1, $out" \
   || bad "diverged: rc $rc: ${out:-} $(cat "$work/div.err")"
 

@@ -11,9 +11,12 @@ python3-h5py) and checks it (tests/cli/hdf5.sh runs it):
       _min and their times, _rms: computed in C on the doubles written)
       against the values read back; the root's other attributes are
       summary.json's.
-  hdf5_check.py complete H5_DIR STATUS   a closed, valid file: its status,
-      `rows` attribute = the length of every dataset >= 1, all finite;
-      summary.json says the same.
+  hdf5_check.py complete H5_DIR STATUS [PLANNED]   a closed, valid file:
+      its status, `rows` attribute = the length of every dataset >= 1, all
+      finite, the time rising row after row (no row past the run's);
+      summary.json says the same. PLANNED: every dataset was made for the
+      whole run's PLANNED rows (its maximum length) and cut to the rows
+      recorded.
   hdf5_check.py names H5_DIR NAME,...    the datasets are exactly these
       columns and t[s].
 """
@@ -125,18 +128,25 @@ def compare(csv_dir, h5_dir):
           "attributes exact")
 
 
-def complete(h5_dir, status):
+def complete(h5_dir, status, planned=None):
     summary = json.load(open(h5_dir + "/summary.json"))
     with h5py.File(h5_dir + "/channels.h5", "r") as f:
         n = int(f.attrs["rows"])
         assert f.attrs["status"] == status == summary["status"], \
             (f.attrs["status"], status, summary["status"])
         assert n >= 1 and n == summary["rows"], (n, summary["rows"])
+        t = f["time"][()]
+        assert np.all(np.diff(t) > 0), "the time does not rise every row"
+        assert t[-1] <= summary["simulated_time_s"], \
+            (t[-1], summary["simulated_time_s"])
         for name, d in datasets(f).items():
             v = d[()]
             assert len(v) == n, (name, len(v), n)
             assert np.all(np.isfinite(v)), name
-    print(f"complete: status {status}, {n} rows")
+            if planned is not None:
+                assert d.maxshape == (int(planned),), (name, d.maxshape)
+    cut = f", cut from {planned} planned" if planned is not None else ""
+    print(f"complete: status {status}, {n} rows{cut}")
 
 
 def names(h5_dir, wanted):

@@ -2,8 +2,10 @@
 // API: every value bit for bit (the awkward doubles included: -0, the
 // smallest subnormal, the largest double, NaN, infinities), across the
 // buffer's flushes and a partial last chunk; the names' mapping to groups
-// and datasets; units; attributes; byte-identical files; and the
-// all-or-nothing file (no temporary left, nothing where it failed).
+// and datasets; units; attributes; byte-identical files; the all-or-nothing
+// file (no temporary left, nothing where it failed); and planned files
+// (sc_h5_create_planned): fixed-length datasets, cut to the rows written
+// when fewer came, a row past the plan refused.
 #include "sidcar/hdf5_writer.h"
 #include "test.h"
 
@@ -59,11 +61,14 @@ static bool same_bits(double a, double b) {
   return x == y;
 }
 
-// Writes `rows` rows and the attributes into `name` of g_dir.
-static bool write_file(const char *name, long rows, scError *err) {
+// Writes `rows` rows and the attributes into `name` of g_dir, a file
+// planned for `planned` rows (0: not planned).
+static bool write_planned(const char *name, long rows, long planned,
+                          scError *err) {
   char path[128];
   path_in_dir(path, sizeof path, name);
-  scH5Writer *w = sc_h5_create(path, "output", kCols, kNames, kWhat, err);
+  scH5Writer *w = sc_h5_create_planned(path, "output", kCols, kNames, kWhat,
+                                       planned, err);
   if (!w) return false;
   bool ok = true;
   for (long r = 0; ok && r < rows; ++r) {
@@ -83,6 +88,10 @@ static bool write_file(const char *name, long rows, scError *err) {
        sc_h5_commit(w, err);
   sc_h5_destroy(w);
   return ok;
+}
+
+static bool write_file(const char *name, long rows, scError *err) {
+  return write_planned(name, rows, 0, err);
 }
 
 static char *read_text_attr(hid_t obj, const char *key) {
@@ -107,18 +116,14 @@ static double read_double_attr(hid_t obj, const char *key) {
   return v;
 }
 
-// Two flushes of the buffer (SC_H5_BUFFER_ROWS rows each), then a partial
-// last chunk of 52 rows at the commit.
-static void test_values_bit_exact(void) {
-  scError err = {{0}};
-  enum { kRows = 2 * SC_H5_BUFFER_ROWS + 52 };
-  ENSURE(write_file("exact.h5", kRows, &err));
-  ENSURE(temporaries() == 0);
+// `name` of g_dir holds `rows` rows of value(), bit for bit, in every
+// column, with its names, units and attributes.
+static void check_file(const char *name, long rows) {
   char path[128];
-  path_in_dir(path, sizeof path, "exact.h5");
+  path_in_dir(path, sizeof path, name);
   hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
   ENSURE(f >= 0);
-  double *v = malloc(kRows * sizeof *v);
+  double *v = malloc((size_t)rows * sizeof *v);
   int bad = 0;
   for (int c = 0; c < kCols; ++c) {
     hid_t d = H5Dopen2(f, kPaths[c], H5P_DEFAULT);
@@ -127,14 +132,14 @@ static void test_values_bit_exact(void) {
     hsize_t n = 0;
     H5Sget_simple_extent_dims(s, &n, NULL);
     H5Sclose(s);
-    ENSURE(n == kRows);
+    ENSURE(n == (hsize_t)rows);
     // Stored as IEEE little-endian doubles, whatever the machine.
     hid_t type = H5Dget_type(d);
     ENSURE(H5Tequal(type, H5T_IEEE_F64LE) > 0);
     H5Tclose(type);
     ENSURE(H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v) >=
            0);
-    for (long r = 0; r < kRows; ++r)
+    for (long r = 0; r < rows; ++r)
       if (!same_bits(v[r], value(r, c)) && bad++ < 5)
         fprintf(stderr, "%s row %ld: %.17g, wrote %.17g\n", kPaths[c], r,
                 v[r], value(r, c));
@@ -167,6 +172,119 @@ static void test_values_bit_exact(void) {
   ENSURE(bad == 0);
 }
 
+// Two flushes of the buffer (SC_H5_BUFFER_ROWS rows each), then a partial
+// last chunk of 52 rows at the commit.
+static void test_values_bit_exact(void) {
+  scError err = {{0}};
+  enum { kRows = 2 * SC_H5_BUFFER_ROWS + 52 };
+  ENSURE(write_file("exact.h5", kRows, &err));
+  ENSURE(temporaries() == 0);
+  check_file("exact.h5", kRows);
+}
+
+// Dataset `dset` of g_dir's `name`: its length, maximum length, chunk
+// length and bytes stored (the chunks written).
+typedef struct Shape {
+  hsize_t n, max, chunk, stored;
+} Shape;
+
+static Shape shape_of(const char *name, const char *dset) {
+  char path[128];
+  path_in_dir(path, sizeof path, name);
+  Shape sh = {0, 0, 0, 0};
+  hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+  hid_t d = f >= 0 ? H5Dopen2(f, dset, H5P_DEFAULT) : -1;
+  if (d >= 0) {
+    hid_t s = H5Dget_space(d);
+    H5Sget_simple_extent_dims(s, &sh.n, &sh.max);
+    H5Sclose(s);
+    hid_t p = H5Dget_create_plist(d);
+    H5Pget_chunk(p, 1, &sh.chunk);
+    H5Pclose(p);
+    sh.stored = H5Dget_storage_size(d);
+    H5Dclose(d);
+  }
+  if (f >= 0) H5Fclose(f);
+  return sh;
+}
+
+// Planned for as many rows as written: the same values as a file grown
+// row by row (bit for bit), its datasets of fixed length (the plan).
+static void test_planned_full(void) {
+  scError err = {{0}};
+  enum { kRows = 2 * SC_H5_BUFFER_ROWS + 52 };
+  ENSURE(write_planned("planned.h5", kRows, kRows, &err));
+  ENSURE(temporaries() == 0);
+  check_file("planned.h5", kRows);
+  Shape sh = shape_of("planned.h5", "/mount_engine/z_force");
+  ENSURE(sh.n == kRows && sh.max == kRows && sh.chunk == SC_H5_CHUNK_ROWS);
+  // Unplanned: extendible.
+  sh = shape_of("exact.h5", "/mount_engine/z_force");
+  ENSURE(sh.n == kRows && sh.max == H5S_UNLIMITED);
+}
+
+// A run stopped early: planned for 3000 rows, 1100 written (a flush of
+// the buffer, then 76 at the commit). Every dataset is the 1100 rows,
+// bit for bit, and holds only the chunks written: two of SC_H5_CHUNK_ROWS
+// doubles (HDF5 allocates a chunk when it is written; the 1024 rows past
+// the second were never written). Its maximum stays the plan.
+static void test_planned_cut(void) {
+  scError err = {{0}};
+  enum { kRows = SC_H5_BUFFER_ROWS + 76, kPlan = 3000 };
+  ENSURE(write_planned("cut.h5", kRows, kPlan, &err));
+  ENSURE(temporaries() == 0);
+  check_file("cut.h5", kRows);
+  for (int c = 0; c < kCols; ++c) {
+    Shape sh = shape_of("cut.h5", kPaths[c]);
+    ENSURE(sh.n == kRows && sh.max == kPlan);
+    ENSURE(sh.stored == 2 * SC_H5_CHUNK_ROWS * sizeof(double));
+  }
+  // No row: empty datasets, no chunk.
+  ENSURE(write_planned("cut0.h5", 0, kPlan, &err));
+  Shape sh = shape_of("cut0.h5", "/time");
+  ENSURE(sh.n == 0 && sh.max == kPlan && sh.stored == 0);
+}
+
+// A plan shorter than a chunk: one chunk of the plan's length (HDF5 wants
+// a chunk no longer than a fixed length), the file no larger than its
+// rows; a plan past SC_H5_MAX_PLANNED_ROWS is not made (extendible).
+static void test_planned_short_and_long(void) {
+  scError err = {{0}};
+  ENSURE(write_planned("short.h5", 37, 37, &err));
+  check_file("short.h5", 37);
+  Shape sh = shape_of("short.h5", "/time");
+  ENSURE(sh.n == 37 && sh.max == 37 && sh.chunk == 37 &&
+         sh.stored == 37 * sizeof(double));
+  ENSURE(write_planned("short_cut.h5", 5, 37, &err));
+  check_file("short_cut.h5", 5);
+  ENSURE(shape_of("short_cut.h5", "/time").n == 5);
+  ENSURE(write_planned("long.h5", 40, SC_H5_MAX_PLANNED_ROWS + 1L, &err));
+  check_file("long.h5", 40);
+  sh = shape_of("long.h5", "/time");
+  ENSURE(sh.n == 40 && sh.max == H5S_UNLIMITED &&
+         sh.chunk == SC_H5_CHUNK_ROWS);
+}
+
+// A row past the plan fails, naming the file and the plan; nothing is
+// left (the writer is destroyed, not committed).
+static void test_planned_overflow(void) {
+  scError err = {{0}};
+  char path[128];
+  path_in_dir(path, sizeof path, "over.h5");
+  scH5Writer *w = sc_h5_create_planned(path, "output", kCols, kNames, NULL,
+                                       10, &err);
+  ENSURE(w != NULL);
+  double v[kCols] = {0};
+  bool ok = true;
+  for (int r = 0; ok && r < 10; ++r) ok = sc_h5_row(w, v, &err);
+  ENSURE(ok);
+  ENSURE(!sc_h5_row(w, v, &err));
+  ENSURE(strstr(err.message, "over.h5") &&
+         strstr(err.message, "more rows than the 10 planned"));
+  sc_h5_destroy(w);
+  ENSURE(access(path, F_OK) != 0 && temporaries() == 0);
+}
+
 static bool read_file(const char *path, char **data, long *size) {
   FILE *fp = fopen(path, "rb");
   if (!fp) return false;
@@ -179,22 +297,34 @@ static bool read_file(const char *path, char **data, long *size) {
   return ok;
 }
 
-// The same calls give the same bytes (no time stamps in the file).
-static void test_byte_identical(void) {
-  scError err = {{0}};
-  ENSURE(write_file("a.h5", 300, &err));
-  sleep(1); // a time stamp, were there one, would differ
-  ENSURE(write_file("b.h5", 300, &err));
+// Files `x` and `y` of g_dir are byte for byte the same.
+static bool same_files(const char *x, const char *y) {
   char pa[128], pb[128];
-  path_in_dir(pa, sizeof pa, "a.h5");
-  path_in_dir(pb, sizeof pb, "b.h5");
+  path_in_dir(pa, sizeof pa, x);
+  path_in_dir(pb, sizeof pb, y);
   char *a = NULL, *b = NULL;
   long na = 0, nb = 0;
   bool ok = read_file(pa, &a, &na) && read_file(pb, &b, &nb) && na == nb &&
             memcmp(a, b, (size_t)na) == 0;
   free(a);
   free(b);
-  ENSURE(ok);
+  return ok;
+}
+
+// The same calls give the same bytes (no time stamps in the file).
+static void test_byte_identical(void) {
+  scError err = {{0}};
+  ENSURE(write_file("a.h5", 300, &err));
+  sleep(1); // a time stamp, were there one, would differ
+  ENSURE(write_file("b.h5", 300, &err));
+  ENSURE(same_files("a.h5", "b.h5"));
+  // Planned, and planned then cut.
+  ENSURE(write_planned("pa.h5", 1100, 1100, &err));
+  ENSURE(write_planned("pc.h5", 1100, 3000, &err));
+  sleep(1);
+  ENSURE(write_planned("pb.h5", 1100, 1100, &err));
+  ENSURE(write_planned("pd.h5", 1100, 3000, &err));
+  ENSURE(same_files("pa.h5", "pb.h5") && same_files("pc.h5", "pd.h5"));
 }
 
 // No rows: a valid file of empty datasets.
@@ -253,7 +383,14 @@ int main(int argc, char **argv) {
   RUN_TEST(test_byte_identical, filter);
   RUN_TEST(test_no_rows, filter);
   RUN_TEST(test_failures_leave_nothing, filter);
-  const char *names[] = {"exact.h5", "a.h5", "b.h5", "empty.h5"};
+  RUN_TEST(test_planned_full, filter);
+  RUN_TEST(test_planned_cut, filter);
+  RUN_TEST(test_planned_short_and_long, filter);
+  RUN_TEST(test_planned_overflow, filter);
+  const char *names[] = {"exact.h5", "a.h5", "b.h5", "empty.h5",
+                         "planned.h5", "cut.h5", "cut0.h5", "short.h5",
+                         "short_cut.h5", "long.h5", "pa.h5", "pb.h5",
+                         "pc.h5", "pd.h5"};
   for (size_t i = 0; i < sizeof names / sizeof names[0]; ++i) {
     char p[128];
     path_in_dir(p, sizeof p, names[i]);
