@@ -214,7 +214,7 @@ static hid_t open_group(scH5Writer *w, const char *name, hid_t gcpl) {
 // Column c's dataset with its units, description and column name.
 static bool make_dataset(scH5Writer *w, int c, const char *name,
                          const char *description, hid_t gcpl, hid_t dcpl,
-                         hid_t dapl, scError *err) {
+                         scError *err) {
   char group[512], dataset[512], unit[512];
   split_column(name, group, dataset, unit, sizeof group);
   hid_t g = open_group(w, group, gcpl);
@@ -229,7 +229,7 @@ static bool make_dataset(scH5Writer *w, int c, const char *name,
   hsize_t maxdims[1] = {w->planned ? w->planned : H5S_UNLIMITED};
   hid_t space = H5Screate_simple(1, dims, maxdims);
   w->dset[c] = space < 0 ? -1 : H5Dcreate2(g, dataset, H5T_IEEE_F64LE, space,
-                                           H5P_DEFAULT, dcpl, dapl);
+                                           H5P_DEFAULT, dcpl, H5P_DEFAULT);
   if (space >= 0) H5Sclose(space);
   if (w->dset[c] < 0) {
     sc_error_set(err, "cannot write '%s': cannot make the dataset '%s/%s' of "
@@ -304,25 +304,27 @@ scH5Writer *sc_h5_create_planned(const char *path, const char *option,
   // No time stamps in object headers (byte-identical files), the file and
   // every object closed together, no chunk cache: whole chunks go to the
   // file as they are written (else HDF5 keeps up to 1 MB a dataset, the
-  // whole car's run, until the close). The file format of HDF5 1.10 (read
-  // by 1.10 and later): its chunk index for an extendible dimension (an
-  // extensible array, not a B-tree). Measured (948 columns): 1.2x faster
-  // than HDF5's default (1.8) format. (Paged file space would save as much
-  // again, but its superblock extension has time stamps HDF5 1.10.8 does
-  // not let one turn off: files would not be byte-identical.)
+  // whole car's run, until the close). The cache is turned off for the
+  // file, not in a dataset access list: each dataset keeps a copy of its
+  // own list, and the car's 932 closed in 0.0035-0.004 s against
+  // 0.0055-0.008 s. The file format of HDF5 1.10 (read by 1.10 and later):
+  // its chunk indexes, an extensible array for an extendible dimension (not
+  // a B-tree), a fixed array for a planned one. Measured (948 columns):
+  // 1.2x faster than HDF5's default (1.8) format. (Paged file space would
+  // save as much again, but its superblock extension has time stamps HDF5
+  // 1.10.8 does not let one turn off: files would not be byte-identical.)
   hid_t fcpl = H5Pcreate(H5P_FILE_CREATE);
   hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
   hid_t gcpl = H5Pcreate(H5P_GROUP_CREATE);
   hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
-  hid_t dapl = H5Pcreate(H5P_DATASET_ACCESS);
   hsize_t chunk[1] = {(hsize_t)w->chunk_rows};
-  bool ok = fcpl >= 0 && fapl >= 0 && gcpl >= 0 && dcpl >= 0 && dapl >= 0 &&
+  bool ok = fcpl >= 0 && fapl >= 0 && gcpl >= 0 && dcpl >= 0 &&
             H5Pset_obj_track_times(fcpl, 0) >= 0 &&
             H5Pset_obj_track_times(gcpl, 0) >= 0 &&
             H5Pset_obj_track_times(dcpl, 0) >= 0 &&
             H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG) >= 0 &&
             H5Pset_chunk(dcpl, 1, chunk) >= 0 &&
-            H5Pset_chunk_cache(dapl, 0, 0, 1.0) >= 0 &&
+            H5Pset_cache(fapl, 0, 0, 0, 1.0) >= 0 &&
             H5Pset_libver_bounds(fapl, H5F_LIBVER_V110, H5F_LIBVER_V110) >=
                 0;
   if (!ok) h5_failed(w, "H5Pcreate", err);
@@ -334,19 +336,18 @@ scH5Writer *sc_h5_create_planned(const char *path, const char *option,
     ok = h5_failed(w, "H5Tcopy", err);
   for (int c = 0; ok && c < ncol; ++c)
     ok = make_dataset(w, c, names[c], descriptions ? descriptions[c] : NULL,
-                      gcpl, dcpl, dapl, err);
+                      gcpl, dcpl, err);
   end_creation(w);
   // The datasets' headers and attributes to the file now (on the
   // recorder's writer thread, while the run steps): with planned lengths
-  // they do not change again, and the close has less to write (the car's:
-  // 932 datasets, the close 0.011 against 0.007 s).
+  // they do not change again, and the close has less to write (the car's
+  // 932 datasets: the file's close 0.007 against 0.011 s).
   if (ok && H5Fflush(w->file, H5F_SCOPE_LOCAL) < 0)
     ok = h5_failed(w, "H5Fflush", err);
   H5Pclose(fcpl);
   H5Pclose(fapl);
   H5Pclose(gcpl);
   H5Pclose(dcpl);
-  H5Pclose(dapl);
   if (!ok) {
     sc_h5_destroy(w);
     return NULL;
