@@ -74,8 +74,16 @@ bool sc_h5_attr_doubles(scH5Writer *w, int col, const char *key, int n,
 bool sc_h5_attr_long(scH5Writer *w, int col, const char *key, long value,
                      scError *err);
 
-/// Writes the rows still buffered, closes the file and renames it into
-/// place.
+/// The rows' end: writes the rows still buffered (a planned file's
+/// datasets cut to them) and closes the datasets, leaving the root group's
+/// attributes (col = -1) to write and the file to commit. Done by
+/// sc_h5_commit when not before; where rows come on a thread of their
+/// own, that thread may end them while another goes on (a second call
+/// does nothing). A row or a dataset's attribute after it fails.
+bool sc_h5_end_rows(scH5Writer *w, scError *err);
+
+/// Ends the rows (sc_h5_end_rows) if not yet, closes the file and renames
+/// it into place.
 bool sc_h5_commit(scH5Writer *w, scError *err);
 
 /// Frees the writer; removes the temporary file if not committed.

@@ -31,6 +31,7 @@ struct scH5Writer {
   hsize_t rows;     // rows in the file
   hsize_t planned;  // the datasets' fixed length (0: grown as rows come)
   int chunk_rows;   // SC_H5_CHUNK_ROWS, or `planned` when that is fewer
+  bool ended;       // sc_h5_end_rows done: the datasets written and closed
 };
 
 // sidcar reports HDF5's failures in its own words: no error stacks. The
@@ -397,6 +398,11 @@ static bool flush_rows(scH5Writer *w, scError *err) {
 }
 
 bool sc_h5_row(scH5Writer *w, const double *values, scError *err) {
+  if (w->ended) {
+    sc_error_set(err, "cannot write '%s': a row after the last",
+                 w->out.path);
+    return false;
+  }
   if (w->planned &&
       w->rows + (hsize_t)w->nbuf + (hsize_t)w->nstage == w->planned) {
     sc_error_set(err, "cannot write '%s': more rows than the %llu planned",
@@ -434,9 +440,22 @@ static bool cut_to_rows(scH5Writer *w, scError *err) {
   return ok || h5_failed(w, "H5Dset_extent", err);
 }
 
+bool sc_h5_end_rows(scH5Writer *w, scError *err) {
+  quiet();
+  if (w->ended) return true;
+  if (!flush_rows(w, err) || !cut_to_rows(w, err)) return false;
+  bool ok = true;
+  for (int c = 0; c < w->ncol; ++c) {
+    if (w->dset[c] >= 0) ok = H5Dclose(w->dset[c]) >= 0 && ok;
+    w->dset[c] = -1;
+  }
+  w->ended = true;
+  return ok || h5_failed(w, "H5Dclose", err);
+}
+
 bool sc_h5_commit(scH5Writer *w, scError *err) {
   quiet();
-  if (!flush_rows(w, err) || !cut_to_rows(w, err)) return false;
+  if (!sc_h5_end_rows(w, err)) return false;
   if (!close_all(w)) return h5_failed(w, "H5Fclose", err);
   return sc_output_commit(&w->out, err);
 }

@@ -45,6 +45,10 @@ static pthread_mutex_t h5_lock = PTHREAD_MUTEX_INITIALIZER;
 // creation of channels.h5 before the first), in order. A full ring makes
 // the stepping thread wait (no row is dropped); the writer's first error
 // is returned at the next row or at the finish, which joins the thread.
+// channels.h5's rows end on the writer (the last chunks written, the
+// datasets closed: sc_h5_end_rows, 0.01-0.02 s for the car) as soon as a
+// planned run's last row is written, or at the finish's close, while the
+// stepping thread goes on: with the rest of its run, then summary.json.
 typedef struct Writer {
   pthread_t thread;
   bool started;          // the thread runs (else rows are written inline)
@@ -57,6 +61,7 @@ typedef struct Writer {
   int head, queued;      // ring row `head` is written next; `queued` in use
   bool writer_waits, stepper_waits; // who may sleep on a condition
   bool closing, failed;
+  bool finishing;        // closing for the finish: channels.h5's rows end
   scError error;         // the writer's first error
 } Writer;
 
@@ -521,6 +526,15 @@ static void update_statistics(scRecorder *r, const double *restrict row) {
   r->written++;
 }
 
+// channels.h5's rows ended (sc_h5_end_rows; true for the CSV).
+static bool end_h5_rows(scRecorder *r, scError *err) {
+  if (r->format != SC_RECORD_HDF5) return true;
+  pthread_mutex_lock(&h5_lock);
+  bool ok = sc_h5_end_rows(r->h5, err);
+  pthread_mutex_unlock(&h5_lock);
+  return ok;
+}
+
 // One row into the statistics and the file (the writer thread, or the
 // stepping thread when there is none).
 static bool write_row(scRecorder *r, const double *row, scError *err) {
@@ -549,7 +563,8 @@ static bool write_row(scRecorder *r, const double *row, scError *err) {
 }
 
 // The writer thread: channels.h5 made first, then the queued rows written
-// in order, a batch at a time, until closed; after an error it only
+// in order, a batch at a time, until closed, and channels.h5's rows ended
+// after a planned run's last or for the finish; after an error it only
 // empties the ring (the stepping thread returns the error at its next
 // row, or the finish does).
 static void *writer_thread(void *arg) {
@@ -578,12 +593,27 @@ static void *writer_thread(void *arg) {
     for (int k = 0; ok && !skip && k < n; ++k)
       ok = write_row(r, w->ring + (size_t)((head + k) % w->nslot) *
                                       (size_t)r->ncol, &e);
+    bool last = ok && !skip && r->planned > 0 && r->written == r->planned;
     pthread_mutex_lock(&w->mu);
     w->head = (head + n) % w->nslot;
     w->queued -= n;
     if (w->stepper_waits) pthread_cond_signal(&w->space);
+    if (last) { // (no row can follow the plan's last)
+      pthread_mutex_unlock(&w->mu);
+      ok = end_h5_rows(r, &e);
+      pthread_mutex_lock(&w->mu);
+    }
   }
+  bool end = ok && !w->failed && w->finishing;
   pthread_mutex_unlock(&w->mu);
+  // (the stepping thread writes summary.json meanwhile: the statistics
+  // are complete)
+  if (end && !end_h5_rows(r, &e)) {
+    pthread_mutex_lock(&w->mu);
+    w->failed = true;
+    w->error = e;
+    pthread_mutex_unlock(&w->mu);
+  }
   return NULL;
 }
 
@@ -620,6 +650,27 @@ static bool start_writer(scRecorder *r) {
     pthread_mutex_destroy(&w->mu);
   }
   return w->started;
+}
+
+// For the finish: the writer closing, and every queued row through the
+// statistics (summary.json's figures complete; channels.h5's rows may
+// still be ending): false with the writer's first error. (Nothing to do
+// without a thread.)
+static bool drain_writer(scRecorder *r, scError *err) {
+  Writer *w = &r->wr;
+  if (!w->started) return true;
+  pthread_mutex_lock(&w->mu);
+  w->finishing = w->closing = true;
+  pthread_cond_signal(&w->more);
+  while (w->queued > 0 && !w->failed) {
+    w->stepper_waits = true;
+    pthread_cond_wait(&w->space, &w->mu);
+    w->stepper_waits = false;
+  }
+  bool ok = !w->failed;
+  if (!ok && err) *err = w->error;
+  pthread_mutex_unlock(&w->mu);
+  return ok;
 }
 
 // Every queued row written, the thread joined: false with its first
@@ -677,7 +728,8 @@ bool sc_recorder_row(scRecorder *r, scError *err) {
   gather_row(r, w->ring + (size_t)slot * (size_t)r->ncol);
   pthread_mutex_lock(&w->mu);
   w->queued++;
-  if (w->writer_waits && w->queued >= w->wake_rows)
+  // (the plan's last row at once: the writer ends the rows)
+  if (w->writer_waits && (w->queued >= w->wake_rows || r->rows == r->planned))
     pthread_cond_signal(&w->more);
   pthread_mutex_unlock(&w->mu);
   return true;
@@ -789,8 +841,10 @@ static void json_file(FILE *fp, const char *key, const char *path) {
 }
 
 bool sc_recorder_finish(scRecorder *r, const scRunFacts *f, scError *err) {
-  // Every row written first (the writer's error, if any, is the finish's).
-  if (!stop_writer(r, err)) return false;
+  // Every row through the statistics first (the writer's error, if any, is
+  // the finish's); summary.json written while the writer ends
+  // channels.h5's rows, then the thread joined.
+  if (!drain_writer(r, err)) return false;
   char path[4200];
   snprintf(path, sizeof path, "%s/summary.json", r->dir);
   scOutputFile js;
@@ -865,6 +919,10 @@ bool sc_recorder_finish(scRecorder *r, const scRunFacts *f, scError *err) {
   fprintf(fp, ",\n    \"host\": ");
   json_string(fp, host);
   fprintf(fp, "\n  }\n}\n");
+  if (!stop_writer(r, err)) {
+    sc_output_discard(&js);
+    return false;
+  }
   // The channels first, then the summary that describes them.
   bool ok;
   if (r->h5) {
