@@ -5,9 +5,10 @@
 ///
 /// Layout, for a column "element.quantity[unit]": the group /element
 /// holding the 1-D dataset `quantity` (exact IEEE doubles, little endian,
-/// chunked and extendible, one value per row) with the attributes `units`
-/// (the text in the brackets), `description` and `column` (the whole
-/// name, as the CSV's header has it). A column without an element ("t[s]")
+/// chunked, one value per row: extendible, or of a fixed maximum length
+/// when the rows are planned, sc_h5_create_planned) with the attributes
+/// `units` (the text in the brackets), `description` and `column` (the
+/// whole name, as the CSV's header has it). A column without an element ("t[s]")
 /// is a dataset of the root: "t[s]" becomes /time, the time shared by all.
 /// The element is what comes before the last '.' ahead of the brackets.
 /// Names are kept as they are except '%' and '/' (written %25, %2F), a
@@ -26,11 +27,13 @@
 typedef struct scH5Writer scH5Writer;
 
 /// Rows a chunk of a dataset holds (8 KiB; a run's last chunk, partly
-/// empty, takes the whole), and rows buffered before they are written, a
-/// chunk a dataset at a time. A chunk's write costs HDF5 about 6 us
-/// (CPU, warm) whatever its size, so its size sets a row's cost: 932
-/// columns, a row 12.5 us at 512 rows, 8.5 at 1024, 6.4 at 2048; the file
-/// of the car's 6251 rows 50.7, 54.5 and 62.0 MB (docs/benchmarks.md).
+/// empty, takes the whole; a planned file of fewer rows has one chunk of
+/// them, HDF5's rule for a fixed length), and rows buffered before they
+/// are written, a chunk a dataset at a time. A chunk's write costs HDF5
+/// about 6 us (CPU, warm) whatever its size, so its size sets a row's
+/// cost: 932 columns, a row 12.5 us at 512 rows, 8.5 at 1024, 6.4 at 2048;
+/// the file of the car's 6251 rows 50.7, 54.5 and 62.0 MB
+/// (docs/benchmarks.md).
 enum { SC_H5_CHUNK_ROWS = 1024, SC_H5_BUFFER_ROWS = SC_H5_CHUNK_ROWS };
 
 /// Creates the temporary file for `path` with one dataset per column

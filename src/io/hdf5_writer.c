@@ -293,8 +293,9 @@ scH5Writer *sc_h5_create_planned(const char *path, const char *option,
   // under that name: removed first and created exclusively (O_EXCL), not
   // truncated (O_TRUNC): ext4 writes back a file truncated to 0 when it is
   // closed (its auto_da_alloc), which made the file's close 0.01-0.06 s of
-  // the finish, the data written back while the caller waited. (Should
-  // another process take the name in between, the create fails.)
+  // the finish, the data written back while the caller waited. (A name
+  // taken in between, by another mkstemp drawing the same six characters
+  // in that instant, makes the create fail, never a file shared.)
   if (!sc_output_open(&w->out, path, option, err)) {
     sc_h5_destroy(w);
     return NULL;
