@@ -219,7 +219,7 @@ static int run(const scModel *m, const scScenario *sc, double duration,
   scRunOptions ro;
   bench_run_options(sc, duration, kRecordEvery, &o, &ro);
   BenchRecording rows;
-  if (!bench_recording_open(&rows, "global_car_bench", now, &ro, o.dt))
+  if (!bench_recording_open(&rows, "global_car_bench", now, &ro))
     return 1;
   scSim *s = sc_sim_create(m, &o, &err);
   scSimInputs *in = s ? sc_sim_inputs_create(s, sc, &err) : NULL;

@@ -56,7 +56,7 @@ int main(int argc, char **argv) {
     scRunOptions ro;
     bench_run_options(sc, duration, kRecordEvery, &o, &ro);
     BenchRecording r;
-    if (!bench_recording_open(&r, "recorder_bench", now, &ro, o.dt))
+    if (!bench_recording_open(&r, "recorder_bench", now, &ro))
       return 1;
     scSim *s = sc_sim_create(m, &o, &err);
     scSimInputs *in = s ? sc_sim_inputs_create(s, sc, &err) : NULL;

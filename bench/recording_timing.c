@@ -7,6 +7,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "sidcar/sim_kind.h"
+
 void bench_run_options(const scScenario *sc, double duration_s,
                        long record_every, scSimOptions *o, scRunOptions *ro) {
   *o = sc_sim_default_options();
@@ -20,13 +22,13 @@ void bench_run_options(const scScenario *sc, double duration_s,
 static bool record_row(void *user, const scSim *s, scError *err) {
   BenchRecording *b = user;
   if (!b->csv) {
+    long planned = sc_run_rows(b->ro, sc_sim_options(s)->dt);
     double c0 = b->clock();
     b->csv = sc_recorder_create_planned(s, b->dir_csv, NULL, SC_RECORD_CSV,
-                                        b->planned, err);
+                                        planned, err);
     double c1 = b->clock();
     b->h5 = b->csv ? sc_recorder_create_planned(s, b->dir_h5, NULL,
-                                                SC_RECORD_HDF5, b->planned,
-                                                err)
+                                                SC_RECORD_HDF5, planned, err)
                    : NULL;
     b->csv_create = c1 - c0;
     b->h5_create = b->clock() - c1;
@@ -43,11 +45,10 @@ static bool record_row(void *user, const scSim *s, scError *err) {
 }
 
 bool bench_recording_open(BenchRecording *b, const char *name,
-                          double (*clock)(void), scRunOptions *ro,
-                          double dt_s) {
+                          double (*clock)(void), scRunOptions *ro) {
   memset(b, 0, sizeof *b);
   b->clock = clock;
-  b->planned = sc_run_rows(ro, dt_s);
+  b->ro = ro;
   ro->row = record_row;
   ro->user = b;
   snprintf(b->dir_csv, sizeof b->dir_csv, "/tmp/%s.XXXXXX", name);

@@ -14,7 +14,7 @@
 
 typedef struct BenchRecording {
   double (*clock)(void);  // the bench's clock [s] (wall or thread CPU)
-  long planned;           // the run's rows (sc_run_rows), or 0
+  const scRunOptions *ro; // the run (its rows planned at the first row)
   char dir_csv[64], dir_h5[64]; // the temporary folders
   scRecorder *csv, *h5;
   double csv_s, h5_s;     // each one's rows, their creation apart [s]
@@ -30,11 +30,11 @@ void bench_run_options(const scScenario *sc, double duration_s,
                        long record_every, scSimOptions *o, scRunOptions *ro);
 
 // Makes the two folders (/tmp/NAME.XXXXXX, /tmp/NAME_h5.XXXXXX) and sets
-// ro's row callback to record into both (the rows planned: sc_run_rows of
-// ro at dt_s); false with a message on stderr when it cannot.
+// ro's row callback to record into both (the rows planned as `sidcar run`
+// plans them: sc_run_rows of ro at the sim's dt); false with a message on
+// stderr when it cannot.
 bool bench_recording_open(BenchRecording *b, const char *name,
-                          double (*clock)(void), scRunOptions *ro,
-                          double dt_s);
+                          double (*clock)(void), scRunOptions *ro);
 
 // Finishes both (the CSV first), timed: their times and sizes in b.
 bool bench_recording_finish(BenchRecording *b, scError *err);

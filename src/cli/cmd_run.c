@@ -26,6 +26,7 @@
 #include "sidcar/scenario.h"
 #include "sidcar/sim.h"
 #include "sidcar/sim_inputs.h"
+#include "sidcar/sim_kind.h"
 #include "sidcar/sim_state.h"
 #include "sidcar/table_file.h"
 #ifdef SIDCAR_HAVE_RENDER
@@ -371,7 +372,7 @@ typedef struct RunOutput {
   const char *dir;
   const char *channels; // --channels, or NULL
   scRecordFormat format; // --format
-  long rows;             // the run's rows, if it runs to its end
+  const scRunOptions *run; // its duration and rows' spacing (the plan)
   scRecorder *rec;
   const struct Progress *progress; // NULL: --quiet
   const char *save_state;          // --save-state FILE, or NULL
@@ -391,9 +392,11 @@ static void on_run_progress(void *user, const scRunProgress *p) {
 
 static bool on_row(void *user, const scSim *s, scError *err) {
   RunOutput *o = user;
+  // Made at the first row, for the rows of the whole run at the sim's dt.
   if (!o->rec &&
-      !(o->rec = sc_recorder_create_planned(s, o->dir, o->channels,
-                                            o->format, o->rows, err)))
+      !(o->rec = sc_recorder_create_planned(
+            s, o->dir, o->channels, o->format,
+            sc_run_rows(o->run, sc_sim_options(s)->dt), err)))
     return false;
   return sc_recorder_row(o->rec, err);
 }
@@ -705,7 +708,7 @@ static int run_model(scCommandSpec *specp, RunArgs *ap, const scScenario *scen,
   }
   out.channels = a.channels;
   out.format = a.format == 1 ? SC_RECORD_HDF5 : SC_RECORD_CSV;
-  out.rows = sc_run_rows(&ro, so.dt);
+  out.run = &ro;
   const char *channels_file = sc_recorder_file_name(out.format);
   if (!sc_recorder_check_patterns(sim, a.channels, &err)) goto done;
   // The saved state (sidcar/sim_state.h): refused before any folder is

@@ -137,8 +137,9 @@ def complete(h5_dir, status, planned=None):
         assert n >= 1 and n == summary["rows"], (n, summary["rows"])
         t = f["time"][()]
         assert np.all(np.diff(t) > 0), "the time does not rise every row"
-        assert t[-1] <= summary["simulated_time_s"], \
-            (t[-1], summary["simulated_time_s"])
+        # (the root's exact double, not summary.json's 9 digits)
+        assert t[-1] <= f.attrs["simulated_time_s"], \
+            (t[-1], f.attrs["simulated_time_s"])
         for name, d in datasets(f).items():
             v = d[()]
             assert len(v) == n, (name, len(v), n)
