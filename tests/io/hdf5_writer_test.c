@@ -219,7 +219,8 @@ static void test_planned_full(void) {
   Shape sh = shape_of("planned.h5", "/mount_engine/z_force");
   ENSURE(sh.n == kRows && sh.max == kRows && sh.chunk == SC_H5_CHUNK_ROWS);
   // Unplanned: extendible.
-  sh = shape_of("exact.h5", "/mount_engine/z_force");
+  ENSURE(write_file("grown.h5", kRows, &err));
+  sh = shape_of("grown.h5", "/mount_engine/z_force");
   ENSURE(sh.n == kRows && sh.max == H5S_UNLIMITED);
 }
 
@@ -377,17 +378,16 @@ static bool same_files(const char *x, const char *y) {
 // The same calls give the same bytes (no time stamps in the file).
 static void test_byte_identical(void) {
   scError err = {{0}};
+  // Grown, planned, and planned then cut.
   ENSURE(write_file("a.h5", 300, &err));
-  sleep(1); // a time stamp, were there one, would differ
-  ENSURE(write_file("b.h5", 300, &err));
-  ENSURE(same_files("a.h5", "b.h5"));
-  // Planned, and planned then cut.
   ENSURE(write_planned("pa.h5", 1100, 1100, &err));
   ENSURE(write_planned("pc.h5", 1100, 3000, &err));
-  sleep(1);
+  sleep(1); // a time stamp, were there one, would differ
+  ENSURE(write_file("b.h5", 300, &err));
   ENSURE(write_planned("pb.h5", 1100, 1100, &err));
   ENSURE(write_planned("pd.h5", 1100, 3000, &err));
-  ENSURE(same_files("pa.h5", "pb.h5") && same_files("pc.h5", "pd.h5"));
+  ENSURE(same_files("a.h5", "b.h5") && same_files("pa.h5", "pb.h5") &&
+         same_files("pc.h5", "pd.h5"));
 }
 
 // No rows: a valid file of empty datasets.
@@ -452,7 +452,7 @@ int main(int argc, char **argv) {
   RUN_TEST(test_planned_overflow, filter);
   RUN_TEST(test_end_rows, filter);
   const char *names[] = {"exact.h5", "a.h5", "b.h5", "empty.h5",
-                         "planned.h5", "cut.h5", "cut0.h5", "short.h5",
+                         "planned.h5", "grown.h5", "cut.h5", "cut0.h5", "short.h5",
                          "short_cut.h5", "long.h5", "pa.h5", "pb.h5",
                          "pc.h5", "pd.h5", "ended.h5", "ended_ref.h5"};
   for (size_t i = 0; i < sizeof names / sizeof names[0]; ++i) {
