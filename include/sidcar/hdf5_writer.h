@@ -8,8 +8,9 @@
 /// chunked, one value per row: extendible, or of a fixed maximum length
 /// when the rows are planned, sc_h5_create_planned) with the attributes
 /// `units` (the text in the brackets), `description` and `column` (the
-/// whole name, as the CSV's header has it). A column without an element ("t[s]")
-/// is a dataset of the root: "t[s]" becomes /time, the time shared by all.
+/// whole name, as the CSV's header has it). A column without an element
+/// ("t[s]") is a dataset of the root: "t[s]" becomes /time, the time shared
+/// by all.
 /// The element is what comes before the last '.' ahead of the brackets.
 /// Names are kept as they are except '%' and '/' (written %25, %2F), a
 /// name "." (%2E) and a group named "time" (written %74ime), so each maps

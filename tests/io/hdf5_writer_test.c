@@ -61,33 +61,46 @@ static bool same_bits(double a, double b) {
   return x == y;
 }
 
-// Writes `rows` rows and the attributes into `name` of g_dir, a file
-// planned for `planned` rows (0: not planned).
-static bool write_planned(const char *name, long rows, long planned,
-                          scError *err) {
+// `name` of g_dir made for `planned` rows (0: not planned) with `rows`
+// rows and column 1's attribute `peak`; NULL on failure.
+static scH5Writer *start_file(const char *name, long rows, long planned,
+                              scError *err) {
   char path[128];
   path_in_dir(path, sizeof path, name);
   scH5Writer *w = sc_h5_create_planned(path, "output", kCols, kNames, kWhat,
                                        planned, err);
-  if (!w) return false;
-  bool ok = true;
+  bool ok = w != NULL;
   for (long r = 0; ok && r < rows; ++r) {
     double v[kCols];
     for (int c = 0; c < kCols; ++c) v[c] = value(r, c);
     ok = sc_h5_row(w, v, err);
   }
+  if (ok && sc_h5_attr_double(w, 1, "peak", DBL_MAX, err)) return w;
+  sc_h5_destroy(w);
+  return NULL;
+}
+
+// The root's attributes, then w committed and destroyed.
+static bool commit_file(scH5Writer *w, long rows, scError *err) {
   char *opts[] = {"--format", "hdf5"};
   const double peaks[3] = {-0.0, DBL_MAX, 1.0 / 3.0};
-  ok = ok && sc_h5_attr_text(w, -1, "status", "ok", err) &&
-       sc_h5_attr_texts(w, -1, "options", 2, opts, err) &&
-       sc_h5_attr_texts(w, -1, "none", 0, NULL, err) &&
-       sc_h5_attr_double(w, -1, "dt_s", 1e-4, err) &&
-       sc_h5_attr_long(w, -1, "rows", rows, err) &&
-       sc_h5_attr_double(w, 1, "peak", DBL_MAX, err) &&
-       sc_h5_attr_doubles(w, -1, "peaks", 3, peaks, err) &&
-       sc_h5_commit(w, err);
+  bool ok = sc_h5_attr_text(w, -1, "status", "ok", err) &&
+            sc_h5_attr_texts(w, -1, "options", 2, opts, err) &&
+            sc_h5_attr_texts(w, -1, "none", 0, NULL, err) &&
+            sc_h5_attr_double(w, -1, "dt_s", 1e-4, err) &&
+            sc_h5_attr_long(w, -1, "rows", rows, err) &&
+            sc_h5_attr_doubles(w, -1, "peaks", 3, peaks, err) &&
+            sc_h5_commit(w, err);
   sc_h5_destroy(w);
   return ok;
+}
+
+// Writes `rows` rows and the attributes into `name` of g_dir, a file
+// planned for `planned` rows (0: not planned).
+static bool write_planned(const char *name, long rows, long planned,
+                          scError *err) {
+  scH5Writer *w = start_file(name, rows, planned, err);
+  return w && commit_file(w, rows, err);
 }
 
 static bool write_file(const char *name, long rows, scError *err) {
@@ -268,65 +281,22 @@ static void test_planned_short_and_long(void) {
 
 // The rows ended before the commit (the recorder's writer thread's way):
 // the root's attributes still written, a row or a dataset's attribute
-// refused, the values bit for bit those of a file committed at once.
+// refused; the file holds every value bit for bit and its attributes.
 static void test_end_rows(void) {
   scError err = {{0}};
-  char path[128];
-  path_in_dir(path, sizeof path, "ended.h5");
-  scH5Writer *w = sc_h5_create_planned(path, "output", kCols, kNames, kWhat,
-                                       1100, &err);
+  scH5Writer *w = start_file("ended.h5", 1100, 1100, &err);
   ENSURE(w != NULL);
-  bool ok = true;
-  for (long r = 0; ok && r < 1100; ++r) {
-    double v[kCols];
-    for (int c = 0; c < kCols; ++c) v[c] = value(r, c);
-    ok = sc_h5_row(w, v, &err);
-  }
-  ENSURE(ok && sc_h5_end_rows(w, &err) && sc_h5_end_rows(w, &err));
+  ENSURE(sc_h5_end_rows(w, &err) && sc_h5_end_rows(w, &err));
   double v[kCols] = {0};
-  ENSURE(!sc_h5_row(w, v, &err) && strstr(err.message, "a row after the last"));
-  ENSURE(!sc_h5_attr_double(w, 1, "peak", 1.0, &err) &&
-         strstr(err.message, "'peak'"));
-  char *opts[] = {"--format", "hdf5"};
-  const double peaks[3] = {-0.0, DBL_MAX, 1.0 / 3.0};
-  ok = sc_h5_attr_text(w, -1, "status", "ok", &err) &&
-       sc_h5_attr_texts(w, -1, "options", 2, opts, &err) &&
-       sc_h5_attr_texts(w, -1, "none", 0, NULL, &err) &&
-       sc_h5_attr_double(w, -1, "dt_s", 1e-4, &err) &&
-       sc_h5_attr_long(w, -1, "rows", 1100, &err) &&
-       sc_h5_attr_doubles(w, -1, "peaks", 3, peaks, &err) &&
-       sc_h5_commit(w, &err);
-  sc_h5_destroy(w);
-  ENSURE(ok && temporaries() == 0);
+  ENSURE(!sc_h5_row(w, v, &err) &&
+         strstr(err.message, "a row after the last"));
+  ENSURE(!sc_h5_attr_double(w, 1, "late", 1.0, &err) &&
+         strstr(err.message, "'late'"));
+  ENSURE(commit_file(w, 1100, &err));
+  ENSURE(temporaries() == 0);
+  check_file("ended.h5", 1100);
   Shape sh = shape_of("ended.h5", "/time");
   ENSURE(sh.n == 1100 && sh.max == 1100);
-  // (check_file wants column 1's `peak`, which a dataset's attribute
-  // after the end cannot be: the values and the root compared instead)
-  ENSURE(write_planned("ended_ref.h5", 1100, 1100, &err));
-  char ref[128];
-  path_in_dir(ref, sizeof ref, "ended_ref.h5");
-  hid_t fa = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
-  hid_t fb = H5Fopen(ref, H5F_ACC_RDONLY, H5P_DEFAULT);
-  ENSURE(fa >= 0 && fb >= 0);
-  double *a = malloc(1100 * sizeof *a), *b = malloc(1100 * sizeof *b);
-  int bad = 0;
-  for (int c = 0; c < kCols; ++c) {
-    hid_t da = H5Dopen2(fa, kPaths[c], H5P_DEFAULT);
-    hid_t db = H5Dopen2(fb, kPaths[c], H5P_DEFAULT);
-    ENSURE(da >= 0 && db >= 0);
-    H5Dread(da, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, a);
-    H5Dread(db, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, b);
-    for (int r = 0; r < 1100; ++r)
-      bad += !same_bits(a[r], value(r, c)) || !same_bits(a[r], b[r]);
-    H5Dclose(da);
-    H5Dclose(db);
-  }
-  free(a);
-  free(b);
-  ENSURE(read_double_attr(fa, "dt_s") == 1e-4);
-  H5Fclose(fa);
-  H5Fclose(fb);
-  ENSURE(bad == 0);
 }
 
 // A row past the plan fails, naming the file and the plan; nothing is
@@ -452,9 +422,9 @@ int main(int argc, char **argv) {
   RUN_TEST(test_planned_overflow, filter);
   RUN_TEST(test_end_rows, filter);
   const char *names[] = {"exact.h5", "a.h5", "b.h5", "empty.h5",
-                         "planned.h5", "grown.h5", "cut.h5", "cut0.h5", "short.h5",
-                         "short_cut.h5", "long.h5", "pa.h5", "pb.h5",
-                         "pc.h5", "pd.h5", "ended.h5", "ended_ref.h5"};
+                         "planned.h5", "grown.h5", "cut.h5", "cut0.h5",
+                         "short.h5", "short_cut.h5", "long.h5", "pa.h5",
+                         "pb.h5", "pc.h5", "pd.h5", "ended.h5"};
   for (size_t i = 0; i < sizeof names / sizeof names[0]; ++i) {
     char p[128];
     path_in_dir(p, sizeof p, names[i]);
