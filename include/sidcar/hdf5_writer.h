@@ -5,10 +5,12 @@
 ///
 /// Layout, for a column "element.quantity[unit]": the group /element
 /// holding the 1-D dataset `quantity` (exact IEEE doubles, little endian,
-/// chunked and extendible, one value per row) with the attributes `units`
-/// (the text in the brackets), `description` and `column` (the whole
-/// name, as the CSV's header has it). A column without an element ("t[s]")
-/// is a dataset of the root: "t[s]" becomes /time, the time shared by all.
+/// chunked, one value per row: extendible, or of a fixed maximum length
+/// when the rows are planned, sc_h5_create_planned) with the attributes
+/// `units` (the text in the brackets), `description` and `column` (the
+/// whole name, as the CSV's header has it). A column without an element
+/// ("t[s]") is a dataset of the root: "t[s]" becomes /time, the time shared
+/// by all.
 /// The element is what comes before the last '.' ahead of the brackets.
 /// Names are kept as they are except '%' and '/' (written %25, %2F), a
 /// name "." (%2E) and a group named "time" (written %74ime), so each maps
@@ -26,19 +28,38 @@
 typedef struct scH5Writer scH5Writer;
 
 /// Rows a chunk of a dataset holds (8 KiB; a run's last chunk, partly
-/// empty, takes the whole), and rows buffered before they are written, a
-/// chunk a dataset at a time. A chunk's write costs HDF5 about 6 us
-/// (CPU, warm) whatever its size, so its size sets a row's cost: 932
-/// columns, a row 12.5 us at 512 rows, 8.5 at 1024, 6.4 at 2048; the file
-/// of the car's 6251 rows 50.7, 54.5 and 62.0 MB (docs/benchmarks.md).
+/// empty, takes the whole; a planned file of fewer rows has one chunk of
+/// them, HDF5's rule for a fixed length), and rows buffered before they
+/// are written, a chunk a dataset at a time. A chunk's write costs HDF5
+/// about 6 us (CPU, warm) whatever its size, so its size sets a row's
+/// cost: 932 columns, a row 12.5 us at 512 rows, 8.5 at 1024, 6.4 at 2048;
+/// the file of the car's 6251 rows 50.7, 54.5 and 62.0 MB
+/// (docs/benchmarks.md).
 enum { SC_H5_CHUNK_ROWS = 1024, SC_H5_BUFFER_ROWS = SC_H5_CHUNK_ROWS };
 
 /// Creates the temporary file for `path` with one dataset per column
-/// (`descriptions[c]` may be NULL). `option` names the option in messages,
-/// as sc_output_open's does. NULL with err set on failure.
+/// (`descriptions[c]` may be NULL), empty and grown as rows come.
+/// `option` names the option in messages, as sc_output_open's does. NULL
+/// with err set on failure.
 scH5Writer *sc_h5_create(const char *path, const char *option, int ncol,
                          const char *const *names,
                          const char *const *descriptions, scError *err);
+
+/// Plans above this many rows are not made (their chunk index, 8 bytes a
+/// chunk a dataset, would be made whole for a run that may stop early):
+/// such a file is grown as sc_h5_create's.
+enum { SC_H5_MAX_PLANNED_ROWS = 128 * SC_H5_CHUNK_ROWS };
+
+/// sc_h5_create for a file of `rows` rows at most, known in advance (a run
+/// of a fixed duration): each dataset made at that length, fixed (its
+/// maximum length too), so that no row changes the datasets' headers; a
+/// row past `rows` fails; a file committed with fewer rows (a run stopped
+/// early) has its datasets cut to the rows written. rows <= 0 (unknown)
+/// or above SC_H5_MAX_PLANNED_ROWS: sc_h5_create's file.
+scH5Writer *sc_h5_create_planned(const char *path, const char *option,
+                                 int ncol, const char *const *names,
+                                 const char *const *descriptions,
+                                 long rows, scError *err);
 
 /// Appends one row: `values[c]` for column c.
 bool sc_h5_row(scH5Writer *w, const double *values, scError *err);
@@ -57,8 +78,16 @@ bool sc_h5_attr_doubles(scH5Writer *w, int col, const char *key, int n,
 bool sc_h5_attr_long(scH5Writer *w, int col, const char *key, long value,
                      scError *err);
 
-/// Writes the rows still buffered, closes the file and renames it into
-/// place.
+/// The rows' end: writes the rows still buffered (a planned file's
+/// datasets cut to them) and closes the datasets, leaving the root group's
+/// attributes (col = -1) to write and the file to commit. Done by
+/// sc_h5_commit when not before; where rows come on a thread of their
+/// own, that thread may end them while another goes on (a second call
+/// does nothing). A row or a dataset's attribute after it fails.
+bool sc_h5_end_rows(scH5Writer *w, scError *err);
+
+/// Ends the rows (sc_h5_end_rows) if not yet, closes the file and renames
+/// it into place.
 bool sc_h5_commit(scH5Writer *w, scError *err);
 
 /// Frees the writer; removes the temporary file if not committed.
