@@ -253,7 +253,8 @@ static bool make_ground_program(scRenderer *r) {
 
 // LP_NUM_THREADS for llvmpipe, unless the environment has it: Mesa reads
 // it when it makes its screen, at the first context of the process.
-static void set_raster_threads(int n) {
+void sc_renderer_set_raster_threads(const scRendererDef *def) {
+  int n = def->raster_threads;
   if (getenv("LP_NUM_THREADS"))
     return;
   if (n == 0) {
@@ -284,7 +285,7 @@ scRenderer *sc_renderer_create(const scRendererDef *def, scError *err) {
                  def->raster_threads);
     return NULL;
   }
-  set_raster_threads(def->raster_threads);
+  sc_renderer_set_raster_threads(def);
   scRenderer *r = calloc(1, sizeof *r);
   if (!r) {
     sc_error_set(err, "render: out of memory");

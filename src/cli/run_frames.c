@@ -29,7 +29,10 @@ enum { kQueue = 3 }; // frames in flight: bounds memory and the lag
 struct scRunFrames {
   scRunFramesDef def;
   const scModel *m;
-  scRenderer *renderer;      // used by the render thread only, once started
+  scRendererDef renderer_def;
+  scRenderer *renderer;      // made and used by the render thread
+  scPose *warm_poses;        // the model as it stands when the frames are
+                             // made: a first drawing that is not kept
   scFrameWriter *writer;
   const double *engine_rpm;  // a recorded engine speed, if the model has one
   const double *vehicle_speed; // the vehicle's speed probe, if any
@@ -110,12 +113,40 @@ static bool draw(scRunFrames *f, const Snapshot *snap, scError *err) {
   return true;
 }
 
-// The render thread: draws the queued snapshots in order until closed;
-// after an error it only empties the queue (the run stops at its next
-// frame or at close).
+// The renderer made, and a drawing of the model as it stood when the
+// frames were made, not kept: llvmpipe compiles its shaders at their first
+// use (the first frames took 60 and 18 ms against 7 after), and making the
+// renderer takes 50 ms: here both overlap the settle instead of delaying
+// the run. It draws into the renderer's own image and changes nothing a
+// frame depends on.
+static bool start_renderer(scRunFrames *f, scError *err) {
+  f->renderer = sc_renderer_create(&f->renderer_def, err);
+  if (!f->renderer) return false;
+  scRenderScene s = sc_render_scene_default(f->m, f->warm_poses);
+  s.ground.slope_rad = f->def.slope_rad;
+  s.overlay.title = f->m->name;
+  s.overlay.has_time = true;
+  if (f->def.follow) {
+    s.camera.mode = SC_CAMERA_FOLLOW;
+    s.camera.link = sc_model_link_index(f->m, f->def.follow);
+  }
+  for (int i = 0; i < 2; ++i)
+    if (!sc_render_frame(f->renderer, &s, err)) return false;
+  return true;
+}
+
+// The render thread: makes the renderer, then draws the queued snapshots
+// in order until closed; after an error it only empties the queue (the
+// run stops at its next frame or at close).
 static void *render_thread(void *arg) {
   scRunFrames *f = arg;
+  scError start_err = {{0}};
+  bool started = start_renderer(f, &start_err);
   pthread_mutex_lock(&f->mu);
+  if (!started) {
+    f->failed = true;
+    f->error = start_err;
+  }
   for (;;) {
     while (f->queued == 0 && !f->closing) pthread_cond_wait(&f->changed, &f->mu);
     if (f->queued == 0) break;
@@ -139,6 +170,7 @@ static void *render_thread(void *arg) {
 
 static void free_frames(scRunFrames *f) {
   if (f->renderer) sc_renderer_free(f->renderer);
+  free(f->warm_poses);
   for (int i = 0; i < kQueue; ++i) {
     free(f->slot[i].poses);
     free(f->slot[i].arrow);
@@ -175,11 +207,17 @@ scRunFrames *sc_run_frames_create(const scRunFramesDef *def, const scSim *sim,
   rd.height = def->height;
   rd.warn = warn;
   rd.warn_unresolved = false; // the loader warned about missing meshes
-  f->renderer = sc_renderer_create(&rd, err);
-  if (!f->renderer) {
+  f->renderer_def = rd;
+  // The environment set here, before other threads run: the renderer is
+  // made on the render thread.
+  sc_renderer_set_raster_threads(&rd);
+  f->warm_poses = calloc((size_t)m->nlink + 1, sizeof *f->warm_poses);
+  if (!f->warm_poses) {
+    sc_error_set(err, "out of memory");
     free_frames(f);
     return NULL;
   }
+  sc_sim_link_poses(sim, f->warm_poses);
   scFrameWriterDef wd = sc_frame_writer_default_def(def->width, def->height);
   wd.frames_dir = def->frames_dir;
   wd.video_path = def->video;

@@ -79,6 +79,12 @@ scRendererDef sc_renderer_default_def(void);
 /// cannot make a context.
 scRenderer *sc_renderer_create(const scRendererDef *def, scError *err);
 
+/// Sets llvmpipe's rasterizer threads for the process as
+/// sc_renderer_create does (def->raster_threads): call it on the main
+/// thread, before other threads run, when the first renderer is to be
+/// made on another thread (it changes the environment).
+void sc_renderer_set_raster_threads(const scRendererDef *def);
+
 /// Frees a renderer and its context (NULL is fine).
 void sc_renderer_free(scRenderer *r);
 
