@@ -89,6 +89,38 @@ else
   fi
 fi
 
+# 1b. with the renderer built: a program that draws nothing but encodes a
+# PNG through it (its PNG compressor is a dependency of the library, which
+# the installed package must name: a missing one fails the link)
+if [ -e "$build/render/libsidcar_render.a" ] && [ -n "${flags:-}" ]; then
+  cat >"$work/app/png.c" <<'PNG'
+#include <stdio.h>
+#include <string.h>
+#include "sidcar/render.h"
+int main(int argc, char **argv) {
+  unsigned char rgb[4 * 3 * 3];
+  memset(rgb, 200, sizeof rgb);
+  scPngSettings st = sc_png_default_settings();
+  scError err = {{0}};
+  if (argc < 2 || !sc_png_write(argv[1], rgb, 4, 3, 12, &st, &err)) {
+    fprintf(stderr, "%s\n", err.message);
+    return 1;
+  }
+  puts("png written");
+  return 0;
+}
+PNG
+  # shellcheck disable=SC2086
+  if (cd "$work/app" && "$cc" -std=c11 png.c -o png_pc $flags) \
+       >"$work/png_build.log" 2>&1 &&
+     "$work/app/png_pc" "$work/app/out.png" >"$work/png_run.log" 2>&1 &&
+     [ -s "$work/app/out.png" ]; then
+    ok "a renderer program (a PNG) builds and runs with pkg-config's flags"
+  else
+    bad "renderer program with pkg-config flags: $(tail -n 10 "$work/png_build.log" "$work/png_run.log" 2>/dev/null)"
+  fi
+fi
+
 # 2. find_package(sidcar)
 cat >"$work/app/CMakeLists.txt" <<'CM'
 cmake_minimum_required(VERSION 3.25)
