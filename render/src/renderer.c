@@ -880,32 +880,38 @@ static bool light_above(const scRenderGround *g) {
   return -sin(g->slope_rad) * kKeyDir[0] + cos(g->slope_rad) * kKeyDir[2] > 0.1;
 }
 
+// Point k of what bounds the drawing: corner k (0..7) of the visuals' box
+// lo..hi, or (8..15) corner k - 8 projected onto the ground along the key
+// light by the shadow matrix sm (the shadow of the box contains every
+// visual's).
+static void bounding_point(int k, const double lo[3], const double hi[3],
+                           const double sm[16], double p[3]) {
+  int c = k % 8;
+  p[0] = c & 1 ? hi[0] : lo[0];
+  p[1] = c & 2 ? hi[1] : lo[1];
+  p[2] = c & 4 ? hi[2] : lo[2];
+  if (k < 8)
+    return;
+  double q[4];
+  for (int i = 0; i < 4; ++i)
+    q[i] = sm[i] * p[0] + sm[4 + i] * p[1] + sm[8 + i] * p[2] + sm[12 + i];
+  for (int i = 0; i < 3; ++i)
+    p[i] = q[i] / q[3];
+}
+
 // The farthest distance from the eye [m] of anything OpenGL's fixed
-// function draws: the corners of the visuals' box lo..hi and, with the
-// shadow, their projections onto the ground along the key light (the
-// shadow of the box contains every visual's).
+// function draws: the visuals' box and, with the shadow, its shadow.
 static double farthest_drawn(const double lo[3], const double hi[3],
                              const scRenderGround *g, bool shadow,
                              const double eye[3]) {
   double sm[16], far = 0.0;
   shadow_matrix(g, sm);
-  for (int corner = 0; corner < 8; ++corner) {
-    double p[4] = {corner & 1 ? hi[0] : lo[0], corner & 2 ? hi[1] : lo[1],
-                   corner & 4 ? hi[2] : lo[2], 1.0};
-    for (int pass = 0; pass < (shadow ? 2 : 1); ++pass) {
-      double q[4] = {p[0], p[1], p[2], 1.0};
-      if (pass == 1) {
-        for (int row = 0; row < 4; ++row)
-          q[row] = sm[row] * p[0] + sm[4 + row] * p[1] + sm[8 + row] * p[2] +
-                   sm[12 + row];
-        for (int i = 0; i < 3; ++i)
-          q[i] /= q[3];
-      }
-      double d = 0.0;
-      for (int i = 0; i < 3; ++i)
-        d += (q[i] - eye[i]) * (q[i] - eye[i]);
-      far = fmax(far, sqrt(d));
-    }
+  for (int k = 0; k < (shadow ? 16 : 8); ++k) {
+    double p[3], d = 0.0;
+    bounding_point(k, lo, hi, sm, p);
+    for (int i = 0; i < 3; ++i)
+      d += (p[i] - eye[i]) * (p[i] - eye[i]);
+    far = fmax(far, sqrt(d));
   }
   return far;
 }
@@ -1087,7 +1093,7 @@ static bool edge_rect(const scRenderScene *s, const scRenderView *v,
                       const double lo[3], const double hi[3], bool shadow,
                       double head_m, int rect[4]) {
   double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
-  double sm[16];
+  double sm[16] = {0};
   if (shadow)
     shadow_matrix(&s->ground, sm);
   int nbox = lo[0] <= hi[0] ? 8 * (shadow ? 2 : 1) : 0;
@@ -1097,17 +1103,7 @@ static bool edge_rect(const scRenderScene *s, const scRenderView *v,
     double p[3];
     int c = k % 8;
     if (k < nbox) {
-      p[0] = c & 1 ? hi[0] : lo[0];
-      p[1] = c & 2 ? hi[1] : lo[1];
-      p[2] = c & 4 ? hi[2] : lo[2];
-      if (k >= 8) { // onto the ground along the key light
-        double q[4];
-        for (int i = 0; i < 4; ++i)
-          q[i] =
-              sm[i] * p[0] + sm[4 + i] * p[1] + sm[8 + i] * p[2] + sm[12 + i];
-        for (int i = 0; i < 3; ++i)
-          p[i] = q[i] / q[3];
-      }
+      bounding_point(k, lo, hi, sm, p);
     } else {
       int a = (k - nbox) / 16;
       bool tip = (k - nbox) / 8 % 2;
