@@ -45,7 +45,9 @@
 #include "sidcar/vec3.h"
 #include "sim_internal.h"
 
-enum { kMaxRows = 2 * SC_ROTORS_MAX + 8 };
+// A row each mesh, clutch and hinge motor (each at most one a rotor or
+// SC_ROTORS_MAX of each: build_meshes and build_grips refuse more).
+enum { kMaxRows = 3 * SC_ROTORS_MAX };
 
 typedef struct Rotor {
   int joint;           // model joint
@@ -405,6 +407,12 @@ static bool build_meshes(Train *t, scError *err) {
                    G->name, t->def->name);
       return false;
     }
+    if (t->nmesh == SC_ROTORS_MAX) {
+      sc_error_set(err, "%s:%d: gear '%s': more than %d gears mesh between "
+                        "the rotors of the reduced sidcar:rotors '%s'",
+                   m->path, G->line, G->name, SC_ROTORS_MAX, t->def->name);
+      return false;
+    }
     Mesh *me = &t->mesh[t->nmesh++];
     memset(me, 0, sizeof *me);
     me->gear = g;
@@ -463,6 +471,12 @@ static bool build_grips(Train *t, scError *err) {
                         "must be", m->path, C->line, C->name, t->def->name);
       return false;
     }
+    if (t->ngrip == SC_ROTORS_MAX) {
+      sc_error_set(err, "%s:%d: clutch '%s': more than %d clutches join "
+                        "the rotors of the reduced sidcar:rotors '%s'",
+                   m->path, C->line, C->name, SC_ROTORS_MAX, t->def->name);
+      return false;
+    }
     Grip *gr = &t->grip[t->ngrip++];
     memset(gr, 0, sizeof *gr);
     gr->clutch = c;
@@ -484,8 +498,49 @@ static void grip_gradient(const Train *t, Grip *gr) {
   rate_gradient(t, gr->b2, a, -1.0, gr->g);
 }
 
+// What a reduced rotor cannot carry, refused with the file's line: it is
+// a kinematic body placed from its angle, so a joint motor, a contact or a
+// brake's motor on it would hold nothing (the multibody model has them).
+static bool check_rotor_loads(const scSim *s, const scRotors *d,
+                              scError *err) {
+  const scModel *m = s->model;
+  for (int i = 0; i < d->njoint; ++i) {
+    const scJoint *J = &m->joint[d->joint[i]];
+    int cb = m->link[J->child].body;
+    if (!s->joint_id[d->joint[i]]) {
+      sc_error_set(err, "%s:%d: sidcar:rotors '%s': joint '%s' is driven "
+                        "(sidcar:drive) or not simulated as a hinge; a "
+                        "reduced rotor turns freely on its hinge",
+                   m->path, d->line, d->name, J->name);
+      return false;
+    }
+    for (int b = 0; b < m->nbrake; ++b)
+      if (m->brake[b].joint == d->joint[i]) {
+        sc_error_set(err, "%s:%d: brake '%s': on the joint '%s' of the "
+                          "reduced sidcar:rotors '%s', where it would "
+                          "hold nothing; brake a joint outside it, or make "
+                          "it model=\"multibody\"",
+                     m->path, m->brake[b].line, m->brake[b].name, J->name,
+                     d->name);
+        return false;
+      }
+    for (int g = 0; g < m->ncollision; ++g)
+      if (m->link[m->collision[g].link].body == cb) {
+        sc_error_set(err, "%s:%d: sidcar:rotors '%s': link '%s' of the "
+                          "rotor on '%s' has a collision shape, which a "
+                          "reduced rotor cannot carry (no contact holds "
+                          "it); remove it, or make it model=\"multibody\"",
+                     m->path, d->line, d->name,
+                     m->link[m->collision[g].link].name, J->name);
+        return false;
+      }
+  }
+  return true;
+}
+
 static bool build_train(scSim *s, Train *t, const scRotors *d, scError *err) {
   const scModel *m = s->model;
+  if (!check_rotor_loads(s, d, err)) return false;
   t->sim = s;
   t->def = d;
   t->housing = d->housing;

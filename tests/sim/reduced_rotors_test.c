@@ -242,12 +242,13 @@ static void test_without_play(void) { compare(false, 0); }
 // (from 3.3 s, held on the flanks: the window from 3.5 s on).
 static void test_with_play(void) { compare(true, 7); }
 
-// A free housing h with two hinged bodies a and b (b's COM at b_origin);
-// `extra` is the rest of the file (the element and what is tested with
-// it). True when the sim refuses it with a message holding `expect`
-// (NULL: when it builds).
-static bool refused(const char *b_origin, const char *extra,
-                    const char *expect) {
+// A free housing h with two hinged bodies a and b (b's COM at b_origin,
+// a_inner inside a's <link>: "" or a collision); `extra` is the rest of
+// the file from line 7 (the element and what is tested with it). True
+// when the sim refuses it with a message holding `expect` (NULL: when it
+// builds).
+static bool refused_with(const char *a_inner, const char *b_origin,
+                         const char *extra, const char *expect) {
   char xml[4096];
   snprintf(xml, sizeof xml,
            "<robot name=\"r\" xmlns:sidcar=\"https://sidcar.dev/urdf\">\n"
@@ -256,7 +257,7 @@ static bool refused(const char *b_origin, const char *extra,
            "izz=\"0.1\"/></inertial></link>\n"
            "<link name=\"a\"><inertial><mass value=\"1\"/><inertia "
            "ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" iyz=\"0\" "
-           "izz=\"0.01\"/></inertial></link>\n"
+           "izz=\"0.01\"/></inertial>%s</link>\n"
            "<joint name=\"ja\" type=\"continuous\"><parent link=\"h\"/>"
            "<child link=\"a\"/><axis xyz=\"0 1 0\"/></joint>\n"
            "<link name=\"b\"><inertial><origin xyz=\"%s\"/><mass "
@@ -264,7 +265,8 @@ static bool refused(const char *b_origin, const char *extra,
            "iyy=\"0.01\" iyz=\"0\" izz=\"0.01\"/></inertial></link>\n"
            "<joint name=\"jb\" type=\"continuous\"><parent link=\"h\"/>"
            "<child link=\"b\"/><origin xyz=\"0.1 0 0\"/><axis "
-           "xyz=\"0 1 0\"/></joint>\n%s\n</robot>\n", b_origin, extra);
+           "xyz=\"0 1 0\"/></joint>\n%s\n</robot>\n", a_inner, b_origin,
+           extra);
   scError err = {{0}};
   scModel *m = sc_model_load_urdf_string(xml, strlen(xml), "r.urdf", NULL,
                                          NULL, &err);
@@ -280,6 +282,11 @@ static bool refused(const char *b_origin, const char *extra,
   sc_sim_destroy(s);
   sc_model_free(m);
   return ok;
+}
+
+static bool refused(const char *b_origin, const char *extra,
+                    const char *expect) {
+  return refused_with("", b_origin, extra, expect);
 }
 
 // What a run refuses with a message naming the file and line: a rotor off
@@ -299,6 +306,40 @@ static void test_refused(void) {
   ENSURE(refused("0 0 0", both, "r.urdf:7: gear 'g': one gear is a rotor"));
   // the same rotors with b balanced: built
   ENSURE(refused("0 0 0", kEl, NULL));
+  // What a reduced rotor (a kinematic body placed from its angle) cannot
+  // carry, each on its own line after the element (line 7): a brake on
+  // its hinge (its motor would hold nothing), a drive on its hinge (no
+  // hinge to turn), a collision shape (no contact could hold it).
+  snprintf(both, sizeof both, "%s\n<sidcar:brake name=\"bk\" joint=\"ja\" "
+           "torque_max=\"0.5\"/>", kEl);
+  ENSURE(refused("0 0 0", both, "r.urdf:8: brake 'bk': on the joint 'ja' of "
+                 "the reduced sidcar:rotors"));
+  snprintf(both, sizeof both, "%s\n<sidcar:drive joint=\"ja\"/>", kEl);
+  ENSURE(refused("0 0 0", both, "r.urdf:7: sidcar:rotors 'rotors': joint "
+                 "'ja' is driven"));
+  ENSURE(refused_with("<collision><geometry><sphere radius=\"0.05\"/>"
+                      "</geometry></collision>", "0 0 0", kEl,
+                      "r.urdf:7: sidcar:rotors 'rotors': link 'a' of the "
+                      "rotor on 'ja' has a collision shape"));
+  // More meshes or clutches than a train holds (SC_ROTORS_MAX, 16, each):
+  // the 17th named, where it stands (line 7 + 17).
+  static const char *kBoth = "<sidcar:rotors housing=\"h\" joints=\"ja jb\" "
+                             "model=\"reduced\"/>";
+  char many[8192];
+  for (int kind = 0; kind < 2; ++kind) {
+    int n = snprintf(many, sizeof many, "%s", kBoth);
+    for (int i = 1; i <= 17; ++i)
+      n += snprintf(many + n, sizeof many - (size_t)n,
+                    kind ? "\n<sidcar:clutch name=\"k%d\" joint1=\"ja\" "
+                           "joint2=\"jb\" mu=\"0.3\" clamp_force=\"1000\" "
+                           "radius=\"0.1\"/>"
+                         : "\n<sidcar:gear name=\"g%d\" joint1=\"ja\" "
+                           "joint2=\"jb\" ratio=\"-0.5\"/>",
+                    i);
+    ENSURE(refused("0 0 0", many,
+                   kind ? "r.urdf:24: clutch 'k17': more than 16 clutches"
+                        : "r.urdf:24: gear 'g17': more than 16 gears mesh"));
+  }
 }
 
 int main(int argc, char **argv) {
