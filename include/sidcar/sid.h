@@ -104,7 +104,6 @@ typedef enum scSidScheme {
 /// frequency (and less below, more above it).
 #define SC_SID_VISCOUS_OMEGA (2.0 * 3.14159265358979323846 * 10.0)
 
-
 /// Parameters of one SID channel (part of the model: never written by a run).
 typedef struct scSidParams {
   scCurve curve;            ///< backbone spl(x)
@@ -250,13 +249,13 @@ scSidForce sc_sid_step(const scSidParams *p, scSidState *s, double x,
 /// scheme: a viscous damper, the backbone spl(x) and c v with
 /// c = k_s(x) tg(phi) / SC_SID_VISCOUS_OMEGA, the loss factor tg(phi) at
 /// 10 Hz (as SC_SID_VISCOUS, but with k_s at the deflection, as SID's
-/// damping has it: a strut spring's k_s(0) is its rebound stop's). The equilibrium is the springs' whatever the
-/// damping, and a viscous damper holds no memory: the paper's
-/// sqrt(|y v|), whose y lags the motion by 1 / omega_1, kept a creep of the
-/// global car's strut rods on their top mounts that decayed at 2 1/s
-/// (docs/architecture.md). The state s is not stepped (only its table
-/// search hint moves): afterwards it is put at rest for the element's own scheme
-/// (sc_sid_state_settled). The caller limits the damping to the one-step
+/// damping has it: a strut spring's k_s(0) is its rebound stop's). The
+/// equilibrium is the springs' whatever the damping, and a viscous damper
+/// holds no memory: the paper's sqrt(|y v|), whose y lags the motion by
+/// 1 / omega_1, kept a creep of the global car's strut rods on their top
+/// mounts that decayed at 2 1/s (docs/architecture.md). The state s is not
+/// stepped (only its table search hint moves): afterwards it is put at rest
+/// for the element's own scheme (sc_sid_state_settled). The caller limits the damping to the one-step
 /// stop (src/ode/damping_cap.h, sc_ode_damping_limit): at k dt^2 / m near
 /// its bound of 4, c dt / m alone would be far above 2.
 scSidForce sc_sid_relax_step(const scSidParams *p, scSidState *s, double x,

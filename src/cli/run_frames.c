@@ -61,11 +61,24 @@ static void warn(void *user, const char *msg) {
   fprintf(stderr, "warning: %s\n", msg);
 }
 
+// What every drawing of the run has: the model at these poses, the road's
+// slope, the title and time lines, the follow camera if asked.
+static scRenderScene base_scene(const scRunFrames *f, const scPose *poses) {
+  scRenderScene s = sc_render_scene_default(f->m, poses);
+  s.ground.slope_rad = f->def.slope_rad;
+  s.overlay.title = f->m->name;
+  s.overlay.has_time = true;
+  if (f->def.follow) {
+    s.camera.mode = SC_CAMERA_FOLLOW;
+    s.camera.link = sc_model_link_index(f->m, f->def.follow);
+  }
+  return s;
+}
+
 // Draws one snapshot and hands the image to the writer (render thread).
 static bool draw(scRunFrames *f, const Snapshot *snap, scError *err) {
   const scModel *m = f->m;
-  scRenderScene s = sc_render_scene_default(m, snap->poses);
-  s.ground.slope_rad = f->def.slope_rad;
+  scRenderScene s = base_scene(f, snap->poses);
   if (!f->def.ground && f->drawn == 0) {
     // No ground in the run: draw it under the model as it stands at t = 0.
     double lo[3], hi[3];
@@ -73,8 +86,6 @@ static bool draw(scRunFrames *f, const Snapshot *snap, scError *err) {
       f->ground_z = lo[2];
   }
   s.ground.height_m = f->def.ground ? 0.0 : f->ground_z;
-  s.overlay.title = m->name;
-  s.overlay.has_time = true;
   s.overlay.time_s = snap->t;
   s.overlay.has_engine_speed = f->engine_rpm != NULL;
   s.overlay.engine_speed_rad_s = snap->engine_rad_s;
@@ -87,12 +98,7 @@ static bool draw(scRunFrames *f, const Snapshot *snap, scError *err) {
     s.overlay.narrow = snap->narrow;
     s.overlay.arrow_m_per_n = f->arrow_m_per_n;
   }
-  if (f->def.follow) {
-    s.camera.mode = SC_CAMERA_FOLLOW;
-    s.camera.link = sc_model_link_index(m, f->def.follow);
-  } else if (f->camera_fixed) {
-    s.camera = f->camera;
-  } else {
+  if (!f->def.follow && !f->camera_fixed) {
     // Frame the model as it stands at t = 0, then keep that view so the
     // motion shows against a still camera.
     scRenderView v;
@@ -103,8 +109,8 @@ static bool draw(scRunFrames *f, const Snapshot *snap, scError *err) {
     memcpy(f->camera.target, v.target, sizeof v.target);
     f->camera.fov_deg = v.fov_deg;
     f->camera_fixed = true;
-    s.camera = f->camera;
   }
+  if (!f->def.follow) s.camera = f->camera; // (a follow one: base_scene's)
   // Drawn straight into the writer's next slot: no copy of the image.
   unsigned char *slot = sc_frame_writer_slot(f->writer, err);
   if (!slot || !sc_render_frame_into(f->renderer, &s, slot, err)) return false;
@@ -122,14 +128,7 @@ static bool draw(scRunFrames *f, const Snapshot *snap, scError *err) {
 static bool start_renderer(scRunFrames *f, scError *err) {
   f->renderer = sc_renderer_create(&f->renderer_def, err);
   if (!f->renderer) return false;
-  scRenderScene s = sc_render_scene_default(f->m, f->warm_poses);
-  s.ground.slope_rad = f->def.slope_rad;
-  s.overlay.title = f->m->name;
-  s.overlay.has_time = true;
-  if (f->def.follow) {
-    s.camera.mode = SC_CAMERA_FOLLOW;
-    s.camera.link = sc_model_link_index(f->m, f->def.follow);
-  }
+  scRenderScene s = base_scene(f, f->warm_poses);
   for (int i = 0; i < 2; ++i)
     if (!sc_render_frame(f->renderer, &s, err)) return false;
   return true;

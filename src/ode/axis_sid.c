@@ -95,15 +95,8 @@ bool sc_ode_axis_sid_init(scOdeAxisSid *e, dJointID joint, const scSidParams *p,
 void sc_ode_axis_sid_apply(scOdeAxisSid *e, double dt) {
   double x, v;
   read_axis(e, &x, &v);
-  scSidForce f;
-  if (e->relaxing) {
-    f = sc_sid_relax_step(e->params, &e->state, x, v);
-    f.damping = sc_ode_damping_limit(f.damping, v, e->mobility, dt);
-  } else {
-    f = sc_sid_step(e->params, &e->state, x, v, dt);
-    f.damping = sc_ode_damping_cap(e->params, f.damping, v, e->mobility, dt);
-  }
-  f.total = f.spring + f.damping;
+  scSidForce f = sc_ode_sid_force(e->params, &e->state, x, v, e->mobility,
+                                  dt, e->relaxing);
   e->channel = (scChannel){x, v, f.spring, f.damping, f.total, e->state.y};
   if (e->slider)
     dJointAddSliderForce(e->joint, (dReal)-f.total);

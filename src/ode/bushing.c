@@ -201,16 +201,8 @@ void sc_ode_bushing_apply(scOdeBushing *b, double dt) {
   kinematics(&b->def, &k);
   double gen[6]; // F (frame 1 axes) and M (generalised, on theta)
   for (int c = 0; c < 6; ++c) {
-    scSidForce f;
-    if (b->relaxing) {
-      f = sc_sid_relax_step(b->def.channel[c], &b->state[c], k.x[c], k.v[c]);
-      f.damping = sc_ode_damping_limit(f.damping, k.v[c], b->mobility[c], dt);
-    } else {
-      f = sc_sid_step(b->def.channel[c], &b->state[c], k.x[c], k.v[c], dt);
-      f.damping = sc_ode_damping_cap(b->def.channel[c], f.damping, k.v[c],
-                                     b->mobility[c], dt);
-    }
-    f.total = f.spring + f.damping;
+    scSidForce f = sc_ode_sid_force(b->def.channel[c], &b->state[c], k.x[c],
+                                    k.v[c], b->mobility[c], dt, b->relaxing);
     b->channel[c] = (scChannel){k.x[c], k.v[c], f.spring, f.damping,
                                 f.total, b->state[c].y};
     gen[c] = f.total;

@@ -60,6 +60,21 @@ double sc_ode_damping_cap(const scSidParams *p, double f_d, double v,
   return sc_ode_damping_limit(f_d, v, mobility, dt);
 }
 
+scSidForce sc_ode_sid_force(const scSidParams *p, scSidState *s, double x,
+                            double v, double mobility, double dt,
+                            bool relaxing) {
+  scSidForce f;
+  if (relaxing) {
+    f = sc_sid_relax_step(p, s, x, v);
+    f.damping = sc_ode_damping_limit(f.damping, v, mobility, dt);
+  } else {
+    f = sc_sid_step(p, s, x, v, dt);
+    f.damping = sc_ode_damping_cap(p, f.damping, v, mobility, dt);
+  }
+  f.total = f.spring + f.damping;
+  return f;
+}
+
 double sc_ode_damping_limit(double f_d, double v, double mobility, double dt) {
   if (!(mobility > 0.0) || !(dt > 0.0)) return f_d;
   double limit = fabs(v) / (mobility * dt);

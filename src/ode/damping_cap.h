@@ -41,4 +41,12 @@ double sc_ode_damping_cap(const scSidParams *p, double f_d, double v,
 /// settle's viscous step (sc_sid_relax_step), f_d itself for mobility 0.
 double sc_ode_damping_limit(double f_d, double v, double mobility, double dt);
 
+/// One SID channel's force at x, v over dt [s], its damping capped for a
+/// coordinate of this mobility: the settle's viscous step (relaxing) with
+/// sc_ode_damping_limit, else the law's step with sc_ode_damping_cap; total
+/// = spring + damping. What every ODE element with SID channels applies.
+scSidForce sc_ode_sid_force(const scSidParams *p, scSidState *s, double x,
+                            double v, double mobility, double dt,
+                            bool relaxing);
+
 #endif

@@ -92,15 +92,8 @@ void sc_ode_shaft_apply(scOdeShaft *e, double dt) {
   double s[3], v;
   sc_ode_shaft_rate(e, s, &v);
   double x = e->channel.x + e->dt_last * v;
-  scSidForce f;
-  if (e->relaxing) {
-    f = sc_sid_relax_step(e->def.params, &e->state, x, v);
-    f.damping = sc_ode_damping_limit(f.damping, v, e->mobility, dt);
-  } else {
-    f = sc_sid_step(e->def.params, &e->state, x, v, dt);
-    f.damping = sc_ode_damping_cap(e->def.params, f.damping, v, e->mobility, dt);
-  }
-  f.total = f.spring + f.damping;
+  scSidForce f = sc_ode_sid_force(e->def.params, &e->state, x, v,
+                                  e->mobility, dt, e->relaxing);
   e->channel = (scChannel){x, v, f.spring, f.damping, f.total, e->state.y};
   memcpy(e->axis, s, sizeof e->axis);
   e->dt_last = dt;
