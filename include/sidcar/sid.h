@@ -255,9 +255,10 @@ scSidForce sc_sid_step(const scSidParams *p, scSidState *s, double x,
 /// 1 / omega_1, kept a creep of the global car's strut rods on their top
 /// mounts that decayed at 2 1/s (docs/architecture.md). The state s is not
 /// stepped (only its table search hint moves): afterwards it is put at rest
-/// for the element's own scheme (sc_sid_state_settled). The caller limits the damping to the one-step
-/// stop (src/ode/damping_cap.h, sc_ode_damping_limit): at k dt^2 / m near
-/// its bound of 4, c dt / m alone would be far above 2.
+/// for the element's own scheme (sc_sid_state_settled). The caller limits
+/// the damping to the one-step stop (src/ode/damping_cap.h,
+/// sc_ode_damping_limit): at k dt^2 / m near its bound of 4, c dt / m alone
+/// would be far above 2.
 scSidForce sc_sid_relax_step(const scSidParams *p, scSidState *s, double x,
                              double v);
 

@@ -1,6 +1,7 @@
 // PNG encoding through libpng (and its zlib), libdeflate or ISA-L's igzip,
-// to memory or to a file that appears whole. The settings (compressor, level, row filter)
-// were chosen by measurement: see docs/render.md and bench/render_bench.c.
+// to memory or to a file that appears whole. The settings (compressor,
+// level, row filter) were chosen by measurement: see docs/render.md and
+// bench/render_bench.c.
 #include <errno.h>
 #include <fcntl.h>
 #include <isa-l/igzip_lib.h>
@@ -202,7 +203,8 @@ static size_t compress_libdeflate(const unsigned char *raw, size_t nraw,
   size_t n = s->compressor
                  ? libdeflate_zlib_compress(s->compressor, raw, nraw, out, cap)
                  : 0;
-  if (n == 0) snprintf(message, mcap, "libdeflate could not compress the image");
+  if (n == 0)
+    snprintf(message, mcap, "libdeflate could not compress the image");
   return n;
 }
 

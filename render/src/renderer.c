@@ -593,7 +593,8 @@ static bool *shadowed_by_others(const scRenderer *r, const Item *items,
     return NULL;
   for (int a = 0; a < count; ++a)
     for (int b = 0; b < count && !skip[a]; ++b)
-      if (b != a && items[b].mesh == &r->box && inside_box(&items[a], &items[b]))
+      if (b != a && items[b].mesh == &r->box &&
+          inside_box(&items[a], &items[b]))
         skip[a] = items[a].mesh != &r->box || b < a ||
                   !inside_box(&items[b], &items[a]);
   return skip;

@@ -129,8 +129,8 @@ static void test_kernels_agree(void) {
   const int rw = 333, rh = 201; // odd: the vector loops' remainders run
   size_t n = (size_t)rw * rh * 4;
   unsigned char *base = malloc(n), *other = malloc(n), *in = malloc(n),
-                *rgb = malloc((size_t)rw * rh * 3), *luma = malloc((size_t)rw * rh),
-                *drawn = malloc((size_t)rw * rh);
+                *rgb = malloc((size_t)rw * rh * 3),
+                *luma = malloc((size_t)rw * rh), *drawn = malloc((size_t)rw * rh);
   ENSURE(base && other && in && rgb && luma && drawn);
   uint32_t seed = 7u;
   for (size_t i = 0; i < n; i += 4) {
@@ -229,13 +229,15 @@ static void test_fxaa_kernels_agree(void) {
   // diagonal band (edges of both directions cross its border) and flat
   // elsewhere; a pixel is smoothed only where the key's range over its
   // cross reaches 8 (fxaa.c's kLayerEdge).
-  unsigned char *drawn = malloc((size_t)kW * kH), *all = malloc((size_t)kW * kH),
-                *masked = malloc(n), *with_all = malloc(n), *inplace = malloc(n);
+  unsigned char *drawn = malloc((size_t)kW * kH),
+                *all = malloc((size_t)kW * kH), *masked = malloc(n),
+                *with_all = malloc(n), *inplace = malloc(n);
   ENSURE(drawn && all && masked && with_all && inplace);
   for (int y = 0; y < kH; ++y)
     for (int x = 0; x < kW; ++x) {
       size_t i = (size_t)y * kW + x;
-      unsigned l = (77u * in[3 * i] + 150u * in[3 * i + 1] + 29u * in[3 * i + 2]) >> 8;
+      unsigned l =
+          (77u * in[3 * i] + 150u * in[3 * i + 1] + 29u * in[3 * i + 2]) >> 8;
       all[i] = (unsigned char)l;
       drawn[i] = (unsigned char)((x + 2 * y) % 200 < 100 ? l : 40);
     }
