@@ -544,7 +544,6 @@ def twist_share(travel, got):
     return 0.5 * (dq / q) ** 2 * abs(0.5 * (got["rl"] + got["rr"]))
 
 
-
 def twist_asymmetry(root, travel, got, stiff):
     """What the mean of two independent arms leaves out at first order:
     the beam's torques on the arms are equal and opposite, T = k_beam
