@@ -33,11 +33,13 @@ target_link_libraries(sidcar_render
           Threads::Threads m)
 target_compile_options(sidcar_render PRIVATE ${SIDCAR_WARNINGS})
 # The ground's pixel kernel (src/ground_row.h), vectorised: it needs
-# -fno-trapping-math to turn its selections into blends (no result
-# changes), and is built for AVX2 and AVX-512 besides the baseline on
-# x86-64, picked at run time; no contraction into fused multiply-adds, so
-# that all three give the same bytes.
-set(_ground_flags -fno-trapping-math -ffp-contract=off)
+# -fno-trapping-math to turn its selections into blends, and
+# -ffinite-math-only -fno-signed-zeros its clamps into min and max (no
+# result changes: the file says why), and is built for AVX2 and AVX-512
+# besides the baseline on x86-64, picked at run time; no contraction into
+# fused multiply-adds, so that all three give the same bytes.
+set(_ground_flags -fno-trapping-math -ffinite-math-only -fno-signed-zeros
+                  -ffp-contract=off)
 set_source_files_properties(src/ground_row_sse2.c PROPERTIES
   COMPILE_OPTIONS "${_ground_flags}")
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND

@@ -8,43 +8,34 @@
 // 4.8 with AVX2, 12 with SSE2 alone.
 #include <math.h>
 #include <stdint.h>
-#include <stdlib.h>
 
 #include "render_internal.h"
 
 static inline float mixf(float a, float b, float t) { return a + (b - a) * t; }
 
-typedef struct Kernels {
-  void (*row)(SC_GROUND_ROW_ARGS);
-  void (*under)(SC_GROUND_UNDER_ARGS);
-} Kernels;
+typedef void (*RowKernel)(SC_GROUND_ROW_ARGS);
 
-static bool kernels(int isa, Kernels *k) {
+static RowKernel kernel(int isa) {
   if (isa == SC_ISA_BEST)
     isa = sc_render_isa_best();
   if (!sc_render_isa_has(isa))
-    return false;
-  k->row = sc_render_ground_row_sse2;
-  k->under = sc_render_ground_under_sse2;
+    return NULL;
 #ifdef SIDCAR_RENDER_X86
-  if (isa == SC_ISA_AVX512) {
-    k->row = sc_render_ground_row_avx512;
-    k->under = sc_render_ground_under_avx512;
-  } else if (isa == SC_ISA_AVX2) {
-    k->row = sc_render_ground_row_avx2;
-    k->under = sc_render_ground_under_avx2;
-  }
+  if (isa == SC_ISA_AVX512)
+    return sc_render_ground_row_avx512;
+  if (isa == SC_ISA_AVX2)
+    return sc_render_ground_row_avx2;
 #endif
-  return true;
+  return sc_render_ground_row_sse2;
 }
 
 bool sc_render_ground_under(unsigned char *rgba, unsigned char *rgb,
                             unsigned char *luma, unsigned char *layer, int rw,
-                            int rh,
+                            int rh, const int drawn[4],
                             const scRenderGround *g, const scRenderView *v,
                             const scGroundLook *look, int isa) {
-  Kernels kern;
-  if (!kernels(isa, &kern))
+  RowKernel row_kernel = kernel(isa);
+  if (!row_kernel || (rgb && (luma == NULL) != (layer == NULL)))
     return false;
   double view[16], proj[16];
   sc_render_view_matrices(v, view, proj);
@@ -87,21 +78,31 @@ bool sc_render_ground_under(unsigned char *rgba, unsigned char *rgb,
       .offx = (float)(cx - wx), .offy = (float)(cy - wy),
       .parity = (int)(((long long)wx + (long long)wy) & 1),
       .half = look->line_half,
-      .near_m = (float)v->near_m, .extent_m = (float)(v->far_m / 1.5),
+      .near_m = (float)v->near_m,
+      // no farther than the cells' coordinates stay below 1e9 (the
+      // kernel's floor and conversion to int need it)
+      .extent_m = (float)fmin(v->far_m / 1.5, 0.999e9 / fmax(icg, ig)),
       .fog_end_m = (float)look->fog_end_m,
       .inv_fog_m = (float)(1.0 / (look->fog_end_m - look->fog_start_m)),
   };
+  // The colours 0..255, 0.5 added: the kernel's conversion to bytes
+  // rounds by truncating (the mixes are affine: the 0.5 passes through).
   for (int i = 0; i < 3; ++i) {
-    c.L[i] = look->light_cell[i];
-    c.K[i] = look->dark_cell[i];
-    c.N[i] = look->line_colour[i];
-    c.F[i] = look->fog_colour[i];
-    c.mean[i] = mixf(0.5f * (c.L[i] + c.K[i]), c.N[i], 4.0f * c.half);
+    float mean = mixf(0.5f * (look->light_cell[i] + look->dark_cell[i]),
+                      look->line_colour[i], 4.0f * c.half);
+    c.L[i] = look->light_cell[i] * 255.0f + 0.5f;
+    c.K[i] = look->dark_cell[i] * 255.0f + 0.5f;
+    c.N[i] = look->line_colour[i] * 255.0f + 0.5f;
+    c.F[i] = look->fog_colour[i] * 255.0f + 0.5f;
+    c.mean[i] = mean * 255.0f + 0.5f;
   }
-  float *col = malloc(sizeof(float) * 3 * (size_t)rw);
-  if (!col)
-    return false;
-  float *colr = col, *colg = col + rw, *colb = colg + rw;
+  int dx0 = 0, dy0 = 0, dx1 = rw, dy1 = rh; // where rgba holds a drawing
+  if (drawn) {
+    dx0 = drawn[0] < 0 ? 0 : drawn[0];
+    dy0 = drawn[1] < 0 ? 0 : drawn[1];
+    dx1 = drawn[2] > rw ? rw : drawn[2];
+    dy1 = drawn[3] > rh ? rh : drawn[3];
+  }
   for (int row = 0; row < rh; ++row) {
     double D0[3];
     for (int i = 0; i < 3; ++i)
@@ -110,20 +111,27 @@ bool sc_render_ground_under(unsigned char *rgba, unsigned char *rgb,
     float nd1 = nd0 + (float)(rw - 1) * c.ndx;
     // A row that meets the ground nowhere (above the horizon: n . ray is
     // linear along it) is the fog colour.
-    if (nd0 >= 0.0f && nd1 >= 0.0f) {
-      for (int x = 0; x < rw; ++x) {
-        colr[x] = c.F[0];
-        colg[x] = c.F[1];
-        colb[x] = c.F[2];
-      }
-    } else {
-      kern.row(&c, (float)D0[0], (float)D0[1], nd0, rw, colr, colg, colb);
-    }
+    bool sky = nd0 >= 0.0f && nd1 >= 0.0f;
     size_t top = (size_t)(rh - 1 - row) * rw; // the row's, top first
-    kern.under(rgba + (size_t)row * rw * 4, colr, colg, colb,
-               rgb ? rgb + top * 3 : NULL, rgb && luma ? luma + top : NULL,
-               rgb && luma && layer ? layer + top : NULL, rw);
+    unsigned char *in = rgba + (size_t)row * rw * 4;
+    unsigned char *out = rgb ? rgb + top * 3 : in;
+    unsigned char *lu = rgb && luma ? luma + top : NULL;
+    unsigned char *la = rgb && layer ? layer + top : NULL;
+    int step = rgb ? 3 : 4;
+    // the row in up to three parts: nothing drawn, drawn, nothing drawn
+    int cut[4] = {0, 0, rw, rw};
+    bool drawn_row = row >= dy0 && row < dy1 && dx0 < dx1;
+    if (drawn_row) {
+      cut[1] = dx0;
+      cut[2] = dx1;
+    }
+    for (int p = 0; p < 3; ++p) {
+      int x0 = cut[p], nx = cut[p + 1] - cut[p];
+      if (nx > 0)
+        row_kernel(&c, (float)D0[0], (float)D0[1], nd0, x0, nx, sky,
+                   p == 1 && drawn_row ? in + 4 * (size_t)x0 : NULL, out + step * x0, step,
+                   lu ? lu + x0 : NULL, la ? la + x0 : NULL);
+    }
   }
-  free(col);
   return true;
 }

@@ -6,12 +6,29 @@
 // the files say -ffp-contract=off), so every variant gives the same bytes;
 // render_ground_test checks it. The files are compiled with
 // -fno-trapping-math, which lets the compiler turn the selections into
-// blends (it changes no result).
+// blends, and -ffinite-math-only -fno-signed-zeros, which lets it make
+// the clamps and maxima single min and max instructions (-13 % of the
+// kernel's time): neither changes a result, as no NaN is made (a ray
+// nearly parallel to the ground is divided by -1 instead: no inf depth;
+// an inf rate is only compared) and no zero's sign is looked at.
 //
-// Include with GROUND_ROW and GROUND_UNDER defined as the functions' names.
+// One pass a row: the ground's colour at each pixel and, at once, that
+// colour composited under the drawing (no row of colours stored between:
+// the two passes that were cost 2.6 ms a 1280 x 720 frame with AVX-512,
+// the one 1.9).
+//
+// Include with GROUND_ROW defined as the function's name.
 #include <stdint.h>
 
 #include "render_internal.h"
+
+// Each case below its own loop, the output's layout a constant in it:
+// the compiler must inline (it would rather not, the loop being long).
+#if defined(__GNUC__)
+#define GROUND_INLINE static inline __attribute__((always_inline))
+#else
+#define GROUND_INLINE static inline
+#endif
 
 // floor(v), exact: SSE4.1's roundps where the file is compiled for it
 // (AVX2, AVX-512), else for |v| < 2^31 in operations that SSE2 vectorises
@@ -29,7 +46,7 @@ static inline float clamp01(float v) {
   return v < 0.0f ? 0.0f : v > 1.0f ? 1.0f : v;
 }
 
-static inline float absf(float v) { return v < 0.0f ? -v : v; }
+static inline float absf(float v) { return __builtin_fabsf(v); }
 
 static inline float mixf(float a, float b, float t) { return a + (b - a) * t; }
 
@@ -40,22 +57,64 @@ static inline float line_cover(float half, float iw, float d) {
   return 1.0f - t * t * (3.0f - 2.0f * t);
 }
 
-// One row of ground colours (0..1) for the ray D0 + x DX, x = 0 .. w-1.
-void GROUND_ROW(SC_GROUND_ROW_ARGS) {
-  // A copy: its members load once, outside the loop, not under a mask.
-  const scGroundConsts local = *c;
-  c = &local;
-  for (int x = 0; x < w; ++x) {
-    float fx = (float)x;
+// Where the output goes (ground.c): into the drawing (RGBA, alpha 1), into
+// an RGB row, or into an RGB row with fxaa's luma and the drawing's key.
+enum { kIntoDrawing, kIntoRgb, kIntoRgbLumaLayer };
+
+// The ground colour g (0..255, +0.5 folded in: the constants are scaled,
+// ground.c) under the drawn pixel d (premultiplied RGBA, NULL: nothing
+// drawn): d + (1 - alpha) g, rounded (t + t / 256) / 256 with t = x + 128,
+// which is x / 255 rounded for 0 <= x <= 65535.
+GROUND_INLINE void put(const unsigned char *d, float gr_f, float gg_f,
+                       float gb_f, unsigned char *out, unsigned char *luma,
+                       unsigned char *layer, int x, int mode) {
+  uint32_t gr = (uint32_t)gr_f, gg = (uint32_t)gg_f, gb = (uint32_t)gb_f;
+  uint32_t r = gr, g = gg, b = gb;
+  if (d) {
+    uint32_t rest = 255u - d[4 * x + 3];
+    uint32_t tr = rest * gr + 128u, tg = rest * gg + 128u,
+             tb = rest * gb + 128u;
+    r = d[4 * x + 0] + ((tr + (tr >> 8)) >> 8);
+    g = d[4 * x + 1] + ((tg + (tg >> 8)) >> 8);
+    b = d[4 * x + 2] + ((tb + (tb >> 8)) >> 8);
+  }
+  r = r < 255u ? r : 255u;
+  g = g < 255u ? g : 255u;
+  b = b < 255u ? b : 255u;
+  int step = mode == kIntoDrawing ? 4 : 3;
+  out[step * x + 0] = (unsigned char)r;
+  out[step * x + 1] = (unsigned char)g;
+  out[step * x + 2] = (unsigned char)b;
+  if (mode == kIntoDrawing)
+    out[4 * x + 3] = 255;
+  if (mode == kIntoRgbLumaLayer) {
+    luma[x] = (unsigned char)((77u * r + 150u * g + 29u * b) >> 8);
+    unsigned k = 0;
+    if (d)
+      k = (d[4 * x + 3] +
+           ((77u * d[4 * x] + 150u * d[4 * x + 1] + 29u * d[4 * x + 2]) >>
+            8) + 1u) >> 1;
+    layer[x] = (unsigned char)k;
+  }
+}
+
+// The ground's colours (0..255, 0.5 added) of n pixels of a row from x0
+// on, the ray D0 + x DX.
+GROUND_INLINE void colours(const scGroundConsts *c, float d0x, float d0y,
+                           float nd0, int x0, int n, float *restrict out_r,
+                           float *restrict out_g, float *restrict out_b) {
+  for (int x = 0; x < n; ++x) {
+    float fx = (float)(x0 + x);
     float dirx = d0x + fx * c->dxx, diry = d0y + fx * c->dxy;
     float nd = nd0 + fx * c->ndx; // n . ray: negative towards the ground
-    float t = c->k / nd;          // the depth of the hit [m]
+    int down = nd < -1e-20f; // else far beyond the fog's end, if at all
+    float t = c->k / (down ? nd : -1.0f); // the depth of the hit [m]
     float lx = t * dirx, ly = t * diry; // the hit from the eye [m]
     float px = c->ex + lx, py = c->ey + ly;
-    // (& rather than &&: no branch, so that the loop vectorises)
-    int hit = (nd < 0.0f) & (t >= c->near_m) & (t < c->fog_end_m) &
-              (absf(px) <= c->extent_m) & (absf(py) <= c->extent_m) &
-              (absf(px * c->icg) < 1e9f) & (absf(py * c->ig) < 1e9f);
+    // (& rather than &&: no branch, so that the loop vectorises; extent_m
+    // keeps the cells' coordinates below 1e9, ground.c)
+    int hit = down & (t >= c->near_m) & (t < c->fog_end_m) &
+              (absf(px) <= c->extent_m) & (absf(py) <= c->extent_m);
     // The cell's rate per pixel (the shader's fwidth): with t = k / nd,
     // d(hit) = t (dD - (n.dD / k) (hit - eye)) along a row and a column.
     float wcx = t * (absf(c->dxx - c->cx1 * lx) + absf(c->dyx - c->cy1 * lx)) *
@@ -64,73 +123,80 @@ void GROUND_ROW(SC_GROUND_ROW_ARGS) {
                 c->ig;
     wcx = hit & (wcx > 1e-12f) & (wcx < 1e6f) ? wcx : 1e-12f;
     wcy = hit & (wcy > 1e-12f) & (wcy < 1e6f) ? wcy : 1e-12f;
-    float inv = 1.0f / (wcx * wcy);
+
     float ux = hit ? px * c->icg + c->offx : 0.0f;
     float uy = hit ? py * c->ig + c->offy : 0.0f;
     float ax = ux + 0.5f, ay = uy + 0.5f;
-    float onx = line_cover(c->half, wcy * inv, absf(ax - floor_fast(ax) - 0.5f));
-    float ony = line_cover(c->half, wcx * inv, absf(ay - floor_fast(ay) - 0.5f));
+    float onx = line_cover(c->half, 1.0f / wcx, absf(ax - floor_fast(ax) - 0.5f));
+    float ony = line_cover(c->half, 1.0f / wcy, absf(ay - floor_fast(ay) - 0.5f));
     float line = onx > ony ? onx : ony;
     int32_t kx = (int32_t)floor_fast(ux), ky = (int32_t)floor_fast(uy);
-    float odd = (float)((kx + ky + c->parity) & 1);
+    float odd = (float)((kx + ky + c->parity) & 1); // (a mix: faster)
     float fade = clamp01(3.0f * (wcx > wcy ? wcx : wcy) - 0.5f);
     float fog = hit ? clamp01((c->fog_end_m - t) * c->inv_fog_m) : 0.0f;
-    float r = mixf(mixf(mixf(c->L[0], c->K[0], odd), c->N[0], line),
-                   c->mean[0], fade);
-    float g = mixf(mixf(mixf(c->L[1], c->K[1], odd), c->N[1], line),
-                   c->mean[1], fade);
-    float b = mixf(mixf(mixf(c->L[2], c->K[2], odd), c->N[2], line),
-                   c->mean[2], fade);
+    float r = mixf(mixf(mixf(c->L[0], c->K[0], odd), c->N[0], line), c->mean[0],
+                   fade);
+    float g = mixf(mixf(mixf(c->L[1], c->K[1], odd), c->N[1], line), c->mean[1],
+                   fade);
+    float b = mixf(mixf(mixf(c->L[2], c->K[2], odd), c->N[2], line), c->mean[2],
+                   fade);
     out_r[x] = mixf(c->F[0], r, fog);
     out_g[x] = mixf(c->F[1], g, fog);
     out_b[x] = mixf(c->F[2], b, fog);
   }
 }
 
-// The row composited under a drawn row of RGBA (premultiplied): colour +
-// (1 - alpha) ground, rounded (t + t / 256) / 256 with t = x + 128, which
-// is x / 255 rounded for 0 <= x <= 65535; into `out`, RGBA with alpha 1
-// (step 4: may be the drawing itself) or RGB (step 3), and with RGB its
-// luma for fxaa, as fxaa.c computes it, where `luma` is not NULL.
-static inline void under(const unsigned char *rgba, const float *restrict col_r,
-                         const float *restrict col_g,
-                         const float *restrict col_b, unsigned char *out,
-                         unsigned char *restrict luma,
-                         unsigned char *restrict layer, int w, int step) {
-  for (int x = 0; x < w; ++x) {
-    uint32_t rest = 255u - rgba[4 * x + 3];
-    uint32_t gr = (uint32_t)(col_r[x] * 255.0f + 0.5f);
-    uint32_t gg = (uint32_t)(col_g[x] * 255.0f + 0.5f);
-    uint32_t gb = (uint32_t)(col_b[x] * 255.0f + 0.5f);
-    uint32_t tr = rest * gr + 128u, tg = rest * gg + 128u, tb = rest * gb + 128u;
-    uint32_t r = rgba[4 * x + 0] + ((tr + (tr >> 8)) >> 8);
-    uint32_t g = rgba[4 * x + 1] + ((tg + (tg >> 8)) >> 8);
-    uint32_t b = rgba[4 * x + 2] + ((tb + (tb >> 8)) >> 8);
-    r = r < 255u ? r : 255u;
-    g = g < 255u ? g : 255u;
-    b = b < 255u ? b : 255u;
-    out[step * x + 0] = (unsigned char)r;
-    out[step * x + 1] = (unsigned char)g;
-    out[step * x + 2] = (unsigned char)b;
-    if (step == 4)
-      out[4 * x + 3] = 255;
-    else if (luma)
-      luma[x] = (unsigned char)((77u * r + 150u * g + 29u * b) >> 8);
-    if (step == 3 && layer) {
-      unsigned d = (77u * rgba[4 * x] + 150u * rgba[4 * x + 1] +
-                    29u * rgba[4 * x + 2]) >> 8;
-      layer[x] = (unsigned char)((rgba[4 * x + 3] + d + 1u) >> 1);
-    }
+// A chunk's colours, then composited: two loops, each vectorised at its
+// own width (floats, bytes), over colours that stay in the first cache.
+enum { kChunk = 256 };
+
+// n pixels of a row from x0 on: the ground's colour (sky: none of them
+// meets the ground, all the fog's) under the drawing.
+GROUND_INLINE void row(const scGroundConsts *c, float d0x, float d0y,
+                       float nd0, int x0, int n, const unsigned char *rgba,
+                       unsigned char *out, unsigned char *restrict luma,
+                       unsigned char *restrict layer, int mode, bool sky) {
+  // A copy: its members load once, outside the loops, not under a mask.
+  const scGroundConsts local = *c;
+  c = &local;
+  if (sky) {
+    for (int x = 0; x < n; ++x)
+      put(rgba, c->F[0], c->F[1], c->F[2], out, luma, layer, x, mode);
+    return;
+  }
+  float col[3][kChunk];
+  int step = mode == kIntoDrawing ? 4 : 3;
+  for (int s = 0; s < n; s += kChunk) {
+    int m = n - s < kChunk ? n - s : kChunk;
+    colours(c, d0x, d0y, nd0, x0 + s, m, col[0], col[1], col[2]);
+    const unsigned char *d = rgba ? rgba + 4 * s : NULL;
+    unsigned char *o = out + step * s;
+    unsigned char *lu = luma ? luma + s : NULL, *la = layer ? layer + s : NULL;
+    for (int x = 0; x < m; ++x)
+      put(d, col[0][x], col[1][x], col[2][x], o, lu, la, x, mode);
   }
 }
 
-void GROUND_UNDER(SC_GROUND_UNDER_ARGS) {
-  if (rgb && luma && layer)
-    under(rgba, col_r, col_g, col_b, rgb, luma, layer, w, 3);
-  else if (rgb && luma)
-    under(rgba, col_r, col_g, col_b, rgb, luma, NULL, w, 3);
-  else if (rgb)
-    under(rgba, col_r, col_g, col_b, rgb, NULL, NULL, w, 3);
+// Each case its own loop, what it reads and writes known in it.
+#define ROW_CASE(MODE, LUMA, LAYER)                                            \
+  do {                                                                         \
+    if (sky && rgba)                                                           \
+      row(c, d0x, d0y, nd0, x0, n, rgba, out, LUMA, LAYER, MODE, true);        \
+    else if (sky)                                                              \
+      row(c, d0x, d0y, nd0, x0, n, NULL, out, LUMA, LAYER, MODE, true);        \
+    else if (rgba)                                                             \
+      row(c, d0x, d0y, nd0, x0, n, rgba, out, LUMA, LAYER, MODE, false);       \
+    else                                                                       \
+      row(c, d0x, d0y, nd0, x0, n, NULL, out, LUMA, LAYER, MODE, false);       \
+  } while (0)
+
+void GROUND_ROW(SC_GROUND_ROW_ARGS) {
+  if (out_step == 4)
+    ROW_CASE(kIntoDrawing, NULL, NULL);
+  else if (luma && layer)
+    ROW_CASE(kIntoRgbLumaLayer, luma, layer);
   else
-    under(rgba, col_r, col_g, col_b, rgba, NULL, NULL, w, 4);
+    ROW_CASE(kIntoRgb, NULL, NULL);
 }
+#undef ROW_CASE
+#undef GROUND_INLINE

@@ -126,13 +126,17 @@ typedef struct scGroundLook {
 // the grid's cells or out of memory.
 // isa: SC_ISA_BEST, or the kernel to use (false when the CPU lacks it).
 // rgb: NULL, or an RGB image (rw x rh, top row first) that receives the
-// result instead of the drawing, and luma (NULL, or rw x rh) its luma as
-// sc_render_fxaa computes it, and with luma, layer (NULL, or rw x rh) the
-// drawing's key for fxaa: (alpha + the luma of its premultiplied colour +
-// 1) / 2, 0 where nothing was layer.
+// result instead of the drawing, and luma and layer (both NULL, or both
+// rw x rh; false if one only) its luma as sc_render_fxaa computes it and
+// the drawing's key for fxaa: (alpha + the luma of its premultiplied
+// colour + 1) / 2, 0 where nothing was drawn.
+// drawn: NULL, or the part of rgba that holds a drawing, {x0, y0, x1, y1}
+// (x0 <= x < x1, y0 <= row < y1, the bottom row 0): nothing is drawn
+// outside it, and its bytes there are not read (the renderer's framebuffer
+// covers only that part, renderer.c).
 bool sc_render_ground_under(unsigned char *rgba, unsigned char *rgb,
                             unsigned char *luma, unsigned char *layer, int rw,
-                            int rh,
+                            int rh, const int drawn[4],
                             const scRenderGround *g, const scRenderView *v,
                             const scGroundLook *look, int isa);
 
@@ -155,23 +159,20 @@ typedef struct scGroundConsts {
   float L[3], K[3], N[3], F[3], mean[3]; // light, dark, line, fog, far mean
 } scGroundConsts;
 
-// The kernels (ground_row.h): one row of ground colours (0..1).
+// The kernel (ground_row.h): n pixels of a row from x0 on, the ray
+// D0 + x DX (sky: none of them meets the ground), the ground's colour
+// composited under rgba (the drawing's pixels, premultiplied; NULL:
+// nothing drawn there) into out: RGBA with alpha 1 (out_step 4: may be
+// the drawing itself), or RGB (3) with, where luma and layer are given,
+// fxaa's luma and the drawing's key. The colours in c are scaled to
+// 0..255 with 0.5 added (ground.c).
 #define SC_GROUND_ROW_ARGS                                                     \
-  const scGroundConsts *c, float d0x, float d0y, float nd0, int w,             \
-      float *restrict out_r, float *restrict out_g, float *restrict out_b
+  const scGroundConsts *c, float d0x, float d0y, float nd0, int x0, int n,     \
+      bool sky, const unsigned char *rgba, unsigned char *out, int out_step,   \
+      unsigned char *restrict luma, unsigned char *restrict layer
 void sc_render_ground_row_sse2(SC_GROUND_ROW_ARGS);
 void sc_render_ground_row_avx2(SC_GROUND_ROW_ARGS);
 void sc_render_ground_row_avx512(SC_GROUND_ROW_ARGS);
-// ... and that row composited under a row of the drawing, into it (rgb
-// NULL) or into a row of RGB (and its luma, unless NULL).
-#define SC_GROUND_UNDER_ARGS                                                   \
-  unsigned char *rgba, const float *restrict col_r,                            \
-      const float *restrict col_g, const float *restrict col_b,                \
-      unsigned char *restrict rgb, unsigned char *restrict luma,               \
-      unsigned char *restrict layer, int w
-void sc_render_ground_under_sse2(SC_GROUND_UNDER_ARGS);
-void sc_render_ground_under_avx2(SC_GROUND_UNDER_ARGS);
-void sc_render_ground_under_avx512(SC_GROUND_UNDER_ARGS);
 
 
 

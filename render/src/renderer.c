@@ -72,6 +72,9 @@ struct scRenderer {
   int rw, rh; // drawing size: size * supersample
   OSMesaContext ctx;
   unsigned char *buffer; // rw * rh * 4, RGBA, bottom row first
+  // OpenGL's framebuffer: the part of buffer it covers, {x, y, w, h}
+  // [px] from the bottom-left (fit_framebuffer)
+  int fb[4];
   unsigned char *pixels; // width * height * 3, RGB, top row first
   unsigned char *luma;   // fxaa's scratch
   unsigned char *layer;  // fxaa's: OpenGL's drawing over the CPU's ground
@@ -115,13 +118,55 @@ const unsigned char *sc_renderer_pixels(const scRenderer *r) {
 }
 
 static bool make_current(scRenderer *r, scError *err) {
-  if (!OSMesaMakeCurrent(r->ctx, r->buffer, GL_UNSIGNED_BYTE, r->rw, r->rh)) {
+  const int *fb = r->fb;
+  unsigned char *at = r->buffer + ((size_t)fb[1] * r->rw + fb[0]) * 4;
+  if (!OSMesaMakeCurrent(r->ctx, at, GL_UNSIGNED_BYTE, fb[2], fb[3])) {
     sc_error_set(err,
                  "render: OSMesa cannot make its context current at "
                  "%d x %d",
-                 r->rw, r->rh);
+                 fb[2], fb[3]);
     return false;
   }
+  // OSMesa copies its framebuffer out into rows of the whole image's
+  OSMesaPixelStore(OSMESA_ROW_LENGTH, fb[2] < r->rw ? r->rw : 0);
+  return true;
+}
+
+// A framebuffer size along one axis for `need` pixels of drawing out of
+// `full`: the current one while it holds them and is not much larger (a
+// new size makes llvmpipe allocate its buffers anew), else `need` rounded
+// up to whole 64-pixel tiles and a margin, so that a model moving on the
+// screen changes it seldom.
+static int framebuffer_size(int need, int current, int full) {
+  if (need <= current && current - need < 192)
+    return current;
+  int size = (need + 64 + 63) / 64 * 64;
+  return size < full ? size : full;
+}
+
+// OpenGL draws only where the frame's drawing lies (rect, image pixels,
+// top row first; the image's size when drawn at the image's size with the
+// CPU's ground, else the whole buffer): llvmpipe clears, draws and copies
+// out only that part of the buffer, the ground's kernel composites there
+// and fills the rest with the ground. The viewport stays the whole
+// image's, shifted (pixel for pixel the same rasterisation).
+static bool fit_framebuffer(scRenderer *r, bool part, const int rect[4],
+                            scError *err) {
+  int fb[4] = {0, 0, r->rw, r->rh};
+  if (part) {
+    int x0 = rect[0], x1 = rect[2];
+    int y0 = r->rh - rect[3], y1 = r->rh - rect[1]; // from the bottom
+    fb[2] = framebuffer_size(x1 - x0, r->fb[2], r->rw);
+    fb[3] = framebuffer_size(y1 - y0, r->fb[3], r->rh);
+    fb[0] = x0 < r->rw - fb[2] ? (x0 > 0 ? x0 : 0) : r->rw - fb[2];
+    fb[1] = y0 < r->rh - fb[3] ? (y0 > 0 ? y0 : 0) : r->rh - fb[3];
+  }
+  if (memcmp(fb, r->fb, sizeof fb) != 0) {
+    memcpy(r->fb, fb, sizeof fb);
+    if (!make_current(r, err))
+      return false;
+  }
+  glViewport(-r->fb[0], -r->fb[1], r->rw, r->rh);
   return true;
 }
 
@@ -294,6 +339,8 @@ scRenderer *sc_renderer_create(const scRendererDef *def, scError *err) {
   r->def = *def;
   r->rw = def->width * def->supersample;
   r->rh = def->height * def->supersample;
+  r->fb[2] = r->rw;
+  r->fb[3] = r->rh;
   // RGBA: Mesa 22's OSMESA_RGB still stores 4 bytes a pixel (the frame
   // comes out striped), so the conversion to RGB is ours (downsample).
   r->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
@@ -361,8 +408,7 @@ scRenderer *sc_renderer_create(const scRendererDef *def, scError *err) {
 void sc_renderer_free(scRenderer *r) {
   if (!r)
     return;
-  if (r->ctx && r->buffer &&
-      OSMesaMakeCurrent(r->ctx, r->buffer, GL_UNSIGNED_BYTE, r->rw, r->rh)) {
+  if (r->ctx && r->buffer && make_current(r, NULL)) {
     GpuMesh *shapes[2 + 2 * kLevels] = {&r->box, &r->cone};
     for (int i = 0; i < kLevels; ++i) {
       shapes[2 + 2 * i] = &r->cylinder[i];
@@ -1177,7 +1223,6 @@ bool sc_render_frame_into(scRenderer *r, const scRenderScene *s,
                     plane[0] * v.eye[0] + plane[2] * v.eye[2] + plane[3] > 1e-6;
   double view[16], proj[16];
   sc_render_view_matrices(&v, view, proj);
-  glViewport(0, 0, r->rw, r->rh);
   if (cpu_ground)
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
   else
@@ -1196,6 +1241,9 @@ bool sc_render_frame_into(scRenderer *r, const scRenderScene *s,
     rect[2] = r->def.width;
     rect[3] = r->def.height;
   }
+  bool direct = cpu_ground && r->def.supersample == 1;
+  if (!fit_framebuffer(r, direct, rect, err))
+    return false;
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   glMatrixMode(GL_PROJECTION);
   glLoadMatrixd(proj);
@@ -1398,12 +1446,12 @@ bool sc_render_frame_into(scRenderer *r, const scRenderScene *s,
   }
   // Drawn at the image's size, the ground goes straight into the RGB image
   // (no downsampling to do); supersampled, into the drawing.
-  bool direct = cpu_ground && r->def.supersample == 1;
+  int drawn[4] = {r->fb[0], r->fb[1], r->fb[0] + r->fb[2], r->fb[1] + r->fb[3]};
   if (cpu_ground &&
       !sc_render_ground_under(r->buffer, direct ? image : NULL,
                               direct && r->def.fxaa ? r->luma : NULL,
                               direct && r->def.fxaa ? r->layer : NULL, r->rw,
-                              r->rh, g, &v, &look, SC_ISA_BEST)) {
+                              r->rh, drawn, g, &v, &look, SC_ISA_BEST)) {
     sc_error_set(err, "render: the ground cannot be drawn (out of memory, "
                       "or the target too far out for its grid)");
     return false;
