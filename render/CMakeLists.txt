@@ -23,7 +23,7 @@ find_package(Threads REQUIRED)
 
 add_library(sidcar_render STATIC
   src/renderer.c src/camera.c src/shapes.c src/font.c
-  src/fxaa.c src/isa.c src/ground.c src/ground_row_sse2.c src/png_write.c
+  src/drawing.c src/fxaa.c src/isa.c src/ground.c src/ground_row_sse2.c src/png_write.c
   src/frame_writer.c src/mesh_assimp.c)
 target_include_directories(sidcar_render PUBLIC include PRIVATE src)
 target_link_libraries(sidcar_render

@@ -29,14 +29,26 @@ static RowKernel kernel(int isa) {
   return sc_render_ground_row_sse2;
 }
 
-bool sc_render_ground_under(unsigned char *rgba, unsigned char *rgb,
+bool sc_render_ground_under(unsigned char *rgba, int stride,
+                            const int drawn[4], unsigned char *rgb,
                             unsigned char *luma, unsigned char *layer, int rw,
-                            int rh, const int drawn[4],
-                            const scRenderGround *g, const scRenderView *v,
-                            const scGroundLook *look, int isa) {
+                            int rh, const scRenderGround *g,
+                            const scRenderView *v, const scGroundLook *look,
+                            int isa) {
   RowKernel row_kernel = kernel(isa);
   if (!row_kernel || (rgb && (luma == NULL) != (layer == NULL)))
     return false;
+  int dx0 = 0, dy0 = 0, dx1 = rw, dy1 = rh; // where rgba holds a drawing
+  if (drawn) {
+    dx0 = drawn[0];
+    dy0 = drawn[1];
+    dx1 = drawn[2];
+    dy1 = drawn[3];
+  }
+  if (dx0 < 0 || dy0 < 0 || dx1 > rw || dy1 > rh || dx0 > dx1 || dy0 > dy1 ||
+      stride < dx1 - dx0 || (!rgb && (dx0 > 0 || dy0 > 0 || dx1 < rw ||
+                                      dy1 < rh)))
+    return false; // (into the drawing: it must be all of it)
   double view[16], proj[16];
   sc_render_view_matrices(v, view, proj);
   double tx = v->target[0], ty = v->target[1];
@@ -96,13 +108,6 @@ bool sc_render_ground_under(unsigned char *rgba, unsigned char *rgb,
     c.F[i] = look->fog_colour[i] * 255.0f + 0.5f;
     c.mean[i] = mean * 255.0f + 0.5f;
   }
-  int dx0 = 0, dy0 = 0, dx1 = rw, dy1 = rh; // where rgba holds a drawing
-  if (drawn) {
-    dx0 = drawn[0] < 0 ? 0 : drawn[0];
-    dy0 = drawn[1] < 0 ? 0 : drawn[1];
-    dx1 = drawn[2] > rw ? rw : drawn[2];
-    dy1 = drawn[3] > rh ? rh : drawn[3];
-  }
   for (int row = 0; row < rh; ++row) {
     double D0[3];
     for (int i = 0; i < 3; ++i)
@@ -113,14 +118,16 @@ bool sc_render_ground_under(unsigned char *rgba, unsigned char *rgb,
     // linear along it) is the fog colour.
     bool sky = nd0 >= 0.0f && nd1 >= 0.0f;
     size_t top = (size_t)(rh - 1 - row) * rw; // the row's, top first
-    unsigned char *in = rgba + (size_t)row * rw * 4;
-    unsigned char *out = rgb ? rgb + top * 3 : in;
+    bool drawn_row = row >= dy0 && row < dy1 && dx0 < dx1;
+    // the drawing's row from its pixel dx0 on
+    unsigned char *in =
+        drawn_row ? rgba + (size_t)(row - dy0) * stride * 4 : NULL;
+    unsigned char *out = rgb ? rgb + top * 3 : in; // (into it: all drawn)
     unsigned char *lu = rgb && luma ? luma + top : NULL;
     unsigned char *la = rgb && layer ? layer + top : NULL;
     int step = rgb ? 3 : 4;
     // the row in up to three parts: nothing drawn, drawn, nothing drawn
     int cut[4] = {0, 0, rw, rw};
-    bool drawn_row = row >= dy0 && row < dy1 && dx0 < dx1;
     if (drawn_row) {
       cut[1] = dx0;
       cut[2] = dx1;
@@ -129,7 +136,7 @@ bool sc_render_ground_under(unsigned char *rgba, unsigned char *rgb,
       int x0 = cut[p], nx = cut[p + 1] - cut[p];
       if (nx > 0)
         row_kernel(&c, (float)D0[0], (float)D0[1], nd0, x0, nx, sky,
-                   p == 1 && drawn_row ? in + 4 * (size_t)x0 : NULL, out + step * x0, step,
+                   p == 1 ? in : NULL, out + step * x0, step,
                    lu ? lu + x0 : NULL, la ? la + x0 : NULL);
     }
   }

@@ -130,15 +130,18 @@ typedef struct scGroundLook {
 // rw x rh; false if one only) its luma as sc_render_fxaa computes it and
 // the drawing's key for fxaa: (alpha + the luma of its premultiplied
 // colour + 1) / 2, 0 where nothing was drawn.
-// drawn: NULL, or the part of rgba that holds a drawing, {x0, y0, x1, y1}
-// (x0 <= x < x1, y0 <= row < y1, the bottom row 0): nothing is drawn
-// outside it, and its bytes there are not read (the renderer's framebuffer
-// covers only that part, renderer.c).
-bool sc_render_ground_under(unsigned char *rgba, unsigned char *rgb,
+// drawn: NULL (all of it), or the part of the image that holds a drawing,
+// {x0, y0, x1, y1} (x0 <= x < x1, y0 <= row < y1, the bottom row 0):
+// nothing is drawn outside it (the renderer's framebuffer covers only that
+// part, renderer.c). rgba: that part's first pixel (x0, y0), its rows
+// `stride` pixels apart. Into the drawing (rgb NULL), the part must be all
+// of it.
+bool sc_render_ground_under(unsigned char *rgba, int stride,
+                            const int drawn[4], unsigned char *rgb,
                             unsigned char *luma, unsigned char *layer, int rw,
-                            int rh, const int drawn[4],
-                            const scRenderGround *g, const scRenderView *v,
-                            const scGroundLook *look, int isa);
+                            int rh, const scRenderGround *g,
+                            const scRenderView *v, const scGroundLook *look,
+                            int isa);
 
 // What every pixel of a frame needs. Positions are relative to (target x,
 // target y, 0), so that floats keep their precision however far the model
@@ -175,6 +178,33 @@ void sc_render_ground_row_avx2(SC_GROUND_ROW_ARGS);
 void sc_render_ground_row_avx512(SC_GROUND_ROW_ARGS);
 
 
+
+// --- a frame between OpenGL and the image (drawing.c) ---------------------
+
+// What OpenGL drew and what finishing it needs: filled by the renderer
+// (renderer.c), read by drawing.c.
+typedef struct scRenderDrawing {
+  int width, height, supersample; // the image [px]; the drawing's scale
+  bool fxaa;
+  bool cpu_ground; // the ground is the CPU's, composited under the drawing
+  // The drawing: RGBA, premultiplied, rows bottom first, of width x height
+  // times supersample; OpenGL drew the part {x0, y0, x1, y1} of it only
+  // (all of it unless the ground is the CPU's at the image's size), whose
+  // first pixel is at rgba, its rows stride pixels apart.
+  unsigned char *rgba; // (the renderer's buffer)
+  int stride, part[4];
+  unsigned char *luma, *layer; // fxaa's scratch, width * height each
+  scRenderGround ground;
+  scRenderView view;
+  scGroundLook look;
+  int fxaa_rect[4]; // image pixels, x0, y0, x1, y1 (top row first)
+  char lines[SC_RENDER_MAX_LINES][SC_RENDER_LINE]; // the overlay's text
+  int nline;
+} scRenderDrawing;
+
+// The image from d (width * height * 3 bytes, RGB, top row first).
+bool sc_render_drawing_finish(const scRenderDrawing *d, unsigned char *rgb,
+                              scError *err);
 
 // --- edge anti-aliasing (fxaa.c) --------------------------------------------
 

@@ -26,11 +26,13 @@ enum {
 };
 
 // Segments around a cylinder and a sphere at each level of detail; a
-// visual gets the coarsest level whose edges are at most kEdgePx long on
-// the image (curved primitives are most of a scene's triangles, and
-// llvmpipe's cost is mostly per triangle).
+// visual gets the coarsest level whose polygon lies within kSagittaPx of
+// the true outline on the image (curved primitives are most of a scene's
+// triangles, and llvmpipe's cost is much per triangle: edges of at most
+// 6 px instead cost its threads 0.4 ms more a car frame, for outlines
+// closer than a twentieth of a pixel on the wheels).
 static const int kRoundSegments[kLevels] = {12, 24, 48, 96};
-static const double kEdgePx = 6.0;
+static const double kSagittaPx = 1.0 / 3.0;
 
 // The look: colours [0..1] and lights. Light directions point towards the
 // light, in the world frame; the key light casts the shadows.
@@ -75,6 +77,8 @@ struct scRenderer {
   // OpenGL's framebuffer: the part of buffer it covers, {x, y, w, h}
   // [px] from the bottom-left (fit_framebuffer)
   int fb[4];
+  int made_fb[4]; // the framebuffer last made current (w 0: none)
+  scRenderDrawing own; // sc_render_frame's: the buffer itself, no copy
   unsigned char *pixels; // width * height * 3, RGB, top row first
   unsigned char *luma;   // fxaa's scratch
   unsigned char *layer;  // fxaa's: OpenGL's drawing over the CPU's ground
@@ -119,6 +123,11 @@ const unsigned char *sc_renderer_pixels(const scRenderer *r) {
 
 static bool make_current(scRenderer *r, scError *err) {
   const int *fb = r->fb;
+  // Made current again only when needed: OSMesa validates and clears
+  // state each time (0.27 ms of the render thread a car frame).
+  if (OSMesaGetCurrentContext() == r->ctx &&
+      memcmp(r->made_fb, fb, sizeof r->made_fb) == 0)
+    return true;
   unsigned char *at = r->buffer + ((size_t)fb[1] * r->rw + fb[0]) * 4;
   if (!OSMesaMakeCurrent(r->ctx, at, GL_UNSIGNED_BYTE, fb[2], fb[3])) {
     sc_error_set(err,
@@ -129,18 +138,19 @@ static bool make_current(scRenderer *r, scError *err) {
   }
   // OSMesa copies its framebuffer out into rows of the whole image's
   OSMesaPixelStore(OSMESA_ROW_LENGTH, fb[2] < r->rw ? r->rw : 0);
+  memcpy(r->made_fb, fb, sizeof r->made_fb);
   return true;
 }
 
 // A framebuffer size along one axis for `need` pixels of drawing out of
 // `full`: the current one while it holds them and is not much larger (a
-// new size makes llvmpipe allocate its buffers anew), else `need` rounded
-// up to whole 64-pixel tiles and a margin, so that a model moving on the
-// screen changes it seldom.
+// new size makes llvmpipe allocate its buffers anew), else `need` and a
+// margin rounded up to 32 pixels, so that a model moving on the screen
+// changes it seldom.
 static int framebuffer_size(int need, int current, int full) {
-  if (need <= current && current - need < 192)
+  if (need <= current && current - need < 96)
     return current;
-  int size = (need + 64 + 63) / 64 * 64;
+  int size = (need + 24 + 31) / 32 * 32;
   return size < full ? size : full;
 }
 
@@ -373,6 +383,12 @@ scRenderer *sc_renderer_create(const scRendererDef *def, scError *err) {
     sc_renderer_free(r);
     return NULL;
   }
+  r->own.width = def->width;
+  r->own.height = def->height;
+  r->own.supersample = def->supersample;
+  r->own.fxaa = def->fxaa;
+  r->own.luma = r->luma;
+  r->own.layer = r->layer;
   if (!make_current(r, err)) {
     sc_renderer_free(r);
     return NULL;
@@ -809,7 +825,9 @@ static void draw_item(const Item *it, bool cull) {
 }
 
 // The level of detail of each round item for this view: the coarsest
-// whose edges project to at most kEdgePx pixels.
+// whose polygon (n segments: r (1 - cos(pi / n)) inside the circle of
+// radius r at its vertices' mid-edges) departs from the outline by at
+// most kSagittaPx.
 static void choose_levels(scRenderer *r, Item *items, int count,
                           const scRenderView *v) {
   double focal = 0.5 * v->height / tan(0.5 * v->fov_deg * M_PI / 180.0);
@@ -821,7 +839,9 @@ static void choose_levels(scRenderer *r, Item *items, int count,
     for (int k = 0; k < 3; ++k)
       d += (it->m[12 + k] - v->eye[k]) * (it->m[12 + k] - v->eye[k]);
     d = fmax(sqrt(d) - it->radius, v->near_m);
-    double needed = 2.0 * M_PI * it->radius * focal / d / kEdgePx;
+    double r_px = it->radius * focal / d; // its radius on the image
+    double needed =
+        r_px > kSagittaPx ? M_PI / acos(1.0 - kSagittaPx / r_px) : 0.0;
     int level = 0;
     while (level + 1 < kLevels && kRoundSegments[level] < needed)
       ++level;
@@ -1028,54 +1048,6 @@ static int by_depth_far_first(const void *a, const void *b) {
   return da > db ? -1 : da < db ? 1 : 0;
 }
 
-// Box filter of the S x S blocks of the RGBA drawing (bottom row first)
-// into the RGB image (top row first); S is a constant in each copy, so
-// that the division is a multiply.
-#define DOWNSAMPLE(S)                                                          \
-  static void downsample_##S(const scRenderer *r, unsigned char *dst) {        \
-    int w = r->def.width, h = r->def.height;                                   \
-    for (int y = 0; y < h; ++y) {                                              \
-      unsigned char *out = dst + (size_t)y * w * 3;                            \
-      const unsigned char *row =                                               \
-          r->buffer + (size_t)(r->rh - (y + 1) * S) * r->rw * 4;               \
-      for (int x = 0; x < w; ++x) {                                            \
-        unsigned s0 = 0, s1 = 0, s2 = 0;                                       \
-        for (int dy = 0; dy < S; ++dy) {                                       \
-          const unsigned char *p = row + ((size_t)dy * r->rw + x * S) * 4;     \
-          for (int dx = 0; dx < S; ++dx, p += 4) {                             \
-            s0 += p[0];                                                        \
-            s1 += p[1];                                                        \
-            s2 += p[2];                                                        \
-          }                                                                    \
-        }                                                                      \
-        out[3 * x + 0] = (unsigned char)((s0 + S * S / 2) / (S * S));          \
-        out[3 * x + 1] = (unsigned char)((s1 + S * S / 2) / (S * S));          \
-        out[3 * x + 2] = (unsigned char)((s2 + S * S / 2) / (S * S));          \
-      }                                                                        \
-    }                                                                          \
-  }
-DOWNSAMPLE(1)
-DOWNSAMPLE(2)
-DOWNSAMPLE(3)
-DOWNSAMPLE(4)
-#undef DOWNSAMPLE
-
-static void downsample(const scRenderer *r, unsigned char *dst) {
-  switch (r->def.supersample) {
-  case 1:
-    downsample_1(r, dst);
-    break;
-  case 2:
-    downsample_2(r, dst);
-    break;
-  case 3:
-    downsample_3(r, dst);
-    break;
-  default:
-    downsample_4(r, dst);
-    break;
-  }
-}
 
 int sc_render_overlay_lines(const scRenderOverlay *o,
                             char lines[][SC_RENDER_LINE]) {
@@ -1102,32 +1074,6 @@ int sc_render_overlay_lines(const scRenderOverlay *o,
   return n;
 }
 
-static void draw_overlay_text(const scRenderer *r, const scRenderScene *s,
-                              unsigned char *image) {
-  char lines[SC_RENDER_MAX_LINES][SC_RENDER_LINE];
-  int n = sc_render_overlay_lines(&s->overlay, lines);
-  if (n == 0)
-    return;
-  int w = r->def.width, h = r->def.height;
-  int scale = (int)floor(h / 360.0 + 0.5);
-  if (scale < 1)
-    scale = 1;
-  int cw = (SC_GLYPH_W + 1) * scale, lh = (SC_GLYPH_H + 3) * scale;
-  int pad = 4 * scale, margin = 6 * scale;
-  int longest = 0;
-  for (int i = 0; i < n; ++i) {
-    int len = sc_render_text_length(lines[i]);
-    if (len > longest)
-      longest = len;
-  }
-  static const unsigned char panel[3] = {16, 18, 22}, ink[3] = {242, 242, 242};
-  sc_render_fill_rect(image, w, h, margin, margin,
-                      longest * cw - scale + 2 * pad,
-                      n * lh - 3 * scale + 2 * pad, panel, 0.6);
-  for (int i = 0; i < n; ++i)
-    sc_render_draw_text(image, w, h, margin + pad, margin + pad + i * lh,
-                        scale, ink, lines[i]);
-}
 
 // The image rectangle [px] that holds everything OpenGL draws, the hard
 // edges that fxaa smooths: the visuals' box lo..hi, with the shadow its
@@ -1187,8 +1133,39 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
   return sc_render_frame_into(r, s, r->pixels, err);
 }
 
+static bool draw_frame(scRenderer *r, const scRenderScene *s,
+                       scRenderDrawing *out, scError *err);
+
+// OpenGL's part (draw_frame), then the CPU's (drawing.c).
 bool sc_render_frame_into(scRenderer *r, const scRenderScene *s,
                           unsigned char *image, scError *err) {
+  return draw_frame(r, s, &r->own, err) &&
+         sc_render_drawing_finish(&r->own, image, err);
+}
+
+// What finishing the frame needs, into d: where the drawing lies in the
+// buffer, the view, the ground's look, fxaa's rectangle, the text.
+static void keep_drawing(scRenderer *r, const scRenderScene *s,
+                         scRenderDrawing *d, bool cpu_ground,
+                         const scRenderView *v, const scGroundLook *look,
+                         const int rect[4]) {
+  d->cpu_ground = cpu_ground;
+  d->ground = s->ground;
+  d->view = *v;
+  d->look = *look;
+  memcpy(d->fxaa_rect, rect, sizeof d->fxaa_rect);
+  d->nline = s->overlay.show_text ? sc_render_overlay_lines(&s->overlay,
+                                                            d->lines)
+                                  : 0;
+  const int *fb = r->fb;
+  int part[4] = {fb[0], fb[1], fb[0] + fb[2], fb[1] + fb[3]};
+  memcpy(d->part, part, sizeof part);
+  d->rgba = r->buffer + ((size_t)fb[1] * r->rw + fb[0]) * 4;
+  d->stride = r->rw;
+}
+
+static bool draw_frame(scRenderer *r, const scRenderScene *s,
+                       scRenderDrawing *out, scError *err) {
   if (!check_scene(s, err) || !make_current(r, err))
     return false;
   int count = 0;
@@ -1444,28 +1421,7 @@ bool sc_render_frame_into(scRenderer *r, const scRenderScene *s,
     sc_error_set(err, "render: OpenGL error 0x%x", (unsigned)e);
     return false;
   }
-  // Drawn at the image's size, the ground goes straight into the RGB image
-  // (no downsampling to do); supersampled, into the drawing.
-  int drawn[4] = {r->fb[0], r->fb[1], r->fb[0] + r->fb[2], r->fb[1] + r->fb[3]};
-  if (cpu_ground &&
-      !sc_render_ground_under(r->buffer, direct ? image : NULL,
-                              direct && r->def.fxaa ? r->luma : NULL,
-                              direct && r->def.fxaa ? r->layer : NULL, r->rw,
-                              r->rh, drawn, g, &v, &look, SC_ISA_BEST)) {
-    sc_error_set(err, "render: the ground cannot be drawn (out of memory, "
-                      "or the target too far out for its grid)");
-    return false;
-  }
-  if (!direct)
-    downsample(r, image);
-  if (r->def.fxaa) {
-    // in place: the image as drawn is read until each row's blends land
-    sc_render_fxaa(image, image, r->luma, direct, direct ? r->layer : NULL,
-                   r->def.width, r->def.height, rect[0], rect[1], rect[2],
-                   rect[3]);
-  }
-  if (o->show_text)
-    draw_overlay_text(r, s, image);
+  keep_drawing(r, s, out, cpu_ground, &v, &look, rect);
   return true;
 }
 

@@ -24,7 +24,11 @@ typedef struct Snapshot {
   int narrow;
 } Snapshot;
 
-enum { kQueue = 3 }; // frames in flight: bounds memory and the lag
+// Snapshots in flight: bounds memory (a few kB each) and the lag. Deep
+// enough that the simulation seldom waits for the frames, whose work
+// alone seldom keeps both cores busy: the run with frames took 1.31x the
+// run without with 3, 1.23x with 12, 1.21x with 48 (docs/render.md).
+enum { kQueue = 48 };
 
 struct scRunFrames {
   scRunFramesDef def;
@@ -112,6 +116,9 @@ static bool draw(scRunFrames *f, const Snapshot *snap, scError *err) {
   }
   if (!f->def.follow) s.camera = f->camera; // (a follow one: base_scene's)
   // Drawn straight into the writer's next slot: no copy of the image.
+  // (Finishing it on the writer's worker instead, the CPU's ground, fxaa
+  // and text beside the next frame's OpenGL, cost 0.4 ms more CPU a frame
+  // and no wall time: the cores are busy either way.)
   unsigned char *slot = sc_frame_writer_slot(f->writer, err);
   if (!slot || !sc_render_frame_into(f->renderer, &s, slot, err)) return false;
   sc_frame_writer_queue(f->writer);

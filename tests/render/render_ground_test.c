@@ -160,7 +160,7 @@ static void test_kernels_agree(void) {
                        {0.44f, 0.44f, 0.44f},  {0.8f, 0.84f, 0.88f},
                        0.018f, 1.0, 12.0, 100.0};
   memcpy(base, in, n);
-  ENSURE(sc_render_ground_under(base, NULL, NULL, NULL, rw, rh, NULL, &g, &v, &look,
+  ENSURE(sc_render_ground_under(base, rw, NULL, NULL, NULL, NULL, rw, rh, &g, &v, &look,
                                 SC_ISA_SSE2));
   const char *names[] = {"sse2", "avx2", "avx512"};
   for (int isa = SC_ISA_SSE2; isa <= SC_ISA_AVX512; ++isa) {
@@ -169,13 +169,13 @@ static void test_kernels_agree(void) {
       continue;
     }
     memcpy(other, in, n);
-    ENSURE(sc_render_ground_under(other, NULL, NULL, NULL, rw, rh, NULL, &g, &v,
+    ENSURE(sc_render_ground_under(other, rw, NULL, NULL, NULL, NULL, rw, rh, &g, &v,
                                   &look, isa));
     ENSURE(memcmp(base, other, n) == 0);
     // ... and into an RGB image, top row first, the same colours
     memcpy(other, in, n);
     memset(drawn, 7, (size_t)rw * rh);
-    ENSURE(sc_render_ground_under(other, rgb, luma, drawn, rw, rh, NULL, &g, &v,
+    ENSURE(sc_render_ground_under(other, rw, NULL, rgb, luma, drawn, rw, rh, &g, &v,
                                   &look, isa));
     bool same = true;
     for (int y = 0; y < rh; ++y)
@@ -193,7 +193,42 @@ static void test_kernels_agree(void) {
         same = same && drawn[(size_t)y * rw + x] == (d[3] + dl + 1u) / 2u;
       }
     ENSURE(same);
-    printf("  %s: the baseline's bytes\n", names[isa]);
+    // ... and with only a part of it drawn (the renderer's framebuffer
+    // covering where its drawing lies): the same image as a whole drawing
+    // transparent outside that part, whatever bytes lie outside it
+    const int part[4] = {37, 21, 290, 170}; // x0, y0, x1, y1 (bottom up)
+    unsigned char *clear = malloc(n), *rgb2 = malloc((size_t)rw * rh * 3);
+    ENSURE(clear && rgb2);
+    memcpy(clear, in, n);
+    memcpy(other, in, n);
+    for (int y = 0; y < rh; ++y)
+      for (int x = 0; x < rw; ++x)
+        if (x < part[0] || x >= part[2] || y < part[1] || y >= part[3]) {
+          memset(clear + ((size_t)y * rw + x) * 4, 0, 4);
+          memset(other + ((size_t)y * rw + x) * 4, 0x5a + x % 7, 4);
+        }
+    ENSURE(sc_render_ground_under(clear, rw, NULL, rgb, luma, drawn, rw, rh,
+                                  &g, &v, &look, isa));
+    unsigned char *luma2 = malloc((size_t)rw * rh),
+                  *drawn2 = malloc((size_t)rw * rh);
+    ENSURE(luma2 && drawn2);
+    ENSURE(sc_render_ground_under(other + ((size_t)part[1] * rw + part[0]) * 4,
+                                  rw, part, rgb2, luma2, drawn2, rw, rh, &g,
+                                  &v, &look, isa));
+    ENSURE(memcmp(rgb, rgb2, (size_t)rw * rh * 3) == 0);
+    ENSURE(memcmp(luma, luma2, (size_t)rw * rh) == 0);
+    ENSURE(memcmp(drawn, drawn2, (size_t)rw * rh) == 0);
+    // a part outside the image, or into the drawing with a part: refused
+    const int out_of[4] = {0, 0, rw + 1, rh};
+    ENSURE(!sc_render_ground_under(other, rw, out_of, rgb2, luma2, drawn2, rw,
+                                   rh, &g, &v, &look, isa));
+    ENSURE(!sc_render_ground_under(other, rw, part, NULL, NULL, NULL, rw, rh,
+                                   &g, &v, &look, isa));
+    free(clear);
+    free(rgb2);
+    free(luma2);
+    free(drawn2);
+    printf("  %s: the baseline's bytes, also drawn in part\n", names[isa]);
   }
   free(base);
   free(other);
