@@ -29,6 +29,42 @@ static RowKernel kernel(int isa) {
   return sc_render_ground_row_sse2;
 }
 
+// A pixel's cells' rates per pixel (ground_row.h's formula) at depth t.
+static float rate_max(const scGroundConsts *c, float t, float lx, float ly) {
+  float wcx = t * (fabsf(c->dxx - c->cx1 * lx) + fabsf(c->dyx - c->cy1 * lx)) *
+              c->icg;
+  float wcy = t * (fabsf(c->dxy - c->cx1 * ly) + fabsf(c->dyy - c->cy1 * ly)) *
+              c->ig;
+  return wcx > wcy ? wcx : wcy;
+}
+
+// What the row of rw pixels, the ray D0 + x DX, sees (SC_GROUND_*): the
+// sky (n . ray, linear along the row, not negative at either end), or,
+// with n . ray the same along it (a level camera over flat ground), only
+// ground nearer than the fog's start and cells large enough that their
+// lines do not fade (the rates along the row are convex: their largest at
+// an end), well inside the ground's extent; else anything.
+static int row_kind(const scGroundConsts *c, float d0x, float d0y, float nd0,
+                    int rw) {
+  float nd1 = nd0 + (float)(rw - 1) * c->ndx;
+  if (nd0 >= 0.0f && nd1 >= 0.0f)
+    return SC_GROUND_SKY;
+  if (c->ndx != 0.0f || !(nd0 < -1e-20f))
+    return SC_GROUND_ANY;
+  float t = c->k / nd0;
+  if (!(t >= c->near_m) || !((c->fog_end_m - t) * c->inv_fog_m >= 1.0f))
+    return SC_GROUND_ANY;
+  for (int end = 0; end < 2; ++end) {
+    float fx = end ? (float)(rw - 1) : 0.0f;
+    float lx = t * (d0x + fx * c->dxx), ly = t * (d0y + fx * c->dxy);
+    if (!(fabsf(c->ex + lx) <= 0.99f * c->extent_m &&
+          fabsf(c->ey + ly) <= 0.99f * c->extent_m &&
+          rate_max(c, t, lx, ly) <= 0.16f)) // (fade: 3 w - 0.5 <= 0)
+      return SC_GROUND_ANY;
+  }
+  return SC_GROUND_NEAR;
+}
+
 bool sc_render_ground_under(unsigned char *rgba, int stride,
                             const int drawn[4], unsigned char *rgb,
                             unsigned char *luma, unsigned char *layer, int rw,
@@ -113,10 +149,7 @@ bool sc_render_ground_under(unsigned char *rgba, int stride,
     for (int i = 0; i < 3; ++i)
       D0[i] = DB[i] + row * DY[i];
     float nd0 = (float)(n[0] * D0[0] + n[2] * D0[2]);
-    float nd1 = nd0 + (float)(rw - 1) * c.ndx;
-    // A row that meets the ground nowhere (above the horizon: n . ray is
-    // linear along it) is the fog colour.
-    bool sky = nd0 >= 0.0f && nd1 >= 0.0f;
+    int kind = row_kind(&c, (float)D0[0], (float)D0[1], nd0, rw);
     size_t top = (size_t)(rh - 1 - row) * rw; // the row's, top first
     bool drawn_row = row >= dy0 && row < dy1 && dx0 < dx1;
     // the drawing's row from its pixel dx0 on
@@ -135,7 +168,7 @@ bool sc_render_ground_under(unsigned char *rgba, int stride,
     for (int p = 0; p < 3; ++p) {
       int x0 = cut[p], nx = cut[p + 1] - cut[p];
       if (nx > 0)
-        row_kernel(&c, (float)D0[0], (float)D0[1], nd0, x0, nx, sky,
+        row_kernel(&c, (float)D0[0], (float)D0[1], nd0, x0, nx, kind,
                    p == 1 ? in : NULL, out + step * x0, step,
                    lu ? lu + x0 : NULL, la ? la + x0 : NULL);
     }

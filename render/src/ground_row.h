@@ -146,20 +146,51 @@ GROUND_INLINE void colours(const scGroundConsts *c, float d0x, float d0y,
   }
 }
 
+// colours() for a row where every pixel meets the ground, nearer than
+// the fog's start and where the cells are large (ground.c checks it: a
+// level camera over flat ground, n . ray the same along the row): the
+// depth t the row's, no fog, no fade to the lines' mean.
+GROUND_INLINE void colours_near(const scGroundConsts *c, float d0x, float d0y,
+                                float t, int x0, int n, float *restrict out_r,
+                                float *restrict out_g, float *restrict out_b) {
+  for (int x = 0; x < n; ++x) {
+    float fx = (float)(x0 + x);
+    float dirx = d0x + fx * c->dxx, diry = d0y + fx * c->dxy;
+    float lx = t * dirx, ly = t * diry; // the hit from the eye [m]
+    float px = c->ex + lx, py = c->ey + ly;
+    float wcx = t * (absf(c->dxx - c->cx1 * lx) + absf(c->dyx - c->cy1 * lx)) *
+                c->icg;
+    float wcy = t * (absf(c->dxy - c->cx1 * ly) + absf(c->dyy - c->cy1 * ly)) *
+                c->ig;
+    wcx = (wcx > 1e-12f) & (wcx < 1e6f) ? wcx : 1e-12f;
+    wcy = (wcy > 1e-12f) & (wcy < 1e6f) ? wcy : 1e-12f;
+    float ux = px * c->icg + c->offx, uy = py * c->ig + c->offy;
+    float ax = ux + 0.5f, ay = uy + 0.5f;
+    float onx = line_cover(c->half, 1.0f / wcx, absf(ax - floor_fast(ax) - 0.5f));
+    float ony = line_cover(c->half, 1.0f / wcy, absf(ay - floor_fast(ay) - 0.5f));
+    float line = onx > ony ? onx : ony;
+    int32_t kx = (int32_t)floor_fast(ux), ky = (int32_t)floor_fast(uy);
+    float odd = (float)((kx + ky + c->parity) & 1); // (a mix: faster)
+    out_r[x] = mixf(mixf(c->L[0], c->K[0], odd), c->N[0], line);
+    out_g[x] = mixf(mixf(c->L[1], c->K[1], odd), c->N[1], line);
+    out_b[x] = mixf(mixf(c->L[2], c->K[2], odd), c->N[2], line);
+  }
+}
+
 // A chunk's colours, then composited: two loops, each vectorised at its
 // own width (floats, bytes), over colours that stay in the first cache.
 enum { kChunk = 256 };
 
-// n pixels of a row from x0 on: the ground's colour (sky: none of them
-// meets the ground, all the fog's) under the drawing.
+// n pixels of a row from x0 on: the ground's colour (its kind: ground.c)
+// under the drawing.
 GROUND_INLINE void row(const scGroundConsts *c, float d0x, float d0y,
                        float nd0, int x0, int n, const unsigned char *rgba,
                        unsigned char *out, unsigned char *restrict luma,
-                       unsigned char *restrict layer, int mode, bool sky) {
+                       unsigned char *restrict layer, int mode, int kind) {
   // A copy: its members load once, outside the loops, not under a mask.
   const scGroundConsts local = *c;
   c = &local;
-  if (sky) {
+  if (kind == SC_GROUND_SKY) {
     for (int x = 0; x < n; ++x)
       put(rgba, c->F[0], c->F[1], c->F[2], out, luma, layer, x, mode);
     return;
@@ -168,7 +199,11 @@ GROUND_INLINE void row(const scGroundConsts *c, float d0x, float d0y,
   int step = mode == kIntoDrawing ? 4 : 3;
   for (int s = 0; s < n; s += kChunk) {
     int m = n - s < kChunk ? n - s : kChunk;
-    colours(c, d0x, d0y, nd0, x0 + s, m, col[0], col[1], col[2]);
+    if (kind == SC_GROUND_NEAR)
+      colours_near(c, d0x, d0y, c->k / nd0, x0 + s, m, col[0], col[1],
+                   col[2]);
+    else
+      colours(c, d0x, d0y, nd0, x0 + s, m, col[0], col[1], col[2]);
     const unsigned char *d = rgba ? rgba + 4 * s : NULL;
     unsigned char *o = out + step * s;
     unsigned char *lu = luma ? luma + s : NULL, *la = layer ? layer + s : NULL;
@@ -178,16 +213,21 @@ GROUND_INLINE void row(const scGroundConsts *c, float d0x, float d0y,
 }
 
 // Each case its own loop, what it reads and writes known in it.
+#define ROW_KIND(MODE, LUMA, LAYER, KIND)                                      \
+  do {                                                                         \
+    if (rgba)                                                                  \
+      row(c, d0x, d0y, nd0, x0, n, rgba, out, LUMA, LAYER, MODE, KIND);        \
+    else                                                                       \
+      row(c, d0x, d0y, nd0, x0, n, NULL, out, LUMA, LAYER, MODE, KIND);        \
+  } while (0)
 #define ROW_CASE(MODE, LUMA, LAYER)                                            \
   do {                                                                         \
-    if (sky && rgba)                                                           \
-      row(c, d0x, d0y, nd0, x0, n, rgba, out, LUMA, LAYER, MODE, true);        \
-    else if (sky)                                                              \
-      row(c, d0x, d0y, nd0, x0, n, NULL, out, LUMA, LAYER, MODE, true);        \
-    else if (rgba)                                                             \
-      row(c, d0x, d0y, nd0, x0, n, rgba, out, LUMA, LAYER, MODE, false);       \
+    if (kind == SC_GROUND_SKY)                                                 \
+      ROW_KIND(MODE, LUMA, LAYER, SC_GROUND_SKY);                              \
+    else if (kind == SC_GROUND_NEAR)                                           \
+      ROW_KIND(MODE, LUMA, LAYER, SC_GROUND_NEAR);                             \
     else                                                                       \
-      row(c, d0x, d0y, nd0, x0, n, NULL, out, LUMA, LAYER, MODE, false);       \
+      ROW_KIND(MODE, LUMA, LAYER, SC_GROUND_ANY);                              \
   } while (0)
 
 void GROUND_ROW(SC_GROUND_ROW_ARGS) {
@@ -199,4 +239,5 @@ void GROUND_ROW(SC_GROUND_ROW_ARGS) {
     ROW_CASE(kIntoRgb, NULL, NULL);
 }
 #undef ROW_CASE
+#undef ROW_KIND
 #undef GROUND_INLINE

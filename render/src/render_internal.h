@@ -162,8 +162,15 @@ typedef struct scGroundConsts {
   float L[3], K[3], N[3], F[3], mean[3]; // light, dark, line, fog, far mean
 } scGroundConsts;
 
+// What a row's pixels see (ground.c decides, the kernel follows):
+enum {
+  SC_GROUND_ANY,  // anything: each pixel is tested
+  SC_GROUND_SKY,  // none meets the ground: the fog's colour
+  SC_GROUND_NEAR, // all meet it nearer than the fog and the lines' fade,
+                  // with the same n . ray (c->ndx is 0)
+};
 // The kernel (ground_row.h): n pixels of a row from x0 on, the ray
-// D0 + x DX (sky: none of them meets the ground), the ground's colour
+// D0 + x DX (what they see: kind, above), the ground's colour
 // composited under rgba (the drawing's pixels, premultiplied; NULL:
 // nothing drawn there) into out: RGBA with alpha 1 (out_step 4: may be
 // the drawing itself), or RGB (3) with, where luma and layer are given,
@@ -171,7 +178,7 @@ typedef struct scGroundConsts {
 // 0..255 with 0.5 added (ground.c).
 #define SC_GROUND_ROW_ARGS                                                     \
   const scGroundConsts *c, float d0x, float d0y, float nd0, int x0, int n,     \
-      bool sky, const unsigned char *rgba, unsigned char *out, int out_step,   \
+      int kind, const unsigned char *rgba, unsigned char *out, int out_step,   \
       unsigned char *restrict luma, unsigned char *restrict layer
 void sc_render_ground_row_sse2(SC_GROUND_ROW_ARGS);
 void sc_render_ground_row_avx2(SC_GROUND_ROW_ARGS);

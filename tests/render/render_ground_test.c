@@ -124,8 +124,10 @@ static void test_below_the_ground_is_the_shader(void) {
 
 // Every kernel this CPU has gives the baseline's bytes (the same IEEE
 // operations in each), on a drawing with every kind of alpha, composited
-// into the drawing and into an RGB image (top row first) with its luma.
-static void test_kernels_agree(void) {
+// into the drawing and into an RGB image (top row first) with its luma;
+// on a slope and on flat ground (where the rows near a level camera take
+// the kernel's short way: ground.c's SC_GROUND_NEAR).
+static void test_kernels_agree_on(double slope_rad) {
   const int rw = 333, rh = 201; // odd: the vector loops' remainders run
   size_t n = (size_t)rw * rh * 4;
   unsigned char *base = malloc(n), *other = malloc(n), *in = malloc(n),
@@ -155,7 +157,7 @@ static void test_kernels_agree(void) {
   scRenderGround g;
   memset(&g, 0, sizeof g);
   g.show = true;
-  g.slope_rad = 0.05;
+  g.slope_rad = slope_rad;
   scGroundLook look = {{0.66f, 0.66f, 0.645f}, {0.6f, 0.6f, 0.585f},
                        {0.44f, 0.44f, 0.44f},  {0.8f, 0.84f, 0.88f},
                        0.018f, 1.0, 12.0, 100.0};
@@ -236,6 +238,11 @@ static void test_kernels_agree(void) {
   free(rgb);
   free(luma);
   free(drawn);
+}
+
+static void test_kernels_agree(void) {
+  test_kernels_agree_on(0.05);
+  test_kernels_agree_on(0.0);
 }
 
 // fxaa.c's kernels (built for each instruction set) give the baseline's
