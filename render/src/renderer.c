@@ -168,8 +168,20 @@ static bool fit_framebuffer(scRenderer *r, bool part, const int rect[4],
     int y0 = r->rh - rect[3], y1 = r->rh - rect[1]; // from the bottom
     fb[2] = framebuffer_size(x1 - x0, r->fb[2], r->rw);
     fb[3] = framebuffer_size(y1 - y0, r->fb[3], r->rh);
-    fb[0] = x0 < r->rw - fb[2] ? (x0 > 0 ? x0 : 0) : r->rw - fb[2];
-    fb[1] = y0 < r->rh - fb[3] ? (y0 > 0 ? y0 : 0) : r->rh - fb[3];
+    // where it is, while the drawing stays inside: a framebuffer moved is
+    // OSMesa's to make current again (0.27 ms of the render thread)
+    bool inside = fb[2] == r->fb[2] && fb[3] == r->fb[3] && x0 >= r->fb[0] &&
+                  x1 <= r->fb[0] + fb[2] && y0 >= r->fb[1] &&
+                  y1 <= r->fb[1] + fb[3];
+    if (inside) {
+      fb[0] = r->fb[0];
+      fb[1] = r->fb[1];
+    } else {
+      // the drawing in its middle, so that it may move either way
+      int cx = x0 - (fb[2] - (x1 - x0)) / 2, cy = y0 - (fb[3] - (y1 - y0)) / 2;
+      fb[0] = cx < r->rw - fb[2] ? (cx > 0 ? cx : 0) : r->rw - fb[2];
+      fb[1] = cy < r->rh - fb[3] ? (cy > 0 ? cy : 0) : r->rh - fb[3];
+    }
   }
   if (memcmp(fb, r->fb, sizeof fb) != 0) {
     memcpy(r->fb, fb, sizeof fb);
