@@ -101,6 +101,10 @@ typedef struct Item {
   int round;     // 0: not round; 1: cylinder; 2: sphere (level of detail)
   double radius; // of a round one [m]
   bool closed;   // a primitive: back faces can be culled
+  // a box: each face lit in one colour (directional lights, a viewer at
+  // infinity), so drawn flat: the same pixels, llvmpipe's fill cheaper
+  // (its thread -0.24 ms a car frame, the body's boxes being large)
+  bool flat;
 } Item;
 
 scRendererDef sc_renderer_default_def(void) {
@@ -565,6 +569,7 @@ static bool visual_item(scRenderer *r, const scModel *m, const scPose *pose,
   it->round = 0;
   it->radius = 0.0;
   it->closed = true;
+  it->flat = g->type == SC_GEOM_BOX;
   switch (g->type) {
   case SC_GEOM_BOX:
     it->mesh = &r->box;
@@ -824,6 +829,7 @@ static Item coarsest(const scRenderer *r, const Item *it) {
 }
 
 static void draw_item(const Item *it, bool cull) {
+  glShadeModel(it->flat ? GL_FLAT : GL_SMOOTH);
   if (cull && it->closed) {
     glEnable(GL_CULL_FACE);
     glFrontFace(det3(it->m) < 0.0 ? GL_CW : GL_CCW);
@@ -999,6 +1005,7 @@ static void draw_arrows(scRenderer *r, const scRenderOverlay *o,
                         double radius) {
   double rs = kArrowShaft * radius, rh = kArrowHead * radius;
   glColor4dv(kArrowColour);
+  glShadeModel(GL_SMOOTH); // (round: a box's flat drawing may precede)
   for (int a = 0; a < o->narrow; ++a) {
     const double *p = o->arrow[a].point, *f = o->arrow[a].force;
     double len =
