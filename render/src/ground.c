@@ -4,8 +4,8 @@
 // ground plane, and composited under the drawing (premultiplied RGBA: the
 // drawn colour plus (1 - alpha) times the ground's). llvmpipe spent about
 // 8.7 ms of a 1280 x 720 frame of the car on the shader's pixels (one
-// raster thread); the kernel (ground_row.h) takes 2.6 ms with AVX-512,
-// 4.8 with AVX2, 12 with SSE2 alone.
+// raster thread); the kernel (ground_row.h) takes 1.4 ms with AVX-512,
+// 2.5 with AVX2, 6.9 with SSE2 alone (docs/render.md, session 9).
 #include <math.h>
 #include <stdint.h>
 

@@ -12,10 +12,10 @@
 // nearly parallel to the ground is divided by -1 instead: no inf depth;
 // an inf rate is only compared) and no zero's sign is looked at.
 //
-// One pass a row: the ground's colour at each pixel and, at once, that
-// colour composited under the drawing (no row of colours stored between:
-// the two passes that were cost 2.6 ms a 1280 x 720 frame with AVX-512,
-// the one 1.9).
+// A row a chunk at a time: the ground's colours (floats), then composited
+// under the drawing (bytes), each loop vectorised at its own width over
+// colours that stay in the first cache (one loop of both vectorised badly:
+// docs/render.md, session 9).
 //
 // Include with GROUND_ROW defined as the function's name.
 #include <stdint.h>

@@ -158,12 +158,13 @@ static int framebuffer_size(int need, int current, int full) {
   return size < full ? size : full;
 }
 
-// OpenGL draws only where the frame's drawing lies (rect, image pixels,
-// top row first; the image's size when drawn at the image's size with the
-// CPU's ground, else the whole buffer): llvmpipe clears, draws and copies
-// out only that part of the buffer, the ground's kernel composites there
-// and fills the rest with the ground. The viewport stays the whole
-// image's, shifted (pixel for pixel the same rasterisation).
+// With `part` (the ground the CPU's, at the image's size) OpenGL draws
+// only where the frame's drawing lies (rect: image pixels, top row first),
+// else into the whole buffer: llvmpipe clears, draws and copies out only
+// that part of the buffer, and the ground's kernel composites the ground
+// there and draws it alone elsewhere. The viewport stays the whole
+// image's, shifted (pixel for pixel the same rasterisation but for
+// rounding).
 static bool fit_framebuffer(scRenderer *r, bool part, const int rect[4],
                             scError *err) {
   int fb[4] = {0, 0, r->rw, r->rh};
@@ -1067,7 +1068,6 @@ static int by_depth_far_first(const void *a, const void *b) {
   return da > db ? -1 : da < db ? 1 : 0;
 }
 
-
 int sc_render_overlay_lines(const scRenderOverlay *o,
                             char lines[][SC_RENDER_LINE]) {
   int n = 0;
@@ -1092,7 +1092,6 @@ int sc_render_overlay_lines(const scRenderOverlay *o,
              1.0 / o->arrow_m_per_n);
   return n;
 }
-
 
 // The image rectangle [px] that holds everything OpenGL draws, the hard
 // edges that fxaa smooths: the visuals' box lo..hi, with the shadow its
@@ -1150,16 +1149,6 @@ static bool edge_rect(const scRenderScene *s, const scRenderView *v,
 
 bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err) {
   return sc_render_frame_into(r, s, r->pixels, err);
-}
-
-static bool draw_frame(scRenderer *r, const scRenderScene *s,
-                       scRenderDrawing *out, scError *err);
-
-// OpenGL's part (draw_frame), then the CPU's (drawing.c).
-bool sc_render_frame_into(scRenderer *r, const scRenderScene *s,
-                          unsigned char *image, scError *err) {
-  return draw_frame(r, s, &r->own, err) &&
-         sc_render_drawing_finish(&r->own, image, err);
 }
 
 // What finishing the frame needs, into d: where the drawing lies in the
@@ -1442,6 +1431,13 @@ static bool draw_frame(scRenderer *r, const scRenderScene *s,
   }
   keep_drawing(r, s, out, cpu_ground, &v, &look, rect);
   return true;
+}
+
+// OpenGL's part (draw_frame), then the CPU's (drawing.c).
+bool sc_render_frame_into(scRenderer *r, const scRenderScene *s,
+                          unsigned char *image, scError *err) {
+  return draw_frame(r, s, &r->own, err) &&
+         sc_render_drawing_finish(&r->own, image, err);
 }
 
 scRenderScene sc_render_scene_default(const scModel *model,
