@@ -17,7 +17,8 @@
     int w = d->width, h = d->height, rw = w * S, rh = h * S;                   \
     for (int y = 0; y < h; ++y) {                                              \
       unsigned char *out = dst + (size_t)y * w * 3;                            \
-      const unsigned char *row = d->rgba + (size_t)(rh - (y + 1) * S) * rw * 4; \
+      const unsigned char *row =                                               \
+          d->rgba + (size_t)(rh - (y + 1) * S) * rw * 4;                       \
       for (int x = 0; x < w; ++x) {                                            \
         unsigned s0 = 0, s1 = 0, s2 = 0;                                       \
         for (int dy = 0; dy < S; ++dy) {                                       \
@@ -84,7 +85,8 @@ static void draw_text(const scRenderDrawing *d, unsigned char *image) {
 }
 
 bool sc_render_drawing_finish(const scRenderDrawing *d, unsigned char *rgb,
-                              scError *err) {  // Drawn at the image's size, the ground goes straight into the RGB image
+                              scError *err) {
+  // Drawn at the image's size, the ground goes straight into the RGB image
   // (no downsampling to do); supersampled, into the drawing.
   bool direct = d->cpu_ground && d->supersample == 1;
   int rw = d->width * d->supersample, rh = d->height * d->supersample;

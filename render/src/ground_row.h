@@ -98,6 +98,37 @@ GROUND_INLINE void put(const unsigned char *d, float gr_f, float gg_f,
   }
 }
 
+// The cell's rates per pixel along the ground's two axes (the shader's
+// fwidth: its change over a row plus over a column): with t = k / nd,
+// d(hit) = t (dD - (n.dD / k) (hit - eye)). Kept finite and positive where
+// the ray misses (hit 0): that pixel is the fog's whatever they are.
+GROUND_INLINE void rates(const scGroundConsts *c, float t, float lx, float ly,
+                         int hit, float *wcx, float *wcy) {
+  float wx = t * (absf(c->dxx - c->cx1 * lx) + absf(c->dyx - c->cy1 * lx)) *
+             c->icg;
+  float wy = t * (absf(c->dxy - c->cx1 * ly) + absf(c->dyy - c->cy1 * ly)) *
+             c->ig;
+  *wcx = hit & (wx > 1e-12f) & (wx < 1e6f) ? wx : 1e-12f;
+  *wcy = hit & (wy > 1e-12f) & (wy < 1e6f) ? wy : 1e-12f;
+}
+
+// At the cell coordinates ux, uy: the grid lines' coverage (a line along y
+// softened by the rate along x, and the other way) and whether the cell is
+// a dark one (1) or a light one (0; a float: the mix that uses it is
+// faster than a selection).
+GROUND_INLINE void lines_and_cell(const scGroundConsts *c, float ux, float uy,
+                                  float wcx, float wcy, float *line,
+                                  float *odd) {
+  float ax = ux + 0.5f, ay = uy + 0.5f;
+  float onx =
+      line_cover(c->half, 1.0f / wcx, absf(ax - floor_fast(ax) - 0.5f));
+  float ony =
+      line_cover(c->half, 1.0f / wcy, absf(ay - floor_fast(ay) - 0.5f));
+  *line = onx > ony ? onx : ony;
+  int32_t kx = (int32_t)floor_fast(ux), ky = (int32_t)floor_fast(uy);
+  *odd = (float)((kx + ky + c->parity) & 1);
+}
+
 // The ground's colours (0..255, 0.5 added) of n pixels of a row from x0
 // on, the ray D0 + x DX.
 GROUND_INLINE void colours(const scGroundConsts *c, float d0x, float d0y,
@@ -115,23 +146,11 @@ GROUND_INLINE void colours(const scGroundConsts *c, float d0x, float d0y,
     // keeps the cells' coordinates below 1e9, ground.c)
     int hit = down & (t >= c->near_m) & (t < c->fog_end_m) &
               (absf(px) <= c->extent_m) & (absf(py) <= c->extent_m);
-    // The cell's rate per pixel (the shader's fwidth): with t = k / nd,
-    // d(hit) = t (dD - (n.dD / k) (hit - eye)) along a row and a column.
-    float wcx = t * (absf(c->dxx - c->cx1 * lx) + absf(c->dyx - c->cy1 * lx)) *
-                c->icg;
-    float wcy = t * (absf(c->dxy - c->cx1 * ly) + absf(c->dyy - c->cy1 * ly)) *
-                c->ig;
-    wcx = hit & (wcx > 1e-12f) & (wcx < 1e6f) ? wcx : 1e-12f;
-    wcy = hit & (wcy > 1e-12f) & (wcy < 1e6f) ? wcy : 1e-12f;
-
+    float wcx, wcy, line, odd;
+    rates(c, t, lx, ly, hit, &wcx, &wcy);
     float ux = hit ? px * c->icg + c->offx : 0.0f;
     float uy = hit ? py * c->ig + c->offy : 0.0f;
-    float ax = ux + 0.5f, ay = uy + 0.5f;
-    float onx = line_cover(c->half, 1.0f / wcx, absf(ax - floor_fast(ax) - 0.5f));
-    float ony = line_cover(c->half, 1.0f / wcy, absf(ay - floor_fast(ay) - 0.5f));
-    float line = onx > ony ? onx : ony;
-    int32_t kx = (int32_t)floor_fast(ux), ky = (int32_t)floor_fast(uy);
-    float odd = (float)((kx + ky + c->parity) & 1); // (a mix: faster)
+    lines_and_cell(c, ux, uy, wcx, wcy, &line, &odd);
     float fade = clamp01(3.0f * (wcx > wcy ? wcx : wcy) - 0.5f);
     float fog = hit ? clamp01((c->fog_end_m - t) * c->inv_fog_m) : 0.0f;
     float r = mixf(mixf(mixf(c->L[0], c->K[0], odd), c->N[0], line), c->mean[0],
@@ -157,20 +176,10 @@ GROUND_INLINE void colours_near(const scGroundConsts *c, float d0x, float d0y,
     float fx = (float)(x0 + x);
     float dirx = d0x + fx * c->dxx, diry = d0y + fx * c->dxy;
     float lx = t * dirx, ly = t * diry; // the hit from the eye [m]
-    float px = c->ex + lx, py = c->ey + ly;
-    float wcx = t * (absf(c->dxx - c->cx1 * lx) + absf(c->dyx - c->cy1 * lx)) *
-                c->icg;
-    float wcy = t * (absf(c->dxy - c->cx1 * ly) + absf(c->dyy - c->cy1 * ly)) *
-                c->ig;
-    wcx = (wcx > 1e-12f) & (wcx < 1e6f) ? wcx : 1e-12f;
-    wcy = (wcy > 1e-12f) & (wcy < 1e6f) ? wcy : 1e-12f;
-    float ux = px * c->icg + c->offx, uy = py * c->ig + c->offy;
-    float ax = ux + 0.5f, ay = uy + 0.5f;
-    float onx = line_cover(c->half, 1.0f / wcx, absf(ax - floor_fast(ax) - 0.5f));
-    float ony = line_cover(c->half, 1.0f / wcy, absf(ay - floor_fast(ay) - 0.5f));
-    float line = onx > ony ? onx : ony;
-    int32_t kx = (int32_t)floor_fast(ux), ky = (int32_t)floor_fast(uy);
-    float odd = (float)((kx + ky + c->parity) & 1); // (a mix: faster)
+    float wcx, wcy, line, odd;
+    rates(c, t, lx, ly, 1, &wcx, &wcy);
+    lines_and_cell(c, (c->ex + lx) * c->icg + c->offx,
+                   (c->ey + ly) * c->ig + c->offy, wcx, wcy, &line, &odd);
     out_r[x] = mixf(mixf(c->L[0], c->K[0], odd), c->N[0], line);
     out_g[x] = mixf(mixf(c->L[1], c->K[1], odd), c->N[1], line);
     out_b[x] = mixf(mixf(c->L[2], c->K[2], odd), c->N[2], line);

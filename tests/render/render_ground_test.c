@@ -162,8 +162,8 @@ static void test_kernels_agree_on(double slope_rad) {
                        {0.44f, 0.44f, 0.44f},  {0.8f, 0.84f, 0.88f},
                        0.018f, 1.0, 12.0, 100.0};
   memcpy(base, in, n);
-  ENSURE(sc_render_ground_under(base, rw, NULL, NULL, NULL, NULL, rw, rh, &g, &v, &look,
-                                SC_ISA_SSE2));
+  ENSURE(sc_render_ground_under(base, rw, NULL, NULL, NULL, NULL, rw, rh, &g,
+                                &v, &look, SC_ISA_SSE2));
   const char *names[] = {"sse2", "avx2", "avx512"};
   for (int isa = SC_ISA_SSE2; isa <= SC_ISA_AVX512; ++isa) {
     if (!sc_render_isa_has(isa)) {
@@ -171,14 +171,14 @@ static void test_kernels_agree_on(double slope_rad) {
       continue;
     }
     memcpy(other, in, n);
-    ENSURE(sc_render_ground_under(other, rw, NULL, NULL, NULL, NULL, rw, rh, &g, &v,
-                                  &look, isa));
+    ENSURE(sc_render_ground_under(other, rw, NULL, NULL, NULL, NULL, rw, rh,
+                                  &g, &v, &look, isa));
     ENSURE(memcmp(base, other, n) == 0);
     // ... and into an RGB image, top row first, the same colours
     memcpy(other, in, n);
     memset(drawn, 7, (size_t)rw * rh);
-    ENSURE(sc_render_ground_under(other, rw, NULL, rgb, luma, drawn, rw, rh, &g, &v,
-                                  &look, isa));
+    ENSURE(sc_render_ground_under(other, rw, NULL, rgb, luma, drawn, rw, rh,
+                                  &g, &v, &look, isa));
     bool same = true;
     for (int y = 0; y < rh; ++y)
       for (int x = 0; x < rw; ++x) {
