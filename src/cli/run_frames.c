@@ -27,8 +27,12 @@ typedef struct Snapshot {
 // Snapshots in flight: bounds memory (a few kB each) and the lag. Deep
 // enough that the simulation seldom waits for the frames, whose work
 // alone seldom keeps both cores busy: the run with frames took 1.31x the
-// run without with 3, 1.23x with 12, 1.21x with 48 (docs/render.md).
-enum { kQueue = 48 };
+// run without with 3, 1.23x with 12, 1.21x with 48 (session 9's first
+// steps), and with the frames' work of its end 1.16 - 1.25x with 48,
+// 1.16 - 1.19x with 160 (docs/render.md). The car's frames fall about 40
+// behind by the end of its 376; at close (or an interrupted run) the
+// queued ones are drawn, 128 at most: about a second.
+enum { kQueue = 128 };
 
 struct scRunFrames {
   scRunFramesDef def;
