@@ -13,10 +13,11 @@
 // row first) into the RGB image (top row first); S is a constant in each
 // copy, so that the division is a multiply.
 #define DOWNSAMPLE(S)                                                          \
-  static void downsample_##S(const scRenderDrawing *d, unsigned char *dst) {   \
+  static void downsample_##S(const scRenderDrawing *d, unsigned char *dst,    \
+                             size_t stride) {                                  \
     int w = d->width, h = d->height, rw = w * S, rh = h * S;                   \
     for (int y = 0; y < h; ++y) {                                              \
-      unsigned char *out = dst + (size_t)y * w * 3;                            \
+      unsigned char *out = dst + (size_t)y * stride;                           \
       const unsigned char *row =                                               \
           d->rgba + (size_t)(rh - (y + 1) * S) * rw * 4;                       \
       for (int x = 0; x < w; ++x) {                                            \
@@ -41,25 +42,27 @@ DOWNSAMPLE(3)
 DOWNSAMPLE(4)
 #undef DOWNSAMPLE
 
-static void downsample(const scRenderDrawing *d, unsigned char *dst) {
+static void downsample(const scRenderDrawing *d, unsigned char *dst,
+                       size_t stride) {
   switch (d->supersample) {
   case 1:
-    downsample_1(d, dst);
+    downsample_1(d, dst, stride);
     break;
   case 2:
-    downsample_2(d, dst);
+    downsample_2(d, dst, stride);
     break;
   case 3:
-    downsample_3(d, dst);
+    downsample_3(d, dst, stride);
     break;
   default:
-    downsample_4(d, dst);
+    downsample_4(d, dst, stride);
     break;
   }
 }
 
 // The overlay's lines in a translucent panel, top left.
-static void draw_text(const scRenderDrawing *d, unsigned char *image) {
+static void draw_text(const scRenderDrawing *d, unsigned char *image,
+                      size_t stride) {
   int n = d->nline;
   if (n == 0)
     return;
@@ -76,23 +79,23 @@ static void draw_text(const scRenderDrawing *d, unsigned char *image) {
       longest = len;
   }
   static const unsigned char panel[3] = {16, 18, 22}, ink[3] = {242, 242, 242};
-  sc_render_fill_rect(image, w, h, margin, margin,
+  sc_render_fill_rect(image, w, h, stride, margin, margin,
                       longest * cw - scale + 2 * pad,
                       n * lh - 3 * scale + 2 * pad, panel, 0.6);
   for (int i = 0; i < n; ++i)
-    sc_render_draw_text(image, w, h, margin + pad, margin + pad + i * lh,
-                        scale, ink, d->lines[i]);
+    sc_render_draw_text(image, w, h, stride, margin + pad,
+                        margin + pad + i * lh, scale, ink, d->lines[i]);
 }
 
 bool sc_render_drawing_finish(const scRenderDrawing *d, unsigned char *rgb,
-                              scError *err) {
+                              size_t stride, scError *err) {
   // Drawn at the image's size, the ground goes straight into the RGB image
   // (no downsampling to do); supersampled, into the drawing.
   bool direct = d->cpu_ground && d->supersample == 1;
   int rw = d->width * d->supersample, rh = d->height * d->supersample;
   if (d->cpu_ground &&
       !sc_render_ground_under(d->rgba, d->stride, d->part, direct ? rgb : NULL,
-                              direct && d->fxaa ? d->luma : NULL,
+                              stride, direct && d->fxaa ? d->luma : NULL,
                               direct && d->fxaa ? d->layer : NULL, rw, rh,
                               &d->ground, &d->view, &d->look, SC_ISA_BEST)) {
     sc_error_set(err, "render: the ground cannot be drawn (out of memory, "
@@ -100,13 +103,13 @@ bool sc_render_drawing_finish(const scRenderDrawing *d, unsigned char *rgb,
     return false;
   }
   if (!direct)
-    downsample(d, rgb);
+    downsample(d, rgb, stride);
   if (d->fxaa) {
     // in place: the image as drawn is read until each row's blends land
     const int *q = d->fxaa_rect;
     sc_render_fxaa(rgb, rgb, d->luma, direct, direct ? d->layer : NULL,
-                   d->width, d->height, q[0], q[1], q[2], q[3]);
+                   d->width, d->height, stride, q[0], q[1], q[2], q[3]);
   }
-  draw_text(d, rgb);
+  draw_text(d, rgb, stride);
   return true;
 }

@@ -181,9 +181,9 @@ int sc_render_text_length(const char *s) {
   return n;
 }
 
-void sc_render_draw_text(unsigned char *rgb, int w, int h, int x, int y,
-                         int scale, const unsigned char colour[3],
-                         const char *text) {
+void sc_render_draw_text(unsigned char *rgb, int w, int h, size_t stride,
+                         int x, int y, int scale,
+                         const unsigned char colour[3], const char *text) {
   for (int pen = x; *text; pen += (SC_GLYPH_W + 1) * scale) {
     const unsigned char *g = sc_render_font_glyph(next_char(&text));
     for (int gy = 0; gy < SC_GLYPH_H; ++gy) {
@@ -198,7 +198,7 @@ void sc_render_draw_text(unsigned char *rgb, int w, int h, int x, int y,
             int px = pen + gx * scale + sx;
             if (px < 0 || px >= w)
               continue;
-            memcpy(rgb + ((size_t)py * w + px) * 3, colour, 3);
+            memcpy(rgb + (size_t)py * stride + (size_t)px * 3, colour, 3);
           }
         }
       }
@@ -206,8 +206,9 @@ void sc_render_draw_text(unsigned char *rgb, int w, int h, int x, int y,
   }
 }
 
-void sc_render_fill_rect(unsigned char *rgb, int w, int h, int x, int y, int rw,
-                         int rh, const unsigned char colour[3], double alpha) {
+void sc_render_fill_rect(unsigned char *rgb, int w, int h, size_t stride,
+                         int x, int y, int rw, int rh,
+                         const unsigned char colour[3], double alpha) {
   int x0 = x < 0 ? 0 : x, y0 = y < 0 ? 0 : y;
   int x1 = x + rw > w ? w : x + rw, y1 = y + rh > h ? h : y + rh;
   // Fixed point, so that the result does not depend on rounding modes.
@@ -215,7 +216,7 @@ void sc_render_fill_rect(unsigned char *rgb, int w, int h, int x, int y, int rw,
   if (a > 256)
     a = 256;
   for (int py = y0; py < y1; ++py) {
-    unsigned char *p = rgb + ((size_t)py * w + x0) * 3;
+    unsigned char *p = rgb + (size_t)py * stride + (size_t)x0 * 3;
     for (int px = x0; px < x1; ++px, p += 3)
       for (int k = 0; k < 3; ++k)
         p[k] = (unsigned char)((p[k] * (256 - a) + colour[k] * a + 128) >> 8);

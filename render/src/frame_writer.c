@@ -25,7 +25,12 @@ struct scFrameWriter {
   scFrameWriterDef def;
   char *dir;          // frames_dir, copied (NULL: no PNGs)
   size_t frame_bytes; // width * height * 3
-  unsigned char *slot[kMaxQueue];
+  // A slot's rows are the PNG's: a 0 byte ("no filter") before each, so
+  // that the PNG compresses them where they lie (0.27 ms a 1280 x 720
+  // frame of copying saved); slot[i] is the first pixel, of slot_mem[i].
+  size_t stride;      // width * 3 + 1
+  unsigned char *slot_mem[kMaxQueue], *slot[kMaxQueue];
+  unsigned char *packed; // a frame's rows end to end, for ffmpeg
   long slot_index[kMaxQueue]; // frame number of each queued frame
   int nslot, head, queued;    // ring: head is the oldest queued frame
   long pushed;
@@ -102,11 +107,16 @@ static void *worker_main(void *arg) {
         snprintf(path, sizeof path, "%s/frame_%06ld.png", w->dir,
                  w->slot_index[at]);
         if (!sc_png_write_with(path, rgb, w->def.width, w->def.height,
-                               (size_t)w->def.width * 3, &w->def.png, &w->png,
-                               &e))
+                               w->stride, true, &w->def.png, &w->png, &e))
           fail(w, &e);
       }
-      if (w->ffmpeg_fd >= 0 && !write_all(w->ffmpeg_fd, rgb, w->frame_bytes)) {
+      if (w->ffmpeg_fd >= 0) {
+        size_t row = (size_t)w->def.width * 3;
+        for (int y = 0; y < w->def.height; ++y)
+          memcpy(w->packed + y * row, rgb + y * w->stride, row);
+      }
+      if (w->ffmpeg_fd >= 0 &&
+          !write_all(w->ffmpeg_fd, w->packed, w->frame_bytes)) {
         sc_error_set(&e,
                      "video: ffmpeg stopped reading frames at frame %ld "
                      "(%s; its own message, if any, is above)",
@@ -267,7 +277,8 @@ static bool stop_ffmpeg(scFrameWriter *w, scError *err) {
 
 static void destroy(scFrameWriter *w) {
   for (int i = 0; i < w->nslot; ++i)
-    free(w->slot[i]);
+    free(w->slot_mem[i]);
+  free(w->packed);
   sc_png_scratch_free(&w->png);
   free(w->dir);
   pthread_mutex_destroy(&w->mu);
@@ -318,12 +329,15 @@ scFrameWriter *sc_frame_writer_create(const scFrameWriterDef *def,
   w->def = *def;
   w->ffmpeg_fd = -1;
   w->frame_bytes = (size_t)def->width * def->height * 3;
+  w->stride = (size_t)def->width * 3 + 1;
   pthread_mutex_init(&w->mu, NULL);
   pthread_cond_init(&w->not_empty, NULL);
   pthread_cond_init(&w->not_full, NULL);
   w->nslot = def->queue_frames;
   for (int i = 0; i < w->nslot; ++i) {
-    w->slot[i] = malloc(w->frame_bytes);
+    // (calloc: the filter bytes 0, and the renderer never writes them)
+    w->slot_mem[i] = calloc((size_t)def->height, w->stride);
+    w->slot[i] = w->slot_mem[i] ? w->slot_mem[i] + 1 : NULL;
     if (!w->slot[i]) {
       sc_error_set(err, "frames: out of memory for %d frames of %d x %d",
                    w->nslot, def->width, def->height);
@@ -358,6 +372,12 @@ scFrameWriter *sc_frame_writer_create(const scFrameWriterDef *def,
     }
   }
   w->def.frames_dir = w->dir;
+  if (def->video_path && !(w->packed = malloc(w->frame_bytes))) {
+    sc_error_set(err, "frames: out of memory for a %d x %d frame",
+                 def->width, def->height);
+    destroy(w);
+    return NULL;
+  }
   if (def->video_path && !start_ffmpeg(w, err)) {
     destroy(w);
     return NULL;
@@ -410,12 +430,16 @@ void sc_frame_writer_queue(scFrameWriter *w) {
   pthread_mutex_unlock(&w->mu);
 }
 
+size_t sc_frame_writer_stride(const scFrameWriter *w) { return w->stride; }
+
 bool sc_frame_writer_push(scFrameWriter *w, const unsigned char *rgb,
                           scError *err) {
   unsigned char *slot = sc_frame_writer_slot(w, err);
   if (!slot)
     return false;
-  memcpy(slot, rgb, w->frame_bytes);
+  size_t row = (size_t)w->def.width * 3;
+  for (int y = 0; y < w->def.height; ++y)
+    memcpy(slot + y * w->stride, rgb + y * row, row);
   sc_frame_writer_queue(w);
   return true;
 }

@@ -99,9 +99,10 @@ typedef struct Blend {
   unsigned char rgb[3];
 } Blend;
 
-static void apply(unsigned char *out, int w, int y, const Blend *b, int n) {
+static void apply(unsigned char *out, size_t stride, int y, const Blend *b,
+                  int n) {
   for (int k = 0; k < n; ++k)
-    memcpy(out + 3 * ((size_t)y * w + b[k].x), b[k].rgb, 3);
+    memcpy(out + (size_t)y * stride + 3 * (size_t)b[k].x, b[k].rgb, 3);
 }
 
 void FXAA_KERNEL(SC_FXAA_ARGS) {
@@ -109,7 +110,8 @@ void FXAA_KERNEL(SC_FXAA_ARGS) {
   // is done: until then the rows on either side read its pixels as they
   // were drawn.
   if (out != in)
-    memcpy(out, in, (size_t)w * h * 3);
+    for (int y = 0; y < h; ++y)
+      memcpy(out + (size_t)y * stride, in + (size_t)y * stride, (size_t)w * 3);
   // Pixels on the image's border are left as they are.
   int x0 = rx0 > 1 ? rx0 : 1, y0 = ry0 > 1 ? ry0 : 1;
   int x1 = rx1 < w - 1 ? rx1 : w - 1, y1 = ry1 < h - 1 ? ry1 : h - 1;
@@ -123,7 +125,7 @@ void FXAA_KERNEL(SC_FXAA_ARGS) {
   lx1 = lx1 > w ? w : lx1;
   ly1 = ly1 > h ? h : ly1;
   for (int y = ly0; y < ly1 && !luma_ready; ++y) {
-    const unsigned char *p = in + ((size_t)y * w + lx0) * 3;
+    const unsigned char *p = in + (size_t)y * stride + (size_t)lx0 * 3;
     unsigned char *l = luma + (size_t)y * w;
     for (int x = lx0; x < lx1; ++x, p += 3)
       l[x] = (unsigned char)((77u * p[0] + 150u * p[1] + 29u * p[2]) >> 8);
@@ -137,7 +139,7 @@ void FXAA_KERNEL(SC_FXAA_ARGS) {
   int npending[2] = {0, 0}, cur = 0;
   for (int y = y0; y < y1; ++y) {
     // row y - 2's blends: no row still to do reads them
-    apply(out, w, y - 2, pending[cur], npending[cur]);
+    apply(out, stride, y - 2, pending[cur], npending[cur]);
     npending[cur] = 0;
     candidates(luma, layer, w, y, x0, x1, flag);
     for (int x = x0; x < x1; ++x) {
@@ -150,7 +152,7 @@ void FXAA_KERNEL(SC_FXAA_ARGS) {
       if (!flag[x])
         continue;
       size_t i = (size_t)y * w + x;
-      const unsigned char *c = in + 3 * i;
+      const unsigned char *c = in + (size_t)y * stride + 3 * (size_t)x;
       const unsigned char *L = luma;
       float m = L[i], nn = L[i - w], s = L[i + w], e = L[i + 1], ww = L[i - 1];
       float lo = min2(min2(min2(m, nn), min2(s, e)), ww);
@@ -210,7 +212,9 @@ void FXAA_KERNEL(SC_FXAA_ARGS) {
       blend = max2(blend, sub);
       if (!(blend > 0.0f))
         continue;
-      const unsigned char *a = in + 3 * (size_t)((ptrdiff_t)i + across);
+      // (its pixel: `across` rows or columns of the image's)
+      ptrdiff_t step = horizontal ? (ptrdiff_t)stride : 3;
+      const unsigned char *a = c + (across < 0 ? -step : step);
       int f = clampi((int)(blend * 256.0f + 0.5f), 0, 256);
       Blend *b = &pending[cur][npending[cur]++];
       b->x = x;
@@ -220,7 +224,7 @@ void FXAA_KERNEL(SC_FXAA_ARGS) {
     cur ^= 1; // the row's blends wait while the next row is done
   }
   // the last two rows' (the older first)
-  apply(out, w, y1 - 2, pending[cur], npending[cur]);
-  apply(out, w, y1 - 1, pending[cur ^ 1], npending[cur ^ 1]);
+  apply(out, stride, y1 - 2, pending[cur], npending[cur]);
+  apply(out, stride, y1 - 1, pending[cur ^ 1], npending[cur ^ 1]);
   free(pending[0]);
 }

@@ -67,7 +67,8 @@ static int row_kind(const scGroundConsts *c, float d0x, float d0y, float nd0,
 
 bool sc_render_ground_under(unsigned char *rgba, int stride,
                             const int drawn[4], unsigned char *rgb,
-                            unsigned char *luma, unsigned char *layer, int rw,
+                            size_t rgb_stride, unsigned char *luma,
+                            unsigned char *layer, int rw,
                             int rh, const scRenderGround *g,
                             const scRenderView *v, const scGroundLook *look,
                             int isa) {
@@ -155,7 +156,8 @@ bool sc_render_ground_under(unsigned char *rgba, int stride,
     // the drawing's row from its pixel dx0 on
     unsigned char *in =
         drawn_row ? rgba + (size_t)(row - dy0) * stride * 4 : NULL;
-    unsigned char *out = rgb ? rgb + top * 3 : in; // (into it: all drawn)
+    unsigned char *out = rgb ? rgb + (size_t)(rh - 1 - row) * rgb_stride
+                             : in; // (into it: all drawn)
     unsigned char *lu = rgb && luma ? luma + top : NULL;
     unsigned char *la = rgb && layer ? layer + top : NULL;
     int step = rgb ? 3 : 4;

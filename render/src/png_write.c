@@ -257,7 +257,7 @@ static size_t zlib_bound(size_t n) { return n + 5 * (n / 5000 + 1) + 1024; }
 // The whole PNG in s->png (*len bytes), the buffers and the compressor
 // kept for the next image.
 static bool encode_whole(const unsigned char *rgb, int width, int height,
-                         size_t stride, const scPngSettings *st,
+                         size_t stride, bool png_rows, const scPngSettings *st,
                          scPngScratch *s, size_t *len, char *message,
                          size_t cap) {
   size_t row = (size_t)width * 3, nraw = (row + 1) * (size_t)height;
@@ -269,10 +269,15 @@ static bool encode_whole(const unsigned char *rgb, int width, int height,
     snprintf(message, cap, "out of memory");
     return false;
   }
-  unsigned char *raw = s->raw, *png = s->png;
-  for (int y = 0; y < height; ++y)
-    filter_row(rgb + (size_t)y * stride, y ? rgb + (size_t)(y - 1) * stride : NULL,
-               row, st->filter, raw + (size_t)y * (row + 1));
+  const unsigned char *raw = s->raw;
+  unsigned char *png = s->png;
+  if (png_rows && st->filter == SC_PNG_FILTER_NONE && stride == row + 1)
+    raw = rgb - 1; // the PNG's rows already: the copy below is 0.27 ms
+  else
+    for (int y = 0; y < height; ++y)
+      filter_row(rgb + (size_t)y * stride,
+                 y ? rgb + (size_t)(y - 1) * stride : NULL, row, st->filter,
+                 s->raw + (size_t)y * (row + 1));
   size_t n = st->deflater == SC_PNG_ISAL
                  ? compress_isal(raw, nraw, st->level, s, png + kHead, bound,
                                  message, cap)
@@ -352,7 +357,8 @@ bool sc_png_encode(const unsigned char *rgb, int width, int height,
   if (settings->deflater != SC_PNG_LIBPNG) {
     char why[256];
     scPngScratch scratch = {0};
-    bool ok = encode_whole(rgb, width, height, stride, settings, &scratch,
+    bool ok = encode_whole(rgb, width, height, stride, false, settings,
+                           &scratch,
                                 len, why, sizeof why);
     if (ok) {
       *out = scratch.png; // the caller's now
@@ -385,15 +391,17 @@ bool sc_png_write(const char *path, const unsigned char *rgb, int width,
                   int height, size_t stride, const scPngSettings *settings,
                   scError *err) {
   scPngScratch scratch = {0};
-  bool ok = sc_png_write_with(path, rgb, width, height, stride, settings,
+  bool ok = sc_png_write_with(path, rgb, width, height, stride, false,
+                              settings,
                               &scratch, err);
   sc_png_scratch_free(&scratch);
   return ok;
 }
 
 bool sc_png_write_with(const char *path, const unsigned char *rgb, int width,
-                       int height, size_t stride, const scPngSettings *settings,
-                       scPngScratch *scratch, scError *err) {
+                       int height, size_t stride, bool png_rows,
+                       const scPngSettings *settings, scPngScratch *scratch,
+                       scError *err) {
   if (!check_args(width, height, stride, settings, err))
     return false;
   // Only a regular file (or a new one) is replaced; through a symbolic
@@ -435,7 +443,8 @@ bool sc_png_write_with(const char *path, const unsigned char *rgb, int width,
   char why[256] = "";
   if (settings->deflater != SC_PNG_LIBPNG) {
     size_t len = 0;
-    ok = encode_whole(rgb, width, height, stride, settings, scratch, &len,
+    ok = encode_whole(rgb, width, height, stride, png_rows, settings, scratch,
+                      &len,
                            why, sizeof why);
     if (ok && fwrite(scratch->png, 1, len, s->fp) != len) {
       ok = false;

@@ -93,9 +93,13 @@ typedef struct scPngScratch {
 bool sc_png_check_settings(const scPngSettings *st, char *why, size_t cap);
 
 // sc_png_write with the scratch (zeroed the first time) kept by the caller.
+// png_rows: rgb's rows are the PNG's own (stride width * 3 + 1, a 0 byte,
+// "no filter", before each, rgb[-1] the first): with no row filter and a
+// whole-buffer deflater they are compressed where they lie, no copy.
 bool sc_png_write_with(const char *path, const unsigned char *rgb, int width,
-                       int height, size_t stride, const scPngSettings *settings,
-                       scPngScratch *scratch, scError *err);
+                       int height, size_t stride, bool png_rows,
+                       const scPngSettings *settings, scPngScratch *scratch,
+                       scError *err);
 void sc_png_scratch_free(scPngScratch *s);
 
 // --- instruction sets (isa.c) ------------------------------------------------
@@ -125,7 +129,8 @@ typedef struct scGroundLook {
 // eye above the ground; false (nothing done) on a target too far out for
 // the grid's cells or out of memory.
 // isa: SC_ISA_BEST, or the kernel to use (false when the CPU lacks it).
-// rgb: NULL, or an RGB image (rw x rh, top row first) that receives the
+// rgb: NULL, or an RGB image (rw x rh, top row first, its rows rgb_stride
+// bytes apart) that receives the
 // result instead of the drawing, and luma and layer (both NULL, or both
 // rw x rh; false if one only) its luma as sc_render_fxaa computes it and
 // the drawing's key for fxaa: (alpha + the luma of its premultiplied
@@ -138,7 +143,8 @@ typedef struct scGroundLook {
 // of it.
 bool sc_render_ground_under(unsigned char *rgba, int stride,
                             const int drawn[4], unsigned char *rgb,
-                            unsigned char *luma, unsigned char *layer, int rw,
+                            size_t rgb_stride, unsigned char *luma,
+                            unsigned char *layer, int rw,
                             int rh, const scRenderGround *g,
                             const scRenderView *v, const scGroundLook *look,
                             int isa);
@@ -209,9 +215,10 @@ typedef struct scRenderDrawing {
   int nline;
 } scRenderDrawing;
 
-// The image from d (width * height * 3 bytes, RGB, top row first).
+// The image from d (width x height, RGB, top row first, its rows stride
+// bytes apart).
 bool sc_render_drawing_finish(const scRenderDrawing *d, unsigned char *rgb,
-                              scError *err);
+                              size_t stride, scError *err);
 
 // --- edge anti-aliasing (fxaa.c) --------------------------------------------
 
@@ -226,18 +233,19 @@ bool sc_render_drawing_finish(const scRenderDrawing *d, unsigned char *rgb,
 // visual, are no staircase).
 void sc_render_fxaa(const unsigned char *in, unsigned char *out,
                     unsigned char *luma, bool luma_ready,
-                    const unsigned char *layer, int w, int h, int x0, int y0,
-                    int x1, int y1);
+                    const unsigned char *layer, int w, int h, size_t stride,
+                    int x0, int y0, int x1, int y1);
 // ... with a given kernel (fxaa.c built for each; false when the CPU
 // lacks it).
 bool sc_render_fxaa_isa(const unsigned char *in, unsigned char *out,
                         unsigned char *luma, bool luma_ready,
-                        const unsigned char *layer, int w, int h, int x0,
-                        int y0, int x1, int y1, int isa);
+                        const unsigned char *layer, int w, int h,
+                        size_t stride, int x0, int y0, int x1, int y1,
+                        int isa);
 #define SC_FXAA_ARGS                                                           \
   const unsigned char *in, unsigned char *out, unsigned char *luma,            \
-      bool luma_ready, const unsigned char *layer, int w, int h, int rx0,      \
-      int ry0, int rx1, int ry1
+      bool luma_ready, const unsigned char *layer, int w, int h,               \
+      size_t stride, int rx0, int ry0, int rx1, int ry1
 void sc_render_fxaa_sse2(SC_FXAA_ARGS);
 void sc_render_fxaa_avx2(SC_FXAA_ARGS);
 void sc_render_fxaa_avx512(SC_FXAA_ARGS);
@@ -254,14 +262,16 @@ const unsigned char *sc_render_font_glyph(unsigned char c);
 // box).
 int sc_render_text_length(const char *s);
 
-// Draws text into an RGB image with its top-left corner at (x, y), each
-// font pixel as a scale x scale square, clipped to the image.
-void sc_render_draw_text(unsigned char *rgb, int w, int h, int x, int y,
-                         int scale, const unsigned char colour[3],
-                         const char *text);
+// Draws text into an RGB image (w x h, rows stride bytes apart) with its
+// top-left corner at (x, y), each font pixel as a scale x scale square,
+// clipped to the image.
+void sc_render_draw_text(unsigned char *rgb, int w, int h, size_t stride,
+                         int x, int y, int scale,
+                         const unsigned char colour[3], const char *text);
 
 // Blends a rectangle of colour over the image with opacity alpha (0..1).
-void sc_render_fill_rect(unsigned char *rgb, int w, int h, int x, int y, int rw,
-                         int rh, const unsigned char colour[3], double alpha);
+void sc_render_fill_rect(unsigned char *rgb, int w, int h, size_t stride,
+                         int x, int y, int rw, int rh,
+                         const unsigned char colour[3], double alpha);
 
 #endif

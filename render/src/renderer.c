@@ -1434,10 +1434,21 @@ static bool draw_frame(scRenderer *r, const scRenderScene *s,
 }
 
 // OpenGL's part (draw_frame), then the CPU's (drawing.c).
+bool sc_render_frame_rows(scRenderer *r, const scRenderScene *s,
+                          unsigned char *rgb, size_t stride, scError *err) {
+  if (stride < (size_t)r->def.width * 3) {
+    sc_error_set(err, "render: image rows %zu bytes apart, less than a row "
+                      "of %d pixels",
+                 stride, r->def.width);
+    return false;
+  }
+  return draw_frame(r, s, &r->own, err) &&
+         sc_render_drawing_finish(&r->own, rgb, stride, err);
+}
+
 bool sc_render_frame_into(scRenderer *r, const scRenderScene *s,
                           unsigned char *image, scError *err) {
-  return draw_frame(r, s, &r->own, err) &&
-         sc_render_drawing_finish(&r->own, image, err);
+  return sc_render_frame_rows(r, s, image, (size_t)r->def.width * 3, err);
 }
 
 scRenderScene sc_render_scene_default(const scModel *model,

@@ -124,7 +124,9 @@ static bool draw(scRunFrames *f, const Snapshot *snap, scError *err) {
   // and text beside the next frame's OpenGL, cost 0.4 ms more CPU a frame
   // and no wall time: the cores are busy either way.)
   unsigned char *slot = sc_frame_writer_slot(f->writer, err);
-  if (!slot || !sc_render_frame_into(f->renderer, &s, slot, err)) return false;
+  if (!slot || !sc_render_frame_rows(f->renderer, &s, slot,
+                                     sc_frame_writer_stride(f->writer), err))
+    return false;
   sc_frame_writer_queue(f->writer);
   f->drawn++;
   return true;

@@ -11,7 +11,7 @@
 #include "sidcar/render.h"
 #include "test.h"
 
-enum { kW = 640, kH = 360 };
+enum { kW = 640, kH = 360, kRow = 3 * kW }; // kRow: an image row [bytes]
 
 static scRenderer *make(bool shader, bool fxaa) {
   scRendererDef d = sc_renderer_default_def();
@@ -162,8 +162,8 @@ static void test_kernels_agree_on(double slope_rad) {
                        {0.44f, 0.44f, 0.44f},  {0.8f, 0.84f, 0.88f},
                        0.018f, 1.0, 12.0, 100.0};
   memcpy(base, in, n);
-  ENSURE(sc_render_ground_under(base, rw, NULL, NULL, NULL, NULL, rw, rh, &g,
-                                &v, &look, SC_ISA_SSE2));
+  ENSURE(sc_render_ground_under(base, rw, NULL, NULL, (size_t)rw * 3, NULL,
+                                NULL, rw, rh, &g, &v, &look, SC_ISA_SSE2));
   const char *names[] = {"sse2", "avx2", "avx512"};
   for (int isa = SC_ISA_SSE2; isa <= SC_ISA_AVX512; ++isa) {
     if (!sc_render_isa_has(isa)) {
@@ -171,14 +171,14 @@ static void test_kernels_agree_on(double slope_rad) {
       continue;
     }
     memcpy(other, in, n);
-    ENSURE(sc_render_ground_under(other, rw, NULL, NULL, NULL, NULL, rw, rh,
-                                  &g, &v, &look, isa));
+    ENSURE(sc_render_ground_under(other, rw, NULL, NULL, (size_t)rw * 3, NULL,
+                                  NULL, rw, rh, &g, &v, &look, isa));
     ENSURE(memcmp(base, other, n) == 0);
     // ... and into an RGB image, top row first, the same colours
     memcpy(other, in, n);
     memset(drawn, 7, (size_t)rw * rh);
-    ENSURE(sc_render_ground_under(other, rw, NULL, rgb, luma, drawn, rw, rh,
-                                  &g, &v, &look, isa));
+    ENSURE(sc_render_ground_under(other, rw, NULL, rgb, (size_t)rw * 3, luma,
+                                  drawn, rw, rh, &g, &v, &look, isa));
     bool same = true;
     for (int y = 0; y < rh; ++y)
       for (int x = 0; x < rw; ++x) {
@@ -209,23 +209,23 @@ static void test_kernels_agree_on(double slope_rad) {
           memset(clear + ((size_t)y * rw + x) * 4, 0, 4);
           memset(other + ((size_t)y * rw + x) * 4, 0x5a + x % 7, 4);
         }
-    ENSURE(sc_render_ground_under(clear, rw, NULL, rgb, luma, drawn, rw, rh,
-                                  &g, &v, &look, isa));
+    ENSURE(sc_render_ground_under(clear, rw, NULL, rgb, (size_t)rw * 3, luma,
+                                  drawn, rw, rh, &g, &v, &look, isa));
     unsigned char *luma2 = malloc((size_t)rw * rh),
                   *drawn2 = malloc((size_t)rw * rh);
     ENSURE(luma2 && drawn2);
     ENSURE(sc_render_ground_under(other + ((size_t)part[1] * rw + part[0]) * 4,
-                                  rw, part, rgb2, luma2, drawn2, rw, rh, &g,
-                                  &v, &look, isa));
+                                  rw, part, rgb2, (size_t)rw * 3, luma2, drawn2,
+                                  rw, rh, &g, &v, &look, isa));
     ENSURE(memcmp(rgb, rgb2, (size_t)rw * rh * 3) == 0);
     ENSURE(memcmp(luma, luma2, (size_t)rw * rh) == 0);
     ENSURE(memcmp(drawn, drawn2, (size_t)rw * rh) == 0);
     // a part outside the image, or into the drawing with a part: refused
     const int out_of[4] = {0, 0, rw + 1, rh};
-    ENSURE(!sc_render_ground_under(other, rw, out_of, rgb2, luma2, drawn2, rw,
-                                   rh, &g, &v, &look, isa));
-    ENSURE(!sc_render_ground_under(other, rw, part, NULL, NULL, NULL, rw, rh,
-                                   &g, &v, &look, isa));
+    ENSURE(!sc_render_ground_under(other, rw, out_of, rgb2, (size_t)rw * 3,
+                                   luma2, drawn2, rw, rh, &g, &v, &look, isa));
+    ENSURE(!sc_render_ground_under(other, rw, part, NULL, (size_t)rw * 3, NULL,
+                                   NULL, rw, rh, &g, &v, &look, isa));
     free(clear);
     free(rgb2);
     free(luma2);
@@ -264,7 +264,7 @@ static void test_fxaa_kernels_agree(void) {
   unsigned char *base = malloc(n), *other = malloc(n),
                 *luma = malloc((size_t)kW * kH);
   ENSURE(base && other && luma);
-  ENSURE(sc_render_fxaa_isa(in, base, luma, false, NULL, kW, kH, 0, 0, kW,
+  ENSURE(sc_render_fxaa_isa(in, base, luma, false, NULL, kW, kH, kRow, 0, 0, kW,
                             kH, SC_ISA_SSE2));
   ENSURE(memcmp(base, in, n) != 0); // it smoothed something
   // With OpenGL's layer given: its key is the image's own luma in a
@@ -283,10 +283,10 @@ static void test_fxaa_kernels_agree(void) {
       all[i] = (unsigned char)l;
       drawn[i] = (unsigned char)((x + 2 * y) % 200 < 100 ? l : 40);
     }
-  ENSURE(sc_render_fxaa_isa(in, masked, luma, false, drawn, kW, kH, 0, 0, kW,
-                            kH, SC_ISA_SSE2));
-  ENSURE(sc_render_fxaa_isa(in, with_all, luma, false, all, kW, kH, 0, 0, kW,
-                            kH, SC_ISA_SSE2));
+  ENSURE(sc_render_fxaa_isa(in, masked, luma, false, drawn, kW, kH, kRow, 0, 0,
+                            kW, kH, SC_ISA_SSE2));
+  ENSURE(sc_render_fxaa_isa(in, with_all, luma, false, all, kW, kH, kRow, 0, 0,
+                            kW, kH, SC_ISA_SSE2));
   // every edge of the image an edge of the layer: as no layer
   ENSURE(memcmp(with_all, base, n) == 0);
   long kept = 0, smoothed = 0;
@@ -316,27 +316,28 @@ static void test_fxaa_kernels_agree(void) {
       printf("  fxaa %s: not on this CPU\n", names[isa]);
       continue;
     }
-    ENSURE(sc_render_fxaa_isa(in, other, luma, false, NULL, kW, kH, 0, 0, kW,
-                              kH, isa));
+    ENSURE(sc_render_fxaa_isa(in, other, luma, false, NULL, kW, kH, kRow, 0, 0,
+                              kW, kH, isa));
     ENSURE(memcmp(base, other, n) == 0);
-    ENSURE(sc_render_fxaa_isa(in, other, luma, false, drawn, kW, kH, 0, 0, kW,
-                              kH, isa));
+    ENSURE(sc_render_fxaa_isa(in, other, luma, false, drawn, kW, kH, kRow, 0, 0,
+                              kW, kH, isa));
     ENSURE(memcmp(masked, other, n) == 0);
     // in place: the same bytes as into another image
     memcpy(inplace, in, n);
-    ENSURE(sc_render_fxaa_isa(inplace, inplace, luma, false, NULL, kW, kH, 0,
-                              0, kW, kH, isa));
+    ENSURE(sc_render_fxaa_isa(inplace, inplace, luma, false, NULL, kW, kH, kRow,
+                              0, 0, kW, kH, isa));
     ENSURE(memcmp(base, inplace, n) == 0);
     memcpy(inplace, in, n);
-    ENSURE(sc_render_fxaa_isa(inplace, inplace, luma, false, drawn, kW, kH, 0,
-                              0, kW, kH, isa));
+    ENSURE(sc_render_fxaa_isa(inplace, inplace, luma, false, drawn, kW, kH,
+                              kRow, 0, 0, kW, kH, isa));
     ENSURE(memcmp(masked, inplace, n) == 0);
     for (size_t i = 0; i < (size_t)kW * kH; ++i)
       luma[i] = (unsigned char)((77u * in[3 * i] + 150u * in[3 * i + 1] +
-                                 29u * in[3 * i + 2]) >> 8);
+                                 29u * in[3 * i + 2]) >>
+                                8);
     memset(other, 0, n);
-    ENSURE(sc_render_fxaa_isa(in, other, luma, true, NULL, kW, kH, 0, 0, kW,
-                              kH, isa));
+    ENSURE(sc_render_fxaa_isa(in, other, luma, true, NULL, kW, kH, kRow, 0, 0,
+                              kW, kH, isa));
     ENSURE(memcmp(base, other, n) == 0);
     printf("  fxaa %s: the baseline's bytes\n", names[isa]);
   }

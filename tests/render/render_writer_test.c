@@ -16,17 +16,21 @@ enum { kW = 97, kH = 61 }; // odd sizes: rows are not 4-byte aligned
 
 // A frame with a gradient, a frame-dependent square, and noise (so that
 // the filters and compression have something to do).
-static void make_frame(unsigned char *rgb, int frame) {
+static void make_frame_rows(unsigned char *rgb, size_t stride, int frame) {
   unsigned s = 12345u + (unsigned)frame * 7919u;
   for (int y = 0; y < kH; ++y)
     for (int x = 0; x < kW; ++x) {
-      unsigned char *p = rgb + ((size_t)y * kW + x) * 3;
+      unsigned char *p = rgb + (size_t)y * stride + (size_t)x * 3;
       s = s * 1103515245u + 12345u;
       bool in = x >= 10 + frame * 5 && x < 30 + frame * 5 && y >= 20 && y < 40;
       p[0] = (unsigned char)(in ? 250 : x * 2);
       p[1] = (unsigned char)(y * 4);
       p[2] = (unsigned char)((s >> 16) & 0x3f);
     }
+}
+
+static void make_frame(unsigned char *rgb, int frame) {
+  make_frame_rows(rgb, (size_t)kW * 3, frame);
 }
 
 static unsigned char *read_file(const char *path, size_t *len) {
@@ -125,7 +129,8 @@ static void test_png_noise_and_scratch_reuse(void) {
       char path[128];
       snprintf(path, sizeof path, "%s/noise.png", g_dir);
       scError err = {{0}};
-      ENSURE(sc_png_write_with(path, noise, kNW, kNH, kNW * 3, &st, &scratch,
+      ENSURE(sc_png_write_with(path, noise, kNW, kNH, kNW * 3, false, &st,
+                               &scratch,
                                &err));
       size_t len = 0;
       unsigned char *png = read_file(path, &len);
@@ -133,13 +138,35 @@ static void test_png_noise_and_scratch_reuse(void) {
       ENSURE(memcmp(noise, back, sizeof noise) == 0);
       // the frame, then the noise again, then the frame: same bytes
       snprintf(path, sizeof path, "%s/frame_a.png", g_dir);
-      ENSURE(sc_png_write_with(path, frame, kW, kH, kW * 3, &st, &scratch,
+      ENSURE(sc_png_write_with(path, frame, kW, kH, kW * 3, false, &st,
+                               &scratch,
                                &err));
-      ENSURE(sc_png_write_with(path, noise, kNW, kNH, kNW * 3, &st, &scratch,
+      ENSURE(sc_png_write_with(path, noise, kNW, kNH, kNW * 3, false, &st,
+                               &scratch,
                                &err));
       size_t len2 = 0;
       unsigned char *png2 = read_file(path, &len2);
       ENSURE(png2 != NULL && len2 == len && memcmp(png, png2, len) == 0);
+      // the frame given in the PNG's own rows (the frame writer's slots,
+      // compressed where they lie): the same file as from packed rows
+      size_t prow = (size_t)kW * 3 + 1;
+      unsigned char *rows = calloc(kH, prow);
+      ENSURE(rows != NULL);
+      for (int y = 0; y < kH; ++y)
+        memcpy(rows + y * prow + 1, frame + (size_t)y * kW * 3, kW * 3);
+      char path_b[160];
+      snprintf(path_b, sizeof path_b, "%s/frame_b.png", g_dir);
+      ENSURE(sc_png_write_with(path, frame, kW, kH, kW * 3, false, &st,
+                               &scratch, &err));
+      ENSURE(sc_png_write_with(path_b, rows + 1, kW, kH, prow, true, &st,
+                               &scratch, &err));
+      size_t la = 0, lb = 0;
+      unsigned char *pa = read_file(path, &la), *pb = read_file(path_b, &lb);
+      ENSURE(pa && pb && la == lb && memcmp(pa, pb, la) == 0);
+      free(pa);
+      free(pb);
+      free(rows);
+      unlink(path_b);
       free(png);
       free(png2);
       sc_png_scratch_free(&scratch);
@@ -190,7 +217,7 @@ static bool write_frames_by(const char *dir, int n, int first, bool in_slot,
       unsigned char *slot = sc_frame_writer_slot(w, err);
       ok = slot != NULL;
       if (ok) {
-        make_frame(slot, i);
+        make_frame_rows(slot, sc_frame_writer_stride(w), i);
         sc_frame_writer_queue(w);
       }
       continue;

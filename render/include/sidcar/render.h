@@ -230,6 +230,12 @@ bool sc_render_frame(scRenderer *r, const scRenderScene *s, scError *err);
 bool sc_render_frame_into(scRenderer *r, const scRenderScene *s,
                           unsigned char *rgb, scError *err);
 
+/// sc_render_frame_into with the image's rows `stride` bytes apart (at
+/// least width * 3; the bytes between rows are left as they are): a frame
+/// writer's slot, whose rows are the PNG's (sc_frame_writer_stride).
+bool sc_render_frame_rows(scRenderer *r, const scRenderScene *s,
+                          unsigned char *rgb, size_t stride, scError *err);
+
 /// The view sc_render_frame would use for `s` (it loads meshes, as their
 /// size counts in the framing).
 bool sc_render_view(scRenderer *r, const scRenderScene *s, scRenderView *out,
@@ -334,10 +340,16 @@ bool sc_frame_writer_push(scFrameWriter *w, const unsigned char *rgb,
                           scError *err);
 
 /// The same as push without the copy: the next free slot (waits while the
-/// queue is full) to be filled with one frame and handed over by
-/// sc_frame_writer_queue; NULL with the worker's message once writing has
-/// failed. Between the two calls nothing else may push.
+/// queue is full) to be filled with one frame, its rows
+/// sc_frame_writer_stride bytes apart (sc_render_frame_rows draws so),
+/// and handed over by sc_frame_writer_queue; NULL with the worker's
+/// message once writing has failed. Between the two calls nothing else
+/// may push.
 unsigned char *sc_frame_writer_slot(scFrameWriter *w, scError *err);
+/// The distance of a slot's rows [bytes]: width * 3 + 1 (each row is the
+/// PNG's, its filter byte before it: compressed without a copy). The bytes
+/// between rows are the writer's: leave them as they are.
+size_t sc_frame_writer_stride(const scFrameWriter *w);
 /// Queues the slot that sc_frame_writer_slot gave, filled.
 void sc_frame_writer_queue(scFrameWriter *w);
 
