@@ -68,10 +68,9 @@ static int row_kind(const scGroundConsts *c, float d0x, float d0y, float nd0,
 bool sc_render_ground_under(unsigned char *rgba, int stride,
                             const int drawn[4], unsigned char *rgb,
                             size_t rgb_stride, unsigned char *luma,
-                            unsigned char *layer, int rw,
-                            int rh, const scRenderGround *g,
-                            const scRenderView *v, const scGroundLook *look,
-                            int isa) {
+                            unsigned char *layer, int rw, int rh,
+                            const scRenderGround *g, const scRenderView *v,
+                            const scGroundLook *look, int isa) {
   RowKernel row_kernel = kernel(isa);
   if (!row_kernel || (rgb && (luma == NULL) != (layer == NULL)))
     return false;

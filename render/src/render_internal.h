@@ -144,10 +144,9 @@ typedef struct scGroundLook {
 bool sc_render_ground_under(unsigned char *rgba, int stride,
                             const int drawn[4], unsigned char *rgb,
                             size_t rgb_stride, unsigned char *luma,
-                            unsigned char *layer, int rw,
-                            int rh, const scRenderGround *g,
-                            const scRenderView *v, const scGroundLook *look,
-                            int isa);
+                            unsigned char *layer, int rw, int rh,
+                            const scRenderGround *g, const scRenderView *v,
+                            const scGroundLook *look, int isa);
 
 // What every pixel of a frame needs. Positions are relative to (target x,
 // target y, 0), so that floats keep their precision however far the model
