@@ -83,6 +83,14 @@ static bool write_all(int fd, const unsigned char *p, size_t n) {
   return true;
 }
 
+// n rows of `bytes` each from src (rows sstride apart) to dst (dstride).
+static void copy_rows(unsigned char *dst, size_t dstride,
+                      const unsigned char *src, size_t sstride, int n,
+                      size_t bytes) {
+  for (int y = 0; y < n; ++y)
+    memcpy(dst + y * dstride, src + y * sstride, bytes);
+}
+
 static void *worker_main(void *arg) {
   scFrameWriter *w = arg;
   for (;;) {
@@ -111,17 +119,15 @@ static void *worker_main(void *arg) {
           fail(w, &e);
       }
       if (w->ffmpeg_fd >= 0) {
-        size_t row = (size_t)w->def.width * 3;
-        for (int y = 0; y < w->def.height; ++y)
-          memcpy(w->packed + y * row, rgb + y * w->stride, row);
-      }
-      if (w->ffmpeg_fd >= 0 &&
-          !write_all(w->ffmpeg_fd, w->packed, w->frame_bytes)) {
-        sc_error_set(&e,
-                     "video: ffmpeg stopped reading frames at frame %ld "
-                     "(%s; its own message, if any, is above)",
-                     w->slot_index[at], strerror(errno));
-        fail(w, &e);
+        size_t row = (size_t)w->def.width * 3; // ffmpeg's rows: packed
+        copy_rows(w->packed, row, rgb, w->stride, w->def.height, row);
+        if (!write_all(w->ffmpeg_fd, w->packed, w->frame_bytes)) {
+          sc_error_set(&e,
+                       "video: ffmpeg stopped reading frames at frame %ld "
+                       "(%s; its own message, if any, is above)",
+                       w->slot_index[at], strerror(errno));
+          fail(w, &e);
+        }
       }
     }
     pthread_mutex_lock(&w->mu);
@@ -438,8 +444,7 @@ bool sc_frame_writer_push(scFrameWriter *w, const unsigned char *rgb,
   if (!slot)
     return false;
   size_t row = (size_t)w->def.width * 3;
-  for (int y = 0; y < w->def.height; ++y)
-    memcpy(slot + y * w->stride, rgb + y * row, row);
+  copy_rows(slot, w->stride, rgb, row, w->def.height, row);
   sc_frame_writer_queue(w);
   return true;
 }

@@ -29,15 +29,6 @@ static RowKernel kernel(int isa) {
   return sc_render_ground_row_sse2;
 }
 
-// A pixel's cells' rates per pixel (ground_row.h's formula) at depth t.
-static float rate_max(const scGroundConsts *c, float t, float lx, float ly) {
-  float wcx = t * (fabsf(c->dxx - c->cx1 * lx) + fabsf(c->dyx - c->cy1 * lx)) *
-              c->icg;
-  float wcy = t * (fabsf(c->dxy - c->cx1 * ly) + fabsf(c->dyy - c->cy1 * ly)) *
-              c->ig;
-  return wcx > wcy ? wcx : wcy;
-}
-
 // What the row of rw pixels, the ray D0 + x DX, sees (SC_GROUND_*): the
 // sky (n . ray, linear along the row, not negative at either end), or,
 // with n . ray the same along it (a level camera over flat ground), only
@@ -56,10 +47,11 @@ static int row_kind(const scGroundConsts *c, float d0x, float d0y, float nd0,
     return SC_GROUND_ANY;
   for (int end = 0; end < 2; ++end) {
     float fx = end ? (float)(rw - 1) : 0.0f;
-    float lx = t * (d0x + fx * c->dxx), ly = t * (d0y + fx * c->dxy);
+    float lx = t * (d0x + fx * c->dxx), ly = t * (d0y + fx * c->dxy), wx, wy;
+    sc_ground_rates(c, t, lx, ly, &wx, &wy);
     if (!(fabsf(c->ex + lx) <= 0.99f * c->extent_m &&
-          fabsf(c->ey + ly) <= 0.99f * c->extent_m &&
-          rate_max(c, t, lx, ly) <= 0.16f)) // (fade: 3 w - 0.5 <= 0)
+          fabsf(c->ey + ly) <= 0.99f * c->extent_m && wx <= 0.16f &&
+          wy <= 0.16f)) // (fade: 3 w - 0.5 <= 0)
       return SC_GROUND_ANY;
   }
   return SC_GROUND_NEAR;

@@ -98,16 +98,12 @@ GROUND_INLINE void put(const unsigned char *d, float gr_f, float gg_f,
   }
 }
 
-// The cell's rates per pixel along the ground's two axes (the shader's
-// fwidth: its change over a row plus over a column): with t = k / nd,
-// d(hit) = t (dD - (n.dD / k) (hit - eye)). Kept finite and positive where
-// the ray misses (hit 0): that pixel is the fog's whatever they are.
+// The cells' rates per pixel (sc_ground_rates), kept finite and positive
+// where the ray misses (hit 0): that pixel is the fog's whatever they are.
 GROUND_INLINE void rates(const scGroundConsts *c, float t, float lx, float ly,
                          int hit, float *wcx, float *wcy) {
-  float wx = t * (absf(c->dxx - c->cx1 * lx) + absf(c->dyx - c->cy1 * lx)) *
-             c->icg;
-  float wy = t * (absf(c->dxy - c->cx1 * ly) + absf(c->dyy - c->cy1 * ly)) *
-             c->ig;
+  float wx, wy;
+  sc_ground_rates(c, t, lx, ly, &wx, &wy);
   *wcx = hit & (wx > 1e-12f) & (wx < 1e6f) ? wx : 1e-12f;
   *wcy = hit & (wy > 1e-12f) & (wy < 1e6f) ? wy : 1e-12f;
 }

@@ -263,17 +263,19 @@ static bool encode_whole(const unsigned char *rgb, int width, int height,
   size_t row = (size_t)width * 3, nraw = (row + 1) * (size_t)height;
   size_t bound = zlib_bound(nraw);
   enum { kHead = 8 + 25 + 8, kTail = 4 + 12 }; // signature, IHDR, IDAT head
+  // the PNG's rows already: compressed where they lie (a copy of a
+  // 1280 x 720 frame is 0.27 ms)
+  bool in_place =
+      png_rows && st->filter == SC_PNG_FILTER_NONE && stride == row + 1;
   if (bound >= 0x7fffffffu - kHead - kTail ||
-      !reserve(&s->raw, &s->raw_cap, nraw) ||
+      (!in_place && !reserve(&s->raw, &s->raw_cap, nraw)) ||
       !reserve(&s->png, &s->png_cap, kHead + bound + kTail)) {
     snprintf(message, cap, "out of memory");
     return false;
   }
-  const unsigned char *raw = s->raw;
+  const unsigned char *raw = in_place ? rgb - 1 : s->raw;
   unsigned char *png = s->png;
-  if (png_rows && st->filter == SC_PNG_FILTER_NONE && stride == row + 1)
-    raw = rgb - 1; // the PNG's rows already: the copy below is 0.27 ms
-  else
+  if (!in_place)
     for (int y = 0; y < height; ++y)
       filter_row(rgb + (size_t)y * stride,
                  y ? rgb + (size_t)(y - 1) * stride : NULL, row, st->filter,
@@ -358,8 +360,7 @@ bool sc_png_encode(const unsigned char *rgb, int width, int height,
     char why[256];
     scPngScratch scratch = {0};
     bool ok = encode_whole(rgb, width, height, stride, false, settings,
-                           &scratch,
-                                len, why, sizeof why);
+                           &scratch, len, why, sizeof why);
     if (ok) {
       *out = scratch.png; // the caller's now
       scratch.png = NULL;
@@ -392,8 +393,7 @@ bool sc_png_write(const char *path, const unsigned char *rgb, int width,
                   scError *err) {
   scPngScratch scratch = {0};
   bool ok = sc_png_write_with(path, rgb, width, height, stride, false,
-                              settings,
-                              &scratch, err);
+                              settings, &scratch, err);
   sc_png_scratch_free(&scratch);
   return ok;
 }
@@ -444,8 +444,7 @@ bool sc_png_write_with(const char *path, const unsigned char *rgb, int width,
   if (settings->deflater != SC_PNG_LIBPNG) {
     size_t len = 0;
     ok = encode_whole(rgb, width, height, stride, png_rows, settings, scratch,
-                      &len,
-                           why, sizeof why);
+                      &len, why, sizeof why);
     if (ok && fwrite(scratch->png, 1, len, s->fp) != len) {
       ok = false;
       snprintf(why, sizeof why, "write failed");

@@ -167,6 +167,22 @@ typedef struct scGroundConsts {
   float L[3], K[3], N[3], F[3], mean[3]; // light, dark, line, fog, far mean
 } scGroundConsts;
 
+// The cells' rates per pixel along the ground's two axes where the ray
+// meets it at depth t, lx, ly from the eye (the shader's fwidth: the
+// change over a row plus over a column): with t = k / nd, d(hit) =
+// t (dD - (n.dD / k) (hit - eye)). For the kernel and ground.c's row test.
+static inline void sc_ground_rates(const scGroundConsts *c, float t, float lx,
+                                   float ly, float *wcx, float *wcy) {
+  *wcx = t *
+         (__builtin_fabsf(c->dxx - c->cx1 * lx) +
+          __builtin_fabsf(c->dyx - c->cy1 * lx)) *
+         c->icg;
+  *wcy = t *
+         (__builtin_fabsf(c->dxy - c->cx1 * ly) +
+          __builtin_fabsf(c->dyy - c->cy1 * ly)) *
+         c->ig;
+}
+
 // What a row's pixels see (ground.c decides, the kernel follows):
 enum {
   SC_GROUND_ANY,  // anything: each pixel is tested
